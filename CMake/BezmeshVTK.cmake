@@ -1,0 +1,1 @@
+# VTK part: being written

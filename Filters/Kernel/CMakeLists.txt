@@ -1,0 +1,20 @@
+# The geometry kernel: plain C++17 over Eigen and NLopt. No VTK header may appear here
+# (the test KernelHasNoVTKHeader checks it).
+set(bezmesh_kernel_sources
+  Geometry/BezierCurve.cxx
+  Geometry/BezierTriangle.cxx
+  Geometry/QuadraticBSpline.cxx
+  Geometry/OutlineFit.cxx
+  Predicates/ExactPredicates.cxx
+  Predicates/CurveSide.cxx
+  Predicates/PointInCurvedTriangle.cxx
+  Predicates/TriangleValidity.cxx
+)
+
+add_library(bezmesh_kernel STATIC ${bezmesh_kernel_sources})
+add_library(Bezmesh::Kernel ALIAS bezmesh_kernel)
+set_target_properties(bezmesh_kernel PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_features(bezmesh_kernel PUBLIC cxx_std_17)
+target_include_directories(bezmesh_kernel PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(bezmesh_kernel PUBLIC Eigen3::Eigen ${bezmesh_nlopt_target})
+target_compile_options(bezmesh_kernel PRIVATE ${bezmesh_warning_flags})

@@ -1,0 +1,101 @@
+// Bezier triangles of any degree n >= 1 over barycentric coordinates (u, v, w),
+// u + v + w = 1, with values of type T: double (a scalar polynomial, such as a
+// Jacobian determinant) or Point2 (a curved triangle in the plane).
+//
+// Control point b_{ijk}, i + j + k = n, weighs B_{ijk} = n!/(i!j!k!) u^i v^j w^k; corner 0
+// is b_{n00} (u = 1), corner 1 is b_{0n0} (v = 1), corner 2 is b_{00n} (w = 1).
+// Storage is lexicographic by (i descending, j descending): see index().
+//
+// Degree 2 is what the mesh uses; QuadraticTriangle below holds its six points in VTK's
+// VTK_QUADRATIC_TRIANGLE order, as nodes or as control points.
+#ifndef bezmesh_BezierTriangle_h
+#define bezmesh_BezierTriangle_h
+
+#include "Geometry/Point.h"
+#include "Status.h"
+
+#include <array>
+#include <vector>
+
+namespace bezmesh
+{
+
+struct Barycentric
+{
+  double u = 0.0;
+  double v = 0.0;
+  double w = 0.0;
+};
+
+template <typename T>
+class BezierTriangle
+{
+public:
+  // Throws InputError if points.size() != (n + 1)(n + 2) / 2 or degree < 1.
+  BezierTriangle(int degree, std::vector<T> points);
+
+  int degree() const { return this->Degree; }
+  const std::vector<T>& controlPoints() const { return this->Points; }
+
+  // Position of b_{ijk} (k = n - i - j) in controlPoints().
+  static int index(int degree, int i, int j);
+  static int pointCount(int degree) { return (degree + 1) * (degree + 2) / 2; }
+  const T& at(int i, int j) const { return this->Points[index(this->Degree, i, j)]; }
+
+  // De Casteljau evaluation.
+  T evaluate(const Barycentric& b) const;
+
+  // Partial derivatives along (u - w) and (v - w), that is d/du and d/dv with w = 1 - u - v.
+  T derivativeU(const Barycentric& b) const;
+  T derivativeV(const Barycentric& b) const;
+
+  // The three triangles (p, c1, c2), (c0, p, c2), (c0, c1, p) obtained by splitting at the
+  // interior point p = evaluate(b) by de Casteljau; together they are exactly this patch.
+  std::array<BezierTriangle, 3> splitAt(const Barycentric& b) const;
+
+  // Midpoint subdivision into four: the corner triangles at corners 0, 1, 2, then the
+  // middle one (whose corners are the edge midpoints of edges 12, 20, 01).
+  std::array<BezierTriangle, 4> subdivideFour() const;
+
+  // The same patch written with degree n + 1.
+  BezierTriangle elevated() const;
+
+private:
+  int Degree;
+  std::vector<T> Points;
+};
+
+// Six points in VTK_QUADRATIC_TRIANGLE order: corners 0, 1, 2, then edges (0,1), (1,2), (2,0).
+using QuadraticTriangle = std::array<Point2, 6>;
+
+// Mid-edge Lagrange node M lies on the curve: M = (P0 + 2 P1 + P2) / 4, so the Bezier
+// control point is P1 = 2 M - (P0 + P2) / 2.
+QuadraticTriangle bezierFromLagrange(const QuadraticTriangle& nodes);
+QuadraticTriangle lagrangeFromBezier(const QuadraticTriangle& controlPoints);
+
+BezierTriangle<Point2> toBezierTriangle(const QuadraticTriangle& controlPoints);
+QuadraticTriangle toQuadraticTriangle(const BezierTriangle<Point2>& triangle);
+
+// Signed area of the curved triangle with these Bezier control points, exact in the
+// sense of a closed formula (no quadrature): the straight triangle's area plus, per
+// edge, 2/3 of the signed area of the triangle (start, control point, end).
+double signedArea(const QuadraticTriangle& controlPoints);
+
+struct InversionResult
+{
+  Status status;      // NotConverged when Newton failed; the other fields are then the last iterate
+  Barycentric coords; // B(coords) = p, possibly outside the reference triangle
+  int iterations = 0;
+  double residual = 0.0; // |B(coords) - p|
+};
+
+// Solves B(xi) = p by Newton's method from the centroid (and a few other starts when
+// that fails). Throws InputError if p is not finite.
+InversionResult invert(const BezierTriangle<Point2>& triangle, const Point2& p,
+  double tolerance = 1e-12, int maxIterations = 50);
+
+} // namespace bezmesh
+
+#include "Geometry/BezierTriangle.txx"
+
+#endif

@@ -1,0 +1,1 @@
+// Template definitions of BezierTriangle.h: being written.

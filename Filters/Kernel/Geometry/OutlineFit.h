@@ -1,0 +1,7 @@
+// Placeholder: being written.
+#ifndef bezmesh_OutlineFit_h
+#define bezmesh_OutlineFit_h
+namespace bezmesh
+{
+}
+#endif

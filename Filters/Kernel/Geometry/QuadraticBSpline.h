@@ -1,0 +1,7 @@
+// Placeholder: being written.
+#ifndef bezmesh_QuadraticBSpline_h
+#define bezmesh_QuadraticBSpline_h
+namespace bezmesh
+{
+}
+#endif

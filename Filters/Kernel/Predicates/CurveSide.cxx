@@ -1,0 +1,1 @@
+#include "Predicates/CurveSide.h"

@@ -1,0 +1,1 @@
+#include "Predicates/TriangleValidity.h"
