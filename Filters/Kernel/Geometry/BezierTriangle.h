@@ -31,31 +31,49 @@ template <typename T>
 class BezierTriangle
 {
 public:
-  // Throws InputError if points.size() != (n + 1)(n + 2) / 2 or degree < 1.
+  // Throws InputError if points.size() != (n + 1)(n + 2) / 2, degree < 1, or a control
+  // point is NaN or infinite.
   BezierTriangle(int degree, std::vector<T> points);
 
   int degree() const { return this->Degree; }
   const std::vector<T>& controlPoints() const { return this->Points; }
 
-  // Position of b_{ijk} (k = n - i - j) in controlPoints().
+  // Position of b_{ijk} (k = n - i - j) in controlPoints(): with a = n - i,
+  // a (a + 1) / 2 + (a - j). Precondition (unchecked, it is on hot paths): i, j >= 0,
+  // i + j <= degree.
   static int index(int degree, int i, int j);
   static int pointCount(int degree) { return (degree + 1) * (degree + 2) / 2; }
   const T& at(int i, int j) const { return this->Points[index(this->Degree, i, j)]; }
 
-  // De Casteljau evaluation.
+  // De Casteljau evaluation (closed Bernstein form for degree 2). The three coordinates
+  // are used as given (homogeneous form); callers pass u + v + w = 1.
   T evaluate(const Barycentric& b) const;
 
-  // Partial derivatives along (u - w) and (v - w), that is d/du and d/dv with w = 1 - u - v.
+  // Partial derivatives along (u - w) and (v - w), that is d/du and d/dv with w = 1 - u - v:
+  // d/du = n sum (b_{i+1,j,k} - b_{i,j,k+1}) B^{n-1}_{ijk}, likewise d/dv with j + 1.
   T derivativeU(const Barycentric& b) const;
   T derivativeV(const Barycentric& b) const;
 
+  // Value and both derivatives from one de Casteljau pass (what Newton needs).
+  void evaluateWithDerivatives(const Barycentric& b, T& value, T& du, T& dv) const;
+
   // The three triangles (p, c1, c2), (c0, p, c2), (c0, c1, p) obtained by splitting at the
-  // interior point p = evaluate(b) by de Casteljau; together they are exactly this patch.
+  // interior point p = evaluate(b) by de Casteljau; together they are exactly this patch:
+  // local barycentrics (a0, a1, a2) of sub-triangle 0 map to a0 b + (0, a1, a2) here, and
+  // likewise for the others. Their control points are the intermediate de Casteljau points.
   std::array<BezierTriangle, 3> splitAt(const Barycentric& b) const;
 
-  // Midpoint subdivision into four: the corner triangles at corners 0, 1, 2, then the
-  // middle one (whose corners are the edge midpoints of edges 12, 20, 01).
+  // Midpoint subdivision into four, all with the parent's orientation (m_ab is the
+  // parameter midpoint of edge ab):
+  //   [0] (c0, m01, m20), [1] (m01, c1, m12), [2] (m20, m12, c2),
+  //   [3] (m12, m20, m01): the middle one; its corner s is opposite the parent's corner s
+  //       (the parameter map is a half-turn scaled by 1/2, which keeps orientation).
   std::array<BezierTriangle, 4> subdivideFour() const;
+
+  // The patch restricted to the sub-triangle whose corners have barycentrics a, b, c in
+  // this one, written as a triangle of the same degree (control points by blossoming).
+  BezierTriangle restrictedTo(const Barycentric& a, const Barycentric& b,
+    const Barycentric& c) const;
 
   // The same patch written with degree n + 1.
   BezierTriangle elevated() const;
