@@ -1,1 +1,44 @@
-# VTK part: being written
+# Finds VTK (ParaView 5.11's VTK 9.2 on Debian by default, or any VTK >= 9.1 given by
+# VTK_DIR) and builds the module Bezmesh::Filters declared in vtk.module.
+if(NOT VTK_DIR AND EXISTS "/usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk/vtk-config.cmake")
+  set(VTK_DIR "/usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk" CACHE PATH "VTK's CMake folder")
+endif()
+
+set(bezmesh_vtk_components CommonCore CommonDataModel CommonExecutionModel CommonMisc)
+if(BUILD_TESTING)
+  list(APPEND bezmesh_vtk_components IOXML TestingCore TestingRendering RenderingCore
+    RenderingOpenGL2 InteractionStyle FiltersGeometry)
+endif()
+list(APPEND bezmesh_vtk_components IOXML RenderingCore RenderingOpenGL2 InteractionStyle
+  FiltersGeometry IOImage)
+list(REMOVE_DUPLICATES bezmesh_vtk_components)
+find_package(VTK 9.1 REQUIRED COMPONENTS ${bezmesh_vtk_components})
+message(STATUS "Bezmesh: VTK ${VTK_VERSION} from ${VTK_DIR}")
+
+include(GNUInstallDirs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+
+# The module's directory is the repository root, which vtk_module_build would add again
+# at CMAKE_BINARY_DIR itself; a function-local CMAKE_BINARY_DIR moves that pass to
+# <build>/module, and BEZMESH_MODULE_PASS tells the root CMakeLists to only declare the module.
+function(bezmesh_build_module)
+  vtk_module_scan(
+    MODULE_FILES "${PROJECT_SOURCE_DIR}/vtk.module"
+    REQUEST_MODULES Bezmesh::Filters
+    PROVIDES_MODULES bezmesh_modules
+    ENABLE_TESTS "${BUILD_TESTING}")
+  set(BEZMESH_MODULE_PASS ON)
+  set(CMAKE_BINARY_DIR "${CMAKE_BINARY_DIR}/module")
+  vtk_module_build(
+    MODULES ${bezmesh_modules}
+    HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/bezmesh"
+    TEST_DIRECTORY_NAME Testing
+    TEST_DATA_TARGET BezmeshData
+    TEST_INPUT_DATA_DIRECTORY "${PROJECT_SOURCE_DIR}/Testing"
+    TEST_OUTPUT_DATA_DIRECTORY "${CMAKE_BINARY_DIR}/ExternalData/Testing")
+endfunction()
+bezmesh_build_module()
+
+add_subdirectory(Examples)

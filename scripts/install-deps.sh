@@ -4,12 +4,13 @@
 set -euo pipefail
 
 packages=(
-  cmake g++ make ninja-build
+  cmake g++ make
   paraview-dev python3-paraview
   openmpi-bin libopenmpi-dev
   libeigen3-dev libnlopt-cxx-dev
   libgtest-dev libbenchmark-dev libgmp-dev
   xvfb xauth libgl1-mesa-dri
+  libglew-dev libutfcpp-dev liblz4-dev libdouble-conversion-dev libtiff-dev
 )
 
 missing=()

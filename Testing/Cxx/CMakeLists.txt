@@ -1,0 +1,7 @@
+# VTK tests of the module's filters. Baselines live in Testing/Data/Baseline.
+vtk_add_test_cxx(BezmeshFiltersCxxTests tests
+  NO_VALID NO_OUTPUT
+  TestBezmeshConversion.cxx
+)
+vtk_test_cxx_executable(BezmeshFiltersCxxTests tests)
+target_link_libraries(BezmeshFiltersCxxTests PRIVATE bezmesh_kernel)
