@@ -1,1 +1,432 @@
 #include "Predicates/TriangleValidity.h"
+
+#include "Predicates/ExactPredicates.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace bezmesh
+{
+namespace
+{
+
+// dB/du and dB/dv as linear Bezier triangles: coefficients of u, v, w (see the header).
+struct JacobianFactors
+{
+  std::array<Point2, 3> A;
+  std::array<Point2, 3> B;
+};
+
+JacobianFactors jacobianFactors(const QuadraticTriangle& p)
+{
+  JacobianFactors f;
+  f.A = { 2.0 * (p[0] - p[5]), 2.0 * (p[3] - p[4]), 2.0 * (p[5] - p[2]) };
+  f.B = { 2.0 * (p[3] - p[5]), 2.0 * (p[1] - p[4]), 2.0 * (p[4] - p[2]) };
+  return f;
+}
+
+void requireFiniteControlPoints(const QuadraticTriangle& controlPoints, const char* where)
+{
+  requireFinite(PointList(controlPoints.begin(), controlPoints.end()), where);
+}
+
+void requireValidOptions(const SubdivisionOptions& options, const char* where)
+{
+  if (options.maxSubTriangles < 1)
+  {
+    throw InputError(std::string(where) + ": maxSubTriangles must be >= 1, got " +
+      std::to_string(options.maxSubTriangles));
+  }
+  if (!std::isfinite(options.relativeTolerance) || options.relativeTolerance < 0.0)
+  {
+    throw InputError(std::string(where) + ": relativeTolerance must be finite and >= 0");
+  }
+}
+
+void requireFiniteCoefficients(const BezierTriangle<double>& f, const char* where)
+{
+  for (double c : f.controlPoints())
+  {
+    if (!std::isfinite(c))
+    {
+      throw InputError(std::string(where) + ": a coefficient is NaN or infinite");
+    }
+  }
+}
+
+double largestMagnitude(const BezierTriangle<double>& f)
+{
+  double largest = 0.0;
+  for (double c : f.controlPoints())
+  {
+    largest = std::max(largest, std::abs(c));
+  }
+  return largest;
+}
+
+Barycentric midpoint(const Barycentric& a, const Barycentric& b)
+{
+  return { 0.5 * (a.u + b.u), 0.5 * (a.v + b.v), 0.5 * (a.w + b.w) };
+}
+
+Barycentric centroid(const std::array<Barycentric, 3>& c)
+{
+  return { (c[0].u + c[1].u + c[2].u) / 3.0, (c[0].v + c[1].v + c[2].v) / 3.0,
+    (c[0].w + c[1].w + c[2].w) / 3.0 };
+}
+
+using Corners = std::array<Barycentric, 3>;
+
+// Corners of the children, in the order and orientation of BezierTriangle::subdivideFour:
+// the child at corner k keeps corner k and puts the midpoints of the edges from corner k
+// at its other two corners; the middle child has corners m12, m20, m01.
+std::array<Corners, 4> childCorners(const Corners& c)
+{
+  const Barycentric m01 = midpoint(c[0], c[1]);
+  const Barycentric m12 = midpoint(c[1], c[2]);
+  const Barycentric m20 = midpoint(c[2], c[0]);
+  return { { { c[0], m01, m20 }, { m01, c[1], m12 }, { m20, m12, c[2] }, { m12, m20, m01 } } };
+}
+
+struct SubTriangle
+{
+  BezierTriangle<double> Patch;
+  Corners Where; // its corners in the root's barycentric coordinates
+  double Lowest; // its smallest coefficient: a lower bound of the patch on it
+  int Depth;
+};
+
+struct LowestOnTop
+{
+  bool operator()(const SubTriangle& a, const SubTriangle& b) const
+  {
+    return a.Lowest > b.Lowest;
+  }
+};
+
+// Worst-first refinement of the minimum of a scalar Bezier triangle. The lower bound is
+// the smallest coefficient of the unrefined sub-triangles (convex hull property), the
+// upper bound the smallest value seen at a sub-triangle corner or centroid.
+class WorstFirstSearch
+{
+public:
+  explicit WorstFirstSearch(const BezierTriangle<double>& f)
+  {
+    const Corners root = { { { 1.0, 0.0, 0.0 }, { 0.0, 1.0, 0.0 }, { 0.0, 0.0, 1.0 } } };
+    this->push(SubTriangle{ f, root, lowestCoefficient(f), 0 });
+    this->Examined = 1;
+  }
+
+  double lowerBound() const { return this->Queue.top().Lowest; }
+  int worstDepth() const { return this->Queue.top().Depth; }
+  double upperBound() const { return this->BestValue; }
+  const Barycentric& bestCoords() const { return this->BestCoords; }
+  int bestDepth() const { return this->BestDepth; }
+  int deepest() const { return this->Deepest; }
+  int subdivisions() const { return this->Subdivisions; }
+  int examined() const { return this->Examined; }
+  bool canRefine(int budget) const { return this->Examined + 4 <= budget; }
+
+  void refineWorst()
+  {
+    const SubTriangle worst = this->Queue.top();
+    this->Queue.pop();
+    const std::array<BezierTriangle<double>, 4> children = worst.Patch.subdivideFour();
+    const std::array<Corners, 4> where = childCorners(worst.Where);
+    for (int k = 0; k < 4; ++k)
+    {
+      this->push(SubTriangle{ children[k], where[k], lowestCoefficient(children[k]),
+        worst.Depth + 1 });
+    }
+    ++this->Subdivisions;
+    this->Examined += 4;
+  }
+
+private:
+  static double lowestCoefficient(const BezierTriangle<double>& f)
+  {
+    const std::vector<double>& c = f.controlPoints();
+    return *std::min_element(c.begin(), c.end());
+  }
+
+  void push(SubTriangle t)
+  {
+    const int n = t.Patch.degree();
+    this->recordAttained(t.Patch.at(n, 0), t.Where[0], t.Depth);
+    this->recordAttained(t.Patch.at(0, n), t.Where[1], t.Depth);
+    this->recordAttained(t.Patch.at(0, 0), t.Where[2], t.Depth);
+    const double third = 1.0 / 3.0;
+    this->recordAttained(
+      t.Patch.evaluate(Barycentric{ third, third, third }), centroid(t.Where), t.Depth);
+    this->Deepest = std::max(this->Deepest, t.Depth);
+    this->Queue.push(std::move(t));
+  }
+
+  void recordAttained(double value, const Barycentric& where, int depth)
+  {
+    if (value < this->BestValue)
+    {
+      this->BestValue = value;
+      this->BestCoords = where;
+      this->BestDepth = depth;
+    }
+  }
+
+  std::priority_queue<SubTriangle, std::vector<SubTriangle>, LowestOnTop> Queue;
+  double BestValue = std::numeric_limits<double>::infinity();
+  Barycentric BestCoords;
+  int BestDepth = 0;
+  int Deepest = 0;
+  int Subdivisions = 0;
+  int Examined = 0;
+};
+
+BezierTriangle<double> negated(const BezierTriangle<double>& f)
+{
+  std::vector<double> c = f.controlPoints();
+  for (double& x : c)
+  {
+    x = -x;
+  }
+  return BezierTriangle<double>(f.degree(), std::move(c));
+}
+
+// Bound on the floating-point error of a det J value at a sub-triangle of this depth:
+// the root coefficients are cross products of rounded differences (a few ulps of
+// |A_l| |B_m|), and each midpoint subdivision adds a few ulps of the largest coefficient.
+double roundingMargin(double errorScale, int depth)
+{
+  return (8.0 + 8.0 * depth) * std::numeric_limits<double>::epsilon() * errorScale;
+}
+
+double jacobianErrorScale(const JacobianFactors& f)
+{
+  double scale = 0.0;
+  for (const Point2& a : f.A)
+  {
+    for (const Point2& b : f.B)
+    {
+      scale = std::max(scale, a.norm() * b.norm());
+    }
+  }
+  return scale;
+}
+
+double twiceSignedArea(const Point2& a, const Point2& b, const Point2& c)
+{
+  return cross(b - a, c - a);
+}
+
+// Interior angle at `at` between the edges to p and q; 0 when an edge has zero length.
+double angleAt(const Point2& at, const Point2& p, const Point2& q)
+{
+  const Point2 e1 = p - at;
+  const Point2 e2 = q - at;
+  if (e1.squaredNorm() == 0.0 || e2.squaredNorm() == 0.0)
+  {
+    return 0.0;
+  }
+  return std::atan2(std::abs(cross(e1, e2)), e1.dot(e2));
+}
+
+} // namespace
+
+BezierTriangle<double> jacobianDeterminant(const QuadraticTriangle& controlPoints)
+{
+  requireFiniteControlPoints(controlPoints, "jacobianDeterminant");
+  const JacobianFactors f = jacobianFactors(controlPoints);
+  const auto C = [&f](int l, int m) { return cross(f.A[l], f.B[m]); };
+  std::vector<double> d(BezierTriangle<double>::pointCount(2), 0.0);
+  d[BezierTriangle<double>::index(2, 2, 0)] = C(0, 0);
+  d[BezierTriangle<double>::index(2, 0, 2)] = C(1, 1);
+  d[BezierTriangle<double>::index(2, 0, 0)] = C(2, 2);
+  d[BezierTriangle<double>::index(2, 1, 1)] = 0.5 * (C(0, 1) + C(1, 0));
+  d[BezierTriangle<double>::index(2, 0, 1)] = 0.5 * (C(1, 2) + C(2, 1));
+  d[BezierTriangle<double>::index(2, 1, 0)] = 0.5 * (C(0, 2) + C(2, 0));
+  return BezierTriangle<double>(2, std::move(d));
+}
+
+CoefficientBounds coefficientBounds(const BezierTriangle<double>& f)
+{
+  const std::vector<double>& c = f.controlPoints();
+  const auto range = std::minmax_element(c.begin(), c.end());
+  return { *range.first, *range.second };
+}
+
+ExtremumBounds boundMinimum(const BezierTriangle<double>& f, const SubdivisionOptions& options)
+{
+  requireValidOptions(options, "boundMinimum");
+  requireFiniteCoefficients(f, "boundMinimum");
+  const double tolerance = options.relativeTolerance * largestMagnitude(f);
+  WorstFirstSearch search(f);
+  while (search.upperBound() - search.lowerBound() > tolerance &&
+    search.canRefine(options.maxSubTriangles))
+  {
+    search.refineWorst();
+  }
+  ExtremumBounds result;
+  result.lower = search.lowerBound();
+  result.upper = search.upperBound();
+  result.coords = search.bestCoords();
+  result.subdivisions = search.subdivisions();
+  result.subTrianglesExamined = search.examined();
+  if (result.upper - result.lower > tolerance)
+  {
+    result.status = Status::error(StatusCode::BudgetExhausted,
+      "boundMinimum: " + std::to_string(options.maxSubTriangles) +
+        " sub-triangles did not bring the bounds within the tolerance");
+  }
+  return result;
+}
+
+ExtremumBounds boundMaximum(const BezierTriangle<double>& f, const SubdivisionOptions& options)
+{
+  requireValidOptions(options, "boundMaximum");
+  requireFiniteCoefficients(f, "boundMaximum");
+  ExtremumBounds result = boundMinimum(negated(f), options);
+  const double lower = -result.upper;
+  result.upper = -result.lower;
+  result.lower = lower;
+  return result;
+}
+
+ValidityCertificate certifyValidity(
+  const QuadraticTriangle& controlPoints, const SubdivisionOptions& options)
+{
+  requireFiniteControlPoints(controlPoints, "certifyValidity");
+  requireValidOptions(options, "certifyValidity");
+  const QuadraticTriangle& p = controlPoints;
+  const BezierTriangle<double> detJ = jacobianDeterminant(p);
+  const double errorScale = jacobianErrorScale(jacobianFactors(p));
+  const double tolerance = options.relativeTolerance * largestMagnitude(detJ);
+
+  // The corner values have the exact sign of their control-net corner triangles, so a
+  // corner where det J is zero (or negative) is found exactly, whatever the rounding.
+  const std::array<Sign, 3> cornerSigns = { orient2d(p[0], p[3], p[5]),
+    orient2d(p[3], p[1], p[4]), orient2d(p[5], p[4], p[2]) };
+  int badCorner = -1;
+  for (int k = 0; k < 3 && badCorner < 0; ++k)
+  {
+    if (cornerSigns[k] != Sign::Positive)
+    {
+      badCorner = k;
+    }
+  }
+
+  WorstFirstSearch search(detJ);
+  bool valid = false;
+  bool invalid = false;
+  while (true)
+  {
+    const double lower = search.lowerBound();
+    const double upper = search.upperBound();
+    valid = badCorner < 0 && lower > roundingMargin(errorScale, search.worstDepth());
+    invalid = badCorner >= 0 || upper < -roundingMargin(errorScale, search.bestDepth());
+    const bool located = options.relativeTolerance == 0.0 || upper - lower <= tolerance;
+    if (((valid || invalid) && located) || !search.canRefine(options.maxSubTriangles))
+    {
+      break;
+    }
+    search.refineWorst();
+  }
+
+  ValidityCertificate result;
+  result.validity = valid ? Validity::Valid : (invalid ? Validity::Invalid : Validity::Undecided);
+  if (result.validity == Validity::Undecided)
+  {
+    result.status = Status::error(StatusCode::BudgetExhausted,
+      "certifyValidity: the sign of det J is undecided after " +
+        std::to_string(search.examined()) + " sub-triangles");
+  }
+  result.lowerBound = search.lowerBound();
+  result.upperBound = search.upperBound();
+  result.minimumCoords = search.bestCoords();
+  if (badCorner >= 0 && result.upperBound > 0.0)
+  {
+    // Rounding made the zero corner look positive: report the exact witness instead.
+    const Barycentric corner[3] = { { 1.0, 0.0, 0.0 }, { 0.0, 1.0, 0.0 }, { 0.0, 0.0, 1.0 } };
+    result.minimumCoords = corner[badCorner];
+    result.upperBound = 0.0;
+  }
+  result.minimumPoint = toBezierTriangle(p).evaluate(result.minimumCoords);
+  result.subdivisions = search.subdivisions();
+  result.subTrianglesExamined = search.examined();
+  result.roundingMargin = roundingMargin(errorScale, search.deepest());
+  return result;
+}
+
+CurvatureQuality curvatureQuality(
+  const QuadraticTriangle& controlPoints, const SubdivisionOptions& options)
+{
+  requireFiniteControlPoints(controlPoints, "curvatureQuality");
+  requireValidOptions(options, "curvatureQuality");
+  CurvatureQuality result;
+  result.area = signedArea(controlPoints);
+  if (!(result.area > 0.0))
+  {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    result.status = Status::error(StatusCode::Degenerate,
+      "curvatureQuality: the curved triangle's signed area is not positive");
+    result.minRatioLower = result.minRatioUpper = nan;
+    result.maxRatioLower = result.maxRatioUpper = nan;
+    result.deviation = std::numeric_limits<double>::infinity();
+    return result;
+  }
+  const BezierTriangle<double> detJ = jacobianDeterminant(controlPoints);
+  const ExtremumBounds lowest = boundMinimum(detJ, options);
+  const ExtremumBounds highest = boundMaximum(detJ, options);
+  const double twiceArea = 2.0 * result.area;
+  result.minRatioLower = lowest.lower / twiceArea;
+  result.minRatioUpper = lowest.upper / twiceArea;
+  result.maxRatioLower = highest.lower / twiceArea;
+  result.maxRatioUpper = highest.upper / twiceArea;
+  result.deviation = std::max(1.0 - result.minRatioLower, result.maxRatioUpper - 1.0);
+  if (!lowest.status.isOk() || !highest.status.isOk())
+  {
+    result.status = Status::error(StatusCode::BudgetExhausted,
+      "curvatureQuality: the bounds on det J / (2 A) did not reach the tolerance");
+  }
+  return result;
+}
+
+double tauQuality(const Point2& a, const Point2& b, const Point2& c)
+{
+  requireFinite({ a, b, c }, "tauQuality");
+  const double sumOfSquares = (b - a).squaredNorm() + (c - b).squaredNorm() + (a - c).squaredNorm();
+  if (sumOfSquares == 0.0)
+  {
+    return 0.0;
+  }
+  // 4 sqrt(3) A with A = twiceSignedArea / 2.
+  return 2.0 * std::sqrt(3.0) * twiceSignedArea(a, b, c) / sumOfSquares;
+}
+
+double logicalTau(const QuadraticTriangle& controlPoints)
+{
+  requireFiniteControlPoints(controlPoints, "logicalTau");
+  return tauQuality(controlPoints[0], controlPoints[1], controlPoints[2]);
+}
+
+double controlNetTau(const QuadraticTriangle& controlPoints)
+{
+  requireFiniteControlPoints(controlPoints, "controlNetTau");
+  const QuadraticTriangle& p = controlPoints;
+  return std::min({ tauQuality(p[0], p[3], p[5]), tauQuality(p[3], p[1], p[4]),
+    tauQuality(p[5], p[4], p[2]), tauQuality(p[3], p[4], p[5]) });
+}
+
+double logicalMinAngle(const QuadraticTriangle& controlPoints)
+{
+  requireFiniteControlPoints(controlPoints, "logicalMinAngle");
+  const Point2& a = controlPoints[0];
+  const Point2& b = controlPoints[1];
+  const Point2& c = controlPoints[2];
+  return std::min({ angleAt(a, b, c), angleAt(b, c, a), angleAt(c, a, b) });
+}
+
+} // namespace bezmesh
