@@ -1,14 +1,19 @@
 # Declares the module Bezmesh::Filters; included by the root CMakeLists during
 # vtk_module_build's pass over the repository root.
 set(classes
-  Filters/vtkBezmeshConversion
+  Filters/vtkBezierMeshQuality
 )
 set(headers
   Filters/vtkBezmeshArrays.h
 )
+# The conversion speaks the kernel's types, which the module keeps private.
+set(private_classes
+  Filters/vtkBezmeshConversion
+)
 vtk_module_add_module(Bezmesh::Filters
   CLASSES ${classes}
-  HEADERS ${headers})
+  HEADERS ${headers}
+  PRIVATE_CLASSES ${private_classes})
 vtk_module_include(Bezmesh::Filters PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_LIST_DIR}>")
 vtk_module_link(Bezmesh::Filters PRIVATE bezmesh_kernel)
 vtk_module_compile_options(Bezmesh::Filters PRIVATE ${bezmesh_warning_flags})
