@@ -23,6 +23,7 @@ public:
   const Point2& startPoint() const { return this->ControlPoints.front(); }
   const Point2& endPoint() const { return this->ControlPoints.back(); }
 
+  // evaluate, derivativeAt and split throw InputError for a NaN or infinite t.
   // De Casteljau evaluation (stable for any t, also outside [0, 1]).
   Point2 evaluate(double t) const;
 
