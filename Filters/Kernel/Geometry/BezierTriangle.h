@@ -103,12 +103,21 @@ struct InversionResult
 {
   Status status;      // NotConverged when Newton failed; the other fields are then the last iterate
   Barycentric coords; // B(coords) = p, possibly outside the reference triangle
-  int iterations = 0;
+  int iterations = 0;    // Newton steps, summed over all starts tried
   double residual = 0.0; // |B(coords) - p|
 };
 
-// Solves B(xi) = p by Newton's method from the centroid (and a few other starts when
-// that fails). Throws InputError if p is not finite.
+// Solves B(xi) = p by damped Newton (steps halved until |B - p| decreases) with the
+// Jacobian [derivativeU, derivativeV], from the centroid and, when that fails, from points
+// near the corners and at the edge midpoints. The polynomial may fold over outside the
+// reference triangle, so p can have other preimages there: a root inside the reference
+// triangle (up to 1e-9) is preferred, and the first root outside is returned only when no
+// start finds one inside. Converged when a full Newton step is below
+// `tolerance` (in parameter space, where the reference triangle has unit legs) or the
+// residual is at rounding level. Status: Ok; NotConverged (coords = the iterate with the
+// smallest residual; also when every start meets a singular Jacobian); Degenerate when
+// all control points are collinear (the Jacobian vanishes identically). Coordinates are
+// always finite. Throws InputError if p is not finite, tolerance <= 0 or maxIterations < 1.
 InversionResult invert(const BezierTriangle<Point2>& triangle, const Point2& p,
   double tolerance = 1e-12, int maxIterations = 50);
 

@@ -234,7 +234,9 @@ template <typename T>
 BezierTriangle<T> BezierTriangle<T>::elevated() const
 {
   const int n = this->Degree;
-  const double scale = 1.0 / static_cast<double>(n + 1);
+  // Weights i / (n + 1) rather than a common factor 1 / (n + 1): the corner weight is
+  // then exactly 1 and corners are copied bit for bit.
+  const double raisedDegree = static_cast<double>(n + 1);
   std::vector<T> raised(pointCount(n + 1));
   for (int i = n + 1; i >= 0; --i)
   {
@@ -245,17 +247,17 @@ BezierTriangle<T> BezierTriangle<T>::elevated() const
       T sum = detail::zeroLike(this->Points[0]);
       if (i > 0)
       {
-        sum = sum + static_cast<double>(i) * this->at(i - 1, j);
+        sum = sum + (i / raisedDegree) * this->at(i - 1, j);
       }
       if (j > 0)
       {
-        sum = sum + static_cast<double>(j) * this->at(i, j - 1);
+        sum = sum + (j / raisedDegree) * this->at(i, j - 1);
       }
       if (k > 0)
       {
-        sum = sum + static_cast<double>(k) * this->at(i, j);
+        sum = sum + (k / raisedDegree) * this->at(i, j);
       }
-      raised[index(n + 1, i, j)] = scale * sum;
+      raised[index(n + 1, i, j)] = sum;
     }
   }
   return BezierTriangle(n + 1, std::move(raised));
