@@ -91,6 +91,17 @@ public:
     , Eps(eps)
     , Axis(axis)
   {
+    double scale = 0.0;
+    for (const Point2& q : curve.controlPoints())
+    {
+      scale = std::max(scale, q.cwiseAbs().maxCoeff());
+    }
+    // Each halving moves a computed control point at most n * DBL_EPSILON / 2 * scale
+    // from the exact one (sums of two coordinates, then exact halving); doubled for margin.
+    this->RoundingPerLevel = curve.degree() * DBL_EPSILON * scale;
+    // Error of evaluate() and of the distance itself.
+    scale = std::max(scale, p.cwiseAbs().maxCoeff());
+    this->DistanceSlack = 4.0 * (curve.degree() + 1) * DBL_EPSILON * scale;
   }
 
   // Returns true when a witness t0 with |p - C(t0)| < eps was found.
@@ -142,11 +153,15 @@ private:
       lo = lo.cwiseMin(c);
       hi = hi.cwiseMax(c);
     }
+    // Grow the box by the rounding so far: off the grown box, p is off the exact piece.
+    const double margin = (depth + 1) * this->RoundingPerLevel;
+    lo.array() -= margin;
+    hi.array() += margin;
     const Point2& p = this->LocalQuery;
     const bool holdsQuery = lo.x() <= p.x() && p.x() <= hi.x() && lo.y() <= p.y() && p.y() <= hi.y();
     if (!holdsQuery)
     {
-      // Off the box: the piece is wholly left of p (no crossing), or its crossings with
+      // Off the box, the piece is wholly left of p (no crossing), or its crossings with
       // the ray line are all on the ray (then only its end states matter), or it does
       // not reach the ray line at all (equal end states).
       if (hi.x() >= p.x() && this->above(q.front()) != this->above(q.back()))
@@ -180,7 +195,7 @@ private:
     for (double t : candidates)
     {
       const double d = (this->Query - this->Curve.evaluate(t)).norm();
-      if (d < this->Eps && (!found || d < this->Distance))
+      if (d + this->DistanceSlack < this->Eps && (!found || d < this->Distance))
       {
         found = true;
         this->T0 = t;
@@ -214,6 +229,8 @@ private:
   Point2 LocalQuery;
   double Eps;
   RayAxis Axis;
+  double RoundingPerLevel = 0.0;
+  double DistanceSlack = 0.0;
   bool Odd = false;
   double T0 = 0.0;
   double Distance = 0.0;
