@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace bezmesh
@@ -42,6 +43,13 @@ Point2 toRayFrame(const Point2& q, RayAxis axis)
   }
 }
 
+std::string shortNumber(double x)
+{
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.3g", x);
+  return text;
+}
+
 void requireUsableInput(const BezierCurve& curve, const Point2& p, double eps, const char* where)
 {
   if (!isFinite(p))
@@ -50,13 +58,13 @@ void requireUsableInput(const BezierCurve& curve, const Point2& p, double eps, c
   }
   if (!(std::isfinite(eps) && eps > 0.0))
   {
-    throw InputError(std::string(where) + ": eps must be finite and > 0, got " + std::to_string(eps));
+    throw InputError(std::string(where) + ": eps must be finite and > 0, got " + shortNumber(eps));
   }
   const double resolution = curveSideResolution(curve);
   if (eps <= resolution)
   {
-    throw InputError(std::string(where) + ": eps " + std::to_string(eps) +
-      " is not above the floating-point resolution " + std::to_string(resolution) +
+    throw InputError(std::string(where) + ": eps " + shortNumber(eps) +
+      " is not above the floating-point resolution " + shortNumber(resolution) +
       " of the curve's coordinates");
   }
 }
