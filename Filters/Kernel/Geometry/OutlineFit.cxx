@@ -1,1 +1,289 @@
 #include "Geometry/OutlineFit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace bezmesh
+{
+namespace
+{
+struct Cubic
+{
+  double C0, C1, C2, C3;
+  double operator()(double s) const { return ((this->C3 * s + this->C2) * s + this->C1) * s + this->C0; }
+};
+
+// Roots in (0, 1) of a x^2 + b x + c (any coefficients may vanish).
+std::vector<double> quadraticRootsInUnit(double a, double b, double c)
+{
+  std::vector<double> roots;
+  const double scale = std::max({ std::abs(a), std::abs(b), std::abs(c) });
+  if (scale == 0.0)
+  {
+    return roots;
+  }
+  if (std::abs(a) <= 1e-14 * scale)
+  {
+    if (b != 0.0)
+    {
+      roots.push_back(-c / b);
+    }
+  }
+  else
+  {
+    const double disc = b * b - 4.0 * a * c;
+    if (disc >= 0.0)
+    {
+      // The cancellation-free pair of formulas.
+      const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
+      roots.push_back(q / a);
+      if (q != 0.0)
+      {
+        roots.push_back(c / q);
+      }
+    }
+  }
+  roots.erase(std::remove_if(roots.begin(), roots.end(),
+                [](double r) { return !(r > 0.0 && r < 1.0); }),
+    roots.end());
+  std::sort(roots.begin(), roots.end());
+  return roots;
+}
+
+double bisectRoot(const Cubic& f, double lo, double hi)
+{
+  double flo = f(lo);
+  for (int iteration = 0; iteration < 100 && hi - lo > 1e-16; ++iteration)
+  {
+    const double mid = 0.5 * (lo + hi);
+    const double fmid = f(mid);
+    if ((fmid < 0.0) == (flo < 0.0))
+    {
+      lo = mid;
+      flo = fmid;
+    }
+    else
+    {
+      hi = mid;
+    }
+  }
+  return 0.5 * (lo + hi);
+}
+
+std::vector<double> chordParameters(const PointList& samples, OutlineParametrisation kind,
+  double& total)
+{
+  const std::size_t m = samples.size();
+  std::vector<double> t(m, 0.0);
+  total = 0.0;
+  for (std::size_t k = 0; k < m; ++k)
+  {
+    const double chord = (samples[(k + 1) % m] - samples[k]).norm();
+    const double step = kind == OutlineParametrisation::Centripetal ? std::sqrt(chord) : chord;
+    if (k + 1 < m)
+    {
+      t[k + 1] = total + step;
+    }
+    total += step;
+  }
+  return t;
+}
+
+std::vector<double> placeKnots(const std::vector<double>& t, double total, int count,
+  OutlineKnotPlacement placement)
+{
+  std::vector<double> knots(count + 1);
+  const double m = static_cast<double>(t.size());
+  for (int j = 0; j <= count; ++j)
+  {
+    if (placement == OutlineKnotPlacement::Uniform)
+    {
+      knots[j] = total * j / count;
+      continue;
+    }
+    const double position = m * j / count;
+    const std::size_t k = std::min(static_cast<std::size_t>(position), t.size());
+    const double next = k + 1 < t.size() ? t[k + 1] : total;
+    const double here = k < t.size() ? t[k] : total;
+    knots[j] = here + (position - static_cast<double>(k)) * (next - here);
+  }
+  knots.front() = 0.0;
+  knots.back() = total;
+  return knots;
+}
+
+// Nearest point among the sample's own piece and its two neighbours.
+double correctedParameter(const QuadraticBSpline& spline, const Point2& p, double t)
+{
+  const int count = spline.pieceCount();
+  const int own = spline.pieceAt(t);
+  CurveProjection best = projectOntoPiece(spline, own, p);
+  for (int offset : { -1, 1 })
+  {
+    const int piece = ((own + offset) % count + count) % count;
+    const CurveProjection candidate = projectOntoPiece(spline, piece, p);
+    if (candidate.Distance < best.Distance)
+    {
+      best = candidate;
+    }
+  }
+  return best.Parameter;
+}
+} // namespace
+
+CurveProjection projectOntoPiece(const QuadraticBSpline& spline, int piece, const Point2& p)
+{
+  const BezierCurve curve = spline.bezierPiece(piece);
+  const Point2& p0 = curve.controlPoint(0);
+  const Point2 a = curve.controlPoint(1) - p0;
+  const Point2 b = p0 - 2.0 * curve.controlPoint(1) + curve.controlPoint(2);
+  const Point2 w = p0 - p;
+  // B(s) = p0 + 2 s a + s^2 b; (B(s) - p) . B'(s) / 2 is this cubic.
+  const Cubic f{ w.dot(a), w.dot(b) + 2.0 * a.dot(a), 3.0 * a.dot(b), b.dot(b) };
+  std::vector<double> breaks{ 0.0 };
+  for (double r : quadraticRootsInUnit(3.0 * f.C3, 2.0 * f.C2, f.C1))
+  {
+    breaks.push_back(r);
+  }
+  breaks.push_back(1.0);
+  std::vector<double> candidates{ 0.0, 1.0 };
+  for (std::size_t k = 0; k + 1 < breaks.size(); ++k)
+  {
+    const double lo = breaks[k];
+    const double hi = breaks[k + 1];
+    if ((f(lo) <= 0.0) != (f(hi) <= 0.0) || f(lo) == 0.0 || f(hi) == 0.0)
+    {
+      candidates.push_back(bisectRoot(f, lo, hi));
+    }
+  }
+  const auto [start, end] = spline.pieceRange(piece);
+  CurveProjection best;
+  best.Distance = -1.0;
+  for (double s : candidates)
+  {
+    const Point2 point = p0 + s * (2.0 * a + s * b);
+    const double distance = (point - p).norm();
+    if (best.Distance < 0.0 || distance < best.Distance)
+    {
+      best.Piece = piece;
+      best.Parameter = start + s * (end - start);
+      best.Point = point;
+      best.Distance = distance;
+    }
+  }
+  return best;
+}
+
+CurveProjection projectOntoSpline(const QuadraticBSpline& spline, const Point2& p)
+{
+  if (!isFinite(p))
+  {
+    throw InputError("projectOntoSpline: point is NaN or infinite");
+  }
+  CurveProjection best = projectOntoPiece(spline, 0, p);
+  for (int piece = 1; piece < spline.pieceCount(); ++piece)
+  {
+    const CurveProjection candidate = projectOntoPiece(spline, piece, p);
+    if (candidate.Distance < best.Distance)
+    {
+      best = candidate;
+    }
+  }
+  return best;
+}
+
+OutlineFitResult fitClosedOutline(
+  const PointList& outline, int deBoorCount, const OutlineFitOptions& options)
+{
+  const char* where = "fitClosedOutline";
+  if (deBoorCount < 3)
+  {
+    throw InputError(std::string(where) + ": a closed spline needs at least 3 de Boor points, got " +
+      std::to_string(deBoorCount));
+  }
+  if (options.MaxCorrectionRounds < 0 || !std::isfinite(options.ParameterTolerance) ||
+    options.ParameterTolerance < 0.0)
+  {
+    throw InputError(std::string(where) +
+      ": MaxCorrectionRounds and ParameterTolerance must be finite and >= 0");
+  }
+  requireFinite(outline, where);
+
+  OutlineFitResult result;
+  for (const Point2& p : outline)
+  {
+    if (!result.Samples.empty() && p == result.Samples.back())
+    {
+      ++result.DuplicatesRemoved;
+      continue;
+    }
+    result.Samples.push_back(p);
+  }
+  while (result.Samples.size() > 1 && result.Samples.back() == result.Samples.front())
+  {
+    result.Samples.pop_back();
+    ++result.DuplicatesRemoved;
+  }
+  const int m = static_cast<int>(result.Samples.size());
+  if (m < deBoorCount)
+  {
+    throw InputError(std::string(where) + ": needs at least " + std::to_string(deBoorCount) +
+      " distinct samples for " + std::to_string(deBoorCount) + " de Boor points, got " +
+      std::to_string(m) + " (after removing " + std::to_string(result.DuplicatesRemoved) +
+      " consecutive duplicates)");
+  }
+
+  double total = 0.0;
+  result.Parameters = chordParameters(result.Samples, options.Parametrisation, total);
+  const std::vector<double> knots =
+    placeKnots(result.Parameters, total, deBoorCount, options.KnotPlacement);
+  // The initial de Boor points do not matter to the fit; only knots and closedness do.
+  const QuadraticBSpline frame(PointList(deBoorCount, Point2::Zero()), knots, true);
+
+  ControlPointFit fit = frame.fitControlPoints(result.Samples, result.Parameters);
+  if (!fit.Status.isOk())
+  {
+    result.Status = fit.Status;
+    return result;
+  }
+  for (int round = 0; round < options.MaxCorrectionRounds; ++round)
+  {
+    double largestMove = 0.0;
+    std::vector<double> corrected(m);
+    for (int k = 0; k < m; ++k)
+    {
+      corrected[k] = correctedParameter(fit.Spline, result.Samples[k], result.Parameters[k]);
+      // Compare on the circle of parameters: a sample at the seam may wrap.
+      double move = std::abs(corrected[k] - result.Parameters[k]);
+      move = std::min(move, total - move);
+      largestMove = std::max(largestMove, move);
+    }
+    ControlPointFit refit = frame.fitControlPoints(result.Samples, corrected);
+    if (!refit.Status.isOk())
+    {
+      break; // keep the last good fit
+    }
+    fit = std::move(refit);
+    result.Parameters = std::move(corrected);
+    result.CorrectionRounds = round + 1;
+    if (largestMove <= options.ParameterTolerance * total)
+    {
+      break;
+    }
+  }
+
+  double sum2 = 0.0;
+  for (const Point2& p : result.Samples)
+  {
+    const double d = projectOntoSpline(fit.Spline, p).Distance;
+    result.MaxError = std::max(result.MaxError, d);
+    sum2 += d * d;
+  }
+  result.RmsError = std::sqrt(sum2 / m);
+  result.Spline = std::move(fit.Spline);
+  result.Status = Status::ok();
+  return result;
+}
+
+} // namespace bezmesh
