@@ -32,13 +32,16 @@ enum class OutlineParametrisation
 enum class OutlineKnotPlacement
 {
   Uniform, // u_j = j L / N
-  Balanced // u_j at the parameter of fractional sample index j m / N: equal sample counts
+  // u_j at the parameter of fractional sample index j m / N: every piece gets about m / N
+  // samples, so no de Boor point goes unseen, and knots follow the sampling density (an
+  // outline sampled densely where it bends gets short pieces there).
+  Balanced
 };
 
 struct OutlineFitOptions
 {
   OutlineParametrisation Parametrisation = OutlineParametrisation::ChordLength;
-  OutlineKnotPlacement KnotPlacement = OutlineKnotPlacement::Uniform;
+  OutlineKnotPlacement KnotPlacement = OutlineKnotPlacement::Balanced;
   // Upper bound on parameter-correction rounds (0: plain least squares).
   int MaxCorrectionRounds = 10;
   // Rounds stop early once no parameter moves by more than this times L.
