@@ -81,7 +81,9 @@ enum class Validity
 struct ValidityCertificate
 {
   Validity validity = Validity::Undecided;
-  Status status; // Ok when decided, BudgetExhausted when Undecided
+  // Ok when decided (even if the budget ran out before relativeTolerance was reached:
+  // compare upperBound - lowerBound), BudgetExhausted when Undecided.
+  Status status;
   // Bounds on m = min of det J over the element: lowerBound <= m <= upperBound, where
   // upperBound is det J at minimumCoords, the lowest value found. Both are floating-point
   // numbers, correct up to roundingMargin; the decision allows for that margin.
