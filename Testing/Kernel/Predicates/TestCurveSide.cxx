@@ -162,6 +162,18 @@ TEST(CurveSide, SmallExamples)
   // Just inside / outside the vertex by 1e-7 with eps 1e-9: decided.
   EXPECT_EQ(curveSide(c, Point2(1, -1 + 1e-7), 1e-9).side, CurveSide::Left);
   EXPECT_EQ(curveSide(c, Point2(1, -1 - 1e-7), 1e-9).side, CurveSide::Right);
+  // Rays through the end points, along the chord, and tangent at the vertex (half-open rule).
+  EXPECT_EQ(curveSide(c, Point2(-1, 0), 1e-9).side, CurveSide::Left);
+  EXPECT_EQ(curveSide(c, Point2(-1, -1), 1e-9).side, CurveSide::Right);
+  EXPECT_EQ(curveSide(c, Point2(0, -1), 1e-9).side, CurveSide::Right);
+  EXPECT_EQ(curveSide(c, Point2(-1, -0.5), 1e-9).side, CurveSide::Right);
+  EXPECT_EQ(carrierRegionMembership(c, Point2(-1, 0), 1e-9).membership, RegionMembership::Outside);
+  EXPECT_EQ(carrierRegionMembership(c, Point2(-1, -1), 1e-9).membership, RegionMembership::Outside);
+  const BezierCurve up({ Point2(0, 0), Point2(1, 2), Point2(2, 0) });
+  EXPECT_EQ(carrierRegionMembership(up, Point2(-1, 0), 1e-9).membership, RegionMembership::Outside);
+  EXPECT_EQ(curveSide(up, Point2(-1, 0), 1e-9).side, CurveSide::Left);
+  EXPECT_EQ(curveSide(up, Point2(-1, 1), 1e-9).side, CurveSide::Left);
+  EXPECT_EQ(curveSide(up, Point2(0.5, 1e-300), 1e-9).side, CurveSide::Right);
   // The reversed curve swaps Left and Right.
   const BezierCurve reversed({ Point2(2, 0), Point2(1, -2), Point2(0, 0) });
   EXPECT_EQ(curveSide(reversed, Point2(1, 1), 1e-9).side, CurveSide::Right);
