@@ -170,7 +170,9 @@ QuadraticTriangle lagrangeFromBezier(const QuadraticTriangle& controlPoints)
   {
     const Point2& a = controlPoints[kEdgeStart[e]];
     const Point2& b = controlPoints[kEdgeEnd[e]];
-    nodes[3 + e] = 0.25 * (a + 2.0 * controlPoints[3 + e] + b);
+    // Written symmetric in a and b, so the two triangles sharing an edge compute the
+    // bit-identical mid-edge node whichever way round they traverse it.
+    nodes[3 + e] = 0.25 * (a + b) + 0.5 * controlPoints[3 + e];
   }
   return nodes;
 }

@@ -543,6 +543,27 @@ TEST(QuadraticTriangle, LagrangeBezierRoundTripIsBitExactForDyadicCoordinates)
   EXPECT_EQ(lagrangeFromBezier(c)[3], Point2(2, -1));
 }
 
+// Neighbours traverse their shared edge in opposite directions; the grid merges their
+// mid-edge nodes only if both compute bit-identical coordinates (random, non-dyadic input).
+TEST(QuadraticTriangle, SharedEdgeGivesBitIdenticalMidEdgeNodeBothWays)
+{
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> coord(-3.0, 3.0);
+  for (int trial = 0; trial < 1000; ++trial)
+  {
+    const Point2 a(coord(rng), coord(rng)), b(coord(rng), coord(rng));
+    const Point2 control(coord(rng), coord(rng));
+    const Point2 left(coord(rng), coord(rng)), right(coord(rng), coord(rng));
+    // Triangle (a, b, left) has the edge as (0,1); triangle (b, a, right) too, reversed.
+    const QuadraticTriangle one = { a, b, left, control, 0.5 * (b + left), 0.5 * (left + a) };
+    const QuadraticTriangle two = { b, a, right, control, 0.5 * (a + right), 0.5 * (right + b) };
+    const Point2 m1 = lagrangeFromBezier(one)[3];
+    const Point2 m2 = lagrangeFromBezier(two)[3];
+    ASSERT_EQ(m1.x(), m2.x());
+    ASSERT_EQ(m1.y(), m2.y());
+  }
+}
+
 TEST(QuadraticTriangle, VTKOrderMapsToLexicographicOrder)
 {
   QuadraticTriangle q;
