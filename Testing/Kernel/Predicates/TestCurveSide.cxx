@@ -201,6 +201,7 @@ TEST(CurveSide, QuadraticGuaranteeAgainstExactTruth)
         ASSERT_FALSE(HasFatalFailure());
         const CarrierRegionResult m = carrierRegionMembership(c, p, eps);
         ++membershipTally.checked;
+        membershipTally.deepest = std::max(membershipTally.deepest, m.depth);
         if (m.membership == RegionMembership::On)
         {
           ++membershipTally.on;
@@ -210,7 +211,9 @@ TEST(CurveSide, QuadraticGuaranteeAgainstExactTruth)
           }
           else
           {
-            ASSERT_LT((p - c.evaluate(m.t0)).norm(), eps);
+            const double d = (p - c.evaluate(m.t0)).norm();
+            ASSERT_LT(d, eps);
+            membershipTally.maxOnDistance = std::max(membershipTally.maxOnDistance, d / eps);
           }
         }
         else
