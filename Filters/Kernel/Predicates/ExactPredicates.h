@@ -4,7 +4,17 @@
 // and Fast Robust Geometric Predicates", 1997): a floating-point filter answers most
 // calls; only near-degenerate inputs pay for exact expansion arithmetic. The sign is
 // always the sign of the exact real determinant of the given doubles.
-// Precondition: finite coordinates (the result is unspecified for NaN or infinity).
+//
+// Preconditions:
+// - Finite coordinates. For NaN or infinity the call returns some Sign, unspecified.
+// - Magnitudes that keep every intermediate product free of overflow and underflow:
+//     orient2d: |x| <= 2^500 and x an integer multiple of 2^-450 (zero and every double
+//               of magnitude >= 2^-398 qualify);
+//     incircle: |x| <= 2^250 and x an integer multiple of 2^-220 (zero and every double
+//               of magnitude >= 2^-168 qualify).
+//   Outside this range (e.g. subnormal coordinates) the sign may be wrong.
+// - IEEE-754 double arithmetic, round to nearest; the implementation must not be compiled
+//   with -ffast-math (it refuses to) or with x87 extended precision.
 #ifndef bezmesh_ExactPredicates_h
 #define bezmesh_ExactPredicates_h
 

@@ -195,15 +195,21 @@ public:
   Point2 point(double lo, double hi) { return { this->uniform(lo, hi), this->uniform(lo, hi) }; }
   double sign() { return this->integer(0, 1) ? 1.0 : -1.0; }
 
-  // Moves each coordinate by up to three ulps in either direction.
+  // Moves each nonzero coordinate by up to three ulps in either direction.
   Point2 nudge(const Point2& p)
   {
     return { nudgeUlps(p.x(), static_cast<int>(this->integer(-3, 3))),
       nudgeUlps(p.y(), static_cast<int>(this->integer(-3, 3))) };
   }
 
+  // Zero stays zero: its neighbours are subnormal, outside the predicates' range of
+  // exactness (see ExactPredicates.h).
   static double nudgeUlps(double x, int ulps)
   {
+    if (x == 0.0)
+    {
+      return x;
+    }
     const double direction = ulps > 0 ? std::numeric_limits<double>::infinity()
                                       : -std::numeric_limits<double>::infinity();
     for (int i = 0; i < std::abs(ulps); ++i)
@@ -374,6 +380,38 @@ TEST(Orient2d, ShewchukUlpGrid)
   report(stats, static_cast<long>(n) * n, true);
 }
 
+// Exactly collinear points: on a line through the origin with widely varying exponents
+// (the differences round, so the tail stages run), or on a dyadic line through an integer
+// point (every difference is exact); every tenth case has two coincident points.
+Triple exactlyCollinear(Generator& gen, long i)
+{
+  const auto [p, q] = smallDirection(gen);
+  Triple t;
+  if (i % 2)
+  {
+    t = { onLineThroughOrigin(gen, p, q), onLineThroughOrigin(gen, p, q),
+      onLineThroughOrigin(gen, p, q) };
+  }
+  else
+  {
+    // o + s (p, q): o integer below 2^20, s a multiple of 2^-28 below 2^25; every
+    // coordinate fits in 53 bits, so the points are exact.
+    const Point2 o(static_cast<double>(gen.integer(-(1L << 20), 1L << 20)),
+      static_cast<double>(gen.integer(-(1L << 20), 1L << 20)));
+    auto along = [&]() -> Point2 {
+      const double s = std::ldexp(static_cast<double>(gen.integer(-(1L << 25), 1L << 25)),
+        -static_cast<int>(gen.integer(0, 28)));
+      return o + s * Point2(static_cast<double>(p), static_cast<double>(q));
+    };
+    t = { along(), along(), along() };
+  }
+  if (i % 10 == 0)
+  {
+    t.C = t.A;
+  }
+  return t;
+}
+
 TEST(Orient2d, ExactlyCollinearIsZero)
 {
   Generator gen(3);
@@ -381,32 +419,24 @@ TEST(Orient2d, ExactlyCollinearIsZero)
   const long count = 20000;
   for (long i = 0; i < count; ++i)
   {
-    const auto [p, q] = smallDirection(gen);
-    Triple t;
-    if (i % 2)
-    {
-      t = { onLineThroughOrigin(gen, p, q), onLineThroughOrigin(gen, p, q),
-        onLineThroughOrigin(gen, p, q) };
-    }
-    else
-    {
-      // A dyadic line o + s (p, q): o integer below 2^20, s a multiple of 2^-28 below 2^25;
-      // every coordinate fits in 53 bits, so the points are exact.
-      const Point2 o(static_cast<double>(gen.integer(-(1L << 20), 1L << 20)),
-        static_cast<double>(gen.integer(-(1L << 20), 1L << 20)));
-      auto along = [&]() -> Point2 {
-        const double s = std::ldexp(static_cast<double>(gen.integer(-(1L << 25), 1L << 25)),
-          -static_cast<int>(gen.integer(0, 28)));
-        return o + s * Point2(static_cast<double>(p), static_cast<double>(q));
-      };
-      t = { along(), along(), along() };
-    }
-    if (i % 10 == 0)
-    {
-      t.C = t.A; // coincident points are collinear too
-    }
+    const Triple t = exactlyCollinear(gen, i);
     ASSERT_EQ(exactOrient(t.A, t.B, t.C), Sign::Zero) << "generator bug" << describe({ t.A, t.B, t.C });
     checkOrient(stats, t.A, t.B, t.C);
+  }
+  report(stats, count, true);
+}
+
+// Exactly collinear points with one point then moved by a few ulps: the determinant is
+// tiny but usually nonzero, and with rounded differences only the exact last stage decides.
+TEST(Orient2d, NudgedFromExactlyCollinear)
+{
+  Generator gen(5);
+  FamilyStats stats{ "Orient2dNudgedCollinear" };
+  const long count = 20000;
+  for (long i = 0; i < count; ++i)
+  {
+    const Triple t = exactlyCollinear(gen, i);
+    checkOrient(stats, t.A, gen.nudge(t.B), t.C);
   }
   report(stats, count, true);
 }
@@ -503,45 +533,68 @@ TEST(Incircle, UlpGridAroundUnitCircle)
   report(stats, static_cast<long>(angles) * (2 * half + 1) * (2 * half + 1), true);
 }
 
-// Exactly cocircular lattice points (scaled and translated by powers of two, so they stay
-// exact), four collinear points (the lifted rows are then dependent), and d coinciding with
-// a vertex: the sign must be Zero.
+// Exactly degenerate quadruples: cocircular lattice points (scaled and translated by
+// powers of two, so they stay exact) or four collinear points on a line through the origin
+// with widely varying exponents (the lifted rows are then linearly dependent, and the
+// differences round); every tenth case has d coinciding with b.
+Quad exactlyDegenerate(Generator& gen, const std::vector<Point2>& lattice, long i)
+{
+  auto latticePoint = [&]() -> const Point2& {
+    return lattice[static_cast<std::size_t>(gen.integer(0, static_cast<long>(lattice.size()) - 1))];
+  };
+  Quad q;
+  if (i % 4 == 3)
+  {
+    const auto [p, r] = smallDirection(gen);
+    q = { onLineThroughOrigin(gen, p, r), onLineThroughOrigin(gen, p, r),
+      onLineThroughOrigin(gen, p, r), onLineThroughOrigin(gen, p, r) };
+  }
+  else
+  {
+    // Coordinates are multiples of 2^e below 2^(e + 31): exact.
+    const int e = static_cast<int>(gen.integer(-60, 60));
+    const Point2 shift(static_cast<double>(gen.integer(-(1L << 30), 1L << 30)),
+      static_cast<double>(gen.integer(-(1L << 30), 1L << 30)));
+    auto place = [&](const Point2& p) { return scaled(p + shift, e); };
+    q = { place(latticePoint()), place(latticePoint()), place(latticePoint()),
+      place(latticePoint()) };
+  }
+  if (i % 10 == 0)
+  {
+    q.D = q.B;
+  }
+  return q;
+}
+
 TEST(Incircle, ExactlyDegenerateIsZero)
 {
   Generator gen(13);
   FamilyStats stats{ "IncircleExactlyDegenerate" };
   const std::vector<Point2> lattice = latticePointsOnCircle();
   ASSERT_EQ(lattice.size(), 324u); // r2(R^2) = 4 * 3^4
-  auto latticePoint = [&]() -> const Point2& {
-    return lattice[static_cast<std::size_t>(gen.integer(0, static_cast<long>(lattice.size()) - 1))];
-  };
   const long count = 30000;
   for (long i = 0; i < count; ++i)
   {
-    Quad q;
-    if (i % 4 == 3)
-    {
-      const auto [p, r] = smallDirection(gen);
-      q = { onLineThroughOrigin(gen, p, r), onLineThroughOrigin(gen, p, r),
-        onLineThroughOrigin(gen, p, r), onLineThroughOrigin(gen, p, r) };
-    }
-    else
-    {
-      // Coordinates are multiples of 2^e below 2^(e + 31): exact.
-      const int e = static_cast<int>(gen.integer(-60, 60));
-      const Point2 shift(static_cast<double>(gen.integer(-(1L << 30), 1L << 30)),
-        static_cast<double>(gen.integer(-(1L << 30), 1L << 30)));
-      auto place = [&](const Point2& p) { return scaled(p + shift, e); };
-      q = { place(latticePoint()), place(latticePoint()), place(latticePoint()),
-        place(latticePoint()) };
-    }
-    if (i % 10 == 0)
-    {
-      q.D = q.B;
-    }
+    const Quad q = exactlyDegenerate(gen, lattice, i);
     ASSERT_EQ(exactIncircle(q.A, q.B, q.C, q.D), Sign::Zero)
       << "generator bug" << describe({ q.A, q.B, q.C, q.D });
     checkIncircle(stats, q.A, q.B, q.C, q.D);
+  }
+  report(stats, count, true);
+}
+
+// Exactly degenerate quadruples with d then moved by a few ulps: tiny, usually nonzero
+// determinants; the collinear ones with rounded differences need the exact last stage.
+TEST(Incircle, NudgedFromExactlyDegenerate)
+{
+  Generator gen(16);
+  FamilyStats stats{ "IncircleNudgedDegenerate" };
+  const std::vector<Point2> lattice = latticePointsOnCircle();
+  const long count = 20000;
+  for (long i = 0; i < count; ++i)
+  {
+    const Quad q = exactlyDegenerate(gen, lattice, i);
+    checkIncircle(stats, q.A, q.B, q.C, gen.nudge(q.D));
   }
   report(stats, count, true);
 }
