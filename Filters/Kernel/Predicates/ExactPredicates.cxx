@@ -474,7 +474,9 @@ Expansion<32> liftedTerm(const Offset& p, const Expansion<4>& qr)
 // Stage C: first-order effect of the tails on p's term, evaluated in floating point.
 double firstOrderCorrection(const Offset& p, const Offset& q, const Offset& r)
 {
-  return (p.X * p.X + p.Y * p.Y) * ((q.X * r.YTail + r.Y * q.XTail) - (q.Y * r.XTail + r.X * q.YTail)) +
+  const double liftOfRounded = p.X * p.X + p.Y * p.Y;
+  const double crossOfTails = (q.X * r.YTail + r.Y * q.XTail) - (q.Y * r.XTail + r.X * q.YTail);
+  return liftOfRounded * crossOfTails +
     2.0 * (p.X * p.XTail + p.Y * p.YTail) * (q.X * r.Y - q.Y * r.X);
 }
 

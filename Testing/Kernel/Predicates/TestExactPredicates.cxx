@@ -190,8 +190,14 @@ public:
   {
   }
 
-  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(this->Engine); }
-  long integer(long lo, long hi) { return std::uniform_int_distribution<long>(lo, hi)(this->Engine); }
+  double uniform(double lo, double hi)
+  {
+    return std::uniform_real_distribution<double>(lo, hi)(this->Engine);
+  }
+  long integer(long lo, long hi)
+  {
+    return std::uniform_int_distribution<long>(lo, hi)(this->Engine);
+  }
   Point2 point(double lo, double hi) { return { this->uniform(lo, hi), this->uniform(lo, hi) }; }
   double sign() { return this->integer(0, 1) ? 1.0 : -1.0; }
 
@@ -284,8 +290,8 @@ double mixedMagnitude(Generator& gen, long lo, long hi)
 // exactly collinear.
 Point2 onLineThroughOrigin(Generator& gen, long p, long q)
 {
-  const double s = gen.sign() *
-    std::ldexp(static_cast<double>(gen.integer(1, (1L << 47) - 1)), static_cast<int>(gen.integer(-40, 40)));
+  const double m = static_cast<double>(gen.integer(1, (1L << 47) - 1));
+  const double s = gen.sign() * std::ldexp(m, static_cast<int>(gen.integer(-40, 40)));
   return { s * static_cast<double>(p), s * static_cast<double>(q) };
 }
 
@@ -420,7 +426,8 @@ TEST(Orient2d, ExactlyCollinearIsZero)
   for (long i = 0; i < count; ++i)
   {
     const Triple t = exactlyCollinear(gen, i);
-    ASSERT_EQ(exactOrient(t.A, t.B, t.C), Sign::Zero) << "generator bug" << describe({ t.A, t.B, t.C });
+    ASSERT_EQ(exactOrient(t.A, t.B, t.C), Sign::Zero)
+      << "generator bug" << describe({ t.A, t.B, t.C });
     checkOrient(stats, t.A, t.B, t.C);
   }
   report(stats, count, true);
@@ -525,7 +532,8 @@ TEST(Incircle, UlpGridAroundUnitCircle)
     {
       for (int j = -half; j <= half; ++j)
       {
-        const Point2 d(Generator::nudgeUlps(onCircle.x(), i), Generator::nudgeUlps(onCircle.y(), j));
+        const Point2 d(
+          Generator::nudgeUlps(onCircle.x(), i), Generator::nudgeUlps(onCircle.y(), j));
         checkIncircle(stats, a, b, c, d);
       }
     }
@@ -619,7 +627,8 @@ TEST(Incircle, WideDynamicRange)
       // Circles inside the box [1, 2]^2, so every coordinate has its last bit at or above
       // 2^-53 before scaling by 2^exponent.
       const int exponent = static_cast<int>(gen.integer(-167, 248));
-      const Quad q = nearCocircular(gen, Point2(1.5, 1.5) + gen.point(-0.05, 0.05), gen.uniform(0.05, 0.4));
+      const Point2 center = Point2(1.5, 1.5) + gen.point(-0.05, 0.05);
+      const Quad q = nearCocircular(gen, center, gen.uniform(0.05, 0.4));
       checkIncircle(stats, scaled(q.A, exponent), scaled(q.B, exponent), scaled(q.C, exponent),
         scaled(q.D, exponent));
     }
@@ -646,7 +655,8 @@ TEST(Incircle, CentroidFollowsOrientation)
     ++checked;
     ASSERT_EQ(orient2d(a, b, c), orientation);
     ASSERT_EQ(incircle(a, b, c, centroid), orientation) << describe({ a, b, c, centroid });
-    ASSERT_EQ(incircle(a, c, b, centroid), reversed(orientation)) << describe({ a, b, c, centroid });
+    ASSERT_EQ(incircle(a, c, b, centroid), reversed(orientation))
+      << describe({ a, b, c, centroid });
   }
   EXPECT_GT(checked, 4900);
 }
