@@ -11,7 +11,10 @@ namespace
 struct Cubic
 {
   double C0, C1, C2, C3;
-  double operator()(double s) const { return ((this->C3 * s + this->C2) * s + this->C1) * s + this->C0; }
+  double operator()(double s) const
+  {
+    return ((this->C3 * s + this->C2) * s + this->C1) * s + this->C0;
+  }
 };
 
 // Roots in (0, 1) of a x^2 + b x + c (any coefficients may vanish).
@@ -199,8 +202,8 @@ OutlineFitResult fitClosedOutline(
   const char* where = "fitClosedOutline";
   if (deBoorCount < 3)
   {
-    throw InputError(std::string(where) + ": a closed spline needs at least 3 de Boor points, got " +
-      std::to_string(deBoorCount));
+    throw InputError(std::string(where) +
+      ": a closed spline needs at least 3 de Boor points, got " + std::to_string(deBoorCount));
   }
   if (options.MaxCorrectionRounds < 0 || !std::isfinite(options.ParameterTolerance) ||
     options.ParameterTolerance < 0.0)

@@ -566,7 +566,7 @@ void QuadraticBSpline::requireSlidableKnot(int i, const char* where) const
 {
   const int m = this->pieceCount();
   const int first = this->Closed ? 0 : 1;
-  const int last = this->Closed ? m - 1 : m - 1;
+  const int last = m - 1;
   if (i < first || i > last)
   {
     throw InputError(std::string(where) + ": knot " + std::to_string(i) +
@@ -596,8 +596,9 @@ void QuadraticBSpline::slideKnot(int i, double newKnot)
   const double upper = this->Knots[i] + this->intervalLength(i);
   if (!(lower < newKnot && newKnot < upper))
   {
-    throw InputError(std::string(where) + ": knot " + std::to_string(i) + " must stay strictly between its neighbours " +
-      std::to_string(lower) + " and " + std::to_string(upper) + ", got " + std::to_string(newKnot));
+    throw InputError(std::string(where) + ": knot " + std::to_string(i) +
+      " must stay strictly between its neighbours " + std::to_string(lower) + " and " +
+      std::to_string(upper) + ", got " + std::to_string(newKnot));
   }
   const int m = this->pieceCount();
   if (this->Closed && i == 0)
