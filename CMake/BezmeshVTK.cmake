@@ -10,7 +10,7 @@ if(BUILD_TESTING)
     RenderingOpenGL2 InteractionStyle FiltersGeometry)
 endif()
 list(APPEND bezmesh_vtk_components IOXML RenderingCore RenderingOpenGL2 InteractionStyle
-  FiltersGeometry IOImage CommonColor)
+  FiltersGeometry IOImage CommonColor RenderingAnnotation)
 list(REMOVE_DUPLICATES bezmesh_vtk_components)
 find_package(VTK 9.1 REQUIRED COMPONENTS ${bezmesh_vtk_components})
 message(STATUS "Bezmesh: VTK ${VTK_VERSION} from ${VTK_DIR}")

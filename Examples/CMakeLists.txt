@@ -4,7 +4,7 @@ target_include_directories(bezmesh_example_render PUBLIC "${CMAKE_CURRENT_SOURCE
 target_link_libraries(bezmesh_example_render
   PUBLIC VTK::CommonDataModel
   PRIVATE VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::IOImage
-          VTK::CommonColor)
+          VTK::CommonColor VTK::FiltersGeometry VTK::RenderingAnnotation)
 target_compile_options(bezmesh_example_render PRIVATE ${bezmesh_warning_flags})
 vtk_module_autoinit(TARGETS bezmesh_example_render MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 

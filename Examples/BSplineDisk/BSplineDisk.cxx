@@ -154,7 +154,12 @@ int main(int argc, char* argv[])
     std::cerr << "BSplineDisk: " << e.what() << "\n";
     return EXIT_FAILURE;
   }
-  const bezmesh::QuadraticBSpline& loop = fit.spline;
+  if (!fit.status.isOk())
+  {
+    std::cerr << "BSplineDisk: the outline fit failed: " << fit.status.message() << "\n";
+    return EXIT_FAILURE;
+  }
+  const bezmesh::QuadraticBSpline& loop = *fit.spline;
   std::cout << std::setprecision(6);
   std::cout << "Fitted a closed quadratic B-spline with " << loop.deBoorPointCount()
             << " control points to " << OutlineSamples << " samples of the ellipse x^2/"

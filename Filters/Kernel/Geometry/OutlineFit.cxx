@@ -126,12 +126,12 @@ double correctedParameter(const QuadraticBSpline& spline, const Point2& p, doubl
   {
     const int piece = ((own + offset) % count + count) % count;
     const CurveProjection candidate = projectOntoPiece(spline, piece, p);
-    if (candidate.Distance < best.Distance)
+    if (candidate.distance < best.distance)
     {
       best = candidate;
     }
   }
-  return best.Parameter;
+  return best.parameter;
 }
 } // namespace
 
@@ -162,17 +162,17 @@ CurveProjection projectOntoPiece(const QuadraticBSpline& spline, int piece, cons
   }
   const auto [start, end] = spline.pieceRange(piece);
   CurveProjection best;
-  best.Distance = -1.0;
+  best.distance = -1.0;
   for (double s : candidates)
   {
     const Point2 point = p0 + s * (2.0 * a + s * b);
     const double distance = (point - p).norm();
-    if (best.Distance < 0.0 || distance < best.Distance)
+    if (best.distance < 0.0 || distance < best.distance)
     {
-      best.Piece = piece;
-      best.Parameter = start + s * (end - start);
-      best.Point = point;
-      best.Distance = distance;
+      best.piece = piece;
+      best.parameter = start + s * (end - start);
+      best.point = point;
+      best.distance = distance;
     }
   }
   return best;
@@ -188,7 +188,7 @@ CurveProjection projectOntoSpline(const QuadraticBSpline& spline, const Point2& 
   for (int piece = 1; piece < spline.pieceCount(); ++piece)
   {
     const CurveProjection candidate = projectOntoPiece(spline, piece, p);
-    if (candidate.Distance < best.Distance)
+    if (candidate.distance < best.distance)
     {
       best = candidate;
     }
@@ -205,8 +205,8 @@ OutlineFitResult fitClosedOutline(
     throw InputError(std::string(where) +
       ": a closed spline needs at least 3 de Boor points, got " + std::to_string(deBoorCount));
   }
-  if (options.MaxCorrectionRounds < 0 || !std::isfinite(options.ParameterTolerance) ||
-    options.ParameterTolerance < 0.0)
+  if (options.maxCorrectionRounds < 0 || !std::isfinite(options.parameterTolerance) ||
+    options.parameterTolerance < 0.0)
   {
     throw InputError(std::string(where) +
       ": MaxCorrectionRounds and ParameterTolerance must be finite and >= 0");
@@ -216,76 +216,76 @@ OutlineFitResult fitClosedOutline(
   OutlineFitResult result;
   for (const Point2& p : outline)
   {
-    if (!result.Samples.empty() && p == result.Samples.back())
+    if (!result.samples.empty() && p == result.samples.back())
     {
-      ++result.DuplicatesRemoved;
+      ++result.duplicatesRemoved;
       continue;
     }
-    result.Samples.push_back(p);
+    result.samples.push_back(p);
   }
-  while (result.Samples.size() > 1 && result.Samples.back() == result.Samples.front())
+  while (result.samples.size() > 1 && result.samples.back() == result.samples.front())
   {
-    result.Samples.pop_back();
-    ++result.DuplicatesRemoved;
+    result.samples.pop_back();
+    ++result.duplicatesRemoved;
   }
-  const int m = static_cast<int>(result.Samples.size());
+  const int m = static_cast<int>(result.samples.size());
   if (m < deBoorCount)
   {
     throw InputError(std::string(where) + ": needs at least " + std::to_string(deBoorCount) +
       " distinct samples for " + std::to_string(deBoorCount) + " de Boor points, got " +
-      std::to_string(m) + " (after removing " + std::to_string(result.DuplicatesRemoved) +
+      std::to_string(m) + " (after removing " + std::to_string(result.duplicatesRemoved) +
       " consecutive duplicates)");
   }
 
   double total = 0.0;
-  result.Parameters = chordParameters(result.Samples, options.Parametrisation, total);
+  result.parameters = chordParameters(result.samples, options.parametrisation, total);
   const std::vector<double> knots =
-    placeKnots(result.Parameters, total, deBoorCount, options.KnotPlacement);
+    placeKnots(result.parameters, total, deBoorCount, options.knotPlacement);
   // The initial de Boor points do not matter to the fit; only knots and closedness do.
   const QuadraticBSpline frame(PointList(deBoorCount, Point2::Zero()), knots, true);
 
-  ControlPointFit fit = frame.fitControlPoints(result.Samples, result.Parameters);
-  if (!fit.Status.isOk())
+  ControlPointFit fit = frame.fitControlPoints(result.samples, result.parameters);
+  if (!fit.status.isOk())
   {
-    result.Status = fit.Status;
+    result.status = fit.status;
     return result;
   }
-  for (int round = 0; round < options.MaxCorrectionRounds; ++round)
+  for (int round = 0; round < options.maxCorrectionRounds; ++round)
   {
     double largestMove = 0.0;
     std::vector<double> corrected(m);
     for (int k = 0; k < m; ++k)
     {
-      corrected[k] = correctedParameter(fit.Spline, result.Samples[k], result.Parameters[k]);
+      corrected[k] = correctedParameter(fit.spline, result.samples[k], result.parameters[k]);
       // Compare on the circle of parameters: a sample at the seam may wrap.
-      double move = std::abs(corrected[k] - result.Parameters[k]);
+      double move = std::abs(corrected[k] - result.parameters[k]);
       move = std::min(move, total - move);
       largestMove = std::max(largestMove, move);
     }
-    ControlPointFit refit = frame.fitControlPoints(result.Samples, corrected);
-    if (!refit.Status.isOk())
+    ControlPointFit refit = frame.fitControlPoints(result.samples, corrected);
+    if (!refit.status.isOk())
     {
       break; // keep the last good fit
     }
     fit = std::move(refit);
-    result.Parameters = std::move(corrected);
-    result.CorrectionRounds = round + 1;
-    if (largestMove <= options.ParameterTolerance * total)
+    result.parameters = std::move(corrected);
+    result.correctionRounds = round + 1;
+    if (largestMove <= options.parameterTolerance * total)
     {
       break;
     }
   }
 
   double sum2 = 0.0;
-  for (const Point2& p : result.Samples)
+  for (const Point2& p : result.samples)
   {
-    const double d = projectOntoSpline(fit.Spline, p).Distance;
-    result.MaxError = std::max(result.MaxError, d);
+    const double d = projectOntoSpline(fit.spline, p).distance;
+    result.maxError = std::max(result.maxError, d);
     sum2 += d * d;
   }
-  result.RmsError = std::sqrt(sum2 / m);
-  result.Spline = std::move(fit.Spline);
-  result.Status = Status::ok();
+  result.rmsError = std::sqrt(sum2 / m);
+  result.spline = std::move(fit.spline);
+  result.status = Status::ok();
   return result;
 }
 

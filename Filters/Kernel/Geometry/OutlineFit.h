@@ -40,24 +40,24 @@ enum class OutlineKnotPlacement
 
 struct OutlineFitOptions
 {
-  OutlineParametrisation Parametrisation = OutlineParametrisation::ChordLength;
-  OutlineKnotPlacement KnotPlacement = OutlineKnotPlacement::Balanced;
+  OutlineParametrisation parametrisation = OutlineParametrisation::ChordLength;
+  OutlineKnotPlacement knotPlacement = OutlineKnotPlacement::Balanced;
   // Upper bound on parameter-correction rounds (0: plain least squares).
-  int MaxCorrectionRounds = 10;
+  int maxCorrectionRounds = 10;
   // Rounds stop early once no parameter moves by more than this times L.
-  double ParameterTolerance = 1e-13;
+  double parameterTolerance = 1e-13;
 };
 
 struct OutlineFitResult
 {
-  std::optional<QuadraticBSpline> Spline; // empty unless Status is Ok
-  PointList Samples;              // the input with consecutive duplicates removed
-  std::vector<double> Parameters; // final parameter of each sample
-  double MaxError = 0.0;          // max nearest-point distance, samples to curve
-  double RmsError = 0.0;
-  int DuplicatesRemoved = 0;
-  int CorrectionRounds = 0;       // rounds actually run
-  bezmesh::Status Status;
+  std::optional<QuadraticBSpline> spline; // empty unless Status is Ok
+  PointList samples;              // the input with consecutive duplicates removed
+  std::vector<double> parameters; // final parameter of each sample
+  double maxError = 0.0;          // max nearest-point distance, samples to curve
+  double rmsError = 0.0;
+  int duplicatesRemoved = 0;
+  int correctionRounds = 0;       // rounds actually run
+  bezmesh::Status status;
 };
 
 // Fits a closed outline given as an ordered point list (not repeating the first point at
@@ -71,10 +71,10 @@ OutlineFitResult fitClosedOutline(
 
 struct CurveProjection
 {
-  int Piece = 0;
-  double Parameter = 0.0; // spline parameter of the nearest point
-  Point2 Point = Point2::Zero();
-  double Distance = 0.0;
+  int piece = 0;
+  double parameter = 0.0; // spline parameter of the nearest point
+  Point2 point = Point2::Zero();
+  double distance = 0.0;
 };
 
 // Nearest point of one piece (its closed parameter range) to p: the roots of the cubic

@@ -217,8 +217,8 @@ struct PiecePair
 {
   Quad A;
   Quad B;
-  int PieceA;
-  int PieceB;
+  int pieceA;
+  int pieceB;
   int Depth;
   bool Adjacent; // A ends exactly where B starts
 };
@@ -411,8 +411,8 @@ BSplineBasis QuadraticBSpline::basis(double t) const
   requireFiniteValue(t, "QuadraticBSpline::basis", "parameter");
   const double u = this->wrap(t);
   BSplineBasis result;
-  result.Piece = this->pieceAt(u);
-  const int k = result.Piece;
+  result.piece = this->pieceAt(u);
+  const int k = result.piece;
   const int mid = this->middlePointIndex(k);
   const double before = this->intervalLength(k - 1);
   const double here = this->intervalLength(k);
@@ -421,9 +421,9 @@ BSplineBasis QuadraticBSpline::basis(double t) const
   const double a = (local + before) / (before + here);
   const double b = local / (here + after);
   const double c = local / here;
-  result.Indices = { { this->pointIndex(mid - 1), this->pointIndex(mid),
+  result.indices = { { this->pointIndex(mid - 1), this->pointIndex(mid),
     this->pointIndex(mid + 1) } };
-  result.Weights = { { (1.0 - c) * (1.0 - a), (1.0 - c) * a + c * (1.0 - b), c * b } };
+  result.weights = { { (1.0 - c) * (1.0 - a), (1.0 - c) * a + c * (1.0 - b), c * b } };
   return result;
 }
 
@@ -524,7 +524,7 @@ ControlPointFit QuadraticBSpline::fitControlPoints(
     const BSplineBasis b = this->basis(parameters[k]);
     for (int j = 0; j < 3; ++j)
     {
-      entries.emplace_back(k, b.Indices[j], b.Weights[j]);
+      entries.emplace_back(k, b.indices[j], b.weights[j]);
     }
     rhs.row(k) = samples[k].transpose();
   }
@@ -553,11 +553,11 @@ ControlPointFit QuadraticBSpline::fitControlPoints(
   double sum2 = 0.0;
   for (int k = 0; k < m; ++k)
   {
-    const double r = (result.Spline.evaluate(parameters[k]) - samples[k]).norm();
-    result.MaxResidual = std::max(result.MaxResidual, r);
+    const double r = (result.spline.evaluate(parameters[k]) - samples[k]).norm();
+    result.maxResidual = std::max(result.maxResidual, r);
     sum2 += r * r;
   }
-  result.RmsResidual = std::sqrt(sum2 / m);
+  result.rmsResidual = std::sqrt(sum2 / m);
   return result;
 }
 
@@ -646,25 +646,25 @@ KnotSlide QuadraticBSpline::slideKnotToward(int i, const Point2& target)
   const double length2 = leg.squaredNorm();
   if (length2 == 0.0)
   {
-    result.Status = Status::error(StatusCode::Degenerate,
+    result.status = Status::error(StatusCode::Degenerate,
       std::string(where) + ": the de Boor leg of knot " + std::to_string(i) + " has zero length");
     return result;
   }
-  result.Fraction = (target - start).dot(leg) / length2;
-  result.DistanceToLeg = std::abs(cross(leg, target - start)) / std::sqrt(length2);
+  result.fraction = (target - start).dot(leg) / length2;
+  result.distanceToLeg = std::abs(cross(leg, target - start)) / std::sqrt(length2);
   const double lower = this->Knots[i] - this->intervalLength(i - 1);
   const double newKnot =
-    lower + result.Fraction * (this->intervalLength(i - 1) + this->intervalLength(i));
+    lower + result.fraction * (this->intervalLength(i - 1) + this->intervalLength(i));
   const double upper = this->Knots[i] + this->intervalLength(i);
-  if (!(0.0 < result.Fraction && result.Fraction < 1.0 && lower < newKnot && newKnot < upper))
+  if (!(0.0 < result.fraction && result.fraction < 1.0 && lower < newKnot && newKnot < upper))
   {
-    result.Status = Status::error(StatusCode::Degenerate,
-      std::string(where) + ": the target projects to fraction " + std::to_string(result.Fraction) +
+    result.status = Status::error(StatusCode::Degenerate,
+      std::string(where) + ": the target projects to fraction " + std::to_string(result.fraction) +
         " of the leg of knot " + std::to_string(i) + ", not strictly inside it");
     return result;
   }
   this->slideKnot(i, newKnot);
-  result.Status = Status::ok();
+  result.status = Status::ok();
   return result;
 }
 
@@ -777,7 +777,7 @@ SelfIntersection QuadraticBSpline::findSelfIntersection(double relativeResolutio
   const double diameter = box.diagonal().norm();
   if (diameter == 0.0)
   {
-    result.Status = Status::error(StatusCode::Degenerate,
+    result.status = Status::error(StatusCode::Degenerate,
       std::string(where) + ": all de Boor points coincide");
     return result;
   }
@@ -794,9 +794,9 @@ SelfIntersection QuadraticBSpline::findSelfIntersection(double relativeResolutio
   {
     if (foldsBack(pieces[i]))
     {
-      result.Found = true;
-      result.PieceA = result.PieceB = i;
-      result.Location = foldTip(pieces[i]);
+      result.found = true;
+      result.pieceA = result.pieceB = i;
+      result.location = foldTip(pieces[i]);
       return result;
     }
   }
@@ -826,7 +826,7 @@ SelfIntersection QuadraticBSpline::findSelfIntersection(double relativeResolutio
   {
     if (++visits > MaxVisits)
     {
-      result.Status = Status::error(StatusCode::BudgetExhausted,
+      result.status = Status::error(StatusCode::BudgetExhausted,
         std::string(where) + ": subdivision budget exhausted; undecided");
       return result;
     }
@@ -841,18 +841,18 @@ SelfIntersection QuadraticBSpline::findSelfIntersection(double relativeResolutio
       }
       if (pair.Depth >= MaxDepth)
       {
-        result.Status = Status::error(StatusCode::BudgetExhausted,
-          std::string(where) + ": pieces " + std::to_string(pair.PieceA) + " and " +
-            std::to_string(pair.PieceB) + " could not be separated near their shared point");
+        result.status = Status::error(StatusCode::BudgetExhausted,
+          std::string(where) + ": pieces " + std::to_string(pair.pieceA) + " and " +
+            std::to_string(pair.pieceB) + " could not be separated near their shared point");
         return result;
       }
       const auto [a1, a2] = halve(pair.A);
       const auto [b1, b2] = halve(pair.B);
       const int d = pair.Depth + 1;
-      work.push_back({ a2, b1, pair.PieceA, pair.PieceB, d, true });
-      work.push_back({ a1, b1, pair.PieceA, pair.PieceB, d, false });
-      work.push_back({ a1, b2, pair.PieceA, pair.PieceB, d, false });
-      work.push_back({ a2, b2, pair.PieceA, pair.PieceB, d, false });
+      work.push_back({ a2, b1, pair.pieceA, pair.pieceB, d, true });
+      work.push_back({ a1, b1, pair.pieceA, pair.pieceB, d, false });
+      work.push_back({ a1, b2, pair.pieceA, pair.pieceB, d, false });
+      work.push_back({ a2, b2, pair.pieceA, pair.pieceB, d, false });
       continue;
     }
     if (controlTrianglesSeparated(pair.A, pair.B))
@@ -865,10 +865,10 @@ SelfIntersection QuadraticBSpline::findSelfIntersection(double relativeResolutio
     {
       if (segmentsIntersect(pair.A[0], pair.A[2], pair.B[0], pair.B[2]))
       {
-        result.Found = true;
-        result.PieceA = pair.PieceA;
-        result.PieceB = pair.PieceB;
-        result.Location = 0.25 * (pair.A[0] + pair.A[2] + pair.B[0] + pair.B[2]);
+        result.found = true;
+        result.pieceA = pair.pieceA;
+        result.pieceB = pair.pieceB;
+        result.location = 0.25 * (pair.A[0] + pair.A[2] + pair.B[0] + pair.B[2]);
         return result;
       }
       continue;
@@ -877,33 +877,33 @@ SelfIntersection QuadraticBSpline::findSelfIntersection(double relativeResolutio
     if (aLeaf)
     {
       const auto [b1, b2] = halve(pair.B);
-      work.push_back({ pair.A, b1, pair.PieceA, pair.PieceB, d, false });
-      work.push_back({ pair.A, b2, pair.PieceA, pair.PieceB, d, false });
+      work.push_back({ pair.A, b1, pair.pieceA, pair.pieceB, d, false });
+      work.push_back({ pair.A, b2, pair.pieceA, pair.pieceB, d, false });
     }
     else if (bLeaf)
     {
       const auto [a1, a2] = halve(pair.A);
-      work.push_back({ a1, pair.B, pair.PieceA, pair.PieceB, d, false });
-      work.push_back({ a2, pair.B, pair.PieceA, pair.PieceB, d, false });
+      work.push_back({ a1, pair.B, pair.pieceA, pair.pieceB, d, false });
+      work.push_back({ a2, pair.B, pair.pieceA, pair.pieceB, d, false });
     }
     else
     {
       const auto [a1, a2] = halve(pair.A);
       const auto [b1, b2] = halve(pair.B);
-      work.push_back({ a1, b1, pair.PieceA, pair.PieceB, d, false });
-      work.push_back({ a1, b2, pair.PieceA, pair.PieceB, d, false });
-      work.push_back({ a2, b1, pair.PieceA, pair.PieceB, d, false });
-      work.push_back({ a2, b2, pair.PieceA, pair.PieceB, d, false });
+      work.push_back({ a1, b1, pair.pieceA, pair.pieceB, d, false });
+      work.push_back({ a1, b2, pair.pieceA, pair.pieceB, d, false });
+      work.push_back({ a2, b1, pair.pieceA, pair.pieceB, d, false });
+      work.push_back({ a2, b2, pair.pieceA, pair.pieceB, d, false });
     }
   }
-  result.Status = Status::ok();
+  result.status = Status::ok();
   return result;
 }
 
 bool QuadraticBSpline::isSelfIntersecting() const
 {
   const SelfIntersection s = this->findSelfIntersection();
-  return s.Found || !s.Status.isOk();
+  return s.found || !s.status.isOk();
 }
 
 // ---------------------------------------------------------------------------------------

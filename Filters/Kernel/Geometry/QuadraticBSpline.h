@@ -46,9 +46,9 @@ class QuadraticBSpline;
 // sum_k Weights[k] * deBoorPoint(Indices[k]); the weights are >= 0 and sum to one.
 struct BSplineBasis
 {
-  int Piece = 0;
-  std::array<int, 3> Indices{ { 0, 0, 0 } };
-  std::array<double, 3> Weights{ { 0.0, 0.0, 0.0 } };
+  int piece = 0;
+  std::array<int, 3> indices{ { 0, 0, 0 } };
+  std::array<double, 3> weights{ { 0.0, 0.0, 0.0 } };
 };
 
 struct ControlPointFit;
@@ -58,19 +58,19 @@ struct ControlPointFit;
 // piece folds back over itself (collinear control points with the middle one outside).
 struct SelfIntersection
 {
-  bool Found = false;
-  int PieceA = -1;
-  int PieceB = -1;
-  Point2 Location = Point2::Zero();
-  bezmesh::Status Status;
+  bool found = false;
+  int pieceA = -1;
+  int pieceB = -1;
+  Point2 location = Point2::Zero();
+  bezmesh::Status status;
 };
 
 // Outcome of sliding a knot so that its knot point reaches a target on its de Boor leg.
 struct KnotSlide
 {
-  bezmesh::Status Status;
-  double Fraction = 0.0;       // of the projected target along the leg
-  double DistanceToLeg = 0.0;  // of the target from the leg's line
+  bezmesh::Status status;
+  double fraction = 0.0;       // of the projected target along the leg
+  double distanceToLeg = 0.0;  // of the target from the leg's line
 };
 
 class QuadraticBSpline
@@ -184,10 +184,10 @@ private:
 
 struct ControlPointFit
 {
-  QuadraticBSpline Spline;
-  double MaxResidual = 0.0;  // max |C(t_k) - p_k| over the samples
-  double RmsResidual = 0.0;
-  bezmesh::Status Status;
+  QuadraticBSpline spline;
+  double maxResidual = 0.0;  // max |C(t_k) - p_k| over the samples
+  double rmsResidual = 0.0;
+  bezmesh::Status status;
 };
 
 // Douglas-Peucker: indices of the points to keep so that every dropped point lies within

@@ -48,10 +48,10 @@ TEST(ProjectOntoSpline, AgreesWithDenseSampling)
     // The projection is a true curve point, so it is never nearer than the true distance;
     // dense points are at most half a spacing (~2e-4) from it, which changes the distance
     // by at most spacing^2 * curvature ~ 1e-7.
-    EXPECT_LE(projection.Distance, best + 1e-12);
-    EXPECT_GE(projection.Distance, best - 1e-6);
-    EXPECT_LT((projection.Point - s.evaluate(projection.Parameter)).norm(), 1e-14 * 5);
-    EXPECT_NEAR((projection.Point - p).norm(), projection.Distance, 1e-15 * 10);
+    EXPECT_LE(projection.distance, best + 1e-12);
+    EXPECT_GE(projection.distance, best - 1e-6);
+    EXPECT_LT((projection.point - s.evaluate(projection.parameter)).norm(), 1e-14 * 5);
+    EXPECT_NEAR((projection.point - p).norm(), projection.distance, 1e-15 * 10);
   }
   EXPECT_THROW(projectOntoSpline(s, Point2(std::nan(""), 0.0)), InputError);
 }
@@ -76,25 +76,25 @@ TEST(OutlineFit, EllipseErrorDecreasesLikeHCubed)
     for (int n : counts)
     {
       OutlineFitOptions plain;
-      plain.KnotPlacement = placement;
-      plain.MaxCorrectionRounds = 0;
+      plain.knotPlacement = placement;
+      plain.maxCorrectionRounds = 0;
       OutlineFitOptions corrected = plain;
-      corrected.MaxCorrectionRounds = 10;
+      corrected.maxCorrectionRounds = 10;
       const OutlineFitResult first = fitClosedOutline(samples, n, plain);
       const OutlineFitResult fit = fitClosedOutline(samples, n, corrected);
-      ASSERT_TRUE(first.Status.isOk());
-      ASSERT_TRUE(fit.Status.isOk());
-      ASSERT_TRUE(fit.Spline.has_value());
-      EXPECT_EQ(fit.Spline->deBoorPointCount(), n);
-      EXPECT_LE(fit.RmsError, fit.MaxError);
+      ASSERT_TRUE(first.status.isOk());
+      ASSERT_TRUE(fit.status.isOk());
+      ASSERT_TRUE(fit.spline.has_value());
+      EXPECT_EQ(fit.spline->deBoorPointCount(), n);
+      EXPECT_LE(fit.rmsError, fit.maxError);
       // Correction minimises the sum of squared distances, not the largest one: it may
       // raise the maximum a little once the first fit is already good (seen: +1.3%).
-      EXPECT_LE(fit.MaxError, first.MaxError * 1.05);
-      EXPECT_LE(fit.RmsError, first.RmsError * 1.0001);
-      std::cout << "  N=" << n << ": max " << first.MaxError << " rms " << first.RmsError
-                << " | after " << fit.CorrectionRounds << " corrections: max "
-                << fit.MaxError << " rms " << fit.RmsError << "\n";
-      errors.push_back(fit.MaxError);
+      EXPECT_LE(fit.maxError, first.maxError * 1.05);
+      EXPECT_LE(fit.rmsError, first.rmsError * 1.0001);
+      std::cout << "  N=" << n << ": max " << first.maxError << " rms " << first.rmsError
+                << " | after " << fit.correctionRounds << " corrections: max "
+                << fit.maxError << " rms " << fit.rmsError << "\n";
+      errors.push_back(fit.maxError);
     }
     for (std::size_t k = 0; k + 1 < errors.size(); ++k)
     {
@@ -132,21 +132,21 @@ TEST(OutlineFit, SamplesOfASplineWithTheSameCountAreReproduced)
     { OutlineKnotPlacement::Balanced, OutlineKnotPlacement::Uniform })
   {
   OutlineFitOptions options;
-  options.KnotPlacement = placement;
-  options.MaxCorrectionRounds = 50;
+  options.knotPlacement = placement;
+  options.maxCorrectionRounds = 50;
   const OutlineFitResult fit = fitClosedOutline(samples, n, options);
-  ASSERT_TRUE(fit.Status.isOk());
-  std::cout << "spline samples: max error " << fit.MaxError << " after " << fit.CorrectionRounds
+  ASSERT_TRUE(fit.status.isOk());
+  std::cout << "spline samples: max error " << fit.maxError << " after " << fit.correctionRounds
             << " corrections\n";
-  EXPECT_LT(fit.MaxError, 1e-10);
+  EXPECT_LT(fit.maxError, 1e-10);
   for (int j = 0; j < n; ++j)
   {
-    EXPECT_LT((fit.Spline->deBoorPoint(j) - original.deBoorPoint(j)).norm(), 1e-9) << j;
+    EXPECT_LT((fit.spline->deBoorPoint(j) - original.deBoorPoint(j)).norm(), 1e-9) << j;
   }
   // Without correction the parameters are off and so is the fit (the test would notice).
   OutlineFitOptions plain = options;
-  plain.MaxCorrectionRounds = 0;
-  EXPECT_GT(fitClosedOutline(samples, n, plain).MaxError, 1e-6);
+  plain.maxCorrectionRounds = 0;
+  EXPECT_GT(fitClosedOutline(samples, n, plain).maxError, 1e-6);
   }
 }
 
@@ -170,39 +170,39 @@ TEST(OutlineFit, BalancedKnotsHandleUnevenSampling)
   }
   samples.emplace_back(0.0, 1.0);
   OutlineFitOptions uniformKnots;
-  uniformKnots.KnotPlacement = OutlineKnotPlacement::Uniform;
+  uniformKnots.knotPlacement = OutlineKnotPlacement::Uniform;
   const OutlineFitResult uniform = fitClosedOutline(samples, 40, uniformKnots);
-  EXPECT_EQ(uniform.Status.code(), StatusCode::Degenerate);
-  EXPECT_FALSE(uniform.Spline.has_value());
+  EXPECT_EQ(uniform.status.code(), StatusCode::Degenerate);
+  EXPECT_FALSE(uniform.spline.has_value());
 
   const OutlineFitOptions balanced; // the default
   const OutlineFitResult fit = fitClosedOutline(samples, 40, balanced);
-  ASSERT_TRUE(fit.Status.isOk()) << fit.Status.message();
+  ASSERT_TRUE(fit.status.isOk()) << fit.status.message();
   // A C1 curve cannot follow the corners exactly; the samples near them bound the error.
-  EXPECT_LT(fit.MaxError, 0.05);
+  EXPECT_LT(fit.maxError, 0.05);
 
   OutlineFitOptions centripetal = balanced;
-  centripetal.Parametrisation = OutlineParametrisation::Centripetal;
+  centripetal.parametrisation = OutlineParametrisation::Centripetal;
   const OutlineFitResult fitC = fitClosedOutline(samples, 40, centripetal);
-  ASSERT_TRUE(fitC.Status.isOk()) << fitC.Status.message();
-  EXPECT_LT(fitC.MaxError, 0.05);
-  std::cout << "uneven square, N=40 balanced: chord max " << fit.MaxError << ", centripetal max "
-            << fitC.MaxError << "\n";
+  ASSERT_TRUE(fitC.status.isOk()) << fitC.status.message();
+  EXPECT_LT(fitC.maxError, 0.05);
+  std::cout << "uneven square, N=40 balanced: chord max " << fit.maxError << ", centripetal max "
+            << fitC.maxError << "\n";
 }
 
 TEST(OutlineFit, FittedLoopKeepsTheOutlineOrientation)
 {
   PointList samples = ellipse(2.0, 1.0, 200);
   const OutlineFitResult ccw = fitClosedOutline(samples, 16);
-  ASSERT_TRUE(ccw.Status.isOk());
-  EXPECT_EQ(ccw.Spline->orientation(), Sign::Positive);
+  ASSERT_TRUE(ccw.status.isOk());
+  EXPECT_EQ(ccw.spline->orientation(), Sign::Positive);
   // Ellipse area pi a b; quadratic fits with 16 pieces are accurate to ~1e-5 in position.
-  EXPECT_NEAR(ccw.Spline->signedArea(), 2.0 * Pi, 1e-3);
+  EXPECT_NEAR(ccw.spline->signedArea(), 2.0 * Pi, 1e-3);
   PointList reversed(samples.rbegin(), samples.rend());
   const OutlineFitResult cw = fitClosedOutline(reversed, 16);
-  ASSERT_TRUE(cw.Status.isOk());
-  EXPECT_EQ(cw.Spline->orientation(), Sign::Negative);
-  EXPECT_FALSE(ccw.Spline->isSelfIntersecting());
+  ASSERT_TRUE(cw.status.isOk());
+  EXPECT_EQ(cw.spline->orientation(), Sign::Negative);
+  EXPECT_FALSE(ccw.spline->isSelfIntersecting());
 }
 
 TEST(OutlineFit, DuplicatesAreRemovedAndCounted)
@@ -219,11 +219,11 @@ TEST(OutlineFit, DuplicatesAreRemovedAndCounted)
   }
   withDuplicates.push_back(samples.front()); // closing copy of the first point
   const OutlineFitResult fit = fitClosedOutline(withDuplicates, 8);
-  ASSERT_TRUE(fit.Status.isOk());
-  EXPECT_EQ(fit.DuplicatesRemoved, 9);
-  EXPECT_EQ(fit.Samples, samples);
+  ASSERT_TRUE(fit.status.isOk());
+  EXPECT_EQ(fit.duplicatesRemoved, 9);
+  EXPECT_EQ(fit.samples, samples);
   const OutlineFitResult clean = fitClosedOutline(samples, 8);
-  EXPECT_NEAR(fit.MaxError, clean.MaxError, 1e-15);
+  EXPECT_NEAR(fit.maxError, clean.maxError, 1e-15);
 }
 
 TEST(OutlineFit, RejectsBadInput)
@@ -246,10 +246,10 @@ TEST(OutlineFit, RejectsBadInput)
   }
   EXPECT_THROW(fitClosedOutline(repeated, 4), InputError);
   OutlineFitOptions bad;
-  bad.MaxCorrectionRounds = -1;
+  bad.maxCorrectionRounds = -1;
   EXPECT_THROW(fitClosedOutline(samples, 8, bad), InputError);
-  bad.MaxCorrectionRounds = 2;
-  bad.ParameterTolerance = std::nan("");
+  bad.maxCorrectionRounds = 2;
+  bad.parameterTolerance = std::nan("");
   EXPECT_THROW(fitClosedOutline(samples, 8, bad), InputError);
   try
   {

@@ -136,9 +136,9 @@ TEST(QuadraticBSpline, BasisIsPartitionOfUnityAndReproducesEvaluation)
       Point2 p = Point2::Zero();
       for (int k = 0; k < 3; ++k)
       {
-        EXPECT_GE(b.Weights[k], 0.0);
-        sum += b.Weights[k];
-        p += b.Weights[k] * s.deBoorPoint(b.Indices[k]);
+        EXPECT_GE(b.weights[k], 0.0);
+        sum += b.weights[k];
+        p += b.weights[k] * s.deBoorPoint(b.indices[k]);
       }
       EXPECT_NEAR(sum, 1.0, 4e-16) << t;
       EXPECT_LT((p - s.evaluate(t)).norm(), CurveTolerance);
@@ -364,14 +364,14 @@ TEST(QuadraticBSpline, FitReproducesASplineWithTheSameKnots)
     PointList start(target.deBoorPointCount(), Point2(7.0, -3.0));
     const QuadraticBSpline frame(start, target.knots(), target.isClosed());
     const ControlPointFit fit = frame.fitControlPoints(samples, t);
-    ASSERT_TRUE(fit.Status.isOk()) << fit.Status.message();
+    ASSERT_TRUE(fit.status.isOk()) << fit.status.message();
     for (int j = 0; j < target.deBoorPointCount(); ++j)
     {
       // The design matrix is well conditioned (4 samples per interval): cond ~ 10.
-      EXPECT_LT((fit.Spline.deBoorPoint(j) - target.deBoorPoint(j)).norm(), 1e-12) << j;
+      EXPECT_LT((fit.spline.deBoorPoint(j) - target.deBoorPoint(j)).norm(), 1e-12) << j;
     }
-    EXPECT_LT(fit.MaxResidual, 1e-12);
-    EXPECT_LE(fit.RmsResidual, fit.MaxResidual);
+    EXPECT_LT(fit.maxResidual, 1e-12);
+    EXPECT_LE(fit.rmsResidual, fit.maxResidual);
   }
 }
 
@@ -386,16 +386,16 @@ TEST(QuadraticBSpline, FitResidualIsOrthogonalToTheBasis)
     samples.push_back(Point2(std::cos(u), 0.5 * std::sin(2.0 * u) + 0.1 * u));
   }
   const ControlPointFit fit = frame.fitControlPoints(samples, t);
-  ASSERT_TRUE(fit.Status.isOk());
-  EXPECT_GT(fit.MaxResidual, 1e-3); // genuinely approximate
+  ASSERT_TRUE(fit.status.isOk());
+  EXPECT_GT(fit.maxResidual, 1e-3); // genuinely approximate
   std::vector<Point2> normal(frame.deBoorPointCount(), Point2::Zero());
   for (std::size_t k = 0; k < t.size(); ++k)
   {
-    const BSplineBasis b = fit.Spline.basis(t[k]);
-    const Point2 r = fit.Spline.evaluate(t[k]) - samples[k];
+    const BSplineBasis b = fit.spline.basis(t[k]);
+    const Point2 r = fit.spline.evaluate(t[k]) - samples[k];
     for (int j = 0; j < 3; ++j)
     {
-      normal[b.Indices[j]] += b.Weights[j] * r;
+      normal[b.indices[j]] += b.weights[j] * r;
     }
   }
   for (const Point2& g : normal)
@@ -416,8 +416,8 @@ TEST(QuadraticBSpline, FitReportsUndeterminedPointsAndRejectsBadInput)
     samples.push_back(Point2(k, k * k));
   }
   const ControlPointFit fit = frame.fitControlPoints(samples, t);
-  EXPECT_EQ(fit.Status.code(), StatusCode::Degenerate);
-  EXPECT_EQ(fit.Spline.deBoorPoints(), frame.deBoorPoints());
+  EXPECT_EQ(fit.status.code(), StatusCode::Degenerate);
+  EXPECT_EQ(fit.spline.deBoorPoints(), frame.deBoorPoints());
 
   EXPECT_THROW(frame.fitControlPoints(samples, std::vector<double>(7, 0.1)), InputError);
   EXPECT_THROW(frame.fitControlPoints(PointList(3, Point2(0, 0)), { 0.1, 0.2, 0.3 }), InputError);
@@ -507,16 +507,16 @@ TEST(QuadraticBSpline, SlideKnotToFractionAndTowardATarget)
   const Point2 leg = b - a;
   const Point2 normal(-leg.y(), leg.x());
   const KnotSlide slide = s.slideKnotToward(4, a + 0.6 * leg + 0.1 * normal);
-  ASSERT_TRUE(slide.Status.isOk());
-  EXPECT_NEAR(slide.Fraction, 0.6, 1e-15);
-  EXPECT_NEAR(slide.DistanceToLeg, 0.1 * leg.norm(), 1e-14);
+  ASSERT_TRUE(slide.status.isOk());
+  EXPECT_NEAR(slide.fraction, 0.6, 1e-15);
+  EXPECT_NEAR(slide.distanceToLeg, 0.1 * leg.norm(), 1e-14);
   EXPECT_LT((s.knotPoint(4) - (a + 0.6 * leg)).norm(), CurveTolerance);
 
   // Beyond the leg: refused, nothing changes.
   const std::vector<double> knots = s.knots();
   const KnotSlide refused = s.slideKnotToward(4, a + 1.2 * leg);
-  EXPECT_EQ(refused.Status.code(), StatusCode::Degenerate);
-  EXPECT_NEAR(refused.Fraction, 1.2, 1e-14);
+  EXPECT_EQ(refused.status.code(), StatusCode::Degenerate);
+  EXPECT_NEAR(refused.fraction, 1.2, 1e-14);
   EXPECT_EQ(s.knots(), knots);
 }
 
@@ -605,8 +605,8 @@ TEST(SelfIntersection, CircleLikeLoopIsSimple)
   for (int n : { 3, 4, 12, 50 })
   {
     const SelfIntersection s = regularLoop(n, 1.0).findSelfIntersection();
-    ASSERT_TRUE(s.Status.isOk()) << s.Status.message();
-    EXPECT_FALSE(s.Found) << n;
+    ASSERT_TRUE(s.status.isOk()) << s.status.message();
+    EXPECT_FALSE(s.found) << n;
   }
   EXPECT_FALSE(closedSample().isSelfIntersecting());
   EXPECT_FALSE(openSample().isSelfIntersecting());
@@ -621,10 +621,10 @@ TEST(SelfIntersection, FigureEightIsFound)
     d.emplace_back(2.0 * std::cos(a), std::sin(2.0 * a));
   }
   const SelfIntersection s = QuadraticBSpline::uniformClosed(d).findSelfIntersection();
-  ASSERT_TRUE(s.Status.isOk());
-  ASSERT_TRUE(s.Found);
-  EXPECT_NE(s.PieceA, s.PieceB);
-  EXPECT_LT(s.Location.norm(), 0.05); // the crossing is at the origin by symmetry
+  ASSERT_TRUE(s.status.isOk());
+  ASSERT_TRUE(s.found);
+  EXPECT_NE(s.pieceA, s.pieceB);
+  EXPECT_LT(s.location.norm(), 0.05); // the crossing is at the origin by symmetry
 }
 
 TEST(SelfIntersection, NearTouchIsNotAnIntersection)
@@ -633,15 +633,15 @@ TEST(SelfIntersection, NearTouchIsNotAnIntersection)
   // The waist really is 1e-6 wide: piece 2's middle is at x = gap / 2.
   EXPECT_NEAR(near.bezierPiece(2).evaluate(0.5).x(), 0.5e-6, 1e-15);
   const SelfIntersection s = near.findSelfIntersection();
-  ASSERT_TRUE(s.Status.isOk()) << s.Status.message();
-  EXPECT_FALSE(s.Found);
+  ASSERT_TRUE(s.status.isOk()) << s.status.message();
+  EXPECT_FALSE(s.found);
   // Overlapping by the same amount: found, at the waist, between the two waist pieces.
   const SelfIntersection crossing = hourglass(-1e-6).findSelfIntersection();
-  ASSERT_TRUE(crossing.Status.isOk());
-  ASSERT_TRUE(crossing.Found);
-  EXPECT_EQ(std::min(crossing.PieceA, crossing.PieceB), 2);
-  EXPECT_EQ(std::max(crossing.PieceA, crossing.PieceB), 5);
-  EXPECT_LT(crossing.Location.norm(), 1e-3);
+  ASSERT_TRUE(crossing.status.isOk());
+  ASSERT_TRUE(crossing.found);
+  EXPECT_EQ(std::min(crossing.pieceA, crossing.pieceB), 2);
+  EXPECT_EQ(std::max(crossing.pieceA, crossing.pieceB), 5);
+  EXPECT_LT(crossing.location.norm(), 1e-3);
 }
 
 TEST(SelfIntersection, AdjacentPiecesThatCrossAreFound)
@@ -652,25 +652,25 @@ TEST(SelfIntersection, AdjacentPiecesThatCrossAreFound)
   const QuadraticBSpline curl = QuadraticBSpline::uniformOpen(
     { { 1, 1 }, { 0, 0 }, { 4, 0 }, { -3, 1.5 } });
   const SelfIntersection s = curl.findSelfIntersection();
-  ASSERT_TRUE(s.Status.isOk());
-  EXPECT_TRUE(s.Found);
-  EXPECT_EQ(std::min(s.PieceA, s.PieceB), 0);
-  EXPECT_EQ(std::max(s.PieceA, s.PieceB), 1);
-  EXPECT_GT(s.Location.y(), 0.5);
-  EXPECT_LT(s.Location.y(), 1.0);
+  ASSERT_TRUE(s.status.isOk());
+  EXPECT_TRUE(s.found);
+  EXPECT_EQ(std::min(s.pieceA, s.pieceB), 0);
+  EXPECT_EQ(std::max(s.pieceA, s.pieceB), 1);
+  EXPECT_GT(s.location.y(), 0.5);
+  EXPECT_LT(s.location.y(), 1.0);
   // Moving the end to the right removes the crossing; the two pieces only share q_1.
   const QuadraticBSpline hook = QuadraticBSpline::uniformOpen(
     { { 1, 1 }, { 0, 0 }, { 4, 0 }, { 1, 2 } });
   const SelfIntersection h = hook.findSelfIntersection();
-  ASSERT_TRUE(h.Status.isOk());
-  EXPECT_FALSE(h.Found);
+  ASSERT_TRUE(h.status.isOk());
+  EXPECT_FALSE(h.found);
   // A piece whose control points fold back on a line.
   const QuadraticBSpline folded =
     QuadraticBSpline::uniformOpen({ { 0, 0 }, { 2, 0 }, { 1, 0 } });
   const SelfIntersection f = folded.findSelfIntersection();
-  EXPECT_TRUE(f.Found);
-  EXPECT_EQ(f.PieceA, 0);
-  EXPECT_EQ(f.PieceB, 0);
+  EXPECT_TRUE(f.found);
+  EXPECT_EQ(f.pieceA, 0);
+  EXPECT_EQ(f.pieceB, 0);
 }
 
 // Dense polyline check: do non-neighbouring segments cross (strictly)?
@@ -727,11 +727,11 @@ TEST(SelfIntersection, AgreesWithADensePolylineOnRandomLoops)
     }
     const QuadraticBSpline s = QuadraticBSpline::uniformClosed(d);
     const SelfIntersection result = s.findSelfIntersection();
-    ASSERT_TRUE(result.Status.isOk()) << trial << " " << result.Status.message();
+    ASSERT_TRUE(result.status.isOk()) << trial << " " << result.status.message();
     // A polyline crossing is a curve crossing up to the polyline's error (~1e-5 here);
     // random loops are not that close to tangency (the test would flag it).
-    EXPECT_EQ(result.Found, polylineCrosses(s, 200)) << "trial " << trial;
-    (result.Found ? found : simple)++;
+    EXPECT_EQ(result.found, polylineCrosses(s, 200)) << "trial " << trial;
+    (result.found ? found : simple)++;
   }
   std::cout << "random loops: " << found << " self-intersecting, " << simple << " simple\n";
   EXPECT_GT(found, 10);
@@ -788,8 +788,8 @@ double circleAreaError(int n, double radius)
     samples.emplace_back(radius * std::cos(2 * Pi * u / n), radius * std::sin(2 * Pi * u / n));
   }
   const ControlPointFit fit = frame.fitControlPoints(samples, t);
-  EXPECT_TRUE(fit.Status.isOk());
-  return std::abs(fit.Spline.signedArea() - Pi * radius * radius);
+  EXPECT_TRUE(fit.status.isOk());
+  return std::abs(fit.spline.signedArea() - Pi * radius * radius);
 }
 
 TEST(SignedArea, FittedCircleConvergesToPiRSquared)
