@@ -28,6 +28,16 @@ if(BEZMESH_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Tests that open an OpenGL context: Mesa unloads its driver at exit, and the driver's
+# last allocations then show as leaks with no usable stack. Such tests keep every
+# AddressSanitizer and UBSan check but leak detection.
+function(bezmesh_mark_opengl_test name)
+  if(BEZMESH_SANITIZE)
+    set_tests_properties(${name} PROPERTIES
+      ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+  endif()
+endfunction()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(NLopt REQUIRED CONFIG)
 if(TARGET NLopt::nlopt_cxx)

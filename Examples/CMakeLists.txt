@@ -18,4 +18,5 @@ if(BUILD_TESTING)
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:BSplineDisk>
             -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/BSplineDisk-output
             -P ${CMAKE_CURRENT_SOURCE_DIR}/BSplineDisk/CheckBSplineDisk.cmake)
+  bezmesh_mark_opengl_test(Example.BSplineDisk)
 endif()

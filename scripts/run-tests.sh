@@ -28,9 +28,8 @@ built=$(date +%s)
 echo "run-tests: build took $((built - start)) s"
 
 if [ "$sanitize" = ON ]; then
-  # Leaks are checked in our code; Mesa and X libraries keep allocations alive at exit.
-  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:suppressions=$root/scripts/asan.supp"
-  export LSAN_OPTIONS="suppressions=$root/scripts/lsan.supp"
+  # Tests that render switch leak detection off themselves (bezmesh_mark_opengl_test).
+  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 fi
 
