@@ -9,6 +9,13 @@ set(bezmesh_kernel_sources
   Predicates/CurveSide.cxx
   Predicates/PointInCurvedTriangle.cxx
   Predicates/TriangleValidity.cxx
+  Geometry/Shapes.cxx
+  Geometry/BoundaryFile.cxx
+  Mesh/CurvedMesh.cxx
+  Mesh/PointLocation.cxx
+  Operations/Smoothing.cxx
+  Operations/Triangulate.cxx
+  Operations/Refinement.cxx
 )
 
 add_library(bezmesh_kernel STATIC ${bezmesh_kernel_sources})

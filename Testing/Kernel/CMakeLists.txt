@@ -18,6 +18,13 @@ bezmesh_add_kernel_test(TestPointInCurvedTriangle Predicates/TestPointInCurvedTr
 bezmesh_add_kernel_test(TestTriangleValidity Predicates/TestTriangleValidity.cxx)
 bezmesh_add_kernel_test(TestQuadraticBSpline Geometry/TestQuadraticBSpline.cxx)
 bezmesh_add_kernel_test(TestOutlineFit Geometry/TestOutlineFit.cxx)
+bezmesh_add_kernel_test(TestShapes Geometry/TestShapes.cxx)
+bezmesh_add_kernel_test(TestBoundaryFile Geometry/TestBoundaryFile.cxx)
+bezmesh_add_kernel_test(TestCurvedMesh Mesh/TestCurvedMesh.cxx)
+bezmesh_add_kernel_test(TestPointLocation Mesh/TestPointLocation.cxx)
+bezmesh_add_kernel_test(TestSmoothing Operations/TestSmoothing.cxx)
+bezmesh_add_kernel_test(TestTriangulate Operations/TestTriangulate.cxx)
+bezmesh_add_kernel_test(TestRefinement Operations/TestRefinement.cxx)
 
 # The kernel must stay free of VTK: fail if any file under Filters/Kernel includes a vtk header.
 add_test(NAME KernelHasNoVTKHeader

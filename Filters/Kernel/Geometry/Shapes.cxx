@@ -1,0 +1,1 @@
+#include "Geometry/Shapes.h"

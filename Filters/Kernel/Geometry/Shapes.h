@@ -1,0 +1,7 @@
+// Placeholder: being written.
+#ifndef bezmesh_Shapes_h
+#define bezmesh_Shapes_h
+namespace bezmesh
+{
+}
+#endif

@@ -1,0 +1,7 @@
+// Placeholder: being written.
+#ifndef bezmesh_CurvedMesh_h
+#define bezmesh_CurvedMesh_h
+namespace bezmesh
+{
+}
+#endif

@@ -1,0 +1,1 @@
+#include "Operations/Refinement.h"
