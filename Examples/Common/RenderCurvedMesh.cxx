@@ -98,12 +98,10 @@ void curvedEdges(vtkUnstructuredGrid* grid, int samplesPerEdge, vtkPolyData* edg
   edges->SetLines(lines);
 }
 
-bool writeMeshPicture(vtkUnstructuredGrid* grid, const std::vector<Overlay>& overlays,
-  const PictureOptions& options, const std::string& pngPath)
+void addMeshScene(vtkRenderer* renderer, vtkUnstructuredGrid* grid,
+  const std::vector<Overlay>& overlays, const PictureOptions& options)
 {
-  vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1.0, 1.0, 1.0);
-
   // Fill: the surface filter tessellates the quadratic cells, so the fill follows the curves.
   vtkNew<vtkDataSetSurfaceFilter> surface;
   surface->SetInputData(grid);
@@ -161,13 +159,26 @@ bool writeMeshPicture(vtkUnstructuredGrid* grid, const std::vector<Overlay>& ove
     renderer->AddActor2D(title);
   }
 
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetSize(options.width, options.height);
-  window->AddRenderer(renderer);
   renderer->GetActiveCamera()->ParallelProjectionOn();
   renderer->ResetCamera();
   renderer->GetActiveCamera()->Zoom(1.1);
+}
+
+void setUpMeshWindow(vtkRenderWindow* window, vtkUnstructuredGrid* grid,
+  const std::vector<Overlay>& overlays, const PictureOptions& options)
+{
+  vtkNew<vtkRenderer> renderer;
+  window->SetOffScreenRendering(1);
+  window->SetSize(options.width, options.height);
+  window->AddRenderer(renderer);
+  addMeshScene(renderer, grid, overlays, options);
+}
+
+bool writeMeshPicture(vtkUnstructuredGrid* grid, const std::vector<Overlay>& overlays,
+  const PictureOptions& options, const std::string& pngPath)
+{
+  vtkNew<vtkRenderWindow> window;
+  setUpMeshWindow(window, grid, overlays, options);
   window->Render();
 
   vtkNew<vtkWindowToImageFilter> capture;

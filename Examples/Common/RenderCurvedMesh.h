@@ -8,6 +8,8 @@
 #include <vector>
 
 class vtkPolyData;
+class vtkRenderWindow;
+class vtkRenderer;
 class vtkUnstructuredGrid;
 
 namespace bezmesh_examples
@@ -32,6 +34,15 @@ struct PictureOptions
 // Curved edges of a grid of VTK_QUADRATIC_TRIANGLE cells as polylines, each shared edge
 // once, sampled at `samplesPerEdge` + 1 points of its quadratic curve.
 void curvedEdges(vtkUnstructuredGrid* grid, int samplesPerEdge, vtkPolyData* edges);
+
+// Adds the mesh picture's actors to `renderer` and frames the camera on them.
+void addMeshScene(vtkRenderer* renderer, vtkUnstructuredGrid* grid,
+  const std::vector<Overlay>& overlays, const PictureOptions& options);
+
+// An off-screen window of options' size holding one renderer with the mesh picture
+// (needs an X display, e.g. under xvfb-run). Image tests compare it with a baseline.
+void setUpMeshWindow(vtkRenderWindow* window, vtkUnstructuredGrid* grid,
+  const std::vector<Overlay>& overlays, const PictureOptions& options);
 
 // Renders off screen (needs an X display, e.g. under xvfb-run) and writes a PNG.
 // Returns false, with a message on stderr, when the picture could not be written.
