@@ -149,7 +149,8 @@ enum class Refusal
   UndecidedElement, // a triangle to be created could not be certified within the budget
   OnEdge,           // insertInTriangle: the point lies on an edge or vertex of t
   Outside,          // insertInTriangle: the point is not in the curved triangle
-  NotConverged      // insertInTriangle: the inversion B(xi) = p failed
+  NotConverged,     // insertInTriangle: the inversion B(xi) = p failed
+  Degenerate        // splitEdge: the split point or knot coincides with an end after rounding
 };
 const char* refusalName(Refusal refusal);
 
@@ -424,6 +425,10 @@ private:
   void renumberPiecesFrom(EdgeId e);
   FlipResult decideFlip(EdgeId e, FlipPolicy policy, QuadraticTriangle* first,
     QuadraticTriangle* second) const;
+  InsertResult insertAtCoordinatesImpl(
+    TriangleId t, const Barycentric& coords, const Point2* exact);
+  void checkTopology(MeshCheckReport& report) const;
+  void checkBoundary(double tolerance, MeshCheckReport& report) const;
   Refusal certifyAll(const std::vector<QuadraticTriangle>& triangles, std::string& why) const;
   static std::uint64_t edgeKey(VertexId a, VertexId b);
 
