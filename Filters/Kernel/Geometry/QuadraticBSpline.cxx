@@ -226,6 +226,112 @@ struct PiecePair
 constexpr int MaxDepth = 64;
 constexpr long MaxVisits = 4000000;
 
+double segmentDistance(const Point2& a, const Point2& b, const Point2& c, const Point2& d)
+{
+  if (segmentsIntersect(a, b, c, d))
+  {
+    return 0.0;
+  }
+  return std::min({ distanceToSegment(a, c, d), distanceToSegment(b, c, d),
+    distanceToSegment(c, a, b), distanceToSegment(d, a, b) });
+}
+
+// Two leaves (pieces within the resolution of their chords) meet if their chords cross
+// (exact), or, when touchDistance >= 0, if the chords come within touchDistance.
+bool leavesMeet(const Quad& a, const Quad& b, double touchDistance)
+{
+  if (touchDistance < 0.0)
+  {
+    return segmentsIntersect(a[0], a[2], b[0], b[2]);
+  }
+  return segmentDistance(a[0], a[2], b[0], b[2]) <= touchDistance;
+}
+
+// The subdivision search shared by findSelfIntersection and findCurveIntersection (see
+// findSelfIntersection for the method).
+SelfIntersection searchPiecePairs(
+  std::vector<PiecePair> work, double resolution, double touchDistance, const char* where)
+{
+  SelfIntersection result;
+  long visits = 0;
+  while (!work.empty())
+  {
+    if (++visits > MaxVisits)
+    {
+      result.status = Status::error(StatusCode::BudgetExhausted,
+        std::string(where) + ": subdivision budget exhausted; undecided");
+      return result;
+    }
+    const PiecePair pair = work.back();
+    work.pop_back();
+    if (pair.Adjacent)
+    {
+      const Point2& apex = pair.A[2];
+      if (conesMeetOnlyAtApex(apex, raysFrom(apex, pair.A), raysFrom(apex, pair.B)))
+      {
+        continue;
+      }
+      if (pair.Depth >= MaxDepth)
+      {
+        result.status = Status::error(StatusCode::BudgetExhausted,
+          std::string(where) + ": pieces " + std::to_string(pair.pieceA) + " and " +
+            std::to_string(pair.pieceB) + " could not be separated near their shared point");
+        return result;
+      }
+      const auto [a1, a2] = halve(pair.A);
+      const auto [b1, b2] = halve(pair.B);
+      const int d = pair.Depth + 1;
+      work.push_back({ a2, b1, pair.pieceA, pair.pieceB, d, true });
+      work.push_back({ a1, b1, pair.pieceA, pair.pieceB, d, false });
+      work.push_back({ a1, b2, pair.pieceA, pair.pieceB, d, false });
+      work.push_back({ a2, b2, pair.pieceA, pair.pieceB, d, false });
+      continue;
+    }
+    if (controlTrianglesSeparated(pair.A, pair.B))
+    {
+      continue;
+    }
+    const bool aLeaf = chordDeviation(pair.A) <= resolution || pair.Depth >= MaxDepth;
+    const bool bLeaf = chordDeviation(pair.B) <= resolution || pair.Depth >= MaxDepth;
+    if (aLeaf && bLeaf)
+    {
+      if (leavesMeet(pair.A, pair.B, touchDistance))
+      {
+        result.found = true;
+        result.pieceA = pair.pieceA;
+        result.pieceB = pair.pieceB;
+        result.location = 0.25 * (pair.A[0] + pair.A[2] + pair.B[0] + pair.B[2]);
+        return result;
+      }
+      continue;
+    }
+    const int d = pair.Depth + 1;
+    if (aLeaf)
+    {
+      const auto [b1, b2] = halve(pair.B);
+      work.push_back({ pair.A, b1, pair.pieceA, pair.pieceB, d, false });
+      work.push_back({ pair.A, b2, pair.pieceA, pair.pieceB, d, false });
+    }
+    else if (bLeaf)
+    {
+      const auto [a1, a2] = halve(pair.A);
+      work.push_back({ a1, pair.B, pair.pieceA, pair.pieceB, d, false });
+      work.push_back({ a2, pair.B, pair.pieceA, pair.pieceB, d, false });
+    }
+    else
+    {
+      const auto [a1, a2] = halve(pair.A);
+      const auto [b1, b2] = halve(pair.B);
+      work.push_back({ a1, b1, pair.pieceA, pair.pieceB, d, false });
+      work.push_back({ a1, b2, pair.pieceA, pair.pieceB, d, false });
+      work.push_back({ a2, b1, pair.pieceA, pair.pieceB, d, false });
+      work.push_back({ a2, b2, pair.pieceA, pair.pieceB, d, false });
+    }
+  }
+  result.status = Status::ok();
+  return result;
+}
+
 void simplifyChain(const PointList& points, const std::vector<int>& chain, double tolerance,
   std::vector<bool>& keep)
 {
@@ -821,82 +927,79 @@ SelfIntersection QuadraticBSpline::findSelfIntersection(double relativeResolutio
     }
   }
 
-  long visits = 0;
-  while (!work.empty())
+  return searchPiecePairs(std::move(work), resolution, -1.0, where);
+}
+
+// Same search over the piece pairs (one piece of each curve). Chained: a's last piece and
+// b's first piece share their end point when it is bit-identical (and b's last and a's
+// first), and go through the apex test of adjacent pieces.
+CurveIntersection findCurveIntersection(const QuadraticBSpline& a, const QuadraticBSpline& b,
+  bool chained, double relativeResolution)
+{
+  const char* where = "findCurveIntersection";
+  if (!std::isfinite(relativeResolution) || relativeResolution <= 0.0)
   {
-    if (++visits > MaxVisits)
+    throw InputError(std::string(where) + ": relative resolution must be finite and > 0");
+  }
+  CurveIntersection result;
+  Eigen::AlignedBox2d box(a.deBoorPoint(0));
+  for (const QuadraticBSpline* curve : { &a, &b })
+  {
+    for (const Point2& p : curve->deBoorPoints())
     {
-      result.status = Status::error(StatusCode::BudgetExhausted,
-        std::string(where) + ": subdivision budget exhausted; undecided");
-      return result;
-    }
-    const PiecePair pair = work.back();
-    work.pop_back();
-    if (pair.Adjacent)
-    {
-      const Point2& apex = pair.A[2];
-      if (conesMeetOnlyAtApex(apex, raysFrom(apex, pair.A), raysFrom(apex, pair.B)))
-      {
-        continue;
-      }
-      if (pair.Depth >= MaxDepth)
-      {
-        result.status = Status::error(StatusCode::BudgetExhausted,
-          std::string(where) + ": pieces " + std::to_string(pair.pieceA) + " and " +
-            std::to_string(pair.pieceB) + " could not be separated near their shared point");
-        return result;
-      }
-      const auto [a1, a2] = halve(pair.A);
-      const auto [b1, b2] = halve(pair.B);
-      const int d = pair.Depth + 1;
-      work.push_back({ a2, b1, pair.pieceA, pair.pieceB, d, true });
-      work.push_back({ a1, b1, pair.pieceA, pair.pieceB, d, false });
-      work.push_back({ a1, b2, pair.pieceA, pair.pieceB, d, false });
-      work.push_back({ a2, b2, pair.pieceA, pair.pieceB, d, false });
-      continue;
-    }
-    if (controlTrianglesSeparated(pair.A, pair.B))
-    {
-      continue;
-    }
-    const bool aLeaf = chordDeviation(pair.A) <= resolution || pair.Depth >= MaxDepth;
-    const bool bLeaf = chordDeviation(pair.B) <= resolution || pair.Depth >= MaxDepth;
-    if (aLeaf && bLeaf)
-    {
-      if (segmentsIntersect(pair.A[0], pair.A[2], pair.B[0], pair.B[2]))
-      {
-        result.found = true;
-        result.pieceA = pair.pieceA;
-        result.pieceB = pair.pieceB;
-        result.location = 0.25 * (pair.A[0] + pair.A[2] + pair.B[0] + pair.B[2]);
-        return result;
-      }
-      continue;
-    }
-    const int d = pair.Depth + 1;
-    if (aLeaf)
-    {
-      const auto [b1, b2] = halve(pair.B);
-      work.push_back({ pair.A, b1, pair.pieceA, pair.pieceB, d, false });
-      work.push_back({ pair.A, b2, pair.pieceA, pair.pieceB, d, false });
-    }
-    else if (bLeaf)
-    {
-      const auto [a1, a2] = halve(pair.A);
-      work.push_back({ a1, pair.B, pair.pieceA, pair.pieceB, d, false });
-      work.push_back({ a2, pair.B, pair.pieceA, pair.pieceB, d, false });
-    }
-    else
-    {
-      const auto [a1, a2] = halve(pair.A);
-      const auto [b1, b2] = halve(pair.B);
-      work.push_back({ a1, b1, pair.pieceA, pair.pieceB, d, false });
-      work.push_back({ a1, b2, pair.pieceA, pair.pieceB, d, false });
-      work.push_back({ a2, b1, pair.pieceA, pair.pieceB, d, false });
-      work.push_back({ a2, b2, pair.pieceA, pair.pieceB, d, false });
+      box.extend(p);
     }
   }
-  result.status = Status::ok();
+  const double diameter = box.diagonal().norm();
+  if (diameter == 0.0)
+  {
+    result.status = Status::error(StatusCode::Degenerate,
+      std::string(where) + ": all de Boor points coincide");
+    return result;
+  }
+  const double resolution = relativeResolution * diameter;
+  const int countA = a.pieceCount();
+  const int countB = b.pieceCount();
+  const bool chainAB = chained && !a.isClosed() && !b.isClosed() &&
+    a.knotPoint(countA) == b.knotPoint(0);
+  const bool chainBA = chained && !a.isClosed() && !b.isClosed() &&
+    b.knotPoint(countB) == a.knotPoint(0);
+  std::vector<Quad> piecesB;
+  piecesB.reserve(countB);
+  for (int j = 0; j < countB; ++j)
+  {
+    piecesB.push_back(toQuad(b.bezierPiece(j)));
+  }
+  std::vector<PiecePair> work;
+  for (int i = 0; i < countA; ++i)
+  {
+    const Quad pieceA = toQuad(a.bezierPiece(i));
+    for (int j = 0; j < countB; ++j)
+    {
+      if (chainAB && i == countA - 1 && j == 0)
+      {
+        work.push_back({ pieceA, piecesB[j], i, j, 0, true });
+      }
+      else if (chainBA && i == 0 && j == countB - 1)
+      {
+        // The adjacent-pair test wants A to end where B starts: reverse both (exact).
+        const Quad reversedA{ { pieceA[2], pieceA[1], pieceA[0] } };
+        const Quad reversedB{ { piecesB[j][2], piecesB[j][1], piecesB[j][0] } };
+        work.push_back({ reversedA, reversedB, i, j, 0, true });
+      }
+      else
+      {
+        work.push_back({ pieceA, piecesB[j], i, j, 0, false });
+      }
+    }
+  }
+  const SelfIntersection found =
+    searchPiecePairs(std::move(work), resolution, 2.0 * resolution, where);
+  result.found = found.found;
+  result.pieceA = found.pieceA;
+  result.pieceB = found.pieceB;
+  result.location = found.location;
+  result.status = found.status;
   return result;
 }
 

@@ -65,6 +65,17 @@ struct SelfIntersection
   bezmesh::Status status;
 };
 
+// Where two splines meet (findCurveIntersection): pieceA of the first, pieceB of the
+// second. Found is meaningful only when Status is Ok.
+struct CurveIntersection
+{
+  bool found = false;
+  int pieceA = -1;
+  int pieceB = -1;
+  Point2 location = Point2::Zero();
+  bezmesh::Status status;
+};
+
 // Outcome of sliding a knot so that its knot point reaches a target on its de Boor leg.
 struct KnotSlide
 {
@@ -189,6 +200,17 @@ struct ControlPointFit
   double rmsResidual = 0.0;
   bezmesh::Status status;
 };
+
+// Whether two splines meet or touch, by the subdivision search of findSelfIntersection
+// with r = relativeResolution times the diameter of both control polygons: found whenever
+// they share a point (crossing or touching), never when they are farther apart than 4 r
+// (leaves lie within r of their chords, and chords within 2 r count as meeting).
+// Chained: where a ends exactly (bit for bit) where b starts, or b where a starts, that
+// point is a corner of a chain of open splines, not a meeting; the pieces there must meet
+// only at that point. Status BudgetExhausted when undecided (callers treat it as meeting).
+// Throws InputError for a non-finite or non-positive resolution.
+CurveIntersection findCurveIntersection(const QuadraticBSpline& a, const QuadraticBSpline& b,
+  bool chained = false, double relativeResolution = 1e-10);
 
 // Douglas-Peucker: indices of the points to keep so that every dropped point lies within
 // tolerance of the segment joining the kept points around it. Open: both ends are kept.

@@ -1,1 +1,593 @@
 #include "Geometry/Shapes.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <utility>
+
+namespace bezmesh
+{
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+void requireFiniteValue(double value, const char* where, const char* what)
+{
+  if (!std::isfinite(value))
+  {
+    throw InputError(std::string(where) + ": " + what + " is NaN or infinite");
+  }
+}
+
+void requirePlacement(const Placement& placement, const char* where)
+{
+  if (!isFinite(placement.centre) || !std::isfinite(placement.rotation))
+  {
+    throw InputError(std::string(where) + ": placement centre or rotation is NaN or infinite");
+  }
+  if (!std::isfinite(placement.scale) || placement.scale <= 0.0)
+  {
+    throw InputError(std::string(where) + ": placement scale must be finite and > 0");
+  }
+}
+
+bool isIdentity(const Placement& placement)
+{
+  return placement.centre == Point2::Zero() && placement.rotation == 0.0 &&
+    placement.scale == 1.0;
+}
+
+std::string describe(const Point2& p)
+{
+  std::ostringstream out;
+  out.precision(17);
+  out << "(" << p.x() << ", " << p.y() << ")";
+  return out.str();
+}
+
+// Maps every de Boor point of every curve; knots and closedness are kept.
+template <typename Map>
+BoundaryLoop mapLoop(const BoundaryLoop& loop, const Map& map)
+{
+  BoundaryLoop mapped;
+  mapped.curves.reserve(loop.curves.size());
+  for (const QuadraticBSpline& curve : loop.curves)
+  {
+    PointList points;
+    points.reserve(curve.deBoorPoints().size());
+    for (const Point2& p : curve.deBoorPoints())
+    {
+      points.push_back(map(p));
+    }
+    mapped.curves.emplace_back(std::move(points), curve.knots(), curve.isClosed());
+  }
+  return mapped;
+}
+
+Eigen::AlignedBox2d controlBox(const BoundaryLoop& loop)
+{
+  Eigen::AlignedBox2d box;
+  for (const QuadraticBSpline& curve : loop.curves)
+  {
+    for (const Point2& p : curve.deBoorPoints())
+    {
+      box.extend(p);
+    }
+  }
+  return box;
+}
+
+std::vector<std::pair<double, Point2>> outlinePolyline(const EvansFung& shape, int count)
+{
+  std::vector<std::pair<double, Point2>> polyline;
+  polyline.reserve(count);
+  for (int k = 0; k < count; ++k)
+  {
+    const double phi = 2.0 * Pi * k / count;
+    polyline.emplace_back(phi, shape.outlinePoint(phi));
+  }
+  return polyline;
+}
+
+// Distance from p to the true outline: nearest polyline vertex, then golden-section search
+// on phi over the two polyline intervals around it (the squared distance is unimodal there
+// once the polyline is dense).
+double distanceToOutline(const EvansFung& shape,
+  const std::vector<std::pair<double, Point2>>& polyline, const Point2& p)
+{
+  std::size_t nearest = 0;
+  double best = (polyline[0].second - p).squaredNorm();
+  for (std::size_t k = 1; k < polyline.size(); ++k)
+  {
+    const double d = (polyline[k].second - p).squaredNorm();
+    if (d < best)
+    {
+      best = d;
+      nearest = k;
+    }
+  }
+  const double step = 2.0 * Pi / static_cast<double>(polyline.size());
+  double lo = polyline[nearest].first - step;
+  double hi = polyline[nearest].first + step;
+  const double ratio = 0.5 * (std::sqrt(5.0) - 1.0);
+  auto f = [&](double phi) { return (shape.outlinePoint(phi) - p).squaredNorm(); };
+  double x1 = hi - ratio * (hi - lo);
+  double x2 = lo + ratio * (hi - lo);
+  double f1 = f(x1);
+  double f2 = f(x2);
+  for (int iteration = 0; iteration < 60; ++iteration)
+  {
+    if (f1 < f2)
+    {
+      hi = x2;
+      x2 = x1;
+      f2 = f1;
+      x1 = hi - ratio * (hi - lo);
+      f1 = f(x1);
+    }
+    else
+    {
+      lo = x1;
+      x1 = x2;
+      f1 = f2;
+      x2 = lo + ratio * (hi - lo);
+      f2 = f(x2);
+    }
+  }
+  return std::sqrt(std::min({ best, f1, f2 }));
+}
+
+// A chain of one open curve meets itself at its corner; split it at a middle knot into two
+// chained curves so that the chain tests apply (same pieces, same shared points).
+std::vector<QuadraticBSpline> splitAtMiddleKnot(const QuadraticBSpline& curve)
+{
+  const int k = curve.pieceCount() / 2;
+  const PointList& d = curve.deBoorPoints();
+  const Point2 split = curve.knotPoint(k);
+  PointList left(d.begin(), d.begin() + k + 1);
+  left.push_back(split);
+  PointList right{ split };
+  right.insert(right.end(), d.begin() + k + 1, d.end());
+  const std::vector<double>& u = curve.knots();
+  return { QuadraticBSpline(std::move(left), std::vector<double>(u.begin(), u.begin() + k + 1), false),
+    QuadraticBSpline(std::move(right), std::vector<double>(u.begin() + k, u.end()), false) };
+}
+
+Status invalid(const std::string& message)
+{
+  return Status::error(StatusCode::InvalidInput, "checkBoundary: " + message);
+}
+
+std::string loopName(std::size_t l)
+{
+  return "loop " + std::to_string(l);
+}
+
+std::string curveName(std::size_t l, std::size_t c)
+{
+  return "loop " + std::to_string(l) + " curve " + std::to_string(c);
+}
+
+Status checkCurvePoints(const QuadraticBSpline& curve, std::size_t l, std::size_t c)
+{
+  const PointList& d = curve.deBoorPoints();
+  const std::size_t n = d.size();
+  const std::size_t legs = curve.isClosed() ? n : n - 1;
+  for (std::size_t i = 0; i < legs; ++i)
+  {
+    if (d[i] == d[(i + 1) % n])
+    {
+      return invalid(curveName(l, c) + ": de Boor points " + std::to_string(i) + " and " +
+        std::to_string((i + 1) % n) + " coincide at " + describe(d[i]));
+    }
+  }
+  for (int i = 0; i < curve.pieceCount(); ++i)
+  {
+    if (curve.knotPoint(i) == curve.knotPoint(i + 1))
+    {
+      return invalid(curveName(l, c) + ": piece " + std::to_string(i) +
+        " has zero length (its ends coincide at " + describe(curve.knotPoint(i)) + ")");
+    }
+  }
+  return Status::ok();
+}
+
+Status intersectionStatus(const Status& search, const std::string& what)
+{
+  return Status::error(search.code(), "checkBoundary: " + what + ": " + search.message());
+}
+
+Status checkLoop(const BoundaryLoop& loop, std::size_t l, double relativeResolution)
+{
+  const std::size_t m = loop.curves.size();
+  if (m == 0)
+  {
+    return invalid(loopName(l) + " has no curves");
+  }
+  for (std::size_t c = 0; c < m; ++c)
+  {
+    if (loop.curves[c].isClosed() && m > 1)
+    {
+      return invalid(curveName(l, c) + " is closed but not alone in its loop (" +
+        std::to_string(m) + " curves)");
+    }
+    const Status points = checkCurvePoints(loop.curves[c], l, c);
+    if (!points.isOk())
+    {
+      return points;
+    }
+  }
+  if (!loop.curves[0].isClosed())
+  {
+    for (std::size_t c = 0; c < m; ++c)
+    {
+      const QuadraticBSpline& curve = loop.curves[c];
+      const QuadraticBSpline& next = loop.curves[(c + 1) % m];
+      const Point2 end = curve.knotPoint(curve.pieceCount());
+      if (end != next.knotPoint(0))
+      {
+        return invalid(curveName(l, c) + " ends at " + describe(end) + " but curve " +
+          std::to_string((c + 1) % m) + " starts at " + describe(next.knotPoint(0)) +
+          ": the chain is not closed");
+      }
+    }
+  }
+  const double diameter = controlBox(loop).diagonal().norm();
+  const double area = loopSignedArea(loop);
+  if (!(std::abs(area) > 1e-12 * diameter * diameter))
+  {
+    return Status::error(StatusCode::Degenerate,
+      "checkBoundary: " + loopName(l) + " encloses (near) zero area");
+  }
+
+  const std::vector<QuadraticBSpline> chain =
+    (m == 1 && !loop.curves[0].isClosed()) ? splitAtMiddleKnot(loop.curves[0]) : loop.curves;
+  const std::size_t count = chain.size();
+  // Curve indices reported as given (the split halves are both curve 0).
+  auto given = [&](std::size_t c) { return m == 1 ? 0 : c; };
+  for (std::size_t c = 0; c < count; ++c)
+  {
+    const SelfIntersection self = chain[c].findSelfIntersection(relativeResolution);
+    if (!self.status.isOk())
+    {
+      return intersectionStatus(self.status, curveName(l, given(c)));
+    }
+    if (self.found)
+    {
+      return invalid(curveName(l, given(c)) + " intersects itself near " +
+        describe(self.location) + " (pieces " + std::to_string(self.pieceA) + " and " +
+        std::to_string(self.pieceB) + ")");
+    }
+  }
+  for (std::size_t a = 0; a < count; ++a)
+  {
+    for (std::size_t b = a + 1; b < count; ++b)
+    {
+      const bool neighbours = b == a + 1 || (a == 0 && b == count - 1);
+      const CurveIntersection meet =
+        findCurveIntersection(chain[a], chain[b], neighbours, relativeResolution);
+      if (!meet.status.isOk())
+      {
+        return intersectionStatus(meet.status, loopName(l));
+      }
+      if (meet.found)
+      {
+        return invalid(loopName(l) + " intersects itself near " + describe(meet.location) +
+          " (curves " + std::to_string(given(a)) + " and " + std::to_string(given(b)) + ")");
+      }
+    }
+  }
+  return Status::ok();
+}
+} // namespace
+
+// ---------------------------------------------------------------------------------------
+BoundaryLoop placeLoop(const BoundaryLoop& loop, const Placement& placement)
+{
+  requirePlacement(placement, "placeLoop");
+  if (isIdentity(placement))
+  {
+    return loop;
+  }
+  const Eigen::Matrix2d map =
+    placement.scale * Eigen::Rotation2Dd(placement.rotation).toRotationMatrix();
+  return mapLoop(loop, [&](const Point2& p) -> Point2 { return placement.centre + map * p; });
+}
+
+double circleMaxRadialError(double radius, int controlPoints)
+{
+  const double c = std::cos(Pi / controlPoints);
+  const double ratio = (1.0 - c) / (1.0 + c);
+  return radius * ratio * ratio;
+}
+
+QuadraticBSpline circleSpline(const Point2& centre, double radius, int controlPoints)
+{
+  const char* where = "circleSpline";
+  if (!isFinite(centre))
+  {
+    throw InputError(std::string(where) + ": centre is NaN or infinite");
+  }
+  if (!std::isfinite(radius) || radius <= 0.0)
+  {
+    throw InputError(std::string(where) + ": radius must be finite and > 0");
+  }
+  if (controlPoints < 3)
+  {
+    throw InputError(std::string(where) + ": at least 3 control points are needed");
+  }
+  const double c = std::cos(Pi / controlPoints);
+  const double rho = 4.0 * radius / ((1.0 + c) * (1.0 + c));
+  PointList points;
+  points.reserve(controlPoints);
+  for (int i = 0; i < controlPoints; ++i)
+  {
+    const double theta = 2.0 * Pi * i / controlPoints;
+    points.push_back(centre + rho * Point2(std::cos(theta), std::sin(theta)));
+  }
+  return QuadraticBSpline::uniformClosed(std::move(points));
+}
+
+QuadraticBSpline ellipseSpline(
+  const Point2& centre, double semiAxisA, double semiAxisB, double rotation, int controlPoints)
+{
+  const char* where = "ellipseSpline";
+  if (!isFinite(centre) || !std::isfinite(rotation))
+  {
+    throw InputError(std::string(where) + ": centre or rotation is NaN or infinite");
+  }
+  if (!std::isfinite(semiAxisA) || !std::isfinite(semiAxisB) || semiAxisA <= 0.0 ||
+    semiAxisB <= 0.0)
+  {
+    throw InputError(std::string(where) + ": semi-axes must be finite and > 0");
+  }
+  const QuadraticBSpline unit = circleSpline(Point2::Zero(), 1.0, controlPoints);
+  const Eigen::Matrix2d map = Eigen::Rotation2Dd(rotation).toRotationMatrix() *
+    Eigen::Vector2d(semiAxisA, semiAxisB).asDiagonal();
+  PointList points;
+  points.reserve(unit.deBoorPoints().size());
+  for (const Point2& p : unit.deBoorPoints())
+  {
+    points.push_back(centre + map * p);
+  }
+  return QuadraticBSpline(std::move(points), unit.knots(), true);
+}
+
+// ---------------------------------------------------------------------------------------
+double EvansFung::thickness(double r) const
+{
+  const double s = r / this->R0;
+  const double s2 = s * s;
+  if (s2 >= 1.0)
+  {
+    return 0.0;
+  }
+  return std::sqrt(1.0 - s2) * (this->C0 + this->C2 * s2 + this->C4 * s2 * s2);
+}
+
+Point2 EvansFung::outlinePoint(double phi) const
+{
+  const double c = std::cos(phi);
+  const double c2 = c * c;
+  return Point2(
+    this->R0 * c, 0.5 * std::sin(phi) * (this->C0 + this->C2 * c2 + this->C4 * c2 * c2));
+}
+
+RedBloodCellFit redBloodCell(const RedBloodCellOptions& options)
+{
+  const char* where = "redBloodCell";
+  const EvansFung& shape = options.shape;
+  for (double value : { shape.R0, shape.C0, shape.C2, shape.C4 })
+  {
+    requireFiniteValue(value, where, "an Evans-Fung constant");
+  }
+  if (shape.R0 <= 0.0)
+  {
+    throw InputError(std::string(where) + ": R0 must be > 0");
+  }
+  if (options.controlPoints < 3 || options.controlPoints > 100000)
+  {
+    throw InputError(std::string(where) + ": at least 3 control points are needed");
+  }
+  if (options.samplesPerControlPoint < 1 || options.samplesPerControlPoint > 100000)
+  {
+    throw InputError(std::string(where) + ": samples per control point must be in [1, 1e5]");
+  }
+  requirePlacement(options.placement, where);
+
+  const int samples = options.samplesPerControlPoint * options.controlPoints;
+  PointList outline;
+  outline.reserve(samples);
+  for (int k = 0; k < samples; ++k)
+  {
+    outline.push_back(shape.outlinePoint(2.0 * Pi * k / samples));
+  }
+  RedBloodCellFit result;
+  const OutlineFitResult fit = fitClosedOutline(outline, options.controlPoints, options.fit);
+  if (!fit.status.isOk())
+  {
+    result.status = Status::error(fit.status.code(), std::string(where) + ": " +
+      fit.status.message());
+    return result;
+  }
+  const QuadraticBSpline& spline = *fit.spline;
+  const auto polyline = outlinePolyline(shape, std::max(16 * samples, 32768));
+  double curveToOutline = 0.0;
+  for (int i = 0; i < spline.pieceCount(); ++i)
+  {
+    const BezierCurve piece = spline.bezierPiece(i);
+    for (int k = 0; k < 16; ++k)
+    {
+      const Point2 p = piece.evaluate((k + 0.5) / 16.0);
+      curveToOutline = std::max(curveToOutline, distanceToOutline(shape, polyline, p));
+    }
+  }
+  result.maxError = options.placement.scale * std::max(fit.maxError, curveToOutline);
+  result.spline = placeLoop(BoundaryLoop{ { spline } }, options.placement).curves[0];
+  result.status = Status::ok();
+  return result;
+}
+
+// ---------------------------------------------------------------------------------------
+BoundaryLoop rectangleLoop(
+  const Point2& lowerLeft, const Point2& upperRight, int piecesAlongX, int piecesAlongY)
+{
+  const char* where = "rectangleLoop";
+  if (!isFinite(lowerLeft) || !isFinite(upperRight))
+  {
+    throw InputError(std::string(where) + ": a corner is NaN or infinite");
+  }
+  if (!(upperRight.x() > lowerLeft.x()) || !(upperRight.y() > lowerLeft.y()))
+  {
+    throw InputError(std::string(where) + ": the upper-right corner must lie above and to "
+      "the right of the lower-left corner");
+  }
+  if (piecesAlongX < 1 || piecesAlongY < 1)
+  {
+    throw InputError(std::string(where) + ": each side needs at least one piece");
+  }
+  const Point2 corners[4] = { lowerLeft, Point2(upperRight.x(), lowerLeft.y()), upperRight,
+    Point2(lowerLeft.x(), upperRight.y()) };
+  BoundaryLoop loop;
+  for (int side = 0; side < 4; ++side)
+  {
+    const Point2& a = corners[side];
+    const Point2& b = corners[(side + 1) % 4];
+    const int k = side % 2 == 0 ? piecesAlongX : piecesAlongY;
+    PointList points{ a };
+    std::vector<double> knots{ 0.0 };
+    for (int j = 1; j <= k; ++j)
+    {
+      const double f = (j - 0.5) / k;
+      // Along an axis the constant coordinate is copied, so the side is exactly straight.
+      points.emplace_back(a.x() == b.x() ? a.x() : a.x() + f * (b.x() - a.x()),
+        a.y() == b.y() ? a.y() : a.y() + f * (b.y() - a.y()));
+      knots.push_back(j);
+    }
+    points.push_back(b);
+    loop.curves.emplace_back(std::move(points), std::move(knots), false);
+  }
+  return loop;
+}
+
+Boundary copyLoop(const BoundaryLoop& loop, const CopyLayout& layout)
+{
+  const char* where = "copyLoop";
+  if (layout.columns < 1 || layout.rows < 1)
+  {
+    throw InputError(std::string(where) + ": columns and rows must be >= 1");
+  }
+  if (!isFinite(layout.spacing) || !std::isfinite(layout.rotationPerCopy) ||
+    !isFinite(layout.pivot))
+  {
+    throw InputError(std::string(where) + ": spacing, rotation or pivot is NaN or infinite");
+  }
+  Boundary boundary;
+  boundary.reserve(static_cast<std::size_t>(layout.columns) * layout.rows);
+  for (int j = 0; j < layout.rows; ++j)
+  {
+    for (int i = 0; i < layout.columns; ++i)
+    {
+      const int k = j * layout.columns + i;
+      const double angle = k * layout.rotationPerCopy;
+      const Point2 offset(i * layout.spacing.x(), j * layout.spacing.y());
+      if (angle == 0.0 && offset == Point2::Zero())
+      {
+        boundary.push_back(loop);
+        continue;
+      }
+      const Eigen::Matrix2d rotation = Eigen::Rotation2Dd(angle).toRotationMatrix();
+      boundary.push_back(mapLoop(loop, [&](const Point2& p) -> Point2 {
+        return layout.pivot + rotation * (p - layout.pivot) + offset;
+      }));
+    }
+  }
+  return boundary;
+}
+
+// ---------------------------------------------------------------------------------------
+double loopSignedArea(const BoundaryLoop& loop)
+{
+  if (loop.curves.empty())
+  {
+    return 0.0;
+  }
+  // Relative to one point of the loop: the area does not depend on the origin, and small
+  // terms keep the sum accurate far from it.
+  const Point2 origin = loop.curves[0].knotPoint(0);
+  double twiceFan = 0.0;
+  double twiceTriangles = 0.0;
+  for (const QuadraticBSpline& curve : loop.curves)
+  {
+    for (int i = 0; i < curve.pieceCount(); ++i)
+    {
+      const BezierCurve piece = curve.bezierPiece(i);
+      const Point2 a = piece.controlPoint(0) - origin;
+      const Point2 d = piece.controlPoint(1) - origin;
+      const Point2 b = piece.controlPoint(2) - origin;
+      twiceFan += cross(a, b);
+      twiceTriangles += cross(d - a, b - a);
+    }
+  }
+  return 0.5 * twiceFan + twiceTriangles / 3.0;
+}
+
+Status checkBoundary(const Boundary& boundary, double relativeResolution)
+{
+  if (!std::isfinite(relativeResolution) || relativeResolution <= 0.0)
+  {
+    throw InputError("checkBoundary: relative resolution must be finite and > 0");
+  }
+  if (boundary.empty())
+  {
+    return invalid("the boundary has no loops");
+  }
+  std::vector<Eigen::AlignedBox2d> boxes;
+  boxes.reserve(boundary.size());
+  for (std::size_t l = 0; l < boundary.size(); ++l)
+  {
+    const Status loop = checkLoop(boundary[l], l, relativeResolution);
+    if (!loop.isOk())
+    {
+      return loop;
+    }
+    boxes.push_back(controlBox(boundary[l]));
+  }
+  // Each curve lies in the convex hull of its de Boor points, so loops whose control
+  // boxes are disjoint cannot meet; touching boxes are still tested.
+  for (std::size_t l = 0; l < boundary.size(); ++l)
+  {
+    for (std::size_t k = l + 1; k < boundary.size(); ++k)
+    {
+      if (!boxes[l].intersects(boxes[k]))
+      {
+        continue;
+      }
+      for (std::size_t a = 0; a < boundary[l].curves.size(); ++a)
+      {
+        for (std::size_t b = 0; b < boundary[k].curves.size(); ++b)
+        {
+          const CurveIntersection meet = findCurveIntersection(
+            boundary[l].curves[a], boundary[k].curves[b], false, relativeResolution);
+          const std::string pair = loopName(l) + " and " + loopName(k);
+          if (!meet.status.isOk())
+          {
+            return intersectionStatus(meet.status, pair);
+          }
+          if (meet.found)
+          {
+            return invalid(pair + " cross or touch near " + describe(meet.location) +
+              " (" + curveName(l, a) + " piece " + std::to_string(meet.pieceA) + ", " +
+              curveName(k, b) + " piece " + std::to_string(meet.pieceB) + ")");
+          }
+        }
+      }
+    }
+  }
+  return Status::ok();
+}
+
+} // namespace bezmesh
