@@ -1,1 +1,550 @@
 #include "Operations/Triangulate.h"
+
+#include "Geometry/Shapes.h"
+#include "Predicates/ExactPredicates.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace bezmesh
+{
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+struct PieceBox
+{
+  std::array<Point2, 3> points;
+  Point2 low;
+  Point2 high;
+  int loop;
+  int curve;
+  int piece;
+};
+
+void setBox(PieceBox& box)
+{
+  box.low = box.points[0].cwiseMin(box.points[1]).cwiseMin(box.points[2]);
+  box.high = box.points[0].cwiseMax(box.points[1]).cwiseMax(box.points[2]);
+}
+
+bool boxesMeet(const PieceBox& a, const PieceBox& b)
+{
+  return a.low.x() <= b.high.x() && b.low.x() <= a.high.x() && a.low.y() <= b.high.y() &&
+    b.low.y() <= a.high.y();
+}
+
+std::array<PieceBox, 2> halves(const PieceBox& box)
+{
+  const Point2 m01 = 0.5 * (box.points[0] + box.points[1]);
+  const Point2 m12 = 0.5 * (box.points[1] + box.points[2]);
+  const Point2 m = 0.5 * (m01 + m12);
+  PieceBox first = box;
+  first.points = { { box.points[0], m01, m } };
+  PieceBox second = box;
+  second.points = { { m, m12, box.points[2] } };
+  setBox(first);
+  setBox(second);
+  return { { first, second } };
+}
+
+// Do two quadratic pieces come closer than resolution? Bounding boxes of de Casteljau halves
+// (each piece lies in its control points' box), the larger piece split first.
+bool piecesMeet(const PieceBox& a, const PieceBox& b, double resolution, int& budget)
+{
+  if (!boxesMeet(a, b))
+  {
+    return false;
+  }
+  if (--budget < 0)
+  {
+    return true; // undecided counts as meeting: the caller refuses the input
+  }
+  const double sa = (a.high - a.low).maxCoeff();
+  const double sb = (b.high - b.low).maxCoeff();
+  if (std::max(sa, sb) < resolution)
+  {
+    return true;
+  }
+  if (sa >= sb)
+  {
+    for (const PieceBox& h : halves(a))
+    {
+      if (piecesMeet(h, b, resolution, budget))
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+  for (const PieceBox& h : halves(b))
+  {
+    if (piecesMeet(a, h, resolution, budget))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+std::string where(std::size_t loop, std::size_t curve)
+{
+  return "loop " + std::to_string(loop) + " curve " + std::to_string(curve);
+}
+
+double loopArea(const BoundaryLoop& loop)
+{
+  double area = 0.0;
+  for (const QuadraticBSpline& s : loop.curves)
+  {
+    for (int i = 0; i < s.pieceCount(); ++i)
+    {
+      const BezierCurve piece = s.bezierPiece(i);
+      const Point2 p0 = s.knotPoint(i);
+      const Point2 p2 = s.knotPoint(i + 1);
+      const Point2 p1 = s.deBoorPoint(s.middlePointIndex(i));
+      area += 0.5 * cross(p0, p2) + (2.0 / 3.0) * 0.5 * cross(p1 - p0, p2 - p0);
+      (void)piece;
+    }
+  }
+  return area;
+}
+
+Status checkSettings(const TriangulationSettings& settings)
+{
+  const RefinementSettings& r = settings.refinement;
+  auto bad = [](const std::string& message)
+  { return Status::error(StatusCode::InvalidInput, "triangulate: " + message); };
+  if (!(r.minAngle > 0.0 && r.minAngle <= maxTerminatingMinAngle))
+  {
+    return bad("minAngle " + std::to_string(r.minAngle) +
+      " rad is outside (0, 0.6]: Delaunay refinement does not terminate above about 34 degrees");
+  }
+  if (!(std::isfinite(r.maxSize) && r.maxSize >= 0.0))
+  {
+    return bad("maxSize must be finite and >= 0");
+  }
+  if (!(r.maxBoundaryTurn > 0.0 && r.maxBoundaryTurn <= 0.25 * Pi + 1e-12))
+  {
+    return bad("maxBoundaryTurn must lie in (0, pi/4]");
+  }
+  if (r.maxInsertions < 1 || r.maxIterations < 1 || settings.maxValidityRounds < 0)
+  {
+    return bad("budgets must be positive");
+  }
+  if (settings.certification.maxSubTriangles < 1)
+  {
+    return bad("certification.maxSubTriangles must be >= 1");
+  }
+  return Status::ok();
+}
+} // namespace
+
+Status checkTriangulationInput(const Boundary& boundary, const TriangulationSettings& settings)
+{
+  const Status settingsStatus = checkSettings(settings);
+  if (!settingsStatus.isOk())
+  {
+    return settingsStatus;
+  }
+  auto bad = [](const std::string& message)
+  { return Status::error(StatusCode::InvalidInput, "triangulate: " + message); };
+  if (boundary.empty())
+  {
+    return bad("the boundary has no loop");
+  }
+  const Status shapes = checkBoundary(boundary);
+  if (!shapes.isOk())
+  {
+    return Status::error(StatusCode::InvalidInput, "triangulate: " + shapes.message());
+  }
+  Point2 low(std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
+  Point2 high = -low;
+  for (std::size_t l = 0; l < boundary.size(); ++l)
+  {
+    const BoundaryLoop& loop = boundary[l];
+    if (loop.curves.empty())
+    {
+      return bad("loop " + std::to_string(l) + " has no curve");
+    }
+    const bool closed = loop.curves.front().isClosed();
+    if (closed && loop.curves.size() != 1)
+    {
+      return bad("loop " + std::to_string(l) +
+        " mixes a closed curve with others (a loop is one closed curve or a chain of open ones)");
+    }
+    for (std::size_t c = 0; c < loop.curves.size(); ++c)
+    {
+      const QuadraticBSpline& s = loop.curves[c];
+      if (s.isClosed() != closed)
+      {
+        return bad(where(l, c) + " is closed inside a chain of open curves");
+      }
+      if (!closed)
+      {
+        const QuadraticBSpline& next = loop.curves[(c + 1) % loop.curves.size()];
+        if (s.knotPoint(s.pieceCount()) != next.knotPoint(0))
+        {
+          return bad(where(l, c) + " does not end exactly where the next curve of the loop starts");
+        }
+      }
+      for (const Point2& p : s.deBoorPoints())
+      {
+        low = low.cwiseMin(p);
+        high = high.cwiseMax(p);
+      }
+    }
+  }
+  const double extent = (high - low).maxCoeff();
+  if (!(extent > 0.0))
+  {
+    return bad("the boundary has zero extent");
+  }
+  // Knot points: distinct (to 1e-12 of the extent), corners shared only along a chain.
+  struct Knot
+  {
+    Point2 p;
+    std::size_t loop;
+    std::size_t curve;
+  };
+  std::vector<Knot> knots;
+  for (std::size_t l = 0; l < boundary.size(); ++l)
+  {
+    for (std::size_t c = 0; c < boundary[l].curves.size(); ++c)
+    {
+      const QuadraticBSpline& s = boundary[l].curves[c];
+      const PointList points = s.knotPoints();
+      // Open curves: leave out the end point, the next curve's start.
+      const std::size_t count = s.isClosed() ? points.size() : points.size() - 1;
+      for (std::size_t k = 0; k < count; ++k)
+      {
+        knots.push_back({ points[k], l, c });
+      }
+    }
+  }
+  std::sort(knots.begin(), knots.end(),
+    [](const Knot& a, const Knot& b) { return a.p.x() < b.p.x(); });
+  const double duplicateDistance = 1e-12 * extent;
+  for (std::size_t i = 0; i < knots.size(); ++i)
+  {
+    for (std::size_t j = i + 1; j < knots.size() && knots[j].p.x() - knots[i].p.x() <= duplicateDistance; ++j)
+    {
+      if ((knots[j].p - knots[i].p).norm() <= duplicateDistance)
+      {
+        return bad("duplicate points: " + where(knots[i].loop, knots[i].curve) + " and " +
+          where(knots[j].loop, knots[j].curve) + " have knot points closer than 1e-12 of the extent");
+      }
+    }
+  }
+  for (std::size_t l = 0; l < boundary.size(); ++l)
+  {
+    const double area = loopArea(boundary[l]);
+    if (!(std::abs(area) > 1e-12 * extent * extent))
+    {
+      return bad("loop " + std::to_string(l) + " is degenerate (zero area)");
+    }
+    for (std::size_t c = 0; c < boundary[l].curves.size(); ++c)
+    {
+      const SelfIntersection self = boundary[l].curves[c].findSelfIntersection();
+      if (!self.status.isOk() || self.found)
+      {
+        return bad(where(l, c) + " intersects itself (pieces " + std::to_string(self.pieceA) +
+          " and " + std::to_string(self.pieceB) + ")");
+      }
+    }
+  }
+  // Pieces of different curves: none may meet, except consecutive curves of a chain at
+  // their shared corner (such pairs are skipped).
+  std::vector<PieceBox> pieces;
+  for (std::size_t l = 0; l < boundary.size(); ++l)
+  {
+    for (std::size_t c = 0; c < boundary[l].curves.size(); ++c)
+    {
+      const QuadraticBSpline& s = boundary[l].curves[c];
+      for (int i = 0; i < s.pieceCount(); ++i)
+      {
+        PieceBox box;
+        box.points = { { s.knotPoint(i), s.deBoorPoint(s.middlePointIndex(i)), s.knotPoint(i + 1) } };
+        box.loop = static_cast<int>(l);
+        box.curve = static_cast<int>(c);
+        box.piece = i;
+        setBox(box);
+        pieces.push_back(box);
+      }
+    }
+  }
+  std::sort(pieces.begin(), pieces.end(),
+    [](const PieceBox& a, const PieceBox& b) { return a.low.x() < b.low.x(); });
+  const double resolution = 1e-10 * extent;
+  for (std::size_t i = 0; i < pieces.size(); ++i)
+  {
+    for (std::size_t j = i + 1; j < pieces.size() && pieces[j].low.x() <= pieces[i].high.x(); ++j)
+    {
+      const PieceBox& a = pieces[i];
+      const PieceBox& b = pieces[j];
+      if (a.loop == b.loop && a.curve == b.curve)
+      {
+        continue; // findSelfIntersection covered it
+      }
+      const bool shareEnd = a.points[0] == b.points[0] || a.points[0] == b.points[2] ||
+        a.points[2] == b.points[0] || a.points[2] == b.points[2];
+      if (shareEnd && a.loop == b.loop)
+      {
+        continue;
+      }
+      int budget = 20000;
+      if (piecesMeet(a, b, resolution, budget))
+      {
+        return bad(where(a.loop, a.curve) + " meets " + where(b.loop, b.curve) +
+          (a.loop == b.loop ? "" : ": loops overlap or touch"));
+      }
+    }
+  }
+  return Status::ok();
+}
+
+namespace
+{
+QuadraticTriangle controlTriangle(const LogicalTriangulation& lt, int t)
+{
+  const LogicalTriangulation::Triangle& tri = lt.triangles()[t];
+  QuadraticTriangle q;
+  for (int i = 0; i < 3; ++i)
+  {
+    q[i] = lt.vertices()[tri.v[i]].position;
+  }
+  // VTK edge k joins corners k and k+1: it is opposite corner k+2, slot (k + 2) % 3.
+  for (int k = 0; k < 3; ++k)
+  {
+    const int slot = (k + 2) % 3;
+    const int s = tri.segment[slot];
+    q[3 + k] = s >= 0 ? lt.segmentControlPoint(s) : 0.5 * (q[k] + q[(k + 1) % 3]);
+  }
+  return q;
+}
+
+TriangulationResult failure(Status status)
+{
+  TriangulationResult result;
+  result.status = std::move(status);
+  return result;
+}
+
+CurvedMesh buildMesh(const LogicalTriangulation& lt)
+{
+  const auto& vertices = lt.vertices();
+  const auto& triangles = lt.triangles();
+  const auto& segments = lt.segments();
+  std::vector<VertexId> newId(vertices.size(), NoId);
+  MeshInput input;
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+  {
+    if (!triangles[t].alive)
+    {
+      continue;
+    }
+    std::array<VertexId, 3> ids{};
+    for (int i = 0; i < 3; ++i)
+    {
+      const int v = triangles[t].v[i];
+      if (newId[v] == NoId)
+      {
+        newId[v] = static_cast<VertexId>(input.vertices.size());
+        input.vertices.push_back(vertices[v].position);
+        input.corners.push_back(vertices[v].corner ? 1 : 0);
+      }
+      ids[i] = newId[v];
+    }
+    input.triangles.push_back(ids);
+    const QuadraticTriangle q = controlTriangle(lt, static_cast<int>(t));
+    input.edgeControlPoints.push_back({ { q[3], q[4], q[5] } });
+    input.objectIds.push_back(triangles[t].objectId);
+  }
+  input.vertexBoundary.resize(input.vertices.size());
+  for (const LogicalTriangulation::Segment& seg : segments)
+  {
+    if (!seg.alive || newId[seg.a] == NoId || newId[seg.b] == NoId)
+    {
+      continue;
+    }
+    const QuadraticBSpline& spline = lt.boundary()[seg.loop].curves[seg.curve];
+    VertexBoundaryTag& start = input.vertexBoundary[newId[seg.a]];
+    start.loop = seg.loop;
+    start.curve = seg.curve;
+    start.parameter = seg.t0;
+    if (seg.t1 == spline.lastParameter())
+    {
+      VertexBoundaryTag& end = input.vertexBoundary[newId[seg.b]];
+      end.loop = seg.loop;
+      end.endingCurve = seg.curve;
+      end.endingParameter = seg.t1;
+    }
+  }
+  CurvedMesh mesh = CurvedMesh::fromTriangles(input);
+  // Tag every piece explicitly (fromTriangles derives tags for edges with one triangle only;
+  // under AllEnclosed a loop between two meshed regions has triangles on both sides).
+  for (const LogicalTriangulation::Segment& seg : segments)
+  {
+    if (!seg.alive || newId[seg.a] == NoId || newId[seg.b] == NoId)
+    {
+      continue;
+    }
+    const QuadraticBSpline& spline = lt.boundary()[seg.loop].curves[seg.curve];
+    EdgeBoundaryTag tag;
+    tag.loop = seg.loop;
+    tag.curve = seg.curve;
+    tag.piece = spline.pieceAt(0.5 * (seg.t0 + seg.t1));
+    tag.startParameter = seg.t0;
+    tag.endParameter = seg.t1;
+    const EdgeId e = mesh.edgeBetween(newId[seg.a], newId[seg.b]);
+    mesh.setEdgeBoundary(e, tag, newId[seg.a]);
+  }
+  return mesh;
+}
+} // namespace
+
+TriangulationResult triangulate(const Boundary& boundary, const TriangulationSettings& settings)
+{
+  const Status input = checkTriangulationInput(boundary, settings);
+  if (!input.isOk())
+  {
+    return failure(input);
+  }
+  TriangulationReport report;
+  LogicalTriangulation lt(boundary);
+  long insertions = 0;
+  long splits = 0;
+  const Status recovered = lt.recoverBoundary(settings.refinement, insertions, splits);
+  if (!recovered.isOk())
+  {
+    return failure(recovered);
+  }
+  report.boundarySplits += splits;
+  lt.classifyRegions(settings.regionRule == RegionRule::AllEnclosed);
+  if (lt.aliveTriangleCount() == 0)
+  {
+    return failure(Status::error(StatusCode::Degenerate,
+      "triangulate: no region is meshed under the region rule"));
+  }
+  RefinementSettings refinement = settings.refinement;
+  refinement.maxInsertions = std::max(1L, refinement.maxInsertions - insertions);
+  Status status;
+  for (int round = 0;; ++round)
+  {
+    // Once a budget is hit, later rounds only split the pieces next to uncertified
+    // triangles, without refining again.
+    const RefinementReport refined = report.budgetHit ? RefinementReport() : lt.refine(refinement);
+    report.circumcentres += refined.circumcentres;
+    report.boundarySplits += refined.boundarySplits;
+    report.skippedInputAngle += refined.skippedInputAngle;
+    refinement.maxInsertions =
+      std::max(1L, refinement.maxInsertions - refined.circumcentres - refined.boundarySplits);
+    if (refined.budgetHit)
+    {
+      report.budgetHit = true;
+      status = refined.status;
+    }
+    if (refined.budgetHit && round == 0)
+    {
+      // The size or quality loop ended early; elements next to curved pieces may be left
+      // too thin to be valid. A repair pass with the quality bound only (no size bound,
+      // which is what drives the refinement far), on the default budgets (quality refinement
+      // alone terminates: Ruppert), makes them valid.
+      RefinementSettings repair = settings.refinement;
+      repair.maxSize = 0.0;
+      repair.sizing = nullptr;
+      repair.maxInsertions = RefinementSettings().maxInsertions;
+      repair.maxIterations = RefinementSettings().maxIterations;
+      const RefinementReport repaired = lt.refine(repair);
+      report.circumcentres += repaired.circumcentres;
+      report.boundarySplits += repaired.boundarySplits;
+      if (repaired.budgetHit)
+      {
+        return failure(Status::error(StatusCode::BudgetExhausted,
+          "triangulate: the budget ran out twice (refinement, then the validity repair); "
+          "no valid mesh"));
+      }
+    }
+    // Certify; split the curved pieces of every triangle that is not certified valid.
+    std::vector<int> toSplit;
+    double minLower = std::numeric_limits<double>::infinity();
+    for (std::size_t t = 0; t < lt.triangles().size(); ++t)
+    {
+      if (!lt.triangles()[t].alive)
+      {
+        continue;
+      }
+      const ValidityCertificate c =
+        certifyValidity(controlTriangle(lt, static_cast<int>(t)), settings.certification);
+      if (c.validity != Validity::Valid)
+      {
+        for (int s : lt.triangles()[t].segment)
+        {
+          if (s >= 0)
+          {
+            toSplit.push_back(s);
+          }
+        }
+        if (std::none_of(lt.triangles()[t].segment.begin(), lt.triangles()[t].segment.end(),
+              [](int s) { return s >= 0; }))
+        {
+          return failure(Status::error(StatusCode::Degenerate,
+            "triangulate: a straight triangle is not valid (flat logical triangle)"));
+        }
+      }
+      else
+      {
+        minLower = std::min(minLower, c.lowerBound);
+      }
+    }
+    report.validityRounds = round;
+    if (toSplit.empty())
+    {
+      report.minJacobianLower = minLower;
+      break;
+    }
+    if (round >= settings.maxValidityRounds)
+    {
+      return failure(Status::error(StatusCode::Degenerate,
+        "triangulate: " + std::to_string(toSplit.size()) +
+          " boundary pieces still border triangles not certified valid after " +
+          std::to_string(round) + " rounds of splitting"));
+    }
+    std::sort(toSplit.begin(), toSplit.end());
+    toSplit.erase(std::unique(toSplit.begin(), toSplit.end()), toSplit.end());
+    for (int s : toSplit)
+    {
+      if (lt.segments()[s].alive && lt.splitSegment(s) >= 0)
+      {
+        ++report.boundarySplits;
+      }
+    }
+  }
+
+  TriangulationResult result;
+  result.mesh = buildMesh(lt);
+  result.mesh.setValidityOptions(settings.certification);
+  result.status = status;
+  report.triangles = result.mesh.triangleCount();
+  report.vertices = result.mesh.vertexCount();
+  report.minAngle = std::numeric_limits<double>::infinity();
+  for (TriangleId t : result.mesh.triangleIds())
+  {
+    report.minAngle = std::min(report.minAngle, logicalMinAngle(result.mesh.bezierTriangle(t)));
+  }
+  for (const LogicalTriangulation::Segment& seg : lt.segments())
+  {
+    if (seg.alive)
+    {
+      ++report.boundaryPieces;
+      report.maxBoundaryChord = std::max(report.maxBoundaryChord,
+        (lt.vertices()[seg.b].position - lt.vertices()[seg.a].position).norm());
+    }
+  }
+  result.report = report;
+  return result;
+}
+
+} // namespace bezmesh
