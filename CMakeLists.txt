@@ -56,6 +56,7 @@ if(BUILD_TESTING)
   find_library(bezmesh_gmp_library gmp REQUIRED)
   set(bezmesh_gmp_libraries ${bezmesh_gmpxx_library} ${bezmesh_gmp_library})
   add_subdirectory(Testing/Kernel)
+  add_subdirectory(Testing/Fuzz)
 endif()
 
 if(BEZMESH_WITH_VTK)

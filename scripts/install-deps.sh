@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   cmake g++ make
+  clang libclang-rt-14-dev
   paraview-dev python3-paraview
   openmpi-bin libopenmpi-dev
   libeigen3-dev libnlopt-cxx-dev
