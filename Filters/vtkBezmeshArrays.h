@@ -13,12 +13,24 @@
 
 namespace vtkBezmeshArrays
 {
-// Cell data, vtkIdTypeArray: the object (closed boundary loop's interior) a cell belongs to.
+// Cell data, vtkIntArray: the object (region inside a boundary loop) a cell belongs to.
 constexpr const char* ObjectId = "ObjectId";
-// Point data, vtkIdTypeArray: boundary loop of a point on a boundary, -1 for interior points.
+// Point data, vtkIntArray: boundary loop of a point on a boundary, -1 for other points.
 constexpr const char* BoundaryLoopId = "BoundaryLoopId";
-// Point data, vtkUnsignedCharArray: 1 for a corner of an input boundary (a small angle kept).
+// Point data, vtkUnsignedCharArray: 1 where two open curves of a boundary loop meet.
 constexpr const char* CornerFlag = "CornerFlag";
+// Point data, vtkIntArray with 2 components, on boundary points: the curve of the loop
+// that contains or starts at the point, and the curve that ends there (-1 unless the
+// point is a corner or the seam of a closed curve). -1 for other points.
+constexpr const char* BoundaryCurveId = "BoundaryCurveId";
+// Point data, vtkDoubleArray with 2 components, on boundary points: the point's knot in
+// those two curves (NaN where there is none). With these the boundary B-splines are
+// rebuilt exactly: de Boor points are the boundary edges' control points.
+constexpr const char* BoundaryKnot = "BoundaryKnot";
+// Point data, vtkDoubleArray with 3 components: the Bezier control point of a mid-edge
+// node's edge (for corner points, the point itself). It makes grid -> mesh -> grid exact;
+// without it the control points are recomputed from the nodes, P1 = 2 M - (P0 + P2) / 2.
+constexpr const char* BezierControlPoint = "BezierControlPoint";
 // Field data, vtkDoubleArray with one tuple: simulation time.
 constexpr const char* Time = "Time";
 // Field data, vtkIdTypeArray with one tuple: simulation step.

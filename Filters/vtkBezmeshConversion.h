@@ -11,10 +11,12 @@
 #define vtkBezmeshConversion_h
 
 #include "Geometry/BezierTriangle.h"
+#include "Mesh/CurvedMesh.h"
 
 #include "vtkSmartPointer.h"
 #include "vtkType.h"
 
+#include <string>
 #include <vector>
 
 class vtkUnstructuredGrid;
@@ -36,6 +38,24 @@ public:
    */
   static vtkSmartPointer<vtkUnstructuredGrid> GridFromTriangles(
     const std::vector<bezmesh::QuadraticTriangle>& controlPoints);
+
+  /**
+   * The mesh as a grid: one point per vertex, then one mid-edge node per edge; one
+   * VTK_QUADRATIC_TRIANGLE per triangle, in triangle id order, with the arrays of
+   * vtkBezmeshArrays.h (ObjectId; BoundaryLoopId, CornerFlag, BoundaryCurveId,
+   * BoundaryKnot, BezierControlPoint).
+   */
+  static vtkSmartPointer<vtkUnstructuredGrid> GridFromMesh(const bezmesh::CurvedMesh& mesh);
+
+  /**
+   * The grid as a mesh. Every cell must be a VTK_QUADRATIC_TRIANGLE, counter-clockwise,
+   * with neighbours sharing their edges' nodes. Control points come from the
+   * BezierControlPoint array when present (exact), else from the nodes. Boundary tags come
+   * from BoundaryLoopId, BoundaryCurveId, BoundaryKnot and CornerFlag when present. Returns
+   * false with a message in `error` (and leaves `mesh` alone) when the grid is not a
+   * Bezmesh mesh.
+   */
+  static bool MeshFromGrid(vtkUnstructuredGrid* grid, bezmesh::CurvedMesh& mesh, std::string& error);
 };
 
 #endif
