@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace bezmesh
 {
@@ -763,6 +764,11 @@ int LogicalTriangulation::insertIntoEdge(int t, int slot, const Point2& p, Touch
 
 int LogicalTriangulation::splitSegment(int s)
 {
+  if (s < 0 || s >= static_cast<int>(this->Segments.size()) || !this->Segments[s].alive)
+  {
+    throw InputError("LogicalTriangulation::splitSegment: segment " + std::to_string(s) +
+      " does not exist or was split already");
+  }
   const Segment seg = this->Segments[s];
   const double t = this->splitParameter(seg);
   // Knot insertion on a copy, committed only once the point is in the mesh.
@@ -771,38 +777,30 @@ int LogicalTriangulation::splitSegment(int s)
   const Point2 m = spline.knotPoint(knot);
   const std::array<int, 2> edge = this->findEdge(seg.a, seg.b);
   this->unmarkSegment(s);
+  // Inside the mesh: plain Delaunay insertion (the chord is no constraint any more). Beyond
+  // the domain's outer edge (a piece bulging outwards, nothing meshed there): split the
+  // chord's edge, m as the apex of the triangles on either side of it, if they stay
+  // counter-clockwise.
   int v = -1;
-  if (edge[0] >= 0)
+  const int start = edge[0] >= 0 ? edge[0] : this->VertexTriangle[seg.a];
+  const Located where = this->locate(m, start);
+  if (where.where == Location::InTriangle ||
+    (where.where == Location::OnEdge && this->Triangles[where.triangle].segment[where.slot] < 0))
   {
-    // The knot point is near the chord (it lies in the empty lens): split the chord's edge
-    // when the triangles around it stay counter-clockwise with m as their apex.
+    v = this->insertPoint(m, where.triangle, nullptr);
+  }
+  else if (where.where == Location::Outside && edge[0] >= 0 &&
+    this->Triangles[edge[0]].n[edge[1]] < 0)
+  {
     const Triangle& T = this->Triangles[edge[0]];
     const int slot = edge[1];
     const Point2& c = this->Vertices[T.v[slot]].position;
     const Point2& a = this->Vertices[T.v[(slot + 1) % 3]].position;
     const Point2& b = this->Vertices[T.v[(slot + 2) % 3]].position;
-    bool fits = orient2d(b, c, m) == Sign::Positive && orient2d(c, a, m) == Sign::Positive;
-    const int u = T.n[slot];
-    if (fits && u >= 0)
-    {
-      const Triangle& U = this->Triangles[u];
-      int j = 0;
-      while (U.n[j] != edge[0])
-      {
-        ++j;
-      }
-      const Point2& d = this->Vertices[U.v[j]].position;
-      fits = orient2d(a, d, m) == Sign::Positive && orient2d(d, b, m) == Sign::Positive;
-    }
-    if (fits)
+    if (orient2d(b, c, m) == Sign::Positive && orient2d(c, a, m) == Sign::Positive)
     {
       v = this->insertIntoEdge(edge[0], slot, m, nullptr);
     }
-  }
-  if (v < 0)
-  {
-    const int start = edge[0] >= 0 ? edge[0] : this->VertexTriangle[seg.a];
-    v = this->insertPoint(m, start, nullptr);
   }
   if (v < 0)
   {
