@@ -1342,11 +1342,63 @@ InsertResult CurvedMesh::insertAtCoordinatesImpl(
 
 SplitEdgeResult CurvedMesh::splitEdge(EdgeId e, double s)
 {
-  const MeshEdge record = this->edge(e);
+  this->edge(e);
   if (!(s > 0.0 && s < 1.0))
   {
     throw InputError("CurvedMesh::splitEdge: s must lie in (0, 1)");
   }
+  return this->splitEdgeImpl(e, s, nullptr);
+}
+
+SplitEdgeResult CurvedMesh::splitEdgeAtPoint(EdgeId e, const Point2& p)
+{
+  const MeshEdge& record = this->edge(e);
+  if (!isFinite(p))
+  {
+    throw InputError("CurvedMesh::splitEdgeAtPoint: NaN or infinite point");
+  }
+  const Point2& a = this->Vertices[record.vertices[0]].position;
+  const Point2& b = this->Vertices[record.vertices[1]].position;
+  const BezierCurve curve = this->edgeCurve(e);
+  // Nearest point: Newton on f(s) = (C(s) - p) . C'(s), from the chord's projection.
+  double s = (p - a).dot(b - a) / (b - a).squaredNorm();
+  const bool straight = isStraight(a, record.controlPoint, b);
+  if (!straight)
+  {
+    for (int iteration = 0; iteration < 30; ++iteration)
+    {
+      const Point2 d = curve.evaluate(s) - p;
+      const Point2 d1 = curve.derivativeAt(s);
+      const Point2 d2 = 2.0 * (a - 2.0 * record.controlPoint + b);
+      const double f = d.dot(d1);
+      const double df = d1.squaredNorm() + d.dot(d2);
+      if (!(df > 0.0))
+      {
+        break;
+      }
+      const double step = f / df;
+      s = std::min(1.0, std::max(0.0, s - step));
+      if (std::abs(step) < 1e-15)
+      {
+        break;
+      }
+    }
+  }
+  if (!(s > 0.0 && s < 1.0))
+  {
+    SplitEdgeResult result;
+    result.refusal = Refusal::Degenerate;
+    result.status = refusedStatus(result.refusal,
+      "CurvedMesh::splitEdgeAtPoint: the nearest point of the edge is one of its ends");
+    return result;
+  }
+  const bool onChord = straight && orient2d(a, b, p) == Sign::Zero;
+  return this->splitEdgeImpl(e, s, onChord ? &p : nullptr);
+}
+
+SplitEdgeResult CurvedMesh::splitEdgeImpl(EdgeId e, double s, const Point2* exact)
+{
+  const MeshEdge record = this->Edges[e];
   SplitEdgeResult result;
   auto refuse = [&result](Refusal refusal, const std::string& why)
   {
@@ -1359,7 +1411,7 @@ SplitEdgeResult CurvedMesh::splitEdge(EdgeId e, double s)
   const Point2& pa = this->Vertices[a].position;
   const Point2& pb = this->Vertices[b].position;
   const auto halves = this->edgeCurve(e).split(s);
-  const Point2 m = halves.first.endPoint();
+  const Point2 m = exact ? *exact : halves.first.endPoint();
   Point2 toA = halves.first.controlPoint(1);
   Point2 toB = halves.second.controlPoint(1);
   if (isStraight(pa, record.controlPoint, pb))

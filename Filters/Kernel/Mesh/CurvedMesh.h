@@ -364,6 +364,12 @@ public:
   // change; the new vertex gets that knot and the edge's loop and curve, and the curve's
   // later pieces are renumbered. Throws InputError unless 0 < s < 1.
   SplitEdgeResult splitEdge(EdgeId e, double s);
+  // splitEdge at the point of the edge's curve nearest p (Newton from the chord's
+  // projection). When the edge is straight and p lies exactly on its chord (exact
+  // orient2d), the new vertex is p itself, bit for bit, so lattice and collinear points
+  // stay exact. Throws InputError if p is not finite; refused (Degenerate) when the nearest
+  // point is an end of the edge.
+  SplitEdgeResult splitEdgeAtPoint(EdgeId e, const Point2& p);
 
   // Moves a control point, refused (mesh unchanged) if an adjacent triangle would not be
   // certified valid. A tagged boundary edge's control point is a de Boor point: moving it
@@ -423,6 +429,7 @@ private:
   void linkTriangle(TriangleId t, const std::array<VertexId, 3>& v, int objectId);
   void setEdgeSide(EdgeId e, VertexId from, TriangleId t);
   void renumberPiecesFrom(EdgeId e);
+  SplitEdgeResult splitEdgeImpl(EdgeId e, double s, const Point2* exact);
   FlipResult decideFlip(EdgeId e, FlipPolicy policy, QuadraticTriangle* first,
     QuadraticTriangle* second) const;
   InsertResult insertAtCoordinatesImpl(
