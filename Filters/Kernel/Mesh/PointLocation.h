@@ -66,8 +66,9 @@ LocationResult locate(const CurvedMesh& mesh, const Point2& p, TriangleId hint =
   const LocationOptions& options = LocationOptions());
 
 // The walk alone, on the logical mesh: the logical triangle containing p (inside or on its
-// boundary) or, when p is outside the logical domain, the last triangle visited with
-// Outside. Exposed for tests and for callers that need only the straight mesh (e.g. the
+// boundary), or Outside with the last triangle visited when one of its domain boundary
+// edges separates it from p (p is then outside a convex domain; in a non-convex one, or one
+// with holes, p may lie elsewhere in it: locate falls back to testing every triangle). Exposed for tests and for callers that need only the straight mesh (e.g. the
 // Delaunay insertion of a triangulator before any edge is curved).
 struct WalkResult
 {
