@@ -2,6 +2,7 @@
 # vtk_module_build's pass over the repository root.
 set(classes
   Filters/vtkBezierMeshQuality
+  Filters/vtkBSplineBoundarySource
 )
 set(headers
   Filters/vtkBezmeshArrays.h

@@ -2,20 +2,25 @@
 
 #include "vtkBezmeshArrays.h"
 
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
 #include "vtkDoubleArray.h"
 #include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkPolyData.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
+#include <string>
 #include <utility>
 
 namespace
@@ -298,6 +303,174 @@ bool vtkBezmeshConversion::MeshFromGrid(
   {
     error = e.what();
     return false;
+  }
+  return true;
+}
+
+// ---------------------------------------------------------------------------------------
+// B-spline loops <-> vtkPolyData (encoding in the header).
+namespace
+{
+const char* const LoopIdName = "LoopId";
+const char* const CurveIdName = "CurveId";
+const char* const ClosedName = "Closed";
+const char* const EndKnotName = "EndKnot";
+const char* const KnotName = "Knot";
+}
+
+vtkSmartPointer<vtkPolyData> vtkBezmeshConversion::PolyDataFromBoundary(
+  const bezmesh::Boundary& boundary, const std::vector<vtkIdType>& loopIds)
+{
+  auto output = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkDoubleArray> knot;
+  knot->SetName(KnotName);
+  vtkNew<vtkIdTypeArray> loopId;
+  loopId->SetName(LoopIdName);
+  vtkNew<vtkIdTypeArray> curveId;
+  curveId->SetName(CurveIdName);
+  vtkNew<vtkUnsignedCharArray> closed;
+  closed->SetName(ClosedName);
+  vtkNew<vtkDoubleArray> endKnot;
+  endKnot->SetName(EndKnotName);
+  for (std::size_t l = 0; l < boundary.size(); ++l)
+  {
+    const vtkIdType id = loopIds.empty() ? static_cast<vtkIdType>(l) : loopIds[l];
+    for (std::size_t c = 0; c < boundary[l].curves.size(); ++c)
+    {
+      const bezmesh::QuadraticBSpline& curve = boundary[l].curves[c];
+      const int n = curve.deBoorPointCount();
+      const vtkIdType first = points->GetNumberOfPoints();
+      std::vector<vtkIdType> ids;
+      for (int i = 0; i < n; ++i)
+      {
+        ids.push_back(points->InsertNextPoint(curve.deBoorPoint(i).x(), curve.deBoorPoint(i).y(), 0.0));
+        knot->InsertNextValue(curve.knot(std::min(i, curve.pieceCount())));
+      }
+      if (curve.isClosed())
+      {
+        ids.push_back(first);
+      }
+      lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+      loopId->InsertNextValue(id);
+      curveId->InsertNextValue(static_cast<vtkIdType>(c));
+      closed->InsertNextValue(curve.isClosed() ? 1 : 0);
+      endKnot->InsertNextValue(curve.lastParameter());
+    }
+  }
+  output->SetPoints(points);
+  output->SetLines(lines);
+  output->GetPointData()->AddArray(knot);
+  output->GetCellData()->AddArray(loopId);
+  output->GetCellData()->AddArray(curveId);
+  output->GetCellData()->AddArray(closed);
+  output->GetCellData()->AddArray(endKnot);
+  return output;
+}
+
+bool vtkBezmeshConversion::BoundaryFromPolyData(vtkPolyData* input, bezmesh::Boundary& boundary,
+  std::string& error, std::vector<vtkIdType>* loopIds)
+{
+  boundary.clear();
+  if (loopIds)
+  {
+    loopIds->clear();
+  }
+  auto fail = [&](const std::string& message) {
+    error = "BoundaryFromPolyData: " + message;
+    boundary.clear();
+    if (loopIds)
+    {
+      loopIds->clear();
+    }
+    return false;
+  };
+  if (!input)
+  {
+    return fail("no input");
+  }
+  if (input->GetNumberOfVerts() + input->GetNumberOfPolys() + input->GetNumberOfStrips() > 0)
+  {
+    return fail("only line cells (one polyline per curve) are allowed");
+  }
+  vtkDataArray* knot = input->GetPointData()->GetArray(KnotName);
+  vtkDataArray* loopId = input->GetCellData()->GetArray(LoopIdName);
+  vtkDataArray* curveId = input->GetCellData()->GetArray(CurveIdName);
+  vtkDataArray* closed = input->GetCellData()->GetArray(ClosedName);
+  vtkDataArray* endKnot = input->GetCellData()->GetArray(EndKnotName);
+  if (!knot || !loopId || !curveId || !closed || !endKnot)
+  {
+    return fail("missing one of the arrays Knot (point data), LoopId, CurveId, Closed, "
+                "EndKnot (cell data)");
+  }
+  std::map<vtkIdType, std::map<vtkIdType, bezmesh::QuadraticBSpline>> loops;
+  vtkNew<vtkIdList> ids;
+  const vtkIdType cells = input->GetNumberOfCells();
+  for (vtkIdType cell = 0; cell < cells; ++cell)
+  {
+    input->GetCellPoints(cell, ids);
+    const bool isClosed = closed->GetTuple1(cell) != 0.0;
+    vtkIdType n = ids->GetNumberOfIds();
+    const std::string name = "cell " + std::to_string(cell);
+    if (isClosed)
+    {
+      if (n < 2 || ids->GetId(0) != ids->GetId(n - 1))
+      {
+        return fail(name + ": a closed curve's polyline must end at its first point");
+      }
+      --n;
+    }
+    bezmesh::PointList points;
+    std::vector<double> knots;
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      double x[3];
+      input->GetPoint(ids->GetId(i), x);
+      points.emplace_back(x[0], x[1]);
+      if (isClosed || i < n - 1)
+      {
+        knots.push_back(knot->GetTuple1(ids->GetId(i)));
+      }
+    }
+    if (isClosed)
+    {
+      knots.push_back(endKnot->GetTuple1(cell));
+    }
+    const vtkIdType loop = static_cast<vtkIdType>(loopId->GetTuple1(cell));
+    const vtkIdType curve = static_cast<vtkIdType>(curveId->GetTuple1(cell));
+    try
+    {
+      bezmesh::QuadraticBSpline spline(std::move(points), std::move(knots), isClosed);
+      if (!loops[loop].emplace(curve, std::move(spline)).second)
+      {
+        return fail(name + ": loop " + std::to_string(loop) + " has curve " +
+          std::to_string(curve) + " twice");
+      }
+    }
+    catch (const bezmesh::InputError& e)
+    {
+      return fail(name + ": " + e.what());
+    }
+  }
+  for (auto& [id, curves] : loops)
+  {
+    bezmesh::BoundaryLoop loop;
+    for (auto& [index, curve] : curves)
+    {
+      if (index != static_cast<vtkIdType>(loop.curves.size()))
+      {
+        return fail("loop " + std::to_string(id) + ": curve ids must be 0.." +
+          std::to_string(curves.size() - 1));
+      }
+      loop.curves.push_back(std::move(curve));
+    }
+    boundary.push_back(std::move(loop));
+    if (loopIds)
+    {
+      loopIds->push_back(id);
+    }
   }
   return true;
 }

@@ -11,6 +11,7 @@
 #define vtkBezmeshConversion_h
 
 #include "Geometry/BezierTriangle.h"
+#include "Geometry/BoundaryLoop.h"
 #include "Mesh/CurvedMesh.h"
 
 #include "vtkSmartPointer.h"
@@ -19,6 +20,7 @@
 #include <string>
 #include <vector>
 
+class vtkPolyData;
 class vtkUnstructuredGrid;
 
 class vtkBezmeshConversion
@@ -56,6 +58,35 @@ public:
    * Bezmesh mesh.
    */
   static bool MeshFromGrid(vtkUnstructuredGrid* grid, bezmesh::CurvedMesh& mesh, std::string& error);
+
+  /**
+   * B-spline loops as vtkPolyData (the output of vtkBSplineBoundarySource), exactly:
+   * - points: the de Boor points of every curve in order (double, z = 0); curves share no
+   *   points (a chain's corner is the last point of one curve and the first of the next);
+   * - lines: one polyline per curve, its de Boor polygon; a closed curve's polyline
+   *   repeats its first point id at the end (n + 1 ids for n de Boor points);
+   * - cell data: "LoopId" and "CurveId" (vtkIdTypeArray: loop number, curve index in its
+   *   loop), "Closed" (vtkUnsignedCharArray, 1 closed, 0 open), "EndKnot" (vtkDoubleArray:
+   *   the curve's last knot u_m);
+   * - point data "Knot" (vtkDoubleArray): point i of a curve carries knot u_i. A closed
+   *   curve of n points has knots u_0..u_n: the n point values, then EndKnot. An open curve
+   *   of n points has knots u_0..u_{n-2}: the first n - 1 point values (its last point
+   *   repeats u_{n-2}, which is also EndKnot).
+   * Loop l gets LoopId loopIds[l], or l when loopIds is empty.
+   */
+  static vtkSmartPointer<vtkPolyData> PolyDataFromBoundary(
+    const bezmesh::Boundary& boundary, const std::vector<vtkIdType>& loopIds = {});
+
+  /**
+   * The loops of such polydata, ordered by LoopId, curves by CurveId (which must number
+   * 0..k-1 in each loop); the LoopId of each loop goes to `loopIds` if given. Returns false
+   * with a message in `error` (and `boundary` empty) for missing arrays, non-line cells,
+   * gaps in curve ids, a closed polyline that does not repeat its first point, or curves
+   * the kernel rejects (too few points, knots not increasing, NaN). Geometry (loops
+   * closed, no intersections) is not checked here: see bezmesh::checkBoundary.
+   */
+  static bool BoundaryFromPolyData(vtkPolyData* input, bezmesh::Boundary& boundary,
+    std::string& error, std::vector<vtkIdType>* loopIds = nullptr);
 };
 
 #endif

@@ -3,6 +3,7 @@ vtk_add_test_cxx(BezmeshFiltersCxxTests tests
   NO_VALID NO_OUTPUT
   TestBezmeshConversion.cxx
   TestBezierMeshQuality.cxx
+  TestBSplineBoundarySource.cxx
 )
 vtk_test_cxx_executable(BezmeshFiltersCxxTests tests)
 target_link_libraries(BezmeshFiltersCxxTests PRIVATE bezmesh_kernel)
