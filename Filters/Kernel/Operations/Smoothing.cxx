@@ -279,7 +279,7 @@ Point2 tauGradient(const Point2& x, const Point2& a, const Point2& b)
 }
 
 void improveConstraints(
-  unsigned m, double* result, unsigned /*n*/, const double* x, double* grad, void* data)
+  unsigned /*m*/, double* result, unsigned /*n*/, const double* x, double* grad, void* data)
 {
   SearchContext& context = *static_cast<SearchContext*>(data);
   MovingStar& moving = *context.moving;
@@ -331,7 +331,6 @@ void improveConstraints(
     grad[3 * i + 1] = -(stepY[k] - bounded[k]);
     grad[3 * i + 2] = 0.0;
   }
-  (void)m;
 }
 
 struct NloptRun
@@ -343,8 +342,8 @@ struct NloptRun
 // Maximises z over (y, z) in the box from `start`, catching every NLopt exception: a
 // forced stop is how phase 1 reports success, and a failed run leaves the caller's checks
 // to decide.
-NloptRun runNlopt(nlopt::algorithm algorithm, std::vector<double> start, const std::vector<double>& lower,
-  const std::vector<double>& upper, const std::vector<double>& step, unsigned constraints,
+NloptRun runNlopt(nlopt::algorithm algorithm, std::vector<double> start,
+  const std::vector<double>& lower, const std::vector<double>& upper, const std::vector<double>& step, unsigned constraints,
   nlopt::mfunc constraintFunction, SearchContext& context)
 {
   nlopt::opt opt(algorithm, 3);
@@ -689,6 +688,60 @@ SmoothingResult smoothControlPoint(const ControlPointStar& star, const Smoothing
   result.validAfter = starCertifiedValid(moving.star(), options.validity);
   result.insideKernelAfter = insideStarKernel(moving.star());
   return result;
+}
+
+ControlPointStar edgeStar(const CurvedMesh& mesh, EdgeId e)
+{
+  const MeshEdge& edge = mesh.edge(e);
+  if (edge.boundary.isTagged())
+  {
+    throw InputError("edgeStar: edge " + std::to_string(e) +
+      " is a tagged boundary edge; its control point is a B-spline de Boor point");
+  }
+  if (edge.triangles[0] == NoId || edge.triangles[1] == NoId)
+  {
+    throw InputError("edgeStar: edge " + std::to_string(e) +
+      " lies on the domain's boundary; its control point never moves");
+  }
+  ControlPointStar star;
+  for (const TriangleId t : edge.triangles)
+  {
+    star.triangles.push_back(mesh.bezierTriangle(t));
+    star.slots.push_back(mesh.edgeSlot(t, e));
+  }
+  requireWellFormedStar(star, "edgeStar");
+  return star;
+}
+
+SmoothingResult smoothEdge(CurvedMesh& mesh, EdgeId e, const SmoothingOptions& options)
+{
+  SmoothingOptions meshOptions = options;
+  meshOptions.validity = mesh.validityOptions();
+  SmoothingResult result = smoothControlPoint(edgeStar(mesh, e), meshOptions);
+  if (!result.moved)
+  {
+    return result;
+  }
+  const MoveResult move = mesh.moveEdgeControlPoint(e, result.position);
+  if (!move.done())
+  {
+    result.status = move.status;
+    result.position = mesh.controlPoint(e);
+    result.moved = false;
+    result.phase = result.validBefore ? SmoothingPhase::Valid : SmoothingPhase::Tangled;
+    result.untangled = false;
+    result.qualityAfter = result.qualityBefore;
+    result.validAfter = result.validBefore;
+    result.insideKernelAfter = result.insideKernelBefore;
+  }
+  return result;
+}
+
+bool edgeNeedsSmoothing(const CurvedMesh& mesh, EdgeId e, const SmoothingOptions& options)
+{
+  SmoothingOptions meshOptions = options;
+  meshOptions.validity = mesh.validityOptions();
+  return needsSmoothing(edgeStar(mesh, e), meshOptions);
 }
 
 } // namespace bezmesh

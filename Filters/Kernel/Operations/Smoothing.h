@@ -34,6 +34,7 @@
 
 #include "Geometry/BezierTriangle.h"
 #include "Geometry/Point.h"
+#include "Mesh/CurvedMesh.h"
 #include "Predicates/TriangleValidity.h"
 #include "Status.h"
 
@@ -130,6 +131,26 @@ double starCurvatureDeviation(const ControlPointStar& star);
 // certified valid or its curvature deviation exceeds options.curvatureThreshold.
 bool needsSmoothing(
   const ControlPointStar& star, const SmoothingOptions& options = SmoothingOptions());
+
+// --- Mesh level -------------------------------------------------------------------------
+// The star of interior edge e: triangles[0] is the edge's left triangle (it runs through
+// the edge as vertices[0] -> vertices[1]), triangles[1] its right one. Throws InputError
+// for a dead edge, and for an edge whose control point never moves: an edge with one
+// triangle (the domain's boundary) or a tagged boundary edge (its control point is a de
+// Boor point of a boundary B-spline, also where triangles lie on both sides).
+ControlPointStar edgeStar(const CurvedMesh& mesh, EdgeId e);
+
+// Smooths the control point of interior edge e (see smoothControlPoint), certifying with
+// the mesh's own budget (mesh.validityOptions() replaces options.validity), and writes it
+// back (moveEdgeControlPoint, which certifies again) only when the result moved. Should
+// the mesh refuse, nothing changes and the refusal's status is returned with moved ==
+// false and the "after" fields equal to the "before" ones. Throws as edgeStar does.
+SmoothingResult smoothEdge(
+  CurvedMesh& mesh, EdgeId e, const SmoothingOptions& options = SmoothingOptions());
+
+// needsSmoothing for the star of interior edge e (the mesh's validity budget).
+bool edgeNeedsSmoothing(
+  const CurvedMesh& mesh, EdgeId e, const SmoothingOptions& options = SmoothingOptions());
 
 } // namespace bezmesh
 

@@ -1,9 +1,10 @@
 // Tests of Operations/Smoothing.h: untangling from many starts, optimality on symmetric
 // pairs (the unique optimum lies on the symmetry lines), improvement of badly curved edges,
 // the kernel constraint, stars that cannot be untangled, the quality trigger, scale
-// invariance, determinism and bad input.
+// invariance, determinism, bad input, and the mesh-level wrapper on a two-triangle mesh.
 #include "Operations/Smoothing.h"
 
+#include "Mesh/CurvedMesh.h"
 #include "Predicates/ExactPredicates.h"
 
 #include <gtest/gtest.h>
@@ -487,6 +488,87 @@ TEST(Smoothing, DegenerateStar)
   EXPECT_FALSE(result.status.isOk());
   EXPECT_FALSE(result.moved);
   EXPECT_EQ(result.position, Point2(2, 2));
+}
+
+// The rhombus as a mesh: vertices 0 (0,0), 1 (1,0), 2 (0.5,0.8), 3 (0.5,-0.8), triangles
+// (0,1,2) and (1,0,3), the shared edge's control point at x, other edges straight.
+bezmesh::CurvedMesh rhombusMesh(const Point2& x)
+{
+  bezmesh::MeshInput input;
+  input.vertices = { Point2(0, 0), Point2(1, 0), Point2(0.5, 0.8), Point2(0.5, -0.8) };
+  input.triangles = { { 0, 1, 2 }, { 1, 0, 3 } };
+  const auto& v = input.vertices;
+  input.edgeControlPoints = { { x, 0.5 * (v[1] + v[2]), 0.5 * (v[2] + v[0]) },
+    { x, 0.5 * (v[0] + v[3]), 0.5 * (v[3] + v[1]) } };
+  return bezmesh::CurvedMesh::fromTriangles(input);
+}
+
+TEST(Smoothing, MeshEdgeUntangledAndWrittenBack)
+{
+  bezmesh::CurvedMesh mesh = rhombusMesh(Point2(0.5, 3.0));
+  const bezmesh::EdgeId shared = mesh.edgeBetween(0, 1);
+  ASSERT_NE(shared, bezmesh::NoId);
+  EXPECT_TRUE(bezmesh::edgeNeedsSmoothing(mesh, shared));
+  const ControlPointStar star = bezmesh::edgeStar(mesh, shared);
+  ASSERT_EQ(star.triangles.size(), 2u);
+  EXPECT_EQ(star.controlPoint(), Point2(0.5, 3.0));
+
+  const SmoothingResult result = bezmesh::smoothEdge(mesh, shared);
+  ASSERT_TRUE(result.status.isOk()) << result.status.message();
+  EXPECT_TRUE(result.moved);
+  EXPECT_TRUE(result.untangled);
+  EXPECT_EQ(mesh.controlPoint(shared), result.position);
+  expectValidAndInKernel(star, result);
+  for (const bezmesh::TriangleId t : mesh.triangleIds())
+  {
+    EXPECT_EQ(mesh.certify(t).validity, Validity::Valid);
+  }
+  EXPECT_FALSE(bezmesh::edgeNeedsSmoothing(mesh, shared));
+  // Smoothing again finds nothing better: the mesh stays as it is.
+  const Point2 settled = mesh.controlPoint(shared);
+  const SmoothingResult again = bezmesh::smoothEdge(mesh, shared);
+  ASSERT_TRUE(again.status.isOk());
+  EXPECT_GE(again.qualityAfter, again.qualityBefore);
+  EXPECT_LT((mesh.controlPoint(shared) - settled).norm(), 1e-6);
+}
+
+TEST(Smoothing, MeshEdgeNotMovableIsRejected)
+{
+  bezmesh::CurvedMesh mesh = rhombusMesh(Point2(0.5, 0.2));
+  const bezmesh::EdgeId outer = mesh.edgeBetween(1, 2);
+  ASSERT_NE(outer, bezmesh::NoId);
+  const Point2 before = mesh.controlPoint(outer);
+  EXPECT_THROW(bezmesh::smoothEdge(mesh, outer), InputError);
+  EXPECT_THROW(bezmesh::edgeNeedsSmoothing(mesh, outer), InputError);
+  EXPECT_EQ(mesh.controlPoint(outer), before);
+  EXPECT_THROW(bezmesh::smoothEdge(mesh, mesh.edgeIdEnd()), InputError);
+  // A tagged boundary edge keeps its de Boor point even with triangles on both sides.
+  const bezmesh::EdgeId shared = mesh.edgeBetween(0, 1);
+  bezmesh::EdgeBoundaryTag tag;
+  tag.loop = 0;
+  tag.curve = 0;
+  tag.piece = 0;
+  tag.startParameter = 0.0;
+  tag.endParameter = 1.0;
+  mesh.setEdgeBoundary(shared, tag, 0);
+  EXPECT_THROW(bezmesh::smoothEdge(mesh, shared), InputError);
+  EXPECT_EQ(mesh.controlPoint(shared), Point2(0.5, 0.2));
+  EXPECT_THROW(bezmesh::smoothEdge(mesh, -5), InputError);
+}
+
+TEST(Smoothing, MeshEdgeThatCannotBeUntangledIsLeftAlone)
+{
+  // In triangle (1, 0, 3) det J at vertex 3 is 8 area(e(3,1), e(0,3), vertex 3), which
+  // does not involve the shared edge: pulling e(3,1)'s control point to (-0.5, -0.5)
+  // makes it clockwise, and no position of the shared control point helps.
+  bezmesh::CurvedMesh mesh = rhombusMesh(Point2(0.5, 0.1));
+  const bezmesh::EdgeId shared = mesh.edgeBetween(0, 1);
+  mesh.setEdgeControlPoint(mesh.edgeBetween(3, 1), Point2(-0.5, -0.5));
+  ASSERT_FALSE(bezmesh::starCertifiedValid(bezmesh::edgeStar(mesh, shared)));
+  const SmoothingResult result = bezmesh::smoothEdge(mesh, shared);
+  EXPECT_EQ(result.status.code(), StatusCode::NotConverged);
+  EXPECT_FALSE(result.moved);
+  EXPECT_EQ(mesh.controlPoint(shared), Point2(0.5, 0.1));
 }
 
 } // namespace
