@@ -101,12 +101,10 @@ double loopArea(const BoundaryLoop& loop)
   {
     for (int i = 0; i < s.pieceCount(); ++i)
     {
-      const BezierCurve piece = s.bezierPiece(i);
       const Point2 p0 = s.knotPoint(i);
       const Point2 p2 = s.knotPoint(i + 1);
       const Point2 p1 = s.deBoorPoint(s.middlePointIndex(i));
       area += 0.5 * cross(p0, p2) + (2.0 / 3.0) * 0.5 * cross(p1 - p0, p2 - p0);
-      (void)piece;
     }
   }
   return area;
