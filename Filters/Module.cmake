@@ -3,6 +3,7 @@
 set(classes
   Filters/vtkBezierMeshQuality
   Filters/vtkBSplineBoundarySource
+  Filters/vtkQuadraticBezierTriangulator
 )
 set(headers
   Filters/vtkBezmeshArrays.h
