@@ -92,9 +92,10 @@ std::vector<std::pair<double, Point2>> outlinePolyline(const EvansFung& shape, i
   return polyline;
 }
 
-// Distance from p to the true outline: nearest polyline vertex, then golden-section search
-// on phi over the two polyline intervals around it (the squared distance is unimodal there
-// once the polyline is dense).
+// Distance from p to the true outline: nearest vertex of a polyline of 8192 points (steps
+// of at most 2 pi * 4 / 8192 = 3e-3 against a smallest radius of curvature of 1.15 at the
+// rim), then golden-section search on phi over the four intervals around it, where the
+// squared distance of a point near the outline is unimodal.
 double distanceToOutline(const EvansFung& shape,
   const std::vector<std::pair<double, Point2>>& polyline, const Point2& p)
 {
@@ -110,8 +111,8 @@ double distanceToOutline(const EvansFung& shape,
     }
   }
   const double step = 2.0 * Pi / static_cast<double>(polyline.size());
-  double lo = polyline[nearest].first - step;
-  double hi = polyline[nearest].first + step;
+  double lo = polyline[nearest].first - 2.0 * step;
+  double hi = polyline[nearest].first + 2.0 * step;
   const double ratio = 0.5 * (std::sqrt(5.0) - 1.0);
   auto f = [&](double phi) { return (shape.outlinePoint(phi) - p).squaredNorm(); };
   double x1 = hi - ratio * (hi - lo);
@@ -414,7 +415,7 @@ RedBloodCellFit redBloodCell(const RedBloodCellOptions& options)
     return result;
   }
   const QuadraticBSpline& spline = *fit.spline;
-  const auto polyline = outlinePolyline(shape, std::max(16 * samples, 32768));
+  const auto polyline = outlinePolyline(shape, 8192);
   double curveToOutline = 0.0;
   for (int i = 0; i < spline.pieceCount(); ++i)
   {

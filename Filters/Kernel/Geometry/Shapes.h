@@ -82,8 +82,8 @@ struct RedBloodCellFit
   std::optional<QuadraticBSpline> spline; // empty unless Status is Ok
   // Max distance between the fitted curve and the true outline, in the placed curve's
   // units: the larger of the fit's sample-to-curve distance and the curve-to-outline
-  // distance at 16 points per piece (nearest outline point: dense polyline search refined
-  // by golden-section search on phi).
+  // distance at 16 points per piece (nearest outline point: search on a polyline of 8192
+  // outline points refined by golden-section search on phi).
   double maxError = 0.0;
   bezmesh::Status status;
 };
