@@ -9,3 +9,18 @@ vtk_add_test_cxx(BezmeshFiltersCxxTests tests
 vtk_test_cxx_executable(BezmeshFiltersCxxTests tests)
 target_link_libraries(BezmeshFiltersCxxTests PRIVATE bezmesh_kernel)
 target_compile_definitions(BezmeshFiltersCxxTests PRIVATE "BEZMESH_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")
+
+# Image-baseline tests (Xvfb): pictures compared with Testing/Data/Baseline/<Test>.png.
+# Mesa raises floating-point exceptions of its own, hence no FP exceptions in this driver.
+vtk_add_test_cxx(BezmeshFiltersImageTests imageTests
+  NO_OUTPUT
+  TestMeshedRedBloodCell.cxx
+  TestMeshedAnnulus.cxx
+)
+vtk_test_cxx_executable(BezmeshFiltersImageTests imageTests
+  RENDERING_FACTORY DISABLE_FLOATING_POINT_EXCEPTIONS)
+target_link_libraries(BezmeshFiltersImageTests PRIVATE bezmesh_example_render)
+target_compile_definitions(BezmeshFiltersImageTests PRIVATE "BEZMESH_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")
+foreach(test IN LISTS imageTests)
+  bezmesh_mark_opengl_test(Bezmesh::FiltersCxx-${test})
+endforeach()
