@@ -12,6 +12,7 @@
 #include "vtkPolyData.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <exception>
 #include <string>
 
 vtkStandardNewMacro(vtkQuadraticBezierTriangulator);
@@ -52,7 +53,18 @@ int vtkQuadraticBezierTriangulator::RequestData(
   settings.refinement.maxInsertions = static_cast<long>(this->MaximumInsertions);
   settings.regionRule = this->RegionRule == ALL_ENCLOSED ? bezmesh::RegionRule::AllEnclosed
                                                          : bezmesh::RegionRule::NestingParity;
-  const bezmesh::TriangulationResult result = bezmesh::triangulate(boundary, settings);
+  bezmesh::TriangulationResult result;
+  try
+  {
+    result = bezmesh::triangulate(boundary, settings);
+  }
+  catch (const std::exception& e)
+  {
+    // The kernel reports bad input by status; an exception here is a kernel bug, and a
+    // pipeline (or ParaView) must not die of it.
+    vtkErrorMacro("Triangulation failed with an internal error: " << e.what());
+    return 0;
+  }
   const bool budgetHit = result.status.code() == bezmesh::StatusCode::BudgetExhausted;
   if (!result.status.isOk() && !budgetHit)
   {

@@ -722,7 +722,9 @@ CurvedMesh CurvedMesh::fromTriangles(const MeshInput& input)
     {
       throw InputError(std::string(where) + ": boundary edge (" + std::to_string(a) + ", " +
         std::to_string(b) + ") joins two vertices of loop " + std::to_string(ta.loop) +
-        " but is not a piece of any of its curves (knots not consecutive)");
+        " but is not a piece of any of its curves (knots not consecutive: curve " +
+        std::to_string(ta.curve) + " knot " + std::to_string(ta.parameter) + " -> curve " +
+        std::to_string(tb.curve) + " knot " + std::to_string(tb.parameter) + ")");
     }
   }
   return mesh;
