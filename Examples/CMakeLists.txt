@@ -8,15 +8,21 @@ target_link_libraries(bezmesh_example_render
 target_compile_options(bezmesh_example_render PRIVATE ${bezmesh_warning_flags})
 vtk_module_autoinit(TARGETS bezmesh_example_render MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 
-add_executable(BSplineDisk BSplineDisk/BSplineDisk.cxx)
-target_link_libraries(BSplineDisk PRIVATE Bezmesh::Filters bezmesh_kernel bezmesh_example_render VTK::IOXML)
-target_compile_options(BSplineDisk PRIVATE ${bezmesh_warning_flags})
+add_executable(MeshCells MeshCells/MeshCells.cxx)
+target_link_libraries(MeshCells PRIVATE Bezmesh::Filters bezmesh_example_render VTK::IOXML)
+target_compile_options(MeshCells PRIVATE ${bezmesh_warning_flags})
+
+# The triangulator's figures (kernel only).
+add_executable(MeshFigures MeshFigures/MeshFigures.cxx)
+target_link_libraries(MeshFigures PRIVATE bezmesh_kernel)
+target_compile_options(MeshFigures PRIVATE ${bezmesh_warning_flags})
 
 if(BUILD_TESTING)
+  add_test(NAME Example.MeshFigures COMMAND MeshFigures 1)
   # The main job must keep working: run it and check what it wrote.
-  add_test(NAME Example.BSplineDisk
-    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:BSplineDisk>
-            -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/BSplineDisk-output
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/BSplineDisk/CheckBSplineDisk.cmake)
-  bezmesh_mark_opengl_test(Example.BSplineDisk)
+  add_test(NAME Example.MeshCells
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:MeshCells>
+            -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/MeshCells-output
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/MeshCells/CheckMeshCells.cmake)
+  bezmesh_mark_opengl_test(Example.MeshCells)
 endif()

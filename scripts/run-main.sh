@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Sets up everything and runs Bezmesh's main job. Safe to rerun.
-# Until the red-blood-cell experiment lands, the main job is the BSplineDisk example:
-# a closed quadratic B-spline loop meshed with curved quadratic triangles, written as
-# a .vtu (open it in ParaView) and a PNG picture, with a summary printed.
+# Until the moving red-blood-cell experiment lands, the main job is the MeshCells example:
+# a grid of Evans-Fung red blood cells (closed quadratic B-splines) meshed with certified
+# curved quadratic triangles, written as a .vtu (open it in ParaView), a .vtp of the
+# B-spline control polygons and a PNG picture, with a summary printed.
 #
 #   bash scripts/run-main.sh [output-folder]      (default: output/)
 set -euo pipefail
@@ -13,6 +14,6 @@ build="$root/build"
 
 bash "$root/scripts/install-deps.sh"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release
-cmake --build "$build" -j "$(nproc)" --target BSplineDisk
+cmake --build "$build" -j "$(nproc)" --target MeshCells
 mkdir -p "$out"
-xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" "$build/bin/BSplineDisk" "$out"
+xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" "$build/bin/MeshCells" "$out"
