@@ -809,6 +809,7 @@ int LogicalTriangulation::splitSegment(int s)
     this->markSegment(s);
     return -1;
   }
+  this->removeSliverOutsideCurve(seg.a, seg.b, v);
   this->Curves[seg.loop].curves[seg.curve] = std::move(spline);
   this->Segments[s].alive = false;
   this->Vertices[v].boundary = true;
@@ -823,6 +824,38 @@ int LogicalTriangulation::splitSegment(int s)
   this->Segments.push_back(second);
   this->markSegment(static_cast<int>(this->Segments.size()) - 1);
   return v;
+}
+
+// A piece bulging into the meshed domain, split at v after the regions were classified:
+// the triangle (a, b, v) between the old chord and the curve lies outside the curved
+// domain (the chord is on the domain's outer boundary), so it goes.
+void LogicalTriangulation::removeSliverOutsideCurve(int a, int b, int v)
+{
+  const std::array<int, 2> chord = this->findEdge(a, b);
+  if (chord[0] < 0 || this->Triangles[chord[0]].n[chord[1]] >= 0 ||
+    this->Triangles[chord[0]].v[chord[1]] != v)
+  {
+    return;
+  }
+  const int sliver = chord[0];
+  Triangle& dead = this->Triangles[sliver];
+  dead.alive = false;
+  for (int i = 0; i < 3; ++i)
+  {
+    const int u = dead.n[i];
+    if (u < 0)
+    {
+      continue;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      if (this->Triangles[u].n[k] == sliver)
+      {
+        this->Triangles[u].n[k] = -1;
+      }
+    }
+    this->refreshVertexTriangles(u);
+  }
 }
 
 std::vector<int> LogicalTriangulation::segmentsNear(int v) const

@@ -188,6 +188,7 @@ private:
   void markSegment(int s);
   void unmarkSegment(int s);
   bool segmentNeedsSplit(int s, const RefinementSettings& settings, bool checkSize) const;
+  void removeSliverOutsideCurve(int a, int b, int v);
   std::vector<int> segmentsNear(int v) const;
   std::vector<int> trianglesAround(int v) const;
   double splitParameter(const Segment& seg) const;
