@@ -1237,6 +1237,21 @@ std::vector<int> LogicalTriangulation::cavitySegments(int t, const Point2& p) co
   return result;
 }
 
+long LogicalTriangulation::inputAngleTriangles(const RefinementSettings& settings) const
+{
+  long count = 0;
+  for (std::size_t t = 0; t < this->Triangles.size(); ++t)
+  {
+    bool inputAngle = false;
+    if (this->Triangles[t].alive && !this->isBad(static_cast<int>(t), settings, inputAngle) &&
+      inputAngle)
+    {
+      ++count;
+    }
+  }
+  return count;
+}
+
 RefinementReport LogicalTriangulation::refine(const RefinementSettings& settings)
 {
   RefinementReport report;
@@ -1305,7 +1320,6 @@ RefinementReport LogicalTriangulation::refine(const RefinementSettings& settings
     bool inputAngle = false;
     if (!tri.alive || tri.v != corners || !this->isBad(t, settings, inputAngle))
     {
-      report.skippedInputAngle += inputAngle ? 1 : 0;
       continue;
     }
     const Point2 c = circumcentre(this->Vertices[tri.v[0]].position,
@@ -1360,6 +1374,7 @@ RefinementReport LogicalTriangulation::refine(const RefinementSettings& settings
       touchedToQueue(touched);
     }
   }
+  report.skippedInputAngle = this->inputAngleTriangles(settings);
   if (report.budgetHit)
   {
     report.status = Status::error(StatusCode::BudgetExhausted,

@@ -77,7 +77,9 @@ struct RefinementReport
   long circumcentres = 0;   // vertices inserted inside the domain
   long boundarySplits = 0;  // knot insertions
   long iterations = 0;
-  long skippedInputAngle = 0; // skinny triangles left alone (their angle is the input's)
+  // Triangles left below the angle bound at the end because their small angle is the
+  // input's (see inputAngleTriangles).
+  long skippedInputAngle = 0;
   bool budgetHit = false;
 };
 
@@ -144,6 +146,12 @@ public:
 
   // Ruppert refinement of the meshed triangles (after classifyRegions).
   RefinementReport refine(const RefinementSettings& settings);
+
+  // Alive triangles below settings.minAngle that refinement leaves alone because the small
+  // angle is the input's: it lies between two segments (at a small corner of a loop), or
+  // it faces the shortest edge of a lopped corner's triangle (two curves ending at the
+  // corner). A triangle over the size bound is not counted (refinement splits it).
+  long inputAngleTriangles(const RefinementSettings& settings) const;
 
   // Splits segment s (knot insertion at its midpoint, or on a corner's shell); returns the
   // new vertex, -1 if it could not be inserted.

@@ -1,6 +1,7 @@
 #include "Operations/Triangulate.h"
 
 #include "Geometry/Shapes.h"
+#include "Operations/Smoothing.h"
 #include "Predicates/ExactPredicates.h"
 
 #include <algorithm>
@@ -243,7 +244,11 @@ Status checkTriangulationInput(const Boundary& boundary, const TriangulationSett
     {
       return bad("loop " + std::to_string(l) + " is degenerate (zero area)");
     }
-    for (std::size_t c = 0; c < boundary[l].curves.size(); ++c)
+    // A loop of one open curve (a teardrop) meets itself at its corner by construction;
+    // findSelfIntersection would report that, so such a curve is left to checkBoundary
+    // above, which tests its two halves and their meeting.
+    const bool teardrop = boundary[l].curves.size() == 1 && !boundary[l].curves[0].isClosed();
+    for (std::size_t c = 0; c < boundary[l].curves.size() && !teardrop; ++c)
     {
       const SelfIntersection self = boundary[l].curves[c].findSelfIntersection();
       if (!self.status.isOk() || self.found)
@@ -330,8 +335,12 @@ TriangulationResult failure(Status status)
   return result;
 }
 
-CurvedMesh buildMesh(const LogicalTriangulation& lt)
+// The mesh of the alive triangles: interior edges straight, boundary edges the pieces.
+// sourceTriangle[t] is the logical triangle of mesh triangle t (fromTriangles numbers the
+// triangles in input order).
+CurvedMesh buildMesh(const LogicalTriangulation& lt, std::vector<int>& sourceTriangle)
 {
+  sourceTriangle.clear();
   const auto& vertices = lt.vertices();
   const auto& triangles = lt.triangles();
   const auto& segments = lt.segments();
@@ -356,6 +365,7 @@ CurvedMesh buildMesh(const LogicalTriangulation& lt)
       ids[i] = newId[v];
     }
     input.triangles.push_back(ids);
+    sourceTriangle.push_back(static_cast<int>(t));
     const QuadraticTriangle q = controlTriangle(lt, static_cast<int>(t));
     input.edgeControlPoints.push_back({ { q[3], q[4], q[5] } });
     input.objectIds.push_back(triangles[t].objectId);
@@ -401,6 +411,94 @@ CurvedMesh buildMesh(const LogicalTriangulation& lt)
   }
   return mesh;
 }
+
+struct CertifiedMesh
+{
+  CurvedMesh mesh;
+  int smoothedEdges = 0;             // interior edges whose control point moved
+  std::vector<int> segmentsToSplit;  // pieces next to triangles still not certified valid
+  double minLower = std::numeric_limits<double>::infinity();
+  bool flatTriangle = false;         // an uncertified triangle without a curved piece
+};
+
+bool smoothable(const CurvedMesh& mesh, EdgeId e)
+{
+  const MeshEdge& edge = mesh.edge(e);
+  return !edge.boundary.isTagged() && edge.triangles[0] != NoId && edge.triangles[1] != NoId;
+}
+
+// Step 6: curving, smoothing and certification. Control-point smoothing (Smoothing.h) runs
+// on the interior edges of the triangles that are not certified valid only, one control
+// point at a time; smoothEdge accepts a position only when the whole star is certified
+// valid, so no triangle gets worse. A sweep repeats while it moved something: a star may
+// become smoothable once its other triangle was repaired through another edge.
+CertifiedMesh curveAndCertify(const LogicalTriangulation& lt, const SubdivisionOptions& certification)
+{
+  CertifiedMesh out;
+  std::vector<int> source;
+  out.mesh = buildMesh(lt, source);
+  CurvedMesh& mesh = out.mesh;
+  mesh.setValidityOptions(certification);
+  std::vector<ValidityCertificate> certificates(static_cast<std::size_t>(mesh.triangleIdEnd()));
+  std::vector<TriangleId> uncertified;
+  for (TriangleId t : mesh.triangleIds())
+  {
+    certificates[t] = mesh.certify(t);
+    if (certificates[t].validity != Validity::Valid)
+    {
+      uncertified.push_back(t);
+    }
+  }
+  auto isCertified = [&](TriangleId t) { return certificates[t].validity == Validity::Valid; };
+  SmoothingOptions smoothing;
+  smoothing.validity = certification;
+  std::vector<char> moved(static_cast<std::size_t>(mesh.edgeIdEnd()), 0);
+  constexpr int maxSweeps = 3;
+  for (int sweep = 0, progress = 1; sweep < maxSweeps && progress > 0; ++sweep)
+  {
+    progress = 0;
+    for (TriangleId t : uncertified)
+    {
+      for (int i = 0; i < 3 && !isCertified(t); ++i)
+      {
+        const EdgeId e = mesh.triangle(t).e[i];
+        if (!smoothable(mesh, e) || !smoothEdge(mesh, e, smoothing).moved)
+        {
+          continue;
+        }
+        moved[e] = 1;
+        ++progress;
+        for (TriangleId u : mesh.edge(e).triangles)
+        {
+          certificates[u] = mesh.certify(u);
+        }
+      }
+    }
+  }
+  out.smoothedEdges = static_cast<int>(std::count(moved.begin(), moved.end(), 1));
+  for (TriangleId t : mesh.triangleIds())
+  {
+    if (isCertified(t))
+    {
+      out.minLower = std::min(out.minLower, certificates[t].lowerBound);
+      continue;
+    }
+    bool curvedPiece = false;
+    for (int s : lt.triangles()[source[t]].segment)
+    {
+      if (s >= 0)
+      {
+        out.segmentsToSplit.push_back(s);
+        curvedPiece = true;
+      }
+    }
+    out.flatTriangle = out.flatTriangle || !curvedPiece;
+  }
+  std::sort(out.segmentsToSplit.begin(), out.segmentsToSplit.end());
+  out.segmentsToSplit.erase(
+    std::unique(out.segmentsToSplit.begin(), out.segmentsToSplit.end()), out.segmentsToSplit.end());
+  return out;
+}
 } // namespace
 
 TriangulationResult triangulate(const Boundary& boundary, const TriangulationSettings& settings)
@@ -429,6 +527,7 @@ TriangulationResult triangulate(const Boundary& boundary, const TriangulationSet
   RefinementSettings refinement = settings.refinement;
   refinement.maxInsertions = std::max(1L, refinement.maxInsertions - insertions);
   Status status;
+  CurvedMesh mesh;
   for (int round = 0;; ++round)
   {
     // Once a budget is hit, later rounds only split the pieces next to uncertified
@@ -436,7 +535,6 @@ TriangulationResult triangulate(const Boundary& boundary, const TriangulationSet
     const RefinementReport refined = report.budgetHit ? RefinementReport() : lt.refine(refinement);
     report.circumcentres += refined.circumcentres;
     report.boundarySplits += refined.boundarySplits;
-    report.skippedInputAngle += refined.skippedInputAngle;
     refinement.maxInsertions =
       std::max(1L, refinement.maxInsertions - refined.circumcentres - refined.boundarySplits);
     if (refined.budgetHit)
@@ -465,54 +563,31 @@ TriangulationResult triangulate(const Boundary& boundary, const TriangulationSet
           "no valid mesh"));
       }
     }
-    // Certify; split the curved pieces of every triangle that is not certified valid.
-    std::vector<int> toSplit;
-    double minLower = std::numeric_limits<double>::infinity();
-    for (std::size_t t = 0; t < lt.triangles().size(); ++t)
-    {
-      if (!lt.triangles()[t].alive)
-      {
-        continue;
-      }
-      const ValidityCertificate c =
-        certifyValidity(controlTriangle(lt, static_cast<int>(t)), settings.certification);
-      if (c.validity != Validity::Valid)
-      {
-        for (int s : lt.triangles()[t].segment)
-        {
-          if (s >= 0)
-          {
-            toSplit.push_back(s);
-          }
-        }
-        if (std::none_of(lt.triangles()[t].segment.begin(), lt.triangles()[t].segment.end(),
-              [](int s) { return s >= 0; }))
-        {
-          return failure(Status::error(StatusCode::Degenerate,
-            "triangulate: a straight triangle is not valid (flat logical triangle)"));
-        }
-      }
-      else
-      {
-        minLower = std::min(minLower, c.lowerBound);
-      }
-    }
+    // Curve and certify: the mesh with straight interior edges; the interior control
+    // points of triangles not certified valid are smoothed; the curved pieces of those
+    // that stay uncertified are split, and the next round refines again.
+    CertifiedMesh curved = curveAndCertify(lt, settings.certification);
     report.validityRounds = round;
-    if (toSplit.empty())
+    if (curved.flatTriangle)
     {
-      report.minJacobianLower = minLower;
+      return failure(Status::error(StatusCode::Degenerate,
+        "triangulate: a straight triangle is not valid (flat logical triangle)"));
+    }
+    if (curved.segmentsToSplit.empty())
+    {
+      mesh = std::move(curved.mesh);
+      report.minJacobianLower = curved.minLower;
+      report.smoothedEdges = curved.smoothedEdges;
       break;
     }
     if (round >= settings.maxValidityRounds)
     {
       return failure(Status::error(StatusCode::Degenerate,
-        "triangulate: " + std::to_string(toSplit.size()) +
+        "triangulate: " + std::to_string(curved.segmentsToSplit.size()) +
           " boundary pieces still border triangles not certified valid after " +
-          std::to_string(round) + " rounds of splitting"));
+          std::to_string(round) + " rounds of smoothing and splitting"));
     }
-    std::sort(toSplit.begin(), toSplit.end());
-    toSplit.erase(std::unique(toSplit.begin(), toSplit.end()), toSplit.end());
-    for (int s : toSplit)
+    for (int s : curved.segmentsToSplit)
     {
       if (lt.segments()[s].alive && lt.splitSegment(s) >= 0)
       {
@@ -522,8 +597,7 @@ TriangulationResult triangulate(const Boundary& boundary, const TriangulationSet
   }
 
   TriangulationResult result;
-  result.mesh = buildMesh(lt);
-  result.mesh.setValidityOptions(settings.certification);
+  result.mesh = std::move(mesh);
   result.status = status;
   report.triangles = result.mesh.triangleCount();
   report.vertices = result.mesh.vertexCount();
@@ -532,6 +606,7 @@ TriangulationResult triangulate(const Boundary& boundary, const TriangulationSet
   {
     report.minAngle = std::min(report.minAngle, logicalMinAngle(result.mesh.bezierTriangle(t)));
   }
+  report.skippedInputAngle = lt.inputAngleTriangles(settings.refinement);
   for (const LogicalTriangulation::Segment& seg : lt.segments())
   {
     if (seg.alive)

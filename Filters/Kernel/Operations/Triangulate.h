@@ -25,13 +25,20 @@
 //    budget ends it early, Status is BudgetExhausted and a repair pass refines for the
 //    angle bound only (no size bound), on the default budgets, so that the mesh returned
 //    is still certified valid.
-// 6. Curving and certification: boundary edges carry their de Boor points as control
-//    points, interior edges are straight. Each triangle is certified (certifyValidity);
-//    while some is not certified Valid, its curved boundary pieces are split and the mesh
-//    refined again (at most maxValidityRounds rounds). The result has every triangle
-//    certified valid, or the call fails (Degenerate) with an empty mesh.
-//    (Control-point smoothing of interior edges, Operations/Smoothing.h, is not used yet:
-//    splitting alone was enough on every test input.)
+// 6. Curving, smoothing and certification: boundary edges carry their de Boor points as
+//    control points, interior edges start straight (control point at the chord midpoint).
+//    Each triangle is certified (certifyValidity). For a triangle not certified Valid:
+//    a. the control points of its interior edges (untagged, with a triangle on each side)
+//       are smoothed one at a time (Operations/Smoothing.h, smoothEdge: untangle by
+//       maximising the minimum det J coefficient and kernel area, then tau, in the kernel
+//       of the star; a position is accepted only when the whole star is certified valid);
+//       sweeps repeat while they move something (at most 3);
+//    b. if it is still not certified, its curved boundary pieces are split and the mesh
+//       refined again from step 5 (at most maxValidityRounds rounds; smoothing is redone
+//       on the new mesh).
+//    Interior edges are therefore curved only in the stars of triangles that were not
+//    valid straight (report.smoothedEdges counts them in the returned mesh). The result
+//    has every triangle certified valid, or the call fails (Degenerate) with an empty mesh.
 //
 // The result's mesh (CurvedMesh::fromTriangles) has boundary edges tagged with loop,
 // curve, piece and knots, so mesh.boundary() rebuilds the refined input B-splines exactly.
@@ -73,8 +80,9 @@ struct TriangulationReport
   double maxBoundaryChord = 0.0;
   long circumcentres = 0;
   long boundarySplits = 0;       // recovery, refinement and validity rounds together
-  long skippedInputAngle = 0;
+  long skippedInputAngle = 0;    // triangles below minAngle whose small angle is the input's
   int validityRounds = 0;
+  int smoothedEdges = 0;         // interior edges curved by control-point smoothing (step 6)
   bool budgetHit = false;
 };
 

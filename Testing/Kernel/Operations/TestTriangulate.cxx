@@ -1,5 +1,6 @@
 #include "Operations/Triangulate.h"
 
+#include "Geometry/BoundaryFile.h"
 #include "Geometry/OutlineFit.h"
 #include "Geometry/Shapes.h"
 
@@ -7,6 +8,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <map>
 #include <iostream>
 #include <set>
 
@@ -316,6 +319,357 @@ TEST(Triangulate, Figures)
   run("Evans-Fung cell N=24", { loopOf(*cell.spline) }, TriangulationSettings());
   run("annulus", { loopOf(fittedCircle(Point2(0, 0), 2.0, 16)), loopOf(fittedCircle(Point2(0, 0), 1.0, 12)) },
     TriangulationSettings());
+}
+
+
+// --- Step 6: interior edges straight unless validity needs smoothing -----------------------
+
+// An open spline of one straight piece p -> q (control point at the chord midpoint).
+QuadraticBSpline straightPiece(const Point2& p, const Point2& q)
+{
+  return QuadraticBSpline(PointList{ p, 0.5 * (p + q), q }, { 0.0, 1.0 }, false);
+}
+
+VertexId vertexAt(const CurvedMesh& mesh, const Point2& p)
+{
+  for (VertexId v : mesh.vertexIds())
+  {
+    if (mesh.position(v) == p)
+    {
+      return v;
+    }
+  }
+  return NoId;
+}
+
+bool isStraightInterior(const CurvedMesh& mesh, EdgeId e)
+{
+  const MeshEdge& edge = mesh.edge(e);
+  return edge.controlPoint == 0.5 * (mesh.position(edge.vertices[0]) + mesh.position(edge.vertices[1]));
+}
+
+int curvedInteriorEdges(const CurvedMesh& mesh)
+{
+  int count = 0;
+  for (EdgeId e : mesh.edgeIds())
+  {
+    if (!mesh.edge(e).boundary.isTagged() && !isStraightInterior(mesh, e))
+    {
+      ++count;
+    }
+  }
+  return count;
+}
+
+TEST(Triangulate, SmoothingCurvesTheInteriorEdgeNextToAnInwardBulgingPiece)
+{
+  // A pentagon A B C E F whose side A -> B is one quadratic piece bulging into the domain,
+  // turning atan(0.2 / 0.22) = 42.3 deg at A (allowed by maxBoundaryTurn = pi/4). The
+  // Delaunay triangle (A, B, C) has only 34.3 deg at A: with A C straight, det J at corner A
+  // is 4 cross(d - A, mid(A, C) - A) = 2 cross(d - A, C - A) < 0, so the element is invalid
+  // straight; every angle is above minAngle and nothing encroaches, so refinement leaves it.
+  const Point2 A(0, 0), B(1, 0), C(1.1, 0.75), E(0.3, 1.5), F(-0.6, 0.8);
+  const Point2 d(0.22, 0.2);
+  BoundaryLoop loop;
+  loop.curves = { QuadraticBSpline(PointList{ A, d, B }, { 0.0, 1.0 }, false), straightPiece(B, C),
+    straightPiece(C, E), straightPiece(E, F), straightPiece(F, A) };
+  ASSERT_LT(cross(d - A, C - A), 0.0);
+  const QuadraticTriangle straight{ { A, B, C, d, 0.5 * (B + C), 0.5 * (C + A) } };
+  ASSERT_EQ(certifyValidity(straight).validity, Validity::Invalid);
+
+  TriangulationSettings settings;
+  settings.refinement.maxBoundaryTurn = 0.25 * Pi;
+  const TriangulationResult r = triangulate({ loop }, settings);
+  expectSound(r);
+  EXPECT_GE(r.report.smoothedEdges, 1);
+  // Smoothing alone repaired it: no piece was split, no second round.
+  EXPECT_EQ(r.report.boundarySplits, 0);
+  EXPECT_EQ(r.report.validityRounds, 0);
+  // Exactly the smoothed edges are curved, and A C is one of them, now leaving A to the
+  // left of the boundary tangent (det J at A positive).
+  EXPECT_EQ(curvedInteriorEdges(r.mesh), r.report.smoothedEdges);
+  const EdgeId ac = r.mesh.edgeBetween(vertexAt(r.mesh, A), vertexAt(r.mesh, C));
+  ASSERT_NE(ac, NoId);
+  EXPECT_FALSE(r.mesh.edge(ac).boundary.isTagged());
+  EXPECT_FALSE(r.mesh.isBoundaryEdge(ac));
+  EXPECT_FALSE(isStraightInterior(r.mesh, ac));
+  EXPECT_GT(cross(d - A, r.mesh.controlPoint(ac) - A), 0.0);
+  for (int c = 0; c < 5; ++c)
+  {
+    expectSameCurve(r.mesh.boundaryCurve(0, c), loop.curves[c]);
+  }
+  EXPECT_NEAR(r.mesh.totalArea(), loopSignedArea(loop), 1e-13);
+}
+
+TEST(Triangulate, SmoothConvexInputKeepsEveryInteriorEdgeStraight)
+{
+  for (double size : { 0.0, 0.2 })
+  {
+    TriangulationSettings settings;
+    settings.refinement.maxSize = size;
+    const TriangulationResult r = triangulate({ loopOf(fittedCircle(Point2(0, 0), 1.0, 16)) }, settings);
+    expectSound(r);
+    EXPECT_EQ(r.report.smoothedEdges, 0);
+    int interior = 0;
+    for (EdgeId e : r.mesh.edgeIds())
+    {
+      if (!r.mesh.edge(e).boundary.isTagged())
+      {
+        ++interior;
+        EXPECT_TRUE(isStraightInterior(r.mesh, e)) << "edge " << e; // bit for bit
+      }
+    }
+    EXPECT_GT(interior, 0);
+  }
+}
+
+// --- Corner lopping (paper section 7) ---------------------------------------------------------
+
+// A circular arc from p to q as an open quadratic B-spline of `pieces` pieces, bulging to the
+// right of p -> q and meeting the chord at angle phi at both ends. De Boor points: p, the
+// tangent intersections of `pieces` equal sub-arcs, q (uniform knots put the knot points,
+// midpoints of consecutive tangent intersections, exactly on the circle).
+QuadraticBSpline arc(const Point2& p, const Point2& q, double phi, int pieces)
+{
+  const Point2 u = (q - p).normalized();
+  const Point2 left(-u.y(), u.x());
+  const double half = 0.5 * (q - p).norm();
+  const double radius = half / std::sin(phi);
+  const Point2 centre = 0.5 * (p + q) + left * (half / std::tan(phi));
+  const double start = std::atan2((p - centre).y(), (p - centre).x());
+  const double alpha = 2.0 * phi / pieces;
+  PointList points{ p };
+  std::vector<double> knots{ 0.0 };
+  for (int j = 0; j < pieces; ++j)
+  {
+    const double a = start + (j + 0.5) * alpha;
+    points.push_back(centre + radius / std::cos(0.5 * alpha) * Point2(std::cos(a), std::sin(a)));
+    knots.push_back(j + 1.0);
+  }
+  points.push_back(q);
+  return QuadraticBSpline(points, knots, false);
+}
+
+double angleBetween(const Point2& u, const Point2& v)
+{
+  return std::atan2(std::abs(cross(u, v)), u.dot(v));
+}
+
+struct CornerFigures
+{
+  int smallCorners = 0;
+  int exceptions = 0; // triangles below minAngle (each holds a small input corner)
+  std::vector<std::array<double, 2>> secants; // the two boundary chords at each small corner
+};
+
+// Checks a triangulation of loops with (convex) corners: sound; every triangle below
+// minAngle has a corner vertex whose input angle is below minAngle; those exceptions are
+// counted; the boundary is the input; the secants at corners below 60 deg are collected.
+CornerFigures checkCorners(const Boundary& boundary, const TriangulationResult& r, double minAngle)
+{
+  CornerFigures figures;
+  EXPECT_TRUE(r.status.isOk()) << r.status.message();
+  EXPECT_FALSE(r.report.budgetHit);
+  expectSound(r);
+  // Input corner angles: between the incoming curve's last leg (reversed) and the outgoing
+  // curve's first leg, the tangents of the B-splines at their clamped ends.
+  std::map<std::array<double, 2>, double> cornerAngle;
+  for (const BoundaryLoop& loop : boundary)
+  {
+    const std::size_t m = loop.curves.size();
+    for (std::size_t c = 0; c < m && !loop.curves[0].isClosed(); ++c)
+    {
+      const PointList& in = loop.curves[c].deBoorPoints();
+      const PointList& out = loop.curves[(c + 1) % m].deBoorPoints();
+      const Point2 corner = out[0];
+      cornerAngle[{ { corner.x(), corner.y() } }] =
+        angleBetween(in[in.size() - 2] - in.back(), out[1] - out[0]);
+    }
+  }
+  auto smallAngleAt = [&](VertexId v, double bound)
+  {
+    const Point2& p = r.mesh.position(v);
+    const auto found = cornerAngle.find({ { p.x(), p.y() } });
+    return r.mesh.vertex(v).corner && found != cornerAngle.end() && found->second < bound;
+  };
+  for (const auto& [corner, angle] : cornerAngle)
+  {
+    figures.smallCorners += angle < minAngle ? 1 : 0;
+  }
+  for (TriangleId t : r.mesh.triangleIds())
+  {
+    if (logicalMinAngle(r.mesh.bezierTriangle(t)) >= minAngle)
+    {
+      continue;
+    }
+    ++figures.exceptions;
+    const auto& v = r.mesh.triangle(t).v;
+    EXPECT_TRUE(smallAngleAt(v[0], minAngle) || smallAngleAt(v[1], minAngle) || smallAngleAt(v[2], minAngle))
+      << "triangle " << t << " is below minAngle without a small input corner";
+  }
+  EXPECT_EQ(r.report.skippedInputAngle, figures.exceptions);
+  for (VertexId v : r.mesh.vertexIds())
+  {
+    if (!smallAngleAt(v, Pi / 3.0))
+    {
+      continue;
+    }
+    std::vector<double> chords;
+    for (EdgeId e : r.mesh.edgesAround(v))
+    {
+      if (r.mesh.edge(e).boundary.isTagged())
+      {
+        const MeshEdge& edge = r.mesh.edge(e);
+        chords.push_back((r.mesh.position(edge.vertices[1]) - r.mesh.position(edge.vertices[0])).norm());
+      }
+    }
+    EXPECT_EQ(chords.size(), 2u);
+    if (chords.size() == 2)
+    {
+      figures.secants.push_back({ { chords[0], chords[1] } });
+    }
+  }
+  for (std::size_t l = 0; l < boundary.size(); ++l)
+  {
+    for (std::size_t c = 0; c < boundary[l].curves.size(); ++c)
+    {
+      expectSameCurve(r.mesh.boundaryCurve(static_cast<int>(l), static_cast<int>(c)), boundary[l].curves[c]);
+    }
+  }
+  return figures;
+}
+
+// Equal secants at a lopped corner: both chords end on the same concentric shell of radius
+// 2^k around the corner. The shell point is found by 60 bisections of the knot interval
+// (2^-60 of it) and recomputed by Boehm's knot insertion (a few ulps), so the two lengths
+// agree to ~1e-15 of the loop's size (1 here); 1e-12 leaves room and is far below the
+// O(1) relative difference of unlopped splits (the two arcs have different knot spacings).
+void expectEqualSecants(const CornerFigures& figures)
+{
+  for (const auto& s : figures.secants)
+  {
+    EXPECT_NEAR(s[0], s[1], 1e-12) << s[0] << " vs " << s[1];
+    EXPECT_NEAR(std::log2(s[0]), std::round(std::log2(s[0])), 1e-12) << "not on a 2^k shell";
+  }
+}
+
+TEST(Triangulate, LensCornersOfFifteenThirtyAndFortyFiveDegrees)
+{
+  const double degree = Pi / 180.0;
+  // Corner = phi1 + phi2; the arcs differ (angles and piece counts), so their first
+  // chords at a corner differ before lopping.
+  for (const auto& [phi1, phi2] : { std::pair<double, double>{ 5.0, 10.0 }, { 10.0, 20.0 }, { 15.0, 30.0 } })
+  {
+    for (double size : { 0.0, 0.05 })
+    {
+      const Point2 A(0, 0), B(1, 0);
+      BoundaryLoop lens;
+      lens.curves = { arc(A, B, phi1 * degree, 3), arc(B, A, phi2 * degree, 4) };
+      TriangulationSettings settings;
+      settings.refinement.maxSize = size;
+      const TriangulationResult r = triangulate({ lens }, settings);
+      SCOPED_TRACE("corner " + std::to_string(phi1 + phi2) + " deg, maxSize " + std::to_string(size));
+      const CornerFigures f = checkCorners({ lens }, r, settings.refinement.minAngle);
+      std::cout << "lens " << phi1 + phi2 << " deg, maxSize " << size << ": " << r.report.triangles
+                << " triangles, min angle " << r.report.minAngle / degree << " deg, "
+                << f.exceptions << " corner exceptions, secants " << (f.secants.empty() ? 0.0 : f.secants[0][0])
+                << std::endl;
+      const bool small = phi1 + phi2 < settings.refinement.minAngle / degree;
+      EXPECT_EQ(f.smallCorners, small ? 2 : 0);
+      // Each small corner's fan lies inside its input angle (convex arcs), so every
+      // triangle at it is an exception; the lopping leaves one per corner.
+      EXPECT_GE(f.exceptions, f.smallCorners);
+      EXPECT_LE(f.exceptions, 2 * f.smallCorners);
+      if (!small)
+      {
+        EXPECT_GE(r.report.minAngle, settings.refinement.minAngle);
+      }
+      EXPECT_EQ(f.secants.size(), 2u);
+      expectEqualSecants(f);
+    }
+  }
+}
+
+TEST(Triangulate, StraightTriangleWithFifteenAndThirtyDegreeCorners)
+{
+  // Angles 15 deg at A, 30 at B, 135 at C; sides of 3, 2 and 4 pieces.
+  const double degree = Pi / 180.0;
+  auto side = [](const Point2& p, const Point2& q, int k)
+  {
+    PointList points{ p };
+    std::vector<double> knots{ 0.0 };
+    for (int j = 1; j <= k; ++j)
+    {
+      points.push_back(p + (j - 0.5) / k * (q - p));
+      knots.push_back(j);
+    }
+    points.push_back(q);
+    return QuadraticBSpline(points, knots, false);
+  };
+  const Point2 A(0, 0), B(1, 0);
+  const Point2 C = A + std::sin(30 * degree) / std::sin(135 * degree) *
+      Point2(std::cos(15 * degree), std::sin(15 * degree));
+  const Boundary boundary{ BoundaryLoop{ { side(A, B, 3), side(B, C, 2), side(C, A, 4) } } };
+  for (double minAngle : { 0.45, 0.5236 })
+  {
+    TriangulationSettings settings;
+    settings.refinement.minAngle = minAngle;
+    settings.refinement.maxSize = 0.05;
+    const TriangulationResult r = triangulate(boundary, settings);
+    const CornerFigures f = checkCorners(boundary, r, minAngle);
+    std::cout << "triangle 15/30/135 deg, minAngle " << minAngle << ": " << r.report.triangles
+              << " triangles, " << f.exceptions << " corner exceptions" << std::endl;
+    EXPECT_EQ(f.smallCorners, minAngle > 30 * degree ? 2 : 1);
+    EXPECT_GE(f.exceptions, f.smallCorners);
+    EXPECT_LE(f.exceptions, 2 * f.smallCorners);
+    EXPECT_EQ(f.secants.size(), 2u); // 15 and 30 deg
+    expectEqualSecants(f);
+  }
+}
+
+TEST(Triangulate, TeardropAndLensFile)
+{
+  namespace fs = std::filesystem;
+  const fs::path file =
+    fs::path(__FILE__).parent_path() / ".." / ".." / ".." / "Data" / "Boundaries" / "teardrop-and-lens.bnd";
+  const BoundaryReadResult read = readBoundaryFile(file.string());
+  ASSERT_TRUE(read.status.isOk()) << read.status.message();
+  // The teardrop (one open curve ending where it starts) has a 2 atan(1/2) = 53 deg corner,
+  // the lens two 180 deg ones: none below minAngle.
+  for (double size : { 0.0, 0.2 })
+  {
+    TriangulationSettings settings;
+    settings.refinement.maxSize = size;
+    const TriangulationResult r = triangulate(read.boundary, settings);
+    const CornerFigures f = checkCorners(read.boundary, r, settings.refinement.minAngle);
+    EXPECT_EQ(f.smallCorners, 0);
+    EXPECT_EQ(f.exceptions, 0);
+    EXPECT_GE(r.report.minAngle, settings.refinement.minAngle);
+    EXPECT_EQ(f.secants.size(), 1u); // the teardrop's corner
+    expectEqualSecants(f);
+    EXPECT_EQ(r.mesh.loopCount(), 2);
+  }
+}
+
+TEST(Triangulate, EvansFungCellAtThirtyDegrees)
+{
+  const RedBloodCellFit cell = redBloodCell();
+  ASSERT_TRUE(cell.status.isOk());
+  for (double size : { 0.0, 0.5, 0.2 })
+  {
+    TriangulationSettings settings;
+    settings.refinement.minAngle = 0.5236;
+    settings.refinement.maxSize = size;
+    const TriangulationResult r = triangulate({ loopOf(*cell.spline) }, settings);
+    expectSound(r);
+    EXPECT_FALSE(r.report.budgetHit);
+    EXPECT_GE(r.report.minAngle, 0.5236);
+    std::cout << "Evans-Fung cell, 30 deg, maxSize " << size << ": " << r.report.triangles
+              << " triangles, min angle " << r.report.minAngle << " rad, " << r.report.circumcentres
+              << " circumcentres, " << r.report.boundarySplits << " boundary splits, "
+              << r.report.smoothedEdges << " smoothed edges" << std::endl;
+    expectSameCurve(r.mesh.boundaryCurve(0, 0), *cell.spline);
+  }
 }
 
 } // namespace
