@@ -16,6 +16,8 @@ set(bezmesh_kernel_sources
   Operations/Smoothing.cxx
   Operations/Triangulate.cxx
   Operations/Refinement.cxx
+  Simulation/VelocityField.cxx
+  Simulation/Integrators.cxx
 )
 
 add_library(bezmesh_kernel STATIC ${bezmesh_kernel_sources})
