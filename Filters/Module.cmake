@@ -11,6 +11,7 @@ set(headers
 # The conversion speaks the kernel's types, which the module keeps private.
 set(private_classes
   Filters/vtkBezmeshConversion
+  Filters/vtkBezmeshVelocityFields
 )
 vtk_module_add_module(Bezmesh::Filters
   CLASSES ${classes}

@@ -1,0 +1,267 @@
+// The VTK velocity fields: formulas parsed like ParaView's Calculator, a field sampled from a
+// dataset (exact on a linear field), and the linear-in-time blend of two fields.
+#include "vtkBezmeshVelocityFields.h"
+
+#include "Simulation/Integrators.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+
+namespace
+{
+bool check(bool condition, const char* what)
+{
+  if (!condition)
+  {
+    std::cerr << "FAILED: " << what << "\n";
+  }
+  return condition;
+}
+
+const bezmesh::PointList samplePoints = { bezmesh::Point2(0.3, 0.7), bezmesh::Point2(-0.45, 0.35),
+  bezmesh::Point2(0.123, 1.01), bezmesh::Point2(0.49, 1.29), bezmesh::Point2(-0.2, 0.9) };
+
+bezmesh::Point2 linearField(const bezmesh::Point2& x)
+{
+  return bezmesh::Point2(2 * x.x() - x.y() + 1, 0.5 * x.x() + 3 * x.y() - 2);
+}
+
+// 11 x 6 points on [-0.5, 0.5] x [0.3, 1.3], carrying the linear field in array "V".
+vtkSmartPointer<vtkImageData> linearImage(bool active)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(11, 6, 1);
+  image->SetOrigin(-0.5, 0.3, 0.0);
+  image->SetSpacing(0.1, 0.2, 1.0);
+  vtkNew<vtkDoubleArray> v;
+  v->SetName("V");
+  v->SetNumberOfComponents(3);
+  v->SetNumberOfTuples(image->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < image->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    image->GetPoint(p, x);
+    const bezmesh::Point2 u = linearField(bezmesh::Point2(x[0], x[1]));
+    v->SetTuple3(p, u.x(), u.y(), 7.0);
+  }
+  vtkNew<vtkDoubleArray> scalar;
+  scalar->SetName("S");
+  scalar->SetNumberOfTuples(image->GetNumberOfPoints());
+  scalar->Fill(1.0);
+  image->GetPointData()->AddArray(scalar);
+  if (active)
+  {
+    image->GetPointData()->SetVectors(v);
+  }
+  else
+  {
+    image->GetPointData()->AddArray(v);
+  }
+  return image;
+}
+
+bool testFormulaField()
+{
+  bool ok = true;
+  std::string error;
+  auto rotation = vtkBezmeshFormulaField::Create("-y", "x", error);
+  if (!check(rotation != nullptr, "formula -y, x parses"))
+  {
+    std::cerr << error << "\n";
+    return false;
+  }
+  const bezmesh::RigidRotationField exact(1.0);
+  for (const bezmesh::Point2& x : samplePoints)
+  {
+    ok &= check(rotation->velocity(x, 0.3) == exact.velocity(x, 0.3), "-y, x is the rigid rotation");
+  }
+  ok &= check(rotation->isSteady(), "-y, x is steady");
+  // Through the integrator: the same RK4 step, bit for bit.
+  const bezmesh::Point2 start(1.0, 0.25);
+  ok &= check(bezmesh::rk4Step(*rotation, start, 0.0, 0.1).position ==
+      bezmesh::rk4Step(exact, start, 0.0, 0.1).position,
+    "RK4 on the formula rotation equals RK4 on the built-in one");
+
+  auto timed = vtkBezmeshFormulaField::Create("x*t", "cos(t) + y^2", error);
+  ok &= check(timed != nullptr, "formula x*t, cos(t) + y^2 parses");
+  if (timed)
+  {
+    ok &= check(!timed->isSteady(), "a formula in t is unsteady");
+    const bezmesh::Point2 u = timed->velocity(bezmesh::Point2(2.0, 3.0), 0.5);
+    ok &= check(std::abs(u.x() - 1.0) < 1e-15 && std::abs(u.y() - (std::cos(0.5) + 9.0)) < 1e-14,
+      "x*t, cos(t) + y^2 at (2, 3), t = 0.5");
+  }
+
+  auto reversed = vtkBezmeshFormulaField::Create("sin(3.141592653589793*x)^2*sin(2*3.141592653589793*y)*cos(3.141592653589793*t/8)",
+    "-sin(2*3.141592653589793*x)*sin(3.141592653589793*y)^2*cos(3.141592653589793*t/8)", error);
+  ok &= check(reversed != nullptr, "the reversed vortex as formulas parses");
+  if (reversed)
+  {
+    const bezmesh::ReversedVortexField vortex(8.0);
+    for (const bezmesh::Point2& x : samplePoints)
+    {
+      // Same formula, different evaluation order: agreement to a few ulps.
+      ok &= check((reversed->velocity(x, 1.7) - vortex.velocity(x, 1.7)).norm() < 1e-14,
+        "the formula vortex equals the built-in one");
+    }
+  }
+
+  // Bad formulas: nullptr and the parser's message.
+  for (const char* bad : { "x +* y", "sin(", "z + 1", "" })
+  {
+    error.clear();
+    auto field = vtkBezmeshFormulaField::Create(bad, "x", error);
+    ok &= check(field == nullptr, "a bad u formula is refused");
+    ok &= check(error.find("velocity formula u") != std::string::npos, "the error names u");
+    ok &= check(error.find("ERROR: In") == std::string::npos, "the message is the parser's own");
+    std::cout << "bad formula \"" << bad << "\": " << error << "\n";
+  }
+  error.clear();
+  ok &= check(vtkBezmeshFormulaField::Create("x", "y )", error) == nullptr &&
+      error.find("velocity formula v") != std::string::npos,
+    "a bad v formula is refused and named");
+  // A vector formula is not a component.
+  error.clear();
+  ok &= check(vtkBezmeshFormulaField::Create("x*iHat", "y", error) == nullptr, "a vector u is refused");
+
+  // A division by zero gives an infinite velocity, reported as such.
+  auto singular = vtkBezmeshFormulaField::Create("1/x", "0", error);
+  if (!check(singular != nullptr, "1/x parses"))
+  {
+    std::cerr << error << "\n";
+  }
+  if (singular)
+  {
+    const bezmesh::FieldSample s = singular->sample(bezmesh::Point2(0.0, 1.0), 0.0);
+    ok &= check(s.status == bezmesh::SampleStatus::NonFinite, "1/x at x = 0 is non-finite");
+    const bezmesh::PointAdvance r = bezmesh::rk4Step(*singular, bezmesh::Point2(0.0, 1.0), 0.0, 0.1);
+    ok &= check(r.status.message().find("NaN or infinite velocity") != std::string::npos,
+      "RK4 reports the infinite velocity");
+  }
+  return ok;
+}
+
+bool testDataSetField()
+{
+  bool ok = true;
+  std::string error;
+  for (bool active : { false, true })
+  {
+    auto image = linearImage(active);
+    auto field = vtkBezmeshDataSetField::Create(image, active ? "" : "V", error);
+    if (!check(field != nullptr, "dataset field from the image"))
+    {
+      std::cerr << error << "\n";
+      return false;
+    }
+    ok &= check(field->isSteady(), "a dataset field is steady");
+    double worst = 0.0;
+    for (const bezmesh::Point2& x : samplePoints)
+    {
+      const bezmesh::FieldSample s = field->sample(x, 0.0);
+      ok &= check(s.status == bezmesh::SampleStatus::Ok, "inside the image");
+      worst = std::max(worst, (s.velocity - linearField(x)).norm());
+    }
+    // Bilinear interpolation reproduces a linear field; only rounding is left (|u| ~ 5).
+    std::cout << "dataset field: max error on the linear field " << worst << "\n";
+    ok &= check(worst < 1e-13, "the linear field is reproduced exactly");
+    // Grid points and the image's corners are inside too.
+    ok &= check((field->velocity(bezmesh::Point2(0.5, 1.3), 0.0) - linearField(bezmesh::Point2(0.5, 1.3))).norm() < 1e-13,
+      "the far corner is inside");
+    ok &= check((field->velocity(bezmesh::Point2(-0.5, 0.3), 0.0) - linearField(bezmesh::Point2(-0.5, 0.3))).norm() < 1e-13,
+      "the origin corner is inside");
+    for (const bezmesh::Point2& out : { bezmesh::Point2(0.6, 0.5), bezmesh::Point2(0.0, 0.2),
+           bezmesh::Point2(-0.51, 1.0), bezmesh::Point2(0.0, 1.31), bezmesh::Point2(10.0, 10.0) })
+    {
+      const bezmesh::FieldSample s = field->sample(out, 0.0);
+      ok &= check(s.status == bezmesh::SampleStatus::OutOfDomain, "outside the image is out of domain");
+      ok &= check(!bezmesh::isFinite(field->velocity(out, 0.0)), "velocity() is NaN outside");
+    }
+    // An integration that leaves the image reports it and keeps the start point.
+    const bezmesh::PointAdvance r = bezmesh::rk4Step(*field, bezmesh::Point2(0.45, 0.5), 0.0, 0.5);
+    ok &= check(r.fieldStatus == bezmesh::SampleStatus::OutOfDomain, "RK4 leaving the image");
+    ok &= check(r.status.message().find("outside the domain") != std::string::npos, "message says outside");
+    ok &= check(r.position == bezmesh::Point2(0.45, 0.5), "the point is kept");
+    // One RK4 step inside: the same as on the exact linear field (to rounding).
+    auto formula = vtkBezmeshFormulaField::Create("2*x - y + 1", "0.5*x + 3*y - 2", error);
+    const bezmesh::Point2 start(0.0, 0.8);
+    const bezmesh::PointAdvance a = bezmesh::rk4Step(*field, start, 0.0, 0.01);
+    const bezmesh::PointAdvance b = bezmesh::rk4Step(*formula, start, 0.0, 0.01);
+    ok &= check(a.status.isOk() && (a.position - b.position).norm() < 1e-14,
+      "RK4 in the dataset field equals RK4 in the formula");
+  }
+  auto image = linearImage(false);
+  ok &= check(vtkBezmeshDataSetField::Create(image, "W", error) == nullptr &&
+      error.find("\"W\"") != std::string::npos, "a missing array is named");
+  ok &= check(vtkBezmeshDataSetField::Create(image, "", error) == nullptr &&
+      error.find("active") != std::string::npos, "no active vectors");
+  ok &= check(vtkBezmeshDataSetField::Create(image, "S", error) == nullptr &&
+      error.find("1 components") != std::string::npos, "a scalar array is refused");
+  ok &= check(vtkBezmeshDataSetField::Create(nullptr, "V", error) == nullptr, "no dataset");
+  vtkNew<vtkImageData> empty;
+  ok &= check(vtkBezmeshDataSetField::Create(empty, "V", error) == nullptr, "no cells");
+  return ok;
+}
+
+bool testTimeInterpolatedField()
+{
+  bool ok = true;
+  std::string error;
+  auto field = vtkBezmeshTimeInterpolatedField::Create(
+    vtkBezmeshFormulaField::Create("1", "0", error), 0.0,
+    vtkBezmeshFormulaField::Create("3", "x", error), 2.0, error);
+  if (!check(field != nullptr, "time-interpolated field"))
+  {
+    std::cerr << error << "\n";
+    return false;
+  }
+  ok &= check(!field->isSteady(), "time-interpolated is unsteady");
+  const bezmesh::Point2 u = field->velocity(bezmesh::Point2(2.0, 5.0), 0.5);
+  ok &= check(u == bezmesh::Point2(1.5, 0.5), "linear in time: (1.5, 0.25 x) at t = 0.5");
+  ok &= check(field->velocity(bezmesh::Point2(2.0, 5.0), 2.0) == bezmesh::Point2(3.0, 2.0), "t = t1");
+  ok &= check(field->sample(bezmesh::Point2(2.0, 5.0), 2.5).status == bezmesh::SampleStatus::OutOfDomain,
+    "after t1 is out of domain");
+  ok &= check(field->sample(bezmesh::Point2(2.0, 5.0), -0.1).status == bezmesh::SampleStatus::OutOfDomain,
+    "before t0 is out of domain");
+  // The x-component is 1 + t, linear in t and independent of x: RK4 (Simpson) is exact on
+  // it, x(1) = 1 + 1/2.
+  const bezmesh::PointAdvance r = bezmesh::rk4Step(*field, bezmesh::Point2(0.0, 0.0), 0.0, 1.0);
+  ok &= check(r.status.isOk() && std::abs(r.position.x() - 1.5) < 1e-15, "RK4 through the blend");
+  // Datasets at two times, the dataset's domain kept.
+  auto early = vtkBezmeshDataSetField::Create(linearImage(true), "", error);
+  auto late = vtkBezmeshDataSetField::Create(linearImage(true), "", error);
+  auto blended = vtkBezmeshTimeInterpolatedField::Create(std::move(early), 1.0, std::move(late), 3.0, error);
+  ok &= check(blended != nullptr, "two datasets in time");
+  if (blended)
+  {
+    const bezmesh::Point2 x(0.1, 0.5);
+    ok &= check((blended->velocity(x, 2.0) - linearField(x)).norm() < 1e-13, "same data: same field");
+    ok &= check(blended->sample(bezmesh::Point2(5.0, 0.5), 2.0).status == bezmesh::SampleStatus::OutOfDomain,
+      "outside the datasets");
+  }
+  ok &= check(vtkBezmeshTimeInterpolatedField::Create(vtkBezmeshFormulaField::Create("1", "0", error), 1.0,
+                vtkBezmeshFormulaField::Create("1", "0", error), 1.0, error) == nullptr,
+    "t0 = t1 is refused");
+  ok &= check(vtkBezmeshTimeInterpolatedField::Create(vtkBezmeshFormulaField::Create("t", "0", error), 0.0,
+                vtkBezmeshFormulaField::Create("1", "0", error), 1.0, error) == nullptr,
+    "an unsteady field is refused");
+  ok &= check(vtkBezmeshTimeInterpolatedField::Create(nullptr, 0.0,
+                vtkBezmeshFormulaField::Create("1", "0", error), 1.0, error) == nullptr,
+    "a missing field is refused");
+  return ok;
+}
+} // namespace
+
+int TestBezmeshVelocityFields(int, char*[])
+{
+  bool ok = testFormulaField();
+  ok &= testDataSetField();
+  ok &= testTimeInterpolatedField();
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}
