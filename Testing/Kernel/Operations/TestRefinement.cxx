@@ -172,5 +172,65 @@ TEST(LogicalTriangulation, IterationBudgetEndsTheLoop)
   expectConstrainedDelaunay(lt);
 }
 
+
+TEST(LogicalTriangulation, SmallInputAngleIsLeftAloneAndCounted)
+{
+  // A straight triangle with a 15 deg corner at the origin (sides of 2, 2 and 1 pieces):
+  // the triangle at that corner keeps the input's angle, every other one reaches the bound.
+  constexpr double degree = 3.14159265358979323846 / 180.0;
+  auto side = [](const Point2& p, const Point2& q, int k)
+  {
+    PointList points{ p };
+    std::vector<double> knots{ 0.0 };
+    for (int j = 1; j <= k; ++j)
+    {
+      points.push_back(p + (j - 0.5) / k * (q - p));
+      knots.push_back(j);
+    }
+    points.push_back(q);
+    return QuadraticBSpline(points, knots, false);
+  };
+  const Point2 a(0, 0), b(1, 0);
+  const Point2 c = a + std::sin(80 * degree) / std::sin(85 * degree) *
+      Point2(std::cos(15 * degree), std::sin(15 * degree)); // angles 15, 80, 85
+  LT lt(Boundary{ BoundaryLoop{ { side(a, b, 2), side(b, c, 1), side(c, a, 2) } } });
+  RefinementSettings settings;
+  long insertions = 0;
+  long splits = 0;
+  ASSERT_TRUE(lt.recoverBoundary(settings, insertions, splits).isOk());
+  lt.classifyRegions(false);
+  const RefinementReport report = lt.refine(settings);
+  ASSERT_TRUE(report.status.isOk()) << report.status.message();
+  expectConstrainedDelaunay(lt);
+  long skinny = 0;
+  for (const auto& t : lt.triangles())
+  {
+    if (!t.alive)
+    {
+      continue;
+    }
+    double smallest = 10.0;
+    bool atApex = false;
+    for (int i = 0; i < 3; ++i)
+    {
+      const Point2 p = lt.vertices()[t.v[i]].position;
+      const Point2 e1 = lt.vertices()[t.v[(i + 1) % 3]].position - p;
+      const Point2 e2 = lt.vertices()[t.v[(i + 2) % 3]].position - p;
+      smallest = std::min(smallest, std::atan2(std::abs(cross(e1, e2)), e1.dot(e2)));
+      atApex = atApex || p == a;
+    }
+    if (smallest < settings.minAngle)
+    {
+      ++skinny;
+      EXPECT_TRUE(atApex);
+      // Its angle at the apex is the input's, 15 deg (straight sides).
+      EXPECT_NEAR(smallest, 15 * degree, 1e-12);
+    }
+  }
+  EXPECT_EQ(skinny, 1);
+  EXPECT_EQ(report.skippedInputAngle, 1);
+  EXPECT_EQ(lt.inputAngleTriangles(settings), 1);
+}
+
 } // namespace
 } // namespace bezmesh
