@@ -112,46 +112,38 @@ bool CurvedMesh::isTriangleAlive(TriangleId t) const
   return t >= 0 && t < this->triangleIdEnd() && this->Triangles[t].alive;
 }
 
-std::vector<VertexId> CurvedMesh::vertexIds() const
+namespace
 {
-  std::vector<VertexId> ids;
-  ids.reserve(this->AliveVertices);
-  for (VertexId v = 0; v < this->vertexIdEnd(); ++v)
+// Ids of the alive records, ascending.
+template <typename Record>
+std::vector<std::int32_t> aliveIds(const std::vector<Record>& records, int aliveCount)
+{
+  std::vector<std::int32_t> ids;
+  ids.reserve(aliveCount);
+  for (std::size_t i = 0; i < records.size(); ++i)
   {
-    if (this->Vertices[v].alive)
+    if (records[i].alive)
     {
-      ids.push_back(v);
+      ids.push_back(static_cast<std::int32_t>(i));
     }
   }
   return ids;
+}
+}
+
+std::vector<VertexId> CurvedMesh::vertexIds() const
+{
+  return aliveIds(this->Vertices, this->AliveVertices);
 }
 
 std::vector<EdgeId> CurvedMesh::edgeIds() const
 {
-  std::vector<EdgeId> ids;
-  ids.reserve(this->AliveEdges);
-  for (EdgeId e = 0; e < this->edgeIdEnd(); ++e)
-  {
-    if (this->Edges[e].alive)
-    {
-      ids.push_back(e);
-    }
-  }
-  return ids;
+  return aliveIds(this->Edges, this->AliveEdges);
 }
 
 std::vector<TriangleId> CurvedMesh::triangleIds() const
 {
-  std::vector<TriangleId> ids;
-  ids.reserve(this->AliveTriangles);
-  for (TriangleId t = 0; t < this->triangleIdEnd(); ++t)
-  {
-    if (this->Triangles[t].alive)
-    {
-      ids.push_back(t);
-    }
-  }
-  return ids;
+  return aliveIds(this->Triangles, this->AliveTriangles);
 }
 
 const MeshVertex& CurvedMesh::vertex(VertexId v) const
