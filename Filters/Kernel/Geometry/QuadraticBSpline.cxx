@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <string>
 #include <utility>
 
@@ -867,6 +868,23 @@ std::vector<int> QuadraticBSpline::simplifiedControlPolygon(double tolerance) co
 // share a knot point are split around it: the two sub-curves touching the shared point
 // are done once their control cones from that point are separated by a line (exact), the
 // other sub-pairs go through the general test.
+namespace
+{
+// Diagonal of the box of all de Boor points of the curves: the scale of resolutions.
+double deBoorDiameter(std::initializer_list<const QuadraticBSpline*> curves)
+{
+  Eigen::AlignedBox2d box((*curves.begin())->deBoorPoint(0));
+  for (const QuadraticBSpline* curve : curves)
+  {
+    for (const Point2& p : curve->deBoorPoints())
+    {
+      box.extend(p);
+    }
+  }
+  return box.diagonal().norm();
+}
+}
+
 SelfIntersection QuadraticBSpline::findSelfIntersection(double relativeResolution) const
 {
   const char* where = "QuadraticBSpline::findSelfIntersection";
@@ -875,12 +893,7 @@ SelfIntersection QuadraticBSpline::findSelfIntersection(double relativeResolutio
     throw InputError(std::string(where) + ": relative resolution must be finite and > 0");
   }
   SelfIntersection result;
-  Eigen::AlignedBox2d box(this->Points.front());
-  for (const Point2& p : this->Points)
-  {
-    box.extend(p);
-  }
-  const double diameter = box.diagonal().norm();
+  const double diameter = deBoorDiameter({ this });
   if (diameter == 0.0)
   {
     result.status = Status::error(StatusCode::Degenerate,
@@ -942,15 +955,7 @@ CurveIntersection findCurveIntersection(const QuadraticBSpline& a, const Quadrat
     throw InputError(std::string(where) + ": relative resolution must be finite and > 0");
   }
   CurveIntersection result;
-  Eigen::AlignedBox2d box(a.deBoorPoint(0));
-  for (const QuadraticBSpline* curve : { &a, &b })
-  {
-    for (const Point2& p : curve->deBoorPoints())
-    {
-      box.extend(p);
-    }
-  }
-  const double diameter = box.diagonal().norm();
+  const double diameter = deBoorDiameter({ &a, &b });
   if (diameter == 0.0)
   {
     result.status = Status::error(StatusCode::Degenerate,
