@@ -1,0 +1,380 @@
+#include "Operations/VertexDeletion.h"
+
+#include "Predicates/ExactPredicates.h"
+#include "Predicates/TriangleValidity.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace bezmesh
+{
+
+namespace
+{
+
+struct Ear
+{
+  int index = 0;        // position of the ear's tip v_i in the link
+  bool delaunay = false;
+  double power = 0.0;   // of v with respect to the ear's circumcircle (ordering only)
+};
+
+// Power of p with respect to the circle through a, b, c (counter-clockwise, not flat).
+// Used only to order the candidate ears as Devillers does; the decisions are exact.
+double powerOfPoint(const Point2& a, const Point2& b, const Point2& c, const Point2& p)
+{
+  const Point2 ab = b - a;
+  const Point2 ac = c - a;
+  const double d = 2.0 * cross(ab, ac);
+  const double ab2 = ab.squaredNorm();
+  const double ac2 = ac.squaredNorm();
+  const Point2 centre = a + Point2(ac.y() * ab2 - ab.y() * ac2, ab.x() * ac2 - ac.x() * ab2) / d;
+  const double power = (p - centre).squaredNorm() - (a - centre).squaredNorm();
+  return std::isfinite(power) ? power : std::numeric_limits<double>::infinity();
+}
+
+// The ears of v's link whose flip exists logically, Delaunay ears first, each group by
+// increasing power of v.
+std::vector<Ear> flippableEars(const CurvedMesh& mesh, VertexId v, const std::vector<VertexId>& link)
+{
+  const int k = static_cast<int>(link.size());
+  const Point2& pv = mesh.position(v);
+  std::vector<Ear> ears;
+  for (int i = 0; i < k; ++i)
+  {
+    const Point2& pa = mesh.position(link[(i + k - 1) % k]);
+    const Point2& pb = mesh.position(link[i]);
+    const Point2& pc = mesh.position(link[(i + 1) % k]);
+    if (orient2d(pa, pb, pc) != Sign::Positive || orient2d(pv, pa, pc) != Sign::Positive)
+    {
+      continue;
+    }
+    Ear ear;
+    ear.index = i;
+    ear.delaunay = true;
+    for (int j = 0; j < k && ear.delaunay; ++j)
+    {
+      if (j != i && j != (i + k - 1) % k && j != (i + 1) % k &&
+        incircle(pa, pb, pc, mesh.position(link[j])) == Sign::Positive)
+      {
+        ear.delaunay = false;
+      }
+    }
+    ear.power = powerOfPoint(pa, pb, pc, pv);
+    ears.push_back(ear);
+  }
+  std::stable_sort(ears.begin(), ears.end(),
+    [](const Ear& x, const Ear& y)
+    {
+      if (x.delaunay != y.delaunay)
+      {
+        return x.delaunay;
+      }
+      return x.power < y.power;
+    });
+  return ears;
+}
+
+FlipPolicy otherPolicy(FlipPolicy policy)
+{
+  return policy == FlipPolicy::Straighten ? FlipPolicy::KeepControlPoint : FlipPolicy::Straighten;
+}
+
+// An outer edge of the last three triangles, as it must be after they are merged.
+struct SavedEdge
+{
+  VertexId from = NoId;
+  VertexId to = NoId;
+  Point2 controlPoint = Point2::Zero();
+  EdgeBoundaryTag tag;
+  bool constraint = false;
+};
+
+SavedEdge saveEdge(const CurvedMesh& mesh, VertexId a, VertexId b)
+{
+  const MeshEdge& record = mesh.edge(mesh.edgeBetween(a, b));
+  SavedEdge saved;
+  saved.from = record.vertices[0];
+  saved.to = record.vertices[1];
+  saved.controlPoint = record.controlPoint;
+  saved.tag = record.boundary;
+  saved.constraint = record.constraint;
+  return saved;
+}
+
+void restoreEdge(CurvedMesh& mesh, const SavedEdge& saved)
+{
+  const EdgeId e = mesh.edgeBetween(saved.from, saved.to);
+  mesh.setEdgeControlPoint(e, saved.controlPoint);
+  if (saved.tag.isTagged())
+  {
+    mesh.setEdgeBoundary(e, saved.tag, saved.from);
+  }
+  mesh.setConstraint(e, saved.constraint);
+}
+
+using Triple = std::array<VertexId, 3>;
+
+// The control point a hole triangle's edge (a, b) will have: the link edge's, or the
+// chord midpoint for a new diagonal.
+Point2 holeControlPoint(const CurvedMesh& mesh, VertexId a, VertexId b,
+  const std::vector<SavedEdge>& outer)
+{
+  for (const SavedEdge& saved : outer)
+  {
+    if ((saved.from == a && saved.to == b) || (saved.from == b && saved.to == a))
+    {
+      return saved.controlPoint;
+    }
+  }
+  return 0.5 * (mesh.position(a) + mesh.position(b));
+}
+
+bool certifiedFill(const CurvedMesh& mesh, const Triple& t, const std::vector<SavedEdge>& outer)
+{
+  const QuadraticTriangle q{ mesh.position(t[0]), mesh.position(t[1]), mesh.position(t[2]),
+    holeControlPoint(mesh, t[0], t[1], outer), holeControlPoint(mesh, t[1], t[2], outer),
+    holeControlPoint(mesh, t[2], t[0], outer) };
+  return orient2d(q[0], q[1], q[2]) == Sign::Positive &&
+    certifyValidity(q, mesh.validityOptions()).validity == Validity::Valid;
+}
+
+// Ear clipping of the simple polygon `polygon` (counter-clockwise): an ear is a strictly
+// convex tip whose closed triangle holds no other polygon vertex; Delaunay ears (no
+// polygon vertex strictly inside the circumcircle) first. False if no ear is found.
+bool clipEars(const CurvedMesh& mesh, std::vector<VertexId> polygon, std::vector<Triple>& out,
+  bool& allDelaunay)
+{
+  allDelaunay = true;
+  while (polygon.size() > 3)
+  {
+    const int k = static_cast<int>(polygon.size());
+    int chosen = -1;
+    bool chosenDelaunay = false;
+    for (int i = 0; i < k && !chosenDelaunay; ++i)
+    {
+      const Point2& pa = mesh.position(polygon[(i + k - 1) % k]);
+      const Point2& pb = mesh.position(polygon[i]);
+      const Point2& pc = mesh.position(polygon[(i + 1) % k]);
+      if (orient2d(pa, pb, pc) != Sign::Positive)
+      {
+        continue;
+      }
+      bool empty = true;
+      bool delaunay = true;
+      for (int j = 0; j < k && empty; ++j)
+      {
+        if (j == i || j == (i + k - 1) % k || j == (i + 1) % k)
+        {
+          continue;
+        }
+        const Point2& p = mesh.position(polygon[j]);
+        empty = orient2d(pa, pb, p) == Sign::Negative || orient2d(pb, pc, p) == Sign::Negative ||
+          orient2d(pc, pa, p) == Sign::Negative;
+        delaunay = delaunay && incircle(pa, pb, pc, p) != Sign::Positive;
+      }
+      if (empty && (chosen < 0 || delaunay))
+      {
+        chosen = i;
+        chosenDelaunay = delaunay;
+      }
+    }
+    if (chosen < 0)
+    {
+      return false;
+    }
+    allDelaunay = allDelaunay && chosenDelaunay;
+    out.push_back({ { polygon[(chosen + k - 1) % k], polygon[chosen], polygon[(chosen + 1) % k] } });
+    polygon.erase(polygon.begin() + chosen);
+  }
+  out.push_back({ { polygon[0], polygon[1], polygon[2] } });
+  return true;
+}
+
+// Lawson flips seeded by the edges among the old link's vertices (the hole's
+// triangulation, and its outer edges); returns the flips done.
+int restoreHole(CurvedMesh& mesh, const std::vector<VertexId>& link, FlipPolicy policy)
+{
+  DelaunayOptions delaunay;
+  delaunay.policy = policy;
+  for (std::size_t i = 0; i < link.size(); ++i)
+  {
+    for (std::size_t j = i + 1; j < link.size(); ++j)
+    {
+      const EdgeId e = mesh.edgeBetween(link[i], link[j]);
+      if (e != NoId)
+      {
+        delaunay.seeds.push_back(e);
+      }
+    }
+  }
+  return mesh.restoreDelaunay(delaunay).flips;
+}
+
+VertexDeletionResult refuse(VertexDeletionResult result, DeletionRefusal refusal, StatusCode code,
+  const std::string& why)
+{
+  result.refusal = refusal;
+  result.status = Status::error(code, std::string("deleteVertex: ") + why);
+  return result;
+}
+
+} // namespace
+
+const char* deletionRefusalName(DeletionRefusal refusal)
+{
+  switch (refusal)
+  {
+    case DeletionRefusal::None:
+      return "None";
+    case DeletionRefusal::BoundaryVertex:
+      return "BoundaryVertex";
+    case DeletionRefusal::ConstraintEdge:
+      return "ConstraintEdge";
+    case DeletionRefusal::Blocked:
+      return "Blocked";
+    case DeletionRefusal::InvalidElement:
+      return "InvalidElement";
+  }
+  return "Unknown";
+}
+
+bool isBoundaryVertex(const CurvedMesh& mesh, VertexId v)
+{
+  const MeshVertex& record = mesh.vertex(v);
+  if (record.boundary.isBoundary())
+  {
+    return true;
+  }
+  if (record.triangle == NoId)
+  {
+    return false;
+  }
+  for (const EdgeId e : mesh.edgesAround(v))
+  {
+    if (mesh.isBoundaryEdge(e))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+VertexDeletionResult deleteVertex(CurvedMesh& mesh, VertexId v, const VertexDeletionOptions& options)
+{
+  if (v < 0 || v >= mesh.vertexIdEnd() || !mesh.isVertexAlive(v))
+  {
+    throw InputError("deleteVertex: vertex " + std::to_string(v) + " is dead or out of range");
+  }
+  VertexDeletionResult result;
+  if (mesh.vertex(v).triangle == NoId)
+  {
+    mesh.removeIsolatedVertex(v);
+    return result;
+  }
+  if (isBoundaryVertex(mesh, v))
+  {
+    return refuse(result, DeletionRefusal::BoundaryVertex, StatusCode::InvalidInput,
+      "vertex " + std::to_string(v) +
+        " is on the boundary (knot removal is not supported)");
+  }
+  for (const EdgeId e : mesh.edgesAround(v))
+  {
+    if (mesh.isConstraint(e))
+    {
+      return refuse(result, DeletionRefusal::ConstraintEdge, StatusCode::Degenerate,
+        "edge " + std::to_string(e) + " at vertex " + std::to_string(v) + " is a constraint");
+    }
+  }
+  result.degree = static_cast<int>(mesh.verticesAround(v).size());
+
+  CurvedMesh work = mesh;
+  std::vector<VertexId> link = work.verticesAround(v);
+  const std::vector<VertexId> originalLink = link;
+  while (link.size() > 3)
+  {
+    bool flipped = false;
+    for (const Ear& ear : flippableEars(work, v, link))
+    {
+      const EdgeId spoke = work.edgeBetween(v, link[ear.index]);
+      FlipResult flip = work.flipEdge(spoke, options.policy);
+      if (!flip.done())
+      {
+        flip = work.flipEdge(spoke, otherPolicy(options.policy));
+      }
+      if (!flip.done())
+      {
+        ++result.refusedFlips;
+        continue;
+      }
+      ++result.flips;
+      result.delaunay = result.delaunay && ear.delaunay;
+      flipped = true;
+      break;
+    }
+    if (!flipped)
+    {
+      break; // degenerate star (v on a diagonal, refused curved flips): clip ears instead
+    }
+    link = work.verticesAround(v);
+  }
+
+  std::vector<Triple> triangles;
+  if (link.size() == 3)
+  {
+    triangles.push_back({ { link[0], link[1], link[2] } });
+  }
+  else
+  {
+    result.clipped = true;
+    bool allDelaunay = true;
+    if (!clipEars(work, link, triangles, allDelaunay))
+    {
+      return refuse(result, DeletionRefusal::Blocked, StatusCode::Degenerate,
+        "the link of vertex " + std::to_string(v) + " (degree " + std::to_string(link.size()) +
+          ") could not be triangulated");
+    }
+    result.delaunay = result.delaunay && allDelaunay;
+  }
+  std::vector<SavedEdge> outer;
+  for (std::size_t i = 0; i < link.size(); ++i)
+  {
+    outer.push_back(saveEdge(work, link[i], link[(i + 1) % link.size()]));
+  }
+  for (std::size_t i = 0; i < triangles.size(); ++i)
+  {
+    if (!certifiedFill(work, triangles[i], outer))
+    {
+      return refuse(result, DeletionRefusal::InvalidElement, StatusCode::Degenerate,
+        "a triangle of the hole left by vertex " + std::to_string(v) +
+          " is not certified valid");
+    }
+  }
+  const std::vector<TriangleId> star = work.trianglesAround(v);
+  const int objectId = work.triangle(star[0]).objectId;
+  for (const TriangleId t : star)
+  {
+    work.removeTriangle(t);
+  }
+  work.removeIsolatedVertex(v);
+  for (const Triple& triple : triangles)
+  {
+    result.triangle = work.addTriangle(triple[0], triple[1], triple[2], objectId);
+  }
+  for (const SavedEdge& saved : outer)
+  {
+    restoreEdge(work, saved);
+  }
+  if (!result.delaunay)
+  {
+    result.delaunayFlips = restoreHole(work, originalLink, options.policy);
+  }
+  mesh = std::move(work);
+  return result;
+}
+
+} // namespace bezmesh
