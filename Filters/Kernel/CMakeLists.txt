@@ -18,6 +18,7 @@ set(bezmesh_kernel_sources
   Operations/Refinement.cxx
   Simulation/VelocityField.cxx
   Simulation/Integrators.cxx
+  Simulation/Advection.cxx
   Operations/VertexDeletion.cxx
   Operations/Coarsening.cxx
 )

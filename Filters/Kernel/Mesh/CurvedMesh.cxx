@@ -870,6 +870,16 @@ void CurvedMesh::setEdgeControlPoint(EdgeId e, const Point2& p)
   this->Edges[e].controlPoint = p;
 }
 
+void CurvedMesh::setVertexPosition(VertexId v, const Point2& p)
+{
+  this->vertex(v);
+  if (!isFinite(p))
+  {
+    throw InputError("CurvedMesh::setVertexPosition: NaN or infinite coordinate");
+  }
+  this->Vertices[v].position = p;
+}
+
 void CurvedMesh::setEdgeBoundary(EdgeId e, const EdgeBoundaryTag& tag, VertexId start)
 {
   this->edge(e);

@@ -399,6 +399,8 @@ public:
   // Removes a vertex without incident triangles. Throws InputError otherwise.
   void removeIsolatedVertex(VertexId v);
   void setEdgeControlPoint(EdgeId e, const Point2& p);
+  // Moves vertex v to p without any check (advection moves all nodes, then certifies).
+  void setVertexPosition(VertexId v, const Point2& p);
   // Tags e as piece tag.piece of curve tag.curve of loop tag.loop, running from start (one
   // of its vertices) to the other; makes it a constraint. Throws InputError if start is
   // not a vertex of e or the tag has loop < 0 or non-finite parameters.

@@ -1,0 +1,333 @@
+#include "Simulation/Advection.h"
+
+#include "Predicates/ExactPredicates.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace bezmesh
+{
+namespace
+{
+
+// One tagged boundary curve of the mesh and where its samples sit in the batch.
+struct CurvePlan
+{
+  QuadraticBSpline spline;
+  std::vector<EdgeId> edges;
+  std::vector<double> parameters;
+  std::size_t firstSample = 0;
+};
+
+struct MoveOutcome
+{
+  Status status;
+  SampleStatus fieldStatus = SampleStatus::Ok;
+  bool valid = false;
+  double residual = 0.0;
+};
+
+BatchAdvance advancePoints(const VelocityField& field, const PointList& points, double t,
+  double h, const AdvectionOptions& options)
+{
+  if (options.integrator == AdvectionIntegrator::Adaptive)
+  {
+    return integrateAdaptive(field, points, t, h, options.adaptive);
+  }
+  return rk4Step(field, points, t, h);
+}
+
+std::vector<CurvePlan> planCurves(const CurvedMesh& mesh, int samplesPerPiece)
+{
+  std::map<std::pair<int, int>, bool> curves;
+  for (const EdgeId e : mesh.edgeIds())
+  {
+    const EdgeBoundaryTag& tag = mesh.edge(e).boundary;
+    if (tag.isTagged())
+    {
+      curves[{ tag.loop, tag.curve }] = true;
+    }
+  }
+  std::vector<CurvePlan> plans;
+  for (const auto& entry : curves)
+  {
+    CurvePlan plan{ mesh.boundaryCurve(entry.first.first, entry.first.second),
+      mesh.boundaryEdges(entry.first.first, entry.first.second), {}, 0 };
+    for (int i = 0; i < plan.spline.pieceCount(); ++i)
+    {
+      const auto range = plan.spline.pieceRange(i);
+      for (int k = 0; k < samplesPerPiece; ++k)
+      {
+        plan.parameters.push_back(
+          range.first + (range.second - range.first) * k / samplesPerPiece);
+      }
+    }
+    if (!plan.spline.isClosed())
+    {
+      plan.parameters.push_back(plan.spline.lastParameter());
+    }
+    plans.push_back(std::move(plan));
+  }
+  return plans;
+}
+
+// The mesh moved from `from` over [t, t + h] into `to`, certified.
+MoveOutcome moveMesh(const CurvedMesh& from, const VelocityField& field, double t, double h,
+  const AdvectionOptions& options, CurvedMesh& to)
+{
+  MoveOutcome outcome;
+  std::vector<CurvePlan> plans = planCurves(from, options.samplesPerPiece);
+
+  // Vertices placed by a refit: knot points of closed curves, inner knots of open ones.
+  std::vector<char> onCurve(from.vertexIdEnd(), 0);
+  for (const CurvePlan& plan : plans)
+  {
+    for (std::size_t k = plan.spline.isClosed() ? 0 : 1; k < plan.edges.size(); ++k)
+    {
+      onCurve[from.edge(plan.edges[k]).vertices[0]] = 1;
+    }
+  }
+
+  PointList points;
+  std::vector<VertexId> movedVertices;
+  for (const VertexId v : from.vertexIds())
+  {
+    if (!onCurve[v])
+    {
+      movedVertices.push_back(v);
+      points.push_back(from.position(v));
+    }
+  }
+  std::vector<EdgeId> movedEdges;
+  for (const EdgeId e : from.edgeIds())
+  {
+    const MeshEdge& edge = from.edge(e);
+    if (!edge.boundary.isTagged())
+    {
+      movedEdges.push_back(e);
+      points.push_back(0.25 * (from.position(edge.vertices[0]) +
+        from.position(edge.vertices[1])) + 0.5 * edge.controlPoint);
+    }
+  }
+  for (CurvePlan& plan : plans)
+  {
+    plan.firstSample = points.size();
+    for (std::size_t k = 0; k < plan.parameters.size(); ++k)
+    {
+      const int piece = std::min(static_cast<int>(k) / options.samplesPerPiece,
+        plan.spline.pieceCount() - 1);
+      points.push_back(plan.spline.evaluateOnPiece(piece, plan.parameters[k]));
+    }
+  }
+
+  const BatchAdvance moved = advancePoints(field, points, t, h, options);
+  if (!moved.status.isOk())
+  {
+    outcome.status = moved.status;
+    outcome.fieldStatus = moved.fieldStatus;
+    return outcome;
+  }
+
+  to = from;
+  for (std::size_t k = 0; k < movedVertices.size(); ++k)
+  {
+    to.setVertexPosition(movedVertices[k], moved.positions[k]);
+  }
+  for (const CurvePlan& plan : plans)
+  {
+    const PointList samples(moved.positions.begin() + plan.firstSample,
+      moved.positions.begin() + plan.firstSample + plan.parameters.size());
+    const ControlPointFit fit = plan.spline.fitControlPoints(samples, plan.parameters);
+    if (!fit.status.isOk())
+    {
+      outcome.status = Status::error(StatusCode::Degenerate,
+        "advect: the refit of a boundary curve failed: " + fit.status.message());
+      return outcome;
+    }
+    outcome.residual = std::max(outcome.residual, fit.maxResidual);
+    QuadraticBSpline spline = fit.spline;
+    if (!spline.isClosed())
+    {
+      // The corners were advected as points; the clamped ends must meet them exactly.
+      PointList deBoor = spline.deBoorPoints();
+      deBoor.front() = to.position(from.edge(plan.edges.front()).vertices[0]);
+      deBoor.back() = to.position(from.edge(plan.edges.back()).vertices[1]);
+      spline = QuadraticBSpline(std::move(deBoor), spline.knots(), false);
+    }
+    for (std::size_t k = 0; k < plan.edges.size(); ++k)
+    {
+      const int piece = static_cast<int>(k);
+      to.setEdgeControlPoint(plan.edges[k], spline.deBoorPoint(spline.middlePointIndex(piece)));
+      if (spline.isClosed() || k > 0)
+      {
+        to.setVertexPosition(from.edge(plan.edges[k]).vertices[0], spline.knotPoint(piece));
+      }
+    }
+  }
+  const std::size_t edgeOffset = movedVertices.size();
+  for (std::size_t k = 0; k < movedEdges.size(); ++k)
+  {
+    const MeshEdge& edge = to.edge(movedEdges[k]);
+    const Point2 chordMid = 0.5 * (to.position(edge.vertices[0]) + to.position(edge.vertices[1]));
+    to.setEdgeControlPoint(movedEdges[k], 2.0 * moved.positions[edgeOffset + k] - chordMid);
+  }
+
+  outcome.valid = true;
+  for (const TriangleId tri : to.triangleIds())
+  {
+    // The mesh also needs its logical triangles counter-clockwise (a curved element can be
+    // valid with a clockwise corner triangle when its edges bulge strongly).
+    const std::array<Point2, 3> corners = to.logicalTriangle(tri);
+    if (orient2d(corners[0], corners[1], corners[2]) != Sign::Positive ||
+      to.certify(tri).validity != Validity::Valid)
+    {
+      outcome.valid = false;
+      break;
+    }
+  }
+  return outcome;
+}
+
+void requireOptions(const AdvectionOptions& options)
+{
+  if (options.samplesPerPiece < 3)
+  {
+    throw InputError("advect: samplesPerPiece must be >= 3");
+  }
+  if (options.maxSubSteps < 1 || options.maxBisections < 1)
+  {
+    throw InputError("advect: maxSubSteps and maxBisections must be >= 1");
+  }
+  if (!(options.subStepBackoff > 0.0 && options.subStepBackoff <= 1.0))
+  {
+    throw InputError("advect: subStepBackoff must lie in (0, 1]");
+  }
+  if (!(options.minFraction > 0.0 && options.minFraction <= 1.0))
+  {
+    throw InputError("advect: minFraction must lie in (0, 1]");
+  }
+}
+
+} // namespace
+
+AdvectionResult advect(CurvedMesh& mesh, const VelocityField& field, double t, double dt,
+  const AdvectionOptions& options)
+{
+  if (!std::isfinite(t))
+  {
+    throw InputError("advect: the time t is NaN or infinite");
+  }
+  if (!std::isfinite(dt) || dt <= 0.0)
+  {
+    throw InputError("advect: dt must be finite and > 0 (got " + std::to_string(dt) + ")");
+  }
+  requireOptions(options);
+
+  AdvectionResult result;
+  result.timeReached = t;
+  const double end = t + dt;
+  CurvedMesh candidate;
+  CurvedMesh best;
+  auto fail = [&result](const MoveOutcome& outcome)
+  {
+    result.status = outcome.status;
+    result.fieldStatus = outcome.fieldStatus;
+    return result;
+  };
+
+  while (result.timeReached < end)
+  {
+    if (result.subSteps >= options.maxSubSteps)
+    {
+      result.status = Status::error(StatusCode::BudgetExhausted,
+        "advect: " + std::to_string(options.maxSubSteps) + " sub-steps reached t = " +
+          std::to_string(result.timeReached) + " of " + std::to_string(end));
+      return result;
+    }
+    const double remaining = end - result.timeReached;
+    ++result.attempts;
+    MoveOutcome outcome = moveMesh(mesh, field, result.timeReached, remaining, options, candidate);
+    if (!outcome.status.isOk())
+    {
+      return fail(outcome);
+    }
+    if (outcome.valid)
+    {
+      std::swap(mesh, candidate);
+      result.maxBoundaryResidual = std::max(result.maxBoundaryResidual, outcome.residual);
+      result.smallestFraction = std::min(result.smallestFraction, remaining / dt);
+      result.timeReached = end;
+      ++result.subSteps;
+      break;
+    }
+
+    // Largest valid fraction of the remaining interval, by bisection.
+    double lo = 0.0;
+    double hi = 1.0;
+    double bestResidual = 0.0;
+    for (int k = 0; k < options.maxBisections; ++k)
+    {
+      const double mid = 0.5 * (lo + hi);
+      ++result.attempts;
+      outcome = moveMesh(mesh, field, result.timeReached, mid * remaining, options, candidate);
+      if (!outcome.status.isOk())
+      {
+        return fail(outcome);
+      }
+      if (outcome.valid)
+      {
+        lo = mid;
+        std::swap(best, candidate);
+        bestResidual = outcome.residual;
+      }
+      else
+      {
+        hi = mid;
+      }
+    }
+    // The largest valid fraction leaves some element at the brink of inversion (the long
+    // trial step's own error put it there); backing off leaves room for the next sub-step.
+    if (lo > 0.0 && options.subStepBackoff < 1.0)
+    {
+      ++result.attempts;
+      outcome = moveMesh(mesh, field, result.timeReached, options.subStepBackoff * lo * remaining,
+        options, candidate);
+      if (!outcome.status.isOk())
+      {
+        return fail(outcome);
+      }
+      if (outcome.valid)
+      {
+        lo *= options.subStepBackoff;
+        std::swap(best, candidate);
+        bestResidual = outcome.residual;
+      }
+    }
+    const double step = lo * remaining;
+    if (lo == 0.0 || step < options.minFraction * dt)
+    {
+      result.status = Status::error(StatusCode::Degenerate,
+        "advect: no valid sub-step of at least " + std::to_string(options.minFraction) +
+          " dt from t = " + std::to_string(result.timeReached) +
+          " (an element would be inverted); the last valid mesh is kept");
+      return result;
+    }
+    std::swap(mesh, best);
+    result.maxBoundaryResidual = std::max(result.maxBoundaryResidual, bestResidual);
+    result.smallestFraction = std::min(result.smallestFraction, step / dt);
+    result.timeReached += step;
+    ++result.subSteps;
+    if (options.betweenSubSteps)
+    {
+      options.betweenSubSteps(mesh, result.timeReached);
+    }
+  }
+  return result;
+}
+
+} // namespace bezmesh

@@ -1,0 +1,100 @@
+// One advection step of a CurvedMesh in a VelocityField (paper section 8), never inverting
+// an element.
+//
+// advect(mesh, field, t, dt) moves the mesh in place from time t to t + dt:
+// (a) Interior nodes. Every vertex that is not on a tagged boundary curve (and the corners,
+//     where open curves meet) is moved by the integrator (RK4 by default, Dormand-Prince
+//     5(4) optional). Every edge that is not a tagged boundary piece is moved through its
+//     mid-edge Lagrange node M = (a + b)/4 + c/2 (c its Bezier control point): M is
+//     advected, and the control point is recovered from the moved nodes,
+//     c' = 2 M' - (a' + b')/2.
+// (b) Boundary curves. Each tagged curve (loop, curve) is sampled at samplesPerPiece known
+//     parameters per piece (local s = k / samplesPerPiece), the samples are advected, and
+//     the de Boor points are refitted by least squares with the SAME knots
+//     (QuadraticBSpline::fitControlPoints), so the curve stays one C1 quadratic B-spline.
+//     The boundary vertices become the refitted curve's knot points (NOT their own advected
+//     positions: those lie off the fitted curve by the fit residual), and the boundary
+//     edges' control points its de Boor points. Open curves end at corners: the corner is
+//     advected as a point and replaces the fitted end de Boor point (d_0 = q_0 of a clamped
+//     spline), so chained curves keep meeting exactly at their corners.
+//     An affine flow map (translation, rotation, and what RK4 makes of a linear field) maps
+//     a spline to the spline of the mapped de Boor points, so the refit is exact for it.
+// (c) Certification. Every triangle of the moved mesh is certified (certifyValidity with the
+//     mesh's validity options) and its logical triangle must stay counter-clockwise (exact
+//     orient2d, a mesh invariant). If one fails (Invalid, Undecided or clockwise) the
+//     move is not accepted: sub-stepping finds, by bisection of the remaining interval (as
+//     Mmg does), the largest fraction of it for which the move from the last valid mesh is
+//     valid (maxBisections halvings), takes subStepBackoff times it, calls
+//     options.betweenSubSteps (if set: the caller's maintenance, e.g. flips and smoothing;
+//     it must leave the mesh valid), and continues with the rest of the step from there.
+//
+// Errors. dt <= 0 or non-finite, non-finite t, bad options: InputError (mesh untouched).
+// On well-formed input advect never throws; the result's status says what happened:
+//   - a NaN/infinite velocity or a point outside the field's domain: InvalidInput with the
+//     field's message (sampleError), fieldStatus set;
+//   - a sub-step shorter than minFraction * dt would be needed: Degenerate;
+//   - more than maxSubSteps sub-steps: BudgetExhausted;
+//   - the least squares refit is rank deficient: Degenerate.
+// In every failure the mesh is left exactly (bit for bit) as the last valid state: the
+// input mesh if no sub-step was accepted, else the mesh after the last accepted sub-step
+// (and its hook call), at time result.timeReached.
+#ifndef bezmesh_Advection_h
+#define bezmesh_Advection_h
+
+#include "Mesh/CurvedMesh.h"
+#include "Simulation/Integrators.h"
+#include "Simulation/VelocityField.h"
+#include "Status.h"
+
+#include <functional>
+
+namespace bezmesh
+{
+
+enum class AdvectionIntegrator
+{
+  RK4,     // one classical RK4 step per (sub-)step, the paper's choice
+  Adaptive // Dormand-Prince 5(4) with options.adaptive tolerances, per point
+};
+
+struct AdvectionOptions
+{
+  AdvectionIntegrator integrator = AdvectionIntegrator::RK4;
+  AdaptiveOptions adaptive;
+  // Samples per boundary piece for the refit (>= 3: a piece's de Boor point needs them).
+  int samplesPerPiece = 8;
+  // Accepted sub-steps allowed in one call (>= 1; one means no sub-stepping).
+  int maxSubSteps = 64;
+  // Halvings of the remaining interval when looking for the largest valid fraction (>= 1):
+  // the fraction found is within 2^-maxBisections of the largest one (of the remainder).
+  int maxBisections = 12;
+  // The partial sub-step taken is subStepBackoff times the largest valid fraction found
+  // (when that shorter move is valid too, else the largest): the largest one leaves an
+  // element at the brink of inversion, from which the next sub-step could not start.
+  // 1 takes the largest fraction, as Mmg does (which relies on maintenance in between).
+  double subStepBackoff = 0.5;
+  // A sub-step shorter than minFraction * dt fails the call (0 < minFraction <= 1).
+  double minFraction = 1e-6;
+  // Called on the mesh after every accepted partial sub-step (not after the last one),
+  // with the time reached. Empty: nothing is done between sub-steps.
+  std::function<void(CurvedMesh&, double time)> betweenSubSteps;
+};
+
+struct AdvectionResult
+{
+  Status status;
+  SampleStatus fieldStatus = SampleStatus::Ok; // the field failure behind status, if any
+  double timeReached = 0.0;      // t + dt when Ok; else the time of the last valid state
+  int subSteps = 0;              // accepted moves (1 when the whole dt was valid at once)
+  int attempts = 0;              // moves tried (accepted, rejected and bisection trials)
+  double smallestFraction = 1.0; // shortest accepted sub-step / dt
+  double maxBoundaryResidual = 0.0; // max distance of an advected sample from its refit
+};
+
+// Moves mesh from t to t + dt in field; see the file comment.
+AdvectionResult advect(CurvedMesh& mesh, const VelocityField& field, double t, double dt,
+  const AdvectionOptions& options = AdvectionOptions());
+
+} // namespace bezmesh
+
+#endif

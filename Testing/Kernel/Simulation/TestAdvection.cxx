@@ -1,0 +1,373 @@
+#include "Simulation/Advection.h"
+
+#include "Geometry/Shapes.h"
+#include "Operations/Triangulate.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <iostream>
+#include <limits>
+
+namespace bezmesh
+{
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+CurvedMesh meshOf(const BoundaryLoop& loop, double maxSize)
+{
+  TriangulationSettings settings;
+  settings.refinement.maxSize = maxSize;
+  TriangulationResult r = triangulate(Boundary{ loop }, settings);
+  EXPECT_TRUE(r.status.isOk()) << r.status.message();
+  return r.mesh;
+}
+
+CurvedMesh circleMesh(double maxSize = 0.35)
+{
+  return meshOf(BoundaryLoop{ { circleSpline(Point2::Zero(), 1.0, 12) } }, maxSize);
+}
+
+bool allCertified(const CurvedMesh& mesh)
+{
+  for (const TriangleId t : mesh.triangleIds())
+  {
+    if (mesh.certify(t).validity != Validity::Valid)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+// Validity and boundary consistency (C1 refit, tags); Delaunay is maintenance's business.
+void expectSound(const CurvedMesh& mesh)
+{
+  MeshCheckOptions options;
+  options.checkDelaunay = false;
+  const MeshCheckReport report = mesh.check(options);
+  EXPECT_TRUE(report.valid) << (report.messages.empty() ? "" : report.messages.front());
+}
+
+// Bit-for-bit comparison of geometry and topology.
+void expectSameRecords(const CurvedMesh& a, const CurvedMesh& b)
+{
+  ASSERT_EQ(a.vertexIds(), b.vertexIds());
+  ASSERT_EQ(a.edgeIds(), b.edgeIds());
+  ASSERT_EQ(a.triangleIds(), b.triangleIds());
+  for (const VertexId v : a.vertexIds())
+  {
+    EXPECT_EQ(a.position(v), b.position(v));
+  }
+  for (const EdgeId e : a.edgeIds())
+  {
+    EXPECT_EQ(a.controlPoint(e), b.controlPoint(e));
+    EXPECT_EQ(a.edge(e).vertices, b.edge(e).vertices);
+  }
+  for (const TriangleId t : a.triangleIds())
+  {
+    EXPECT_EQ(a.triangle(t).v, b.triangle(t).v);
+  }
+}
+
+// RK4 applied to the linear field dz/dt = i omega z multiplies z by the stability
+// polynomial R(i y), y = omega h, exactly (up to rounding).
+std::complex<double> rk4Factor(double y)
+{
+  const std::complex<double> z(0.0, y);
+  return 1.0 + z + z * z / 2.0 + z * z * z / 6.0 + z * z * z * z / 24.0;
+}
+
+TEST(Advection, RigidRotationFullTurnReturnsToStart)
+{
+  CurvedMesh mesh = circleMesh();
+  const CurvedMesh start = mesh;
+  const double area0 = mesh.totalArea();
+  // y = 2 pi / N: the RK4 area loss per step is 1 - |R(iy)|^2 = y^6 / 72 + O(y^8), so
+  // N = 1500 loses 2 pi y^5 / 72 = 3.4e-13 of the area over the turn, below 1e-12.
+  const int steps = 1500;
+  const double omega = 1.0;
+  const double h = 2.0 * Pi / steps;
+  RigidRotationField field(omega);
+  double t = 0.0;
+  for (int k = 0; k < steps; ++k)
+  {
+    const AdvectionResult r = advect(mesh, field, t, h);
+    ASSERT_TRUE(r.status.isOk()) << r.status.message();
+    ASSERT_EQ(r.subSteps, 1);
+    // advect certifies every triangle before accepting a step.
+    t = r.timeReached;
+    if (k % 300 == 0)
+    {
+      expectSound(mesh);
+    }
+  }
+  expectSound(mesh);
+  EXPECT_TRUE(allCertified(mesh));
+
+  const std::complex<double> factor = std::pow(rk4Factor(omega * h), steps);
+  double predictedError = 0.0;
+  double startError = 0.0;
+  for (const VertexId v : mesh.vertexIds())
+  {
+    const Point2& p0 = start.position(v);
+    const std::complex<double> z = factor * std::complex<double>(p0.x(), p0.y());
+    // Interior vertices are RK4 points, boundary vertices knot points of the refit, which
+    // is exact for a similarity: both equal R^N p0 up to rounding over N steps.
+    predictedError = std::max(predictedError, (mesh.position(v) - Point2(z.real(), z.imag())).norm());
+    startError = std::max(startError, (mesh.position(v) - p0).norm());
+  }
+  EXPECT_LT(predictedError, 1e-11);
+  // The RK4 error of a full turn: |R^N - 1| ~ N y^5 / 120 = 2 pi y^4 / 120 ~ 1e-12.
+  EXPECT_LT(startError, std::abs(factor - 1.0) + 1e-11);
+  EXPECT_LT(startError, 1e-10);
+
+  const double ratio = mesh.totalArea() / area0;
+  const double predictedRatio = std::norm(factor);
+  std::cout << "rigid rotation, " << steps << " RK4 steps: max vertex error " << startError
+            << " (vs R^N: " << predictedError << "), area relative error " << ratio - 1.0
+            << " (predicted |R|^2N - 1 = " << predictedRatio - 1.0 << ")\n";
+  EXPECT_NEAR(ratio, predictedRatio, 2e-13);
+  EXPECT_LT(std::abs(ratio - 1.0), 1e-12);
+}
+
+TEST(Advection, UniformTranslationIsExactUpToRounding)
+{
+  for (int shape = 0; shape < 2; ++shape)
+  {
+    // A circle (one closed curve) and a rectangle (four open curves meeting at corners).
+    CurvedMesh mesh = shape == 0
+      ? circleMesh()
+      : meshOf(rectangleLoop(Point2(0.0, 0.0), Point2(2.0, 1.0), 4, 2), 0.4);
+    const CurvedMesh start = mesh;
+    const Point2 U(0.3, -0.2);
+    UniformField field(U);
+    double t = 0.0;
+    for (int k = 0; k < 10; ++k)
+    {
+      const AdvectionResult r = advect(mesh, field, t, 0.1);
+      ASSERT_TRUE(r.status.isOk()) << r.status.message();
+      EXPECT_EQ(r.subSteps, 1);
+      EXPECT_LT(r.maxBoundaryResidual, 1e-14);
+      t = r.timeReached;
+    }
+    EXPECT_DOUBLE_EQ(t, 1.0);
+    const Point2 shift = t * U;
+    // Ten steps of x + 0.1 U and least squares refits: a few ulps of coordinates ~2.
+    for (const VertexId v : mesh.vertexIds())
+    {
+      EXPECT_LT((mesh.position(v) - (start.position(v) + shift)).norm(), 1e-13);
+    }
+    for (const EdgeId e : mesh.edgeIds())
+    {
+      EXPECT_LT((mesh.controlPoint(e) - (start.controlPoint(e) + shift)).norm(), 1e-13);
+    }
+    EXPECT_NEAR(mesh.totalArea(), start.totalArea(), 1e-13 * start.totalArea());
+    expectSound(mesh);
+  }
+}
+
+TEST(Advection, ShearKeepsValidityAndArea)
+{
+  CurvedMesh mesh = circleMesh(0.25);
+  const CurvedMesh start = mesh;
+  const double rate = 1.0;
+  ShearField field(rate);
+  double t = 0.0;
+  for (int k = 0; k < 10; ++k)
+  {
+    const AdvectionResult r = advect(mesh, field, t, 0.06);
+    ASSERT_TRUE(r.status.isOk()) << r.status.message();
+    t = r.timeReached;
+    EXPECT_TRUE(allCertified(mesh));
+  }
+  expectSound(mesh);
+  // The flow map x + rate y t is linear and RK4 integrates it exactly (x(t) is linear in t);
+  // the refit of an affine image is exact: every node is at its exact image.
+  for (const VertexId v : mesh.vertexIds())
+  {
+    const Point2& p = start.position(v);
+    EXPECT_LT((mesh.position(v) - Point2(p.x() + rate * p.y() * t, p.y())).norm(), 1e-13);
+  }
+  EXPECT_NEAR(mesh.totalArea(), start.totalArea(), 1e-12 * start.totalArea());
+}
+
+// Differential rotation u = omega(r) (-y, x), omega = 3 - r^2 / 2: the flow keeps radii and
+// turns a point by omega(r) t (a twist of 0.5 rad across the unit disc at t = 1). One RK4
+// step with omega dt = 3 - r^2 / 2 scales radii by |R(i omega dt)|: 1.5 at the centre, 1.12
+// at r = 0.5, 0.51 at r = 1, so the disc folds over.
+class DifferentialRotation : public VelocityField
+{
+public:
+  Point2 velocity(const Point2& x, double) const override
+  {
+    return (3.0 - 0.5 * x.squaredNorm()) * Point2(-x.y(), x.x());
+  }
+  bool isSteady() const override { return true; }
+};
+
+TEST(Advection, TooLargeStepIsSavedBySubStepping)
+{
+  CurvedMesh mesh = circleMesh();
+  const CurvedMesh start = mesh;
+  DifferentialRotation field;
+  const double dt = 1.0;
+
+  // Without sub-stepping (a sub-step must be the whole dt) the step fails and the mesh
+  // is the input one, exactly.
+  AdvectionOptions strict;
+  strict.minFraction = 1.0;
+  const AdvectionResult refused = advect(mesh, field, 0.0, dt, strict);
+  EXPECT_EQ(refused.status.code(), StatusCode::Degenerate);
+  EXPECT_EQ(refused.subSteps, 0);
+  EXPECT_EQ(refused.timeReached, 0.0);
+  expectSameRecords(mesh, start);
+
+  AdvectionOptions options;
+  int hookCalls = 0;
+  double lastHookTime = 0.0;
+  options.betweenSubSteps = [&](CurvedMesh& m, double time)
+  {
+    ++hookCalls;
+    EXPECT_GT(time, lastHookTime);
+    EXPECT_TRUE(allCertified(m));
+    lastHookTime = time;
+  };
+  const AdvectionResult r = advect(mesh, field, 0.0, dt, options);
+  ASSERT_TRUE(r.status.isOk()) << r.status.message();
+  EXPECT_GT(r.subSteps, 1);
+  EXPECT_LE(r.subSteps, 4); // keeps the accuracy bound below meaningful
+  EXPECT_EQ(hookCalls, r.subSteps - 1);
+  EXPECT_EQ(r.timeReached, dt);
+  EXPECT_LT(r.smallestFraction, 1.0);
+  EXPECT_TRUE(allCertified(mesh));
+  expectSound(mesh);
+  std::cout << "too large step: " << r.subSteps << " sub-steps, " << r.attempts
+            << " attempts, smallest fraction " << r.smallestFraction << "\n";
+
+  // The exact flow keeps radii and turns by omega(r) dt. Sub-stepping looks for validity,
+  // not accuracy: with two sub-steps of omega h <= 1.5 each, RK4 errs by at most
+  // |R(1.5 i) - exp(1.5 i)| = 0.062 of the radius per sub-step, so 0.13 in all, where the
+  // single folded step would be off by 1 - |R(2.5 i)| = 0.49 at r = 1.
+  double radiusError = 0.0;
+  for (const VertexId v : mesh.vertexIds())
+  {
+    if (!mesh.vertex(v).boundary.isBoundary())
+    {
+      const Point2& p0 = start.position(v);
+      radiusError = std::max(radiusError, std::abs(mesh.position(v).norm() - p0.norm()));
+      const double angle = (3.0 - 0.5 * p0.squaredNorm()) * dt;
+      const Point2 exact = Eigen::Rotation2Dd(angle) * p0;
+      EXPECT_LT((mesh.position(v) - exact).norm(), 0.13);
+    }
+  }
+  std::cout << "too large step: max radius error of interior vertices " << radiusError << "\n";
+  EXPECT_LT(radiusError, 0.13);
+}
+
+TEST(Advection, SubStepBudgetKeepsTheLastValidState)
+{
+  CurvedMesh mesh = circleMesh();
+  DifferentialRotation field;
+  AdvectionOptions options;
+  options.maxSubSteps = 1;
+  const AdvectionResult r = advect(mesh, field, 0.0, 1.0, options);
+  EXPECT_EQ(r.status.code(), StatusCode::BudgetExhausted);
+  EXPECT_EQ(r.subSteps, 1);
+  EXPECT_GT(r.timeReached, 0.0);
+  EXPECT_LT(r.timeReached, 1.0);
+  // The partial step taken is valid and is what the mesh holds.
+  EXPECT_TRUE(allCertified(mesh));
+  expectSound(mesh);
+}
+
+class NaNField : public VelocityField
+{
+public:
+  Point2 velocity(const Point2& x, double) const override
+  {
+    return x.x() > 0.5 ? Point2(std::numeric_limits<double>::quiet_NaN(), 0.0) : Point2(1.0, 0.0);
+  }
+};
+
+TEST(Advection, FieldFailuresLeaveTheMeshUnchanged)
+{
+  CurvedMesh mesh = circleMesh();
+  const CurvedMesh start = mesh;
+  const AdvectionResult nan = advect(mesh, NaNField(), 0.0, 0.1);
+  EXPECT_EQ(nan.status.code(), StatusCode::InvalidInput);
+  EXPECT_EQ(nan.fieldStatus, SampleStatus::NonFinite);
+  EXPECT_NE(nan.status.message().find("NaN or infinite velocity"), std::string::npos)
+    << nan.status.message();
+  EXPECT_EQ(nan.subSteps, 0);
+  expectSameRecords(mesh, start);
+
+  // A cylinder of radius 0.5 inside the unit disc: the mesh is not in the flow's domain.
+  const CylinderFlowField cylinder(1.0, 0.5);
+  const AdvectionResult outside = advect(mesh, cylinder, 0.0, 0.1);
+  EXPECT_EQ(outside.status.code(), StatusCode::InvalidInput);
+  EXPECT_EQ(outside.fieldStatus, SampleStatus::OutOfDomain);
+  EXPECT_NE(outside.status.message().find("outside the domain"), std::string::npos)
+    << outside.status.message();
+  expectSameRecords(mesh, start);
+
+  // The same with the adaptive integrator.
+  AdvectionOptions adaptive;
+  adaptive.integrator = AdvectionIntegrator::Adaptive;
+  const AdvectionResult nanAdaptive = advect(mesh, NaNField(), 0.0, 0.1, adaptive);
+  EXPECT_EQ(nanAdaptive.status.code(), StatusCode::InvalidInput);
+  expectSameRecords(mesh, start);
+}
+
+TEST(Advection, AdaptiveIntegratorTranslatesExactly)
+{
+  CurvedMesh mesh = circleMesh();
+  const CurvedMesh start = mesh;
+  AdvectionOptions options;
+  options.integrator = AdvectionIntegrator::Adaptive;
+  const AdvectionResult r = advect(mesh, UniformField(Point2(-1.0, 2.0)), 0.0, 0.5, options);
+  ASSERT_TRUE(r.status.isOk()) << r.status.message();
+  for (const VertexId v : mesh.vertexIds())
+  {
+    EXPECT_LT((mesh.position(v) - (start.position(v) + Point2(-0.5, 1.0))).norm(), 1e-13);
+  }
+}
+
+TEST(Advection, BadInputThrows)
+{
+  CurvedMesh mesh = circleMesh();
+  const CurvedMesh start = mesh;
+  UniformField field;
+  const double inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(advect(mesh, field, 0.0, 0.0), InputError);
+  EXPECT_THROW(advect(mesh, field, 0.0, -0.1), InputError);
+  EXPECT_THROW(advect(mesh, field, 0.0, nan), InputError);
+  EXPECT_THROW(advect(mesh, field, 0.0, inf), InputError);
+  EXPECT_THROW(advect(mesh, field, nan, 0.1), InputError);
+  AdvectionOptions bad;
+  bad.samplesPerPiece = 2;
+  EXPECT_THROW(advect(mesh, field, 0.0, 0.1, bad), InputError);
+  bad = AdvectionOptions();
+  bad.minFraction = 0.0;
+  EXPECT_THROW(advect(mesh, field, 0.0, 0.1, bad), InputError);
+  bad = AdvectionOptions();
+  bad.maxSubSteps = 0;
+  EXPECT_THROW(advect(mesh, field, 0.0, 0.1, bad), InputError);
+  expectSameRecords(mesh, start);
+}
+
+TEST(Advection, RawVertexSetterChecksItsInput)
+{
+  CurvedMesh mesh = circleMesh();
+  const VertexId v = mesh.vertexIds().front();
+  mesh.setVertexPosition(v, Point2(0.125, -0.25));
+  EXPECT_EQ(mesh.position(v), Point2(0.125, -0.25));
+  EXPECT_THROW(mesh.setVertexPosition(v, Point2(std::nan(""), 0.0)), InputError);
+  EXPECT_THROW(mesh.setVertexPosition(mesh.vertexIdEnd(), Point2::Zero()), InputError);
+}
+
+} // namespace
+} // namespace bezmesh
