@@ -267,6 +267,67 @@ TEST(Advection, TooLargeStepIsSavedBySubStepping)
   EXPECT_LT(radiusError, 0.13);
 }
 
+TEST(Advection, LargestFractionWithoutBackoffStalls)
+{
+  // Taking the largest valid fraction itself (Mmg's rule, without maintenance between the
+  // sub-steps) leaves an element at the brink of inversion, and the rest of the step finds
+  // no valid fraction above minFraction: Degenerate, and the mesh is the last valid state.
+  CurvedMesh mesh = circleMesh();
+  DifferentialRotation field;
+  AdvectionOptions options;
+  options.subStepBackoff = 1.0;
+  const AdvectionResult r = advect(mesh, field, 0.0, 1.0, options);
+  std::cout << "no backoff: " << r.status.message() << ", " << r.subSteps << " sub-steps\n";
+  EXPECT_EQ(r.status.code(), StatusCode::Degenerate);
+  EXPECT_GT(r.subSteps, 0);
+  EXPECT_GT(r.timeReached, 0.0);
+  EXPECT_LT(r.timeReached, 1.0);
+  EXPECT_TRUE(allCertified(mesh));
+  expectSound(mesh);
+}
+
+TEST(Advection, RigidRotationOfARedBloodCell)
+{
+  RedBloodCellOptions cell;
+  cell.controlPoints = 16;
+  cell.samplesPerControlPoint = 16;
+  cell.placement.scale = 0.25;
+  const RedBloodCellFit fit = redBloodCell(cell);
+  ASSERT_TRUE(fit.status.isOk()) << fit.status.message();
+  CurvedMesh mesh = meshOf(BoundaryLoop{ { *fit.spline } }, 0.0);
+  const CurvedMesh start = mesh;
+  // A quarter turn about an off-centre point in 100 RK4 steps.
+  const int steps = 100;
+  const double omega = 2.0;
+  const double h = 0.25 * Pi / omega / steps;
+  const Point2 centre(0.3, -0.1);
+  RigidRotationField field(omega, centre);
+  double t = 0.0;
+  for (int k = 0; k < steps; ++k)
+  {
+    const AdvectionResult r = advect(mesh, field, t, h);
+    ASSERT_TRUE(r.status.isOk()) << r.status.message();
+    t = r.timeReached;
+  }
+  expectSound(mesh);
+  // Every node is R^N (p0 - centre) + centre up to rounding (see the full-turn test), and
+  // the area scales by |R|^2N exactly.
+  const std::complex<double> factor = std::pow(rk4Factor(omega * h), steps);
+  double error = 0.0;
+  for (const VertexId v : mesh.vertexIds())
+  {
+    const Point2 d = start.position(v) - centre;
+    const std::complex<double> z = factor * std::complex<double>(d.x(), d.y());
+    error = std::max(error, (mesh.position(v) - centre - Point2(z.real(), z.imag())).norm());
+  }
+  EXPECT_LT(error, 1e-12);
+  const double ratio = mesh.totalArea() / start.totalArea();
+  std::cout << "red blood cell quarter turn: " << mesh.triangleCount() << " triangles, area ratio - 1 = "
+            << ratio - 1.0 << " (predicted " << std::norm(factor) - 1.0 << ")\n";
+  // Rounding: 100 least squares refits and an area sum over 75 triangles, ~1e-15 each.
+  EXPECT_NEAR(ratio, std::norm(factor), 2e-13);
+}
+
 TEST(Advection, SubStepBudgetKeepsTheLastValidState)
 {
   CurvedMesh mesh = circleMesh();
