@@ -1,10 +1,12 @@
-// Small meshes shared by the CurvedMesh and PointLocation tests.
+// Small meshes and checks shared by the mesh and operations tests.
 #ifndef bezmesh_MeshTestSupport_h
 #define bezmesh_MeshTestSupport_h
 
 #include "Geometry/QuadraticBSpline.h"
 #include "Mesh/CurvedMesh.h"
 #include "Predicates/ExactPredicates.h"
+
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
@@ -13,6 +15,29 @@ namespace bezmesh
 {
 namespace test
 {
+
+// The boundary B-splines of two meshes are the same, bit for bit (nothing recomputed).
+inline void expectSameCurves(const CurvedMesh& before, const CurvedMesh& after)
+{
+  ASSERT_EQ(before.loopCount(), after.loopCount());
+  for (int l = 0; l < before.loopCount(); ++l)
+  {
+    ASSERT_EQ(before.curveCount(l), after.curveCount(l));
+    for (int c = 0; c < before.curveCount(l); ++c)
+    {
+      const QuadraticBSpline x = before.boundaryCurve(l, c);
+      const QuadraticBSpline y = after.boundaryCurve(l, c);
+      EXPECT_EQ(x.isClosed(), y.isClosed());
+      EXPECT_EQ(x.knots(), y.knots());
+      ASSERT_EQ(x.deBoorPointCount(), y.deBoorPointCount());
+      for (int i = 0; i < x.deBoorPointCount(); ++i)
+      {
+        EXPECT_EQ(x.deBoorPoint(i), y.deBoorPoint(i));
+      }
+    }
+  }
+}
+
 
 inline Point2 mid(const Point2& a, const Point2& b)
 {

@@ -1,5 +1,7 @@
 #include "Operations/Coarsening.h"
 
+#include "../Mesh/MeshTestSupport.h"
+
 #include "Geometry/Shapes.h"
 #include "Mesh/CurvedMesh.h"
 #include "Operations/Triangulate.h"
@@ -51,27 +53,6 @@ int interiorCount(const CurvedMesh& mesh)
   return count;
 }
 
-void expectSameCurves(const CurvedMesh& before, const CurvedMesh& after)
-{
-  ASSERT_EQ(before.loopCount(), after.loopCount());
-  for (int l = 0; l < before.loopCount(); ++l)
-  {
-    ASSERT_EQ(before.curveCount(l), after.curveCount(l));
-    for (int c = 0; c < before.curveCount(l); ++c)
-    {
-      const QuadraticBSpline x = before.boundaryCurve(l, c);
-      const QuadraticBSpline y = after.boundaryCurve(l, c);
-      EXPECT_EQ(x.isClosed(), y.isClosed());
-      EXPECT_EQ(x.knots(), y.knots());
-      ASSERT_EQ(x.deBoorPointCount(), y.deBoorPointCount());
-      for (int i = 0; i < x.deBoorPointCount(); ++i)
-      {
-        EXPECT_EQ(x.deBoorPoint(i), y.deBoorPoint(i)); // bit for bit
-      }
-    }
-  }
-}
-
 } // namespace
 
 TEST(Coarsening, RefinedCircleBackToCoarse)
@@ -98,7 +79,7 @@ TEST(Coarsening, RefinedCircleBackToCoarse)
   EXPECT_EQ(result.boundaryVertices, original.vertexCount() - interiorBefore);
   std::ostringstream out;
   EXPECT_TRUE(mesh.isValid(true, &out)) << out.str(); // every triangle certified, Delaunay
-  expectSameCurves(original, mesh);
+  test::expectSameCurves(original, mesh);
   EXPECT_NEAR(mesh.totalArea(), original.totalArea(), 1e-12); // the domain is unchanged
 }
 
@@ -127,7 +108,7 @@ TEST(Coarsening, HugeSpacingLeavesOnlyTheBoundary)
   EXPECT_EQ(result.removed + result.refused, interiorCount(original));
   EXPECT_EQ(interiorCount(mesh), result.refused);
   EXPECT_TRUE(mesh.isValid());
-  expectSameCurves(original, mesh);
+  test::expectSameCurves(original, mesh);
 }
 
 TEST(Coarsening, Budget)

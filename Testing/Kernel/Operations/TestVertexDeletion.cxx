@@ -204,27 +204,6 @@ std::vector<VertexId> interiorVertices(const CurvedMesh& mesh)
   return result;
 }
 
-void expectSameCurves(const CurvedMesh& before, const CurvedMesh& after)
-{
-  ASSERT_EQ(before.loopCount(), after.loopCount());
-  for (int l = 0; l < before.loopCount(); ++l)
-  {
-    ASSERT_EQ(before.curveCount(l), after.curveCount(l));
-    for (int c = 0; c < before.curveCount(l); ++c)
-    {
-      const QuadraticBSpline x = before.boundaryCurve(l, c);
-      const QuadraticBSpline y = after.boundaryCurve(l, c);
-      EXPECT_EQ(x.isClosed(), y.isClosed());
-      EXPECT_EQ(x.knots(), y.knots());
-      ASSERT_EQ(x.deBoorPointCount(), y.deBoorPointCount());
-      for (int i = 0; i < x.deBoorPointCount(); ++i)
-      {
-        EXPECT_EQ(x.deBoorPoint(i), y.deBoorPoint(i)); // bit for bit: nothing recomputed
-      }
-    }
-  }
-}
-
 } // namespace
 
 TEST(VertexDeletion, DegreeThreeVertexKeepsOuterControlPoints)
@@ -335,7 +314,7 @@ TEST(VertexDeletion, EveryInteriorVertexOfARectangleMesh)
   }
   // A triangulation of a polygon with n vertices has n - 2 triangles.
   EXPECT_EQ(mesh.triangleCount(), boundaryCount - 2);
-  expectSameCurves(original, mesh);
+  test::expectSameCurves(original, mesh);
   EXPECT_NEAR(mesh.totalArea(), 1.0, 1e-14);
 }
 
@@ -354,7 +333,7 @@ TEST(VertexDeletion, EveryInteriorVertexOfACircleMesh)
   EXPECT_EQ(removed + refused, interior);
   EXPECT_GT(removed, refused); // most go
   EXPECT_EQ(mesh.vertexCount(), boundaryCount + refused);
-  expectSameCurves(original, mesh);
+  test::expectSameCurves(original, mesh);
   // Deletion keeps the curved domain: the boundary edges and their control points stay.
   EXPECT_NEAR(mesh.totalArea(), original.totalArea(), 1e-12);
 }
