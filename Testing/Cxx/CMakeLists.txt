@@ -22,6 +22,7 @@ vtk_test_cxx_executable(BezmeshFiltersImageTests imageTests
   RENDERING_FACTORY DISABLE_FLOATING_POINT_EXCEPTIONS)
 target_link_libraries(BezmeshFiltersImageTests PRIVATE bezmesh_example_render)
 target_compile_definitions(BezmeshFiltersImageTests PRIVATE "BEZMESH_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")
-foreach(test IN LISTS imageTests)
+foreach(source IN LISTS imageTests)
+  get_filename_component(test "${source}" NAME_WE)
   bezmesh_mark_opengl_test(Bezmesh::FiltersCxx-${test})
 endforeach()
