@@ -457,21 +457,34 @@ BoundaryLoop rectangleLoop(
   {
     const Point2& a = corners[side];
     const Point2& b = corners[(side + 1) % 4];
-    const int k = side % 2 == 0 ? piecesAlongX : piecesAlongY;
-    PointList points{ a };
-    std::vector<double> knots{ 0.0 };
-    for (int j = 1; j <= k; ++j)
-    {
-      const double f = (j - 0.5) / k;
-      // Along an axis the constant coordinate is copied, so the side is exactly straight.
-      points.emplace_back(a.x() == b.x() ? a.x() : a.x() + f * (b.x() - a.x()),
-        a.y() == b.y() ? a.y() : a.y() + f * (b.y() - a.y()));
-      knots.push_back(j);
-    }
-    points.push_back(b);
-    loop.curves.emplace_back(std::move(points), std::move(knots), false);
+    loop.curves.push_back(straightSpline(a, b, side % 2 == 0 ? piecesAlongX : piecesAlongY));
   }
   return loop;
+}
+
+QuadraticBSpline straightSpline(const Point2& a, const Point2& b, int pieces)
+{
+  const char* where = "straightSpline";
+  if (!isFinite(a) || !isFinite(b))
+  {
+    throw InputError(std::string(where) + ": an end point is NaN or infinite");
+  }
+  if (pieces < 1)
+  {
+    throw InputError(std::string(where) + ": at least one piece is needed");
+  }
+  PointList points{ a };
+  std::vector<double> knots{ 0.0 };
+  for (int j = 1; j <= pieces; ++j)
+  {
+    const double f = (j - 0.5) / pieces;
+    // Along an axis the constant coordinate is copied, so the side is exactly straight.
+    points.emplace_back(a.x() == b.x() ? a.x() : a.x() + f * (b.x() - a.x()),
+      a.y() == b.y() ? a.y() : a.y() + f * (b.y() - a.y()));
+    knots.push_back(j);
+  }
+  points.push_back(b);
+  return QuadraticBSpline(std::move(points), std::move(knots), false);
 }
 
 Boundary copyLoop(const BoundaryLoop& loop, const CopyLayout& layout)

@@ -92,6 +92,12 @@ struct RedBloodCellFit
 // (N < 3, samplesPerControlPoint < 1, a bad placement or non-finite constants).
 RedBloodCellFit redBloodCell(const RedBloodCellOptions& options = {});
 
+// The segment a -> b as an open straight spline of `pieces` pieces: de Boor points a,
+// a + (j - 1/2)/k (b - a) (j = 1..k), b and knots 0..k, so C(t) = a + t/k (b - a) and its
+// knot points split it evenly; along an axis the constant coordinate is exact. Throws
+// InputError for pieces < 1 or a non-finite end (coincident ends are the caller's check).
+QuadraticBSpline straightSpline(const Point2& a, const Point2& b, int pieces);
+
 // Rectangle [lowerLeft, upperRight] as 4 open straight splines, counter-clockwise from
 // the lower-left corner (bottom, right, top, left). A side of k pieces has k + 2 de Boor
 // points A, A + (j - 1/2)/k (B - A) (j = 1..k), B and knots 0..k, so C(t) = A + t/k (B - A)

@@ -607,3 +607,20 @@ TEST(CheckBoundary, HundredSeparatedCellsPassAndPackedCellsFail)
     "cross or touch"));
 }
 } // namespace
+
+// The segment as a spline: C(t) = a + t/k (b - a) on [0, k], knot points evenly spaced.
+TEST(Shapes, StraightSplineIsTheSegment)
+{
+  const Point2 a(0.25, -1.0), b(2.0, 0.75);
+  const QuadraticBSpline s = straightSpline(a, b, 4);
+  EXPECT_EQ(s.pieceCount(), 4);
+  EXPECT_EQ(s.knotPoint(0), a);
+  EXPECT_EQ(s.knotPoint(4), b);
+  for (int i = 0; i <= 40; ++i)
+  {
+    const double t = 0.1 * i;
+    EXPECT_LT((s.evaluate(t) - (a + t / 4 * (b - a))).norm(), 1e-15);
+  }
+  EXPECT_THROW(straightSpline(a, b, 0), InputError);
+  EXPECT_THROW(straightSpline(Point2(std::nan(""), 0), b, 2), InputError);
+}

@@ -1,6 +1,7 @@
 #include "Operations/Coarsening.h"
 
 #include "../Mesh/MeshTestSupport.h"
+#include "OperationsTestSupport.h"
 
 #include "Geometry/Shapes.h"
 #include "Mesh/CurvedMesh.h"
@@ -21,17 +22,6 @@ using namespace bezmesh;
 
 namespace
 {
-
-CurvedMesh circleMesh(double maxSize, int controlPoints)
-{
-  BoundaryLoop loop;
-  loop.curves.push_back(circleSpline(Point2::Zero(), 1.0, controlPoints));
-  TriangulationSettings settings;
-  settings.refinement.maxSize = maxSize;
-  TriangulationResult result = triangulate(Boundary{ loop }, settings);
-  EXPECT_TRUE(result.status.isOk()) << result.status.message();
-  return std::move(result.mesh);
-}
 
 double minAngle(const CurvedMesh& mesh)
 {
@@ -57,7 +47,7 @@ int interiorCount(const CurvedMesh& mesh)
 
 TEST(Coarsening, RefinedCircleBackToCoarse)
 {
-  CurvedMesh mesh = circleMesh(0.05, 16);
+  CurvedMesh mesh = test::circleMesh(0.05, 16);
   const CurvedMesh original = mesh;
   const int interiorBefore = interiorCount(mesh);
   ASSERT_GT(interiorBefore, 500);
@@ -85,7 +75,7 @@ TEST(Coarsening, RefinedCircleBackToCoarse)
 
 TEST(Coarsening, SmallSpacingKeepsEverything)
 {
-  CurvedMesh mesh = circleMesh(0.2, 12);
+  CurvedMesh mesh = test::circleMesh(0.2, 12);
   const int before = mesh.vertexCount();
   CoarseningOptions options;
   // Balls of radius 1e-6: far smaller than any edge, so none meet.
@@ -99,7 +89,7 @@ TEST(Coarsening, SmallSpacingKeepsEverything)
 
 TEST(Coarsening, HugeSpacingLeavesOnlyTheBoundary)
 {
-  CurvedMesh mesh = circleMesh(0.2, 12);
+  CurvedMesh mesh = test::circleMesh(0.2, 12);
   const CurvedMesh original = mesh;
   CoarseningOptions options;
   options.spacing = [](const Point2&) { return 100.0; }; // every ball meets the boundary's
@@ -113,7 +103,7 @@ TEST(Coarsening, HugeSpacingLeavesOnlyTheBoundary)
 
 TEST(Coarsening, Budget)
 {
-  CurvedMesh mesh = circleMesh(0.1, 12);
+  CurvedMesh mesh = test::circleMesh(0.1, 12);
   CoarseningOptions options;
   options.maxDeletions = 5;
   const CoarseningResult result = coarsen(mesh, options);
@@ -124,7 +114,7 @@ TEST(Coarsening, Budget)
 
 TEST(Coarsening, BadInput)
 {
-  CurvedMesh mesh = circleMesh(0.2, 12);
+  CurvedMesh mesh = test::circleMesh(0.2, 12);
   const int before = mesh.vertexCount();
   CoarseningOptions options;
   options.spacingScale = 0.0;

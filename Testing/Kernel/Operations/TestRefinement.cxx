@@ -178,22 +178,11 @@ TEST(LogicalTriangulation, SmallInputAngleIsLeftAloneAndCounted)
   // A straight triangle with a 15 deg corner at the origin (sides of 2, 2 and 1 pieces):
   // the triangle at that corner keeps the input's angle, every other one reaches the bound.
   constexpr double degree = 3.14159265358979323846 / 180.0;
-  auto side = [](const Point2& p, const Point2& q, int k)
-  {
-    PointList points{ p };
-    std::vector<double> knots{ 0.0 };
-    for (int j = 1; j <= k; ++j)
-    {
-      points.push_back(p + (j - 0.5) / k * (q - p));
-      knots.push_back(j);
-    }
-    points.push_back(q);
-    return QuadraticBSpline(points, knots, false);
-  };
   const Point2 a(0, 0), b(1, 0);
   const Point2 c = a + std::sin(80 * degree) / std::sin(85 * degree) *
       Point2(std::cos(15 * degree), std::sin(15 * degree)); // angles 15, 80, 85
-  LT lt(Boundary{ BoundaryLoop{ { side(a, b, 2), side(b, c, 1), side(c, a, 2) } } });
+  LT lt(Boundary{ BoundaryLoop{
+    { straightSpline(a, b, 2), straightSpline(b, c, 1), straightSpline(c, a, 2) } } });
   RefinementSettings settings;
   long insertions = 0;
   long splits = 0;

@@ -594,22 +594,11 @@ TEST(Triangulate, StraightTriangleWithFifteenAndThirtyDegreeCorners)
 {
   // Angles 15 deg at A, 30 at B, 135 at C; sides of 3, 2 and 4 pieces.
   const double degree = Pi / 180.0;
-  auto side = [](const Point2& p, const Point2& q, int k)
-  {
-    PointList points{ p };
-    std::vector<double> knots{ 0.0 };
-    for (int j = 1; j <= k; ++j)
-    {
-      points.push_back(p + (j - 0.5) / k * (q - p));
-      knots.push_back(j);
-    }
-    points.push_back(q);
-    return QuadraticBSpline(points, knots, false);
-  };
   const Point2 A(0, 0), B(1, 0);
   const Point2 C = A + std::sin(30 * degree) / std::sin(135 * degree) *
       Point2(std::cos(15 * degree), std::sin(15 * degree));
-  const Boundary boundary{ BoundaryLoop{ { side(A, B, 3), side(B, C, 2), side(C, A, 4) } } };
+  const Boundary boundary{ BoundaryLoop{
+    { straightSpline(A, B, 3), straightSpline(B, C, 2), straightSpline(C, A, 4) } } };
   for (double minAngle : { 0.45, 0.5236 })
   {
     TriangulationSettings settings;

@@ -1,6 +1,7 @@
 #include "Operations/VertexDeletion.h"
 
 #include "../Mesh/MeshTestSupport.h"
+#include "OperationsTestSupport.h"
 #include "Geometry/Shapes.h"
 #include "Mesh/CurvedMesh.h"
 #include "Operations/Triangulate.h"
@@ -180,17 +181,6 @@ CurvedMesh fanMesh(const Point2& centre, const PointList& ring,
   return CurvedMesh::fromTriangles(input);
 }
 
-CurvedMesh circleMesh(double maxSize, int controlPoints)
-{
-  BoundaryLoop loop;
-  loop.curves.push_back(circleSpline(Point2::Zero(), 1.0, controlPoints));
-  TriangulationSettings settings;
-  settings.refinement.maxSize = maxSize;
-  TriangulationResult result = triangulate(Boundary{ loop }, settings);
-  EXPECT_TRUE(result.status.isOk()) << result.status.message();
-  return std::move(result.mesh);
-}
-
 std::vector<VertexId> interiorVertices(const CurvedMesh& mesh)
 {
   std::vector<VertexId> result;
@@ -320,7 +310,7 @@ TEST(VertexDeletion, EveryInteriorVertexOfARectangleMesh)
 
 TEST(VertexDeletion, EveryInteriorVertexOfACircleMesh)
 {
-  CurvedMesh mesh = circleMesh(0.2, 16);
+  CurvedMesh mesh = test::circleMesh(0.2, 16);
   const CurvedMesh original = mesh;
   const int interior = static_cast<int>(interiorVertices(mesh).size());
   const int boundaryCount = mesh.vertexCount() - interior;
@@ -412,7 +402,7 @@ TEST(VertexDeletion, BadInput)
   ASSERT_TRUE(deleteVertex(mesh, 0).done());
   EXPECT_THROW(deleteVertex(mesh, 0), InputError); // now dead
   // Tagged boundary vertices of a triangulated circle are refused.
-  CurvedMesh circle = circleMesh(0.0, 8);
+  CurvedMesh circle = test::circleMesh(0.0, 8);
   const CurvedMesh circleBefore = circle;
   VertexId tagged = NoId;
   for (const VertexId v : circle.vertexIds())
