@@ -1,0 +1,112 @@
+// Mesh maintenance between the steps of a simulation (paper sections 5.2, 6, 7 and 8), on
+// the CurvedMesh itself: the mesh is repaired where the flow spoiled it, never rebuilt.
+//
+// maintainMesh runs, in this order:
+// 1. Flips (5.2.2): Lawson flips of the logical mesh until every flippable edge is locally
+//    Delaunay (exact incircle). Each flip is the curved flip of CurvedMesh::flipEdge (the
+//    logical edge and the four control-net edges), certified: first with the new edge
+//    straight, then keeping the old control point; refused flips are counted and left.
+// 2. Smoothing (5.2.4, 6): every interior edge whose star is badly curved
+//    (edgeNeedsSmoothing: max |det J / (2 A) - 1| above the threshold) gets its control
+//    point smoothed (smoothEdge: NLopt minimax, patch-local, certified).
+// 3. Refinement (5.2.1, 7), Ruppert style on the logical mesh, with the curved elements
+//    split by de Casteljau:
+//    a. a boundary piece is split by knot insertion at the middle of its knot interval
+//       (the curve does not change) when it turns more than maxBoundaryTurn, is longer
+//       than the size bound, or is encroached: the vertex opposite it lies in its
+//       protective lens (the diametral disk of its chord, or its control triangle);
+//    b. a triangle whose smallest logical angle is below minAngle, or whose longest edge
+//       is above the size bound, gets its logical circumcentre, unless that point lies
+//       beyond a boundary piece (a straight walk from the triangle meets the piece first)
+//       or in a piece's lens: that piece is split instead. The circumcentre is located in
+//       the curved mesh (Mesh/PointLocation.h) and inserted by insertAtCoordinates (on an
+//       interior edge: splitEdgeAtPoint); Lawson flips seeded by the new triangles follow.
+//       Small input angles (section 7): a triangle whose small angle lies between two
+//       boundary pieces meeting at a corner is left alone (counted in skippedInputAngle);
+//       at a vertex that is not a corner, the longer of the two pieces is split instead.
+//    An insertion that the certificate refuses is counted, and its triangle is not tried
+//    again in this call.
+// Every operation certifies the triangles it creates and is refused otherwise, so the mesh
+// stays valid; the budgets end the loops with BudgetExhausted (the mesh is then valid, the
+// quality bound perhaps not reached).
+//
+// coarsenMesh: function-based coarsening with Douglas-Peucker on the boundary
+// (Operations/Coarsening.h), then maintainMesh to restore the angle bound.
+//
+// Fields: when `fields` is given, every operation carries the point fields through by
+// interpolation in the old curved elements (Operations/FieldTransfer.h).
+#ifndef bezmesh_Maintenance_h
+#define bezmesh_Maintenance_h
+
+#include "Mesh/CurvedMesh.h"
+#include "Operations/Coarsening.h"
+#include "Operations/Smoothing.h"
+#include "Status.h"
+
+namespace bezmesh
+{
+
+class NodeFields;
+
+struct MaintenanceSettings
+{
+  // Smallest logical angle wanted (radians), the paper's 0.45. In (0, 0.6]; see
+  // Refinement.h's maxTerminatingMinAngle.
+  double minAngle = 0.45;
+  // Longest logical edge allowed; 0 means no size bound. >= 0.
+  double maxSize = 0.0;
+  // Largest angle between a boundary piece's chord and its end tangents (radians), as in
+  // the triangulator. In (0, pi/4].
+  double maxBoundaryTurn = 0.25;
+  bool flip = true;   // step 1
+  bool smooth = true; // step 2
+  bool refine = true; // step 3
+  SmoothingOptions smoothing;
+  // Budgets of one call: flips (step 1 and the flips after insertions) and inserted
+  // vertices (circumcentres and boundary splits). >= 0.
+  long maxFlips = 1000000;
+  long maxInsertions = 100000;
+  // Used by coarsenMesh.
+  CoarseningOptions coarsening;
+};
+
+struct MaintenanceReport
+{
+  // Ok, or BudgetExhausted (mesh valid, bound perhaps not reached everywhere).
+  Status status;
+  long flips = 0;
+  long refusedFlips = 0;     // non-Delaunay edges whose curved flip was not certified
+  long smoothings = 0;       // control points moved
+  long circumcentres = 0;    // vertices inserted inside the domain
+  long boundarySplits = 0;   // knot insertions
+  long refusedInsertions = 0;
+  long skippedInputAngle = 0;
+  long deletions = 0;        // interior and boundary vertices removed (coarsenMesh)
+  long boundaryDeletions = 0;
+  long fieldNodesInterpolated = 0; // field values recomputed by interpolation
+
+  // Adds the counts of other (status: the first failure wins).
+  void add(const MaintenanceReport& other);
+};
+
+// Throws InputError for settings out of range.
+void validateMaintenanceSettings(const MaintenanceSettings& settings);
+
+// Flips, smoothing and refinement; see the file comment.
+MaintenanceReport maintainMesh(
+  CurvedMesh& mesh, const MaintenanceSettings& settings, NodeFields* fields = nullptr);
+
+// Flips and smoothing only: the light repair between the sub-steps of one advection.
+MaintenanceReport flipAndSmooth(
+  CurvedMesh& mesh, const MaintenanceSettings& settings, NodeFields* fields = nullptr);
+
+// Coarsening, then maintainMesh.
+MaintenanceReport coarsenMesh(
+  CurvedMesh& mesh, const MaintenanceSettings& settings, NodeFields* fields = nullptr);
+
+// Smallest logical angle over the mesh (radians); 0 for an empty mesh.
+double smallestLogicalAngle(const CurvedMesh& mesh);
+
+} // namespace bezmesh
+
+#endif

@@ -1,0 +1,125 @@
+// The simulation loop (paper section 8): a CurvedMesh carried by a flow, step by step,
+// maintained so that every element stays certified valid and well shaped.
+//
+// One step of MeshSimulation::advance(field), from time t to t + dt:
+// 1. advect (Simulation/Advection.h): RK4 (or adaptive) moves of vertices and mid-edge
+//    nodes, boundary B-splines refitted with the same knots, every element certified;
+//    an invalid move is sub-stepped, with flipAndSmooth between the sub-steps
+//    (maintainBetweenSubSteps);
+// 2. maintainMesh (Operations/Maintenance.h): flips, smoothing, refinement;
+// 3. every coarsenEvery steps (counted from step 0), coarsenMesh;
+// 4. checks: collisions and pinches (detectCollisions: the boundary loops of different
+//    objects meet, or a loop meets itself: tearing and merging are out of scope, so the
+//    step fails), and, when checkEveryStep, mesh.check() (every invariant of DESIGN.md
+//    section 4 but the Delaunay one, which refused flips may leave).
+// A step that fails anywhere leaves the mesh, the fields, the time and the step count
+// exactly as they were before it (the state is copied before the step), and its report
+// says why. Point fields (fields()) ride with the material (a node keeps its values as it
+// moves) and are carried through every maintenance operation by interpolation.
+//
+// State: the mesh, the fields, time() and step() are the whole state; two simulations
+// with equal state and settings make identical steps (everything is deterministic). The
+// mesh is compacted (ids renumbered densely) at the end of every step, so the state of a
+// restart from a written frame matches the uninterrupted run.
+#ifndef bezmesh_Simulation_h
+#define bezmesh_Simulation_h
+
+#include "Mesh/CurvedMesh.h"
+#include "Operations/FieldTransfer.h"
+#include "Operations/Maintenance.h"
+#include "Simulation/Advection.h"
+#include "Simulation/VelocityField.h"
+#include "Status.h"
+
+#include <functional>
+#include <vector>
+
+namespace bezmesh
+{
+
+struct SimulationSettings
+{
+  double dt = 0.01; // > 0, finite
+  AdvectionOptions advection;
+  MaintenanceSettings maintenance;
+  // Coarsen after every coarsenEvery-th step (the paper's 20); 0: never. >= 0.
+  int coarsenEvery = 20;
+  bool maintainBetweenSubSteps = true;
+  bool detectCollisions = true;
+  bool checkEveryStep = true;
+};
+
+// Figures of a mesh, the columns of the experiment's statistics.
+struct MeshStatistics
+{
+  int triangles = 0;
+  int vertices = 0;
+  int edges = 0;
+  double minAngle = 0.0;       // smallest logical angle, radians
+  double minJacobian = 0.0;    // certified lower bound of min det J over the triangles
+  double area = 0.0;           // of all curved triangles
+  std::vector<double> objectAreas; // area enclosed by each boundary loop (by loop index)
+};
+MeshStatistics meshStatistics(const CurvedMesh& mesh);
+
+// Ok, or Degenerate with a message naming the objects (boundary loops) that meet and
+// where: two loops that meet or touch (collision), or a loop that meets itself (pinch).
+// relativeResolution as in findCurveIntersection.
+Status detectCollisions(const CurvedMesh& mesh, double relativeResolution = 1e-10);
+
+struct StepReport
+{
+  Status status;           // Ok, or why the step failed (state unchanged then)
+  int step = 0;            // index of the step (the value of step() before it)
+  double time = 0.0;       // time at the end of the step (before it, on failure)
+  AdvectionResult advection;
+  MaintenanceReport maintenance; // between sub-steps, after the move, and coarsening
+  bool coarsened = false;
+  MeshStatistics statistics; // of the mesh at the end of the step
+};
+
+class MeshSimulation
+{
+public:
+  // Throws InputError for bad settings or an empty mesh.
+  explicit MeshSimulation(CurvedMesh mesh, const SimulationSettings& settings = SimulationSettings(),
+    double time = 0.0, int step = 0);
+
+  const CurvedMesh& mesh() const { return this->Mesh; }
+  const NodeFields& fields() const { return this->Fields; }
+  NodeFields& fields() { return this->Fields; }
+  double time() const { return this->Time; }
+  int step() const { return this->Step; }
+  const SimulationSettings& settings() const { return this->Settings; }
+  // Throws InputError for bad settings.
+  void setSettings(const SimulationSettings& settings);
+
+  // One step of settings().dt (or of dt) in field; see the file comment.
+  StepReport advance(const VelocityField& field);
+  StepReport advance(const VelocityField& field, double dt);
+
+  // Steps of settings().dt until time() reaches endTime (the last step is shortened so
+  // that it lands there exactly). onStep, when set, sees each report and may return false
+  // to stop (the run then ends with status Ok and stopped = true). Stops at the first
+  // failed step.
+  struct RunReport
+  {
+    Status status;
+    int steps = 0;
+    bool stopped = false;
+    StepReport last;
+  };
+  RunReport runTo(const VelocityField& field, double endTime,
+    const std::function<bool(const StepReport&)>& onStep = {});
+
+private:
+  CurvedMesh Mesh;
+  NodeFields Fields;
+  SimulationSettings Settings;
+  double Time = 0.0;
+  int Step = 0;
+};
+
+} // namespace bezmesh
+
+#endif
