@@ -1,16 +1,19 @@
 # Declares the module Bezmesh::Filters; included by the root CMakeLists during
 # vtk_module_build's pass over the repository root.
 set(classes
+  Filters/vtkBezierFlowAdvector
   Filters/vtkBezierMeshQuality
   Filters/vtkBSplineBoundarySource
   Filters/vtkQuadraticBezierTriangulator
 )
 set(headers
   Filters/vtkBezmeshArrays.h
+  Filters/vtkBezmeshFlowTypes.h
 )
 # The conversion speaks the kernel's types, which the module keeps private.
 set(private_classes
   Filters/vtkBezmeshConversion
+  Filters/vtkBezmeshFlow
   Filters/vtkBezmeshVelocityFields
 )
 vtk_module_add_module(Bezmesh::Filters

@@ -3,6 +3,7 @@ vtk_add_test_cxx(BezmeshFiltersCxxTests tests
   NO_VALID NO_OUTPUT
   TestBezmeshConversion.cxx
   TestBezmeshVelocityFields.cxx
+  TestBezierFlowAdvector.cxx
   TestBezierMeshQuality.cxx
   TestBSplineBoundarySource.cxx
   TestQuadraticBezierTriangulator.cxx

@@ -1,0 +1,105 @@
+#include "vtkBezierFlowAdvector.h"
+
+#include "vtkBezmeshConversion.h"
+#include "vtkBezmeshFlow.h"
+
+#include "Simulation/Advection.h"
+
+#include "vtkDataSet.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <cmath>
+
+vtkStandardNewMacro(vtkBezierFlowAdvector);
+
+vtkBezierFlowAdvector::vtkBezierFlowAdvector()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+int vtkBezierFlowAdvector::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+    return 1;
+  }
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkUnstructuredGrid");
+  return 1;
+}
+
+int vtkBezierFlowAdvector::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0], 0);
+  vtkDataSet* flowData = vtkDataSet::GetData(inputVector[1], 0);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
+  output->Initialize();
+  this->NumberOfSubSteps = 0;
+  this->MaximumBoundaryResidual = 0.0;
+
+  if (!(this->TimeStep > 0.0) || !std::isfinite(this->TimeStep))
+  {
+    vtkErrorMacro("TimeStep must be > 0 and finite, not " << this->TimeStep);
+    return 0;
+  }
+  double time = 0.0;
+  vtkIdType step = 0;
+  std::string error;
+  if (!vtkBezmeshFlow::GetTimeAndStep(input, time, step, error))
+  {
+    vtkErrorMacro("The input's time: " << error);
+    return 0;
+  }
+  bezmesh::CurvedMesh mesh;
+  if (!vtkBezmeshConversion::MeshFromGrid(input, mesh, error))
+  {
+    vtkErrorMacro("The input is not a Bezmesh mesh: " << error);
+    return 0;
+  }
+  const vtkBezmeshFlow::Parameters parameters = vtkBezmeshFlow::ParametersOf(this);
+  std::unique_ptr<bezmesh::VelocityField> field =
+    vtkBezmeshFlow::CreateField(parameters, flowData, error);
+  if (!field)
+  {
+    vtkErrorMacro("The flow: " << error);
+    return 0;
+  }
+
+  bezmesh::AdvectionResult result;
+  try
+  {
+    result = bezmesh::advect(
+      mesh, *field, time, this->TimeStep, vtkBezmeshFlow::AdvectionOptions(parameters));
+  }
+  catch (const bezmesh::InputError& e)
+  {
+    vtkErrorMacro("Advection refused its input: " << e.what());
+    return 0;
+  }
+  this->NumberOfSubSteps = result.subSteps;
+  this->MaximumBoundaryResidual = result.maxBoundaryResidual;
+  if (!result.status.isOk())
+  {
+    vtkErrorMacro("Advection from t = " << time << " by dt = " << this->TimeStep
+                                        << " failed: " << result.status.message());
+    return 0;
+  }
+
+  output->ShallowCopy(vtkBezmeshConversion::GridFromMesh(mesh));
+  vtkBezmeshFlow::SetTimeAndStep(output, time + this->TimeStep, step + 1);
+  return 1;
+}
+
+void vtkBezierFlowAdvector::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  vtkBezmeshFlow::Print(vtkBezmeshFlow::ParametersOf(this), os, indent);
+  os << indent << "TimeStep: " << this->TimeStep << "\n";
+  os << indent << "NumberOfSubSteps: " << this->NumberOfSubSteps << "\n";
+  os << indent << "MaximumBoundaryResidual: " << this->MaximumBoundaryResidual << "\n";
+}

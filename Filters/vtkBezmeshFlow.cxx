@@ -1,0 +1,219 @@
+#include "vtkBezmeshFlow.h"
+
+#include "vtkBezmeshArrays.h"
+#include "vtkBezmeshVelocityFields.h"
+
+#include "vtkDataArray.h"
+#include "vtkDataObject.h"
+#include "vtkDataSet.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkNew.h"
+
+#include <cmath>
+
+namespace
+{
+bezmesh::Point2 centerOf(const vtkBezmeshFlow::Parameters& p)
+{
+  return bezmesh::Point2(p.Center[0], p.Center[1]);
+}
+
+std::unique_ptr<bezmesh::VelocityField> builtInField(const vtkBezmeshFlow::Parameters& p)
+{
+  switch (p.FlowType)
+  {
+    case vtkBezmeshFlowTypes::UNIFORM:
+      return std::make_unique<bezmesh::UniformField>(bezmesh::Point2(p.Velocity[0], p.Velocity[1]));
+    case vtkBezmeshFlowTypes::RIGID_ROTATION:
+      return std::make_unique<bezmesh::RigidRotationField>(p.Omega, centerOf(p));
+    case vtkBezmeshFlowTypes::SHEAR:
+      return std::make_unique<bezmesh::ShearField>(p.ShearRate);
+    case vtkBezmeshFlowTypes::CYLINDER_FLOW:
+      return std::make_unique<bezmesh::CylinderFlowField>(
+        p.FreeStreamSpeed, p.CylinderRadius, centerOf(p));
+    case vtkBezmeshFlowTypes::CHANNEL_CYLINDER_FLOW:
+      return std::make_unique<bezmesh::ChannelCylinderFlowField>(
+        p.FreeStreamSpeed, p.CylinderRadius, p.ChannelHalfWidth, p.NumberOfImages, centerOf(p));
+    case vtkBezmeshFlowTypes::REVERSED_VORTEX:
+      return std::make_unique<bezmesh::ReversedVortexField>(p.VortexPeriod);
+    default:
+      return nullptr;
+  }
+}
+
+bool finiteParameters(const vtkBezmeshFlow::Parameters& p)
+{
+  for (double v : { p.Velocity[0], p.Velocity[1], p.Omega, p.Center[0], p.Center[1], p.ShearRate,
+         p.FreeStreamSpeed, p.CylinderRadius, p.ChannelHalfWidth, p.VortexPeriod })
+  {
+    if (!std::isfinite(v))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+}
+
+std::unique_ptr<bezmesh::VelocityField> vtkBezmeshFlow::CreateField(
+  const Parameters& parameters, vtkDataSet* flowData, std::string& error)
+{
+  if (!finiteParameters(parameters))
+  {
+    error = "a flow parameter is NaN or infinite";
+    return nullptr;
+  }
+  if (parameters.FlowType == vtkBezmeshFlowTypes::FORMULA)
+  {
+    std::unique_ptr<bezmesh::VelocityField> field =
+      vtkBezmeshFormulaField::Create(parameters.UFormula, parameters.VFormula, error);
+    if (!field)
+    {
+      error = "bad formula (u = \"" + parameters.UFormula + "\", v = \"" + parameters.VFormula +
+        "\"): " + error;
+    }
+    return field;
+  }
+  if (parameters.FlowType == vtkBezmeshFlowTypes::DATA_SET)
+  {
+    if (!flowData)
+    {
+      error = "the DataSet flow needs a dataset with a point vector array on input port 1";
+      return nullptr;
+    }
+    return vtkBezmeshDataSetField::Create(flowData, parameters.VectorArrayName, error);
+  }
+  try
+  {
+    std::unique_ptr<bezmesh::VelocityField> field = builtInField(parameters);
+    if (!field)
+    {
+      error = "unknown flow type " + std::to_string(parameters.FlowType);
+    }
+    return field;
+  }
+  catch (const bezmesh::InputError& e)
+  {
+    error = e.what();
+    return nullptr;
+  }
+}
+
+std::unique_ptr<bezmesh::VelocityField> vtkBezmeshFlow::CreateBlendedDataSetField(
+  const Parameters& parameters, vtkDataSet* at0, double t0, vtkDataSet* at1, double t1,
+  std::string& error)
+{
+  std::unique_ptr<bezmesh::VelocityField> field0 = CreateField(parameters, at0, error);
+  if (!field0)
+  {
+    return nullptr;
+  }
+  std::unique_ptr<bezmesh::VelocityField> field1 = CreateField(parameters, at1, error);
+  if (!field1)
+  {
+    return nullptr;
+  }
+  return vtkBezmeshTimeInterpolatedField::Create(std::move(field0), t0, std::move(field1), t1, error);
+}
+
+bezmesh::AdvectionOptions vtkBezmeshFlow::AdvectionOptions(const Parameters& parameters)
+{
+  bezmesh::AdvectionOptions options;
+  options.integrator = parameters.Integrator == vtkBezmeshFlowTypes::ADAPTIVE
+    ? bezmesh::AdvectionIntegrator::Adaptive
+    : bezmesh::AdvectionIntegrator::RK4;
+  options.adaptive.absoluteTolerance = parameters.AdaptiveTolerance;
+  options.adaptive.relativeTolerance = parameters.AdaptiveTolerance;
+  options.maxSubSteps = parameters.MaximumSubSteps;
+  return options;
+}
+
+const char* vtkBezmeshFlow::FlowTypeName(int flowType)
+{
+  switch (flowType)
+  {
+    case vtkBezmeshFlowTypes::UNIFORM:
+      return "Uniform";
+    case vtkBezmeshFlowTypes::RIGID_ROTATION:
+      return "RigidRotation";
+    case vtkBezmeshFlowTypes::SHEAR:
+      return "Shear";
+    case vtkBezmeshFlowTypes::CYLINDER_FLOW:
+      return "CylinderFlow";
+    case vtkBezmeshFlowTypes::CHANNEL_CYLINDER_FLOW:
+      return "ChannelCylinderFlow";
+    case vtkBezmeshFlowTypes::REVERSED_VORTEX:
+      return "ReversedVortex";
+    case vtkBezmeshFlowTypes::FORMULA:
+      return "Formula";
+    case vtkBezmeshFlowTypes::DATA_SET:
+      return "DataSet";
+    default:
+      return "Unknown";
+  }
+}
+
+void vtkBezmeshFlow::Print(const Parameters& p, std::ostream& os, vtkIndent indent)
+{
+  os << indent << "FlowType: " << p.FlowType << " (" << FlowTypeName(p.FlowType) << ")\n";
+  os << indent << "Velocity: (" << p.Velocity[0] << ", " << p.Velocity[1] << ")\n";
+  os << indent << "Omega: " << p.Omega << "\n";
+  os << indent << "Center: (" << p.Center[0] << ", " << p.Center[1] << ")\n";
+  os << indent << "ShearRate: " << p.ShearRate << "\n";
+  os << indent << "FreeStreamSpeed: " << p.FreeStreamSpeed << "\n";
+  os << indent << "CylinderRadius: " << p.CylinderRadius << "\n";
+  os << indent << "ChannelHalfWidth: " << p.ChannelHalfWidth << "\n";
+  os << indent << "NumberOfImages: " << p.NumberOfImages << "\n";
+  os << indent << "VortexPeriod: " << p.VortexPeriod << "\n";
+  os << indent << "UFormula: " << p.UFormula << "\n";
+  os << indent << "VFormula: " << p.VFormula << "\n";
+  os << indent << "VectorArrayName: " << (p.VectorArrayName.empty() ? "(active vectors)" : p.VectorArrayName) << "\n";
+  os << indent << "Integrator: " << (p.Integrator == vtkBezmeshFlowTypes::ADAPTIVE ? "Adaptive" : "RK4") << "\n";
+  os << indent << "AdaptiveTolerance: " << p.AdaptiveTolerance << "\n";
+  os << indent << "MaximumSubSteps: " << p.MaximumSubSteps << "\n";
+}
+
+bool vtkBezmeshFlow::GetTimeAndStep(
+  vtkDataObject* data, double& time, vtkIdType& step, std::string& error)
+{
+  time = 0.0;
+  step = 0;
+  vtkFieldData* fd = data ? data->GetFieldData() : nullptr;
+  if (!fd)
+  {
+    return true;
+  }
+  if (vtkDataArray* t = fd->GetArray(vtkBezmeshArrays::Time))
+  {
+    if (t->GetNumberOfTuples() < 1 || !std::isfinite(t->GetComponent(0, 0)))
+    {
+      error = "the field data array Time is empty or not finite";
+      return false;
+    }
+    time = t->GetComponent(0, 0);
+  }
+  if (vtkDataArray* s = fd->GetArray(vtkBezmeshArrays::Step))
+  {
+    if (s->GetNumberOfTuples() < 1 || !std::isfinite(s->GetComponent(0, 0)))
+    {
+      error = "the field data array Step is empty or not finite";
+      return false;
+    }
+    step = static_cast<vtkIdType>(s->GetComponent(0, 0));
+  }
+  return true;
+}
+
+void vtkBezmeshFlow::SetTimeAndStep(vtkDataObject* data, double time, vtkIdType step)
+{
+  vtkNew<vtkDoubleArray> t;
+  t->SetName(vtkBezmeshArrays::Time);
+  t->InsertNextValue(time);
+  vtkNew<vtkIdTypeArray> s;
+  s->SetName(vtkBezmeshArrays::Step);
+  s->InsertNextValue(step);
+  data->GetFieldData()->AddArray(t);
+  data->GetFieldData()->AddArray(s);
+}
