@@ -21,6 +21,7 @@ set(bezmesh_kernel_sources
   Simulation/Advection.cxx
   Operations/VertexDeletion.cxx
   Operations/Coarsening.cxx
+  Operations/FieldTransfer.cxx
 )
 
 add_library(bezmesh_kernel STATIC ${bezmesh_kernel_sources})
