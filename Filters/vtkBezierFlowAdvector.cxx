@@ -3,6 +3,7 @@
 #include "vtkBezmeshConversion.h"
 #include "vtkBezmeshFlow.h"
 
+#include "Operations/FieldTransfer.h"
 #include "Simulation/Advection.h"
 
 #include "vtkDataSet.h"
@@ -56,7 +57,8 @@ int vtkBezierFlowAdvector::RequestData(
     return 0;
   }
   bezmesh::CurvedMesh mesh;
-  if (!vtkBezmeshConversion::MeshFromGrid(input, mesh, error))
+  bezmesh::NodeFields fields;
+  if (!vtkBezmeshConversion::MeshFromGrid(input, mesh, fields, error))
   {
     vtkErrorMacro("The input is not a Bezmesh mesh: " << error);
     return 0;
@@ -90,7 +92,8 @@ int vtkBezierFlowAdvector::RequestData(
     return 0;
   }
 
-  output->ShallowCopy(vtkBezmeshConversion::GridFromMesh(mesh));
+  // The nodes keep their ids and their values: the fields ride with the material.
+  output->ShallowCopy(vtkBezmeshConversion::GridFromMesh(mesh, fields));
   vtkBezmeshFlow::SetTimeAndStep(output, time + this->TimeStep, step + 1);
   return 1;
 }

@@ -15,6 +15,10 @@
  * Step the input's Step (0 when absent) plus one. No maintenance is done here (see
  * vtkBezierMeshMaintenance, vtkBezierMeshSimulation).
  *
+ * Point fields: every vtkDoubleArray of the input's point data that is not a Bezmesh array
+ * rides with the material (each node keeps its values as it moves). Other point and cell
+ * arrays are dropped.
+ *
  * Errors (vtkErrorMacro with the kernel's message, and an empty output): an input that is
  * not a Bezmesh mesh, TimeStep <= 0 or not finite, a formula that does not parse, a NaN or
  * infinite velocity, a point outside the field's domain (a dataset that does not cover the

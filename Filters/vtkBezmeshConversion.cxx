@@ -2,6 +2,8 @@
 
 #include "vtkBezmeshArrays.h"
 
+#include "Operations/FieldTransfer.h"
+
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
@@ -473,4 +475,101 @@ bool vtkBezmeshConversion::BoundaryFromPolyData(vtkPolyData* input, bezmesh::Bou
     }
   }
   return true;
+}
+
+// ---------------------------------------------------------------------------------------
+// Point fields <-> NodeFields.
+namespace
+{
+bool isBezmeshPointArray(const char* name)
+{
+  for (const char* bezmeshName : { vtkBezmeshArrays::BoundaryLoopId, vtkBezmeshArrays::CornerFlag,
+         vtkBezmeshArrays::BoundaryCurveId, vtkBezmeshArrays::BoundaryKnot,
+         vtkBezmeshArrays::BezierControlPoint })
+  {
+    if (std::string(name) == bezmeshName)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+}
+
+bool vtkBezmeshConversion::MeshFromGrid(vtkUnstructuredGrid* grid, bezmesh::CurvedMesh& mesh,
+  bezmesh::NodeFields& fields, std::string& error)
+{
+  bezmesh::CurvedMesh converted;
+  if (!MeshFromGrid(grid, converted, error))
+  {
+    return false;
+  }
+  // fromTriangles numbers the vertices as MeshInputFromGrid lists them.
+  const std::map<vtkIdType, bezmesh::VertexId> vertexOfPoint = cornerPoints(grid);
+  bezmesh::NodeFields read;
+  vtkPointData* pd = grid->GetPointData();
+  vtkNew<vtkIdList> ids;
+  try
+  {
+    for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
+    {
+      auto* array = vtkDoubleArray::SafeDownCast(pd->GetAbstractArray(a));
+      if (!array || !array->GetName() || isBezmeshPointArray(array->GetName()))
+      {
+        continue;
+      }
+      const int components = array->GetNumberOfComponents();
+      const int field = read.addField(array->GetName(), components);
+      for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+      {
+        grid->GetCellPoints(c, ids);
+        bezmesh::VertexId v[3];
+        for (int i = 0; i < 3; ++i)
+        {
+          v[i] = vertexOfPoint.at(ids->GetId(i));
+          std::copy_n(array->GetPointer(ids->GetId(i) * components), components,
+            read.vertexValues(field, v[i]));
+        }
+        for (int i = 0; i < 3; ++i)
+        {
+          const bezmesh::EdgeId e = converted.edgeBetween(v[i], v[(i + 1) % 3]);
+          std::copy_n(array->GetPointer(ids->GetId(3 + i) * components), components,
+            read.edgeValues(field, e));
+        }
+      }
+    }
+  }
+  catch (const bezmesh::InputError& e)
+  {
+    error = std::string("point fields: ") + e.what();
+    return false;
+  }
+  mesh = std::move(converted);
+  fields = std::move(read);
+  return true;
+}
+
+vtkSmartPointer<vtkUnstructuredGrid> vtkBezmeshConversion::GridFromMesh(
+  const bezmesh::CurvedMesh& mesh, const bezmesh::NodeFields& fields)
+{
+  vtkSmartPointer<vtkUnstructuredGrid> grid = GridFromMesh(mesh);
+  const std::vector<bezmesh::VertexId> vertexIds = mesh.vertexIds();
+  const std::vector<bezmesh::EdgeId> edgeIds = mesh.edgeIds();
+  for (int f = 0; f < fields.fieldCount(); ++f)
+  {
+    const int components = fields.components(f);
+    auto array = newArray<vtkDoubleArray>(fields.name(f).c_str(), components, grid->GetNumberOfPoints());
+    // GridFromMesh's points: the vertices in id order, then the edges' mid nodes.
+    vtkIdType next = 0;
+    for (bezmesh::VertexId v : vertexIds)
+    {
+      std::copy_n(fields.vertexValues(f, v), components, array->GetPointer(next++ * components));
+    }
+    for (bezmesh::EdgeId e : edgeIds)
+    {
+      std::copy_n(fields.edgeValues(f, e), components, array->GetPointer(next++ * components));
+    }
+    grid->GetPointData()->AddArray(array);
+  }
+  return grid;
 }

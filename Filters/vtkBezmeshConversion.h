@@ -23,6 +23,11 @@
 class vtkPolyData;
 class vtkUnstructuredGrid;
 
+namespace bezmesh
+{
+class NodeFields;
+}
+
 class vtkBezmeshConversion
 {
 public:
@@ -58,6 +63,22 @@ public:
    * Bezmesh mesh.
    */
   static bool MeshFromGrid(vtkUnstructuredGrid* grid, bezmesh::CurvedMesh& mesh, std::string& error);
+
+  /**
+   * MeshFromGrid, and the grid's point fields as NodeFields of the mesh: every
+   * vtkDoubleArray of the point data that is not a Bezmesh array (vtkBezmeshArrays.h), with
+   * its name and components; values of the cell corners go to the vertices, those of the
+   * mid-edge nodes to the edges. Other arrays are ignored. `fields` is replaced.
+   */
+  static bool MeshFromGrid(vtkUnstructuredGrid* grid, bezmesh::CurvedMesh& mesh,
+    bezmesh::NodeFields& fields, std::string& error);
+
+  /**
+   * GridFromMesh, with each field of `fields` as a point data vtkDoubleArray of its name
+   * (vertex values at the vertices, edge values at the mid-edge nodes).
+   */
+  static vtkSmartPointer<vtkUnstructuredGrid> GridFromMesh(
+    const bezmesh::CurvedMesh& mesh, const bezmesh::NodeFields& fields);
 
   /**
    * B-spline loops as vtkPolyData (the output of vtkBSplineBoundarySource), exactly:

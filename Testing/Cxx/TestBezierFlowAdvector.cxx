@@ -86,6 +86,36 @@ double maxNodeError(vtkUnstructuredGrid* in, vtkUnstructuredGrid* moved, const P
   return worst;
 }
 
+// Node i of cell c carries the same tuple of array `name` in both grids.
+bool sameNodeValues(vtkUnstructuredGrid* in, vtkUnstructuredGrid* moved, const char* name)
+{
+  vtkDataArray* a = in->GetPointData()->GetArray(name);
+  vtkDataArray* b = moved->GetPointData()->GetArray(name);
+  if (!a || !b || a->GetNumberOfComponents() != b->GetNumberOfComponents() ||
+    b->GetNumberOfTuples() != moved->GetNumberOfPoints() ||
+    in->GetNumberOfCells() != moved->GetNumberOfCells())
+  {
+    return false;
+  }
+  vtkNew<vtkIdList> ia, ib;
+  for (vtkIdType c = 0; c < in->GetNumberOfCells(); ++c)
+  {
+    in->GetCellPoints(c, ia);
+    moved->GetCellPoints(c, ib);
+    for (int i = 0; i < 6; ++i)
+    {
+      for (int k = 0; k < a->GetNumberOfComponents(); ++k)
+      {
+        if (a->GetComponent(ia->GetId(i), k) != b->GetComponent(ib->GetId(i), k))
+        {
+          return false;
+        }
+      }
+    }
+  }
+  return true;
+}
+
 double fieldValue(vtkUnstructuredGrid* grid, const char* name)
 {
   vtkDataArray* a = grid->GetFieldData()->GetArray(name);
@@ -148,6 +178,15 @@ bool checkTranslationAndTime(vtkUnstructuredGrid* mesh)
   step->InsertNextValue(7);
   timed->GetFieldData()->AddArray(time);
   timed->GetFieldData()->AddArray(step);
+  vtkNew<vtkDoubleArray> dye;
+  dye->SetName("Dye");
+  dye->SetNumberOfComponents(2);
+  dye->SetNumberOfTuples(timed->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < timed->GetNumberOfPoints(); ++p)
+  {
+    dye->SetTuple2(p, std::sin(3.0 * p), p);
+  }
+  timed->GetPointData()->AddArray(dye);
 
   // Two chained advectors of dt = 0.25 in u = (0.5, -1): each node moves by (0.25, -0.5)
   // twice. RK4 of a constant field is exact up to rounding of dt (U + 2U + 2U + U) / 6.
@@ -169,6 +208,8 @@ bool checkTranslationAndTime(vtkUnstructuredGrid* mesh)
   ok &= check(error < 1e-14, "translation exact, error " + std::to_string(error));
   ok &= check(fieldValue(second->GetOutput(), vtkBezmeshArrays::Time) == 2.0, "time 1.5 + 2 dt = 2");
   ok &= check(fieldValue(second->GetOutput(), vtkBezmeshArrays::Step) == 9, "step 7 + 2 = 9");
+  ok &= check(sameNodeValues(timed, second->GetOutput(), "Dye"),
+    "a point field rides with the nodes, bit for bit");
   return ok;
 }
 
