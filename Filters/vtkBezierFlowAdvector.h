@@ -4,9 +4,12 @@
  *
  * Input 0: a Bezmesh mesh (vtkUnstructuredGrid of VTK_QUADRATIC_TRIANGLE cells with the
  * arrays of vtkBezmeshArrays.h, as vtkQuadraticBezierTriangulator emits). Optional input 1:
- * any vtkDataSet with a point vector array, the flow of FlowType DATA_SET. It is used as a
- * steady field: the time step the pipeline delivers on port 1 (this filter does not ask
- * for time steps of its own there, nor blends them).
+ * any vtkDataSet with a point vector array, the flow of FlowType DATA_SET. When its
+ * pipeline advertises TIME_STEPS (two or more), the filter asks for every time step from
+ * the last one at or before t to the first one at or after t + TimeStep (one upstream
+ * update each, by CONTINUE_EXECUTING passes, as vtkTemporalStatistics does) and blends
+ * them linearly in time; a step [t, t + TimeStep] outside the advertised times is an
+ * error. Without TIME_STEPS the dataset is a steady field.
  *
  * Output: the mesh moved from its time t to t + TimeStep (bezmesh::advect: vertices and
  * mid-edge nodes moved by the integrator, boundary B-splines refitted with the same knots,
@@ -31,7 +34,13 @@
 #include "vtkBezmeshFlowTypes.h" // For the flow and integrator values
 #include "vtkUnstructuredGridAlgorithm.h"
 
+#include "vtkSmartPointer.h" // For the gathered time steps
+
 #include <string> // For the formula members
+#include <vector> // For the gathered time steps
+
+class vtkDataSet;
+class vtkUnstructuredGrid;
 
 class BEZMESHFILTERS_EXPORT vtkBezierFlowAdvector : public vtkUnstructuredGridAlgorithm
 {
@@ -188,6 +197,7 @@ protected:
   ~vtkBezierFlowAdvector() override = default;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   // Flow properties (defaults: vtkBezmeshFlow::Parameters).
@@ -213,6 +223,14 @@ protected:
   double MaximumBoundaryResidual = 0.0;
 
 private:
+  // Temporal dataset flow: the pass (0: find the time steps needed; k > 0: time step k - 1
+  // of NeededTimes arrives), and the time steps gathered so far.
+  int TemporalPass = 0;
+  std::vector<double> NeededTimes;
+  std::vector<vtkSmartPointer<vtkDataSet>> FlowSteps;
+  int RequestTemporalFlow(vtkInformation* request, vtkInformation* flowInfo,
+    vtkUnstructuredGrid* input, vtkDataSet* flowData);
+
   vtkBezierFlowAdvector(const vtkBezierFlowAdvector&) = delete;
   void operator=(const vtkBezierFlowAdvector&) = delete;
 };

@@ -11,6 +11,7 @@
 #include "vtkIdTypeArray.h"
 #include "vtkNew.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace
@@ -101,21 +102,72 @@ std::unique_ptr<bezmesh::VelocityField> vtkBezmeshFlow::CreateField(
   }
 }
 
-std::unique_ptr<bezmesh::VelocityField> vtkBezmeshFlow::CreateBlendedDataSetField(
-  const Parameters& parameters, vtkDataSet* at0, double t0, vtkDataSet* at1, double t1,
-  std::string& error)
+namespace
 {
-  std::unique_ptr<bezmesh::VelocityField> field0 = CreateField(parameters, at0, error);
-  if (!field0)
+// Piecewise linear in time over the intervals [Times[i], Times[i + 1]].
+class PiecewiseInTimeField : public bezmesh::VelocityField
+{
+public:
+  PiecewiseInTimeField(std::vector<std::unique_ptr<bezmesh::VelocityField>> intervals,
+    std::vector<double> times)
+    : Intervals(std::move(intervals))
+    , Times(std::move(times))
   {
+  }
+
+  bezmesh::Point2 velocity(const bezmesh::Point2& x, double t) const override
+  {
+    return this->sample(x, t).velocity;
+  }
+
+  bezmesh::FieldSample sample(const bezmesh::Point2& x, double t) const override
+  {
+    if (!(t >= this->Times.front() && t <= this->Times.back()))
+    {
+      bezmesh::FieldSample outside;
+      outside.velocity = bezmesh::Point2::Constant(std::nan(""));
+      outside.status = bezmesh::SampleStatus::OutOfDomain;
+      return outside;
+    }
+    const auto upper = std::upper_bound(this->Times.begin(), this->Times.end() - 1, t);
+    const std::size_t i = std::max<std::ptrdiff_t>(upper - this->Times.begin() - 1, 0);
+    return this->Intervals[std::min(i, this->Intervals.size() - 1)]->sample(x, t);
+  }
+
+private:
+  std::vector<std::unique_ptr<bezmesh::VelocityField>> Intervals;
+  std::vector<double> Times;
+};
+}
+
+std::unique_ptr<bezmesh::VelocityField> vtkBezmeshFlow::CreateTemporalDataSetField(
+  const Parameters& parameters, const std::vector<vtkDataSet*>& steps,
+  const std::vector<double>& times, std::string& error)
+{
+  if (steps.size() < 2 || steps.size() != times.size())
+  {
+    error = "a temporal dataset flow needs at least two time steps";
     return nullptr;
   }
-  std::unique_ptr<bezmesh::VelocityField> field1 = CreateField(parameters, at1, error);
-  if (!field1)
+  std::vector<std::unique_ptr<bezmesh::VelocityField>> intervals;
+  for (std::size_t k = 0; k + 1 < steps.size(); ++k)
   {
-    return nullptr;
+    std::unique_ptr<bezmesh::VelocityField> at0 = CreateField(parameters, steps[k], error);
+    std::unique_ptr<bezmesh::VelocityField> at1 =
+      at0 ? CreateField(parameters, steps[k + 1], error) : nullptr;
+    if (!at1)
+    {
+      error = "time step " + std::to_string(times[k + (at0 ? 1 : 0)]) + ": " + error;
+      return nullptr;
+    }
+    intervals.push_back(vtkBezmeshTimeInterpolatedField::Create(
+      std::move(at0), times[k], std::move(at1), times[k + 1], error));
+    if (!intervals.back())
+    {
+      return nullptr;
+    }
   }
-  return vtkBezmeshTimeInterpolatedField::Create(std::move(field0), t0, std::move(field1), t1, error);
+  return std::make_unique<PiecewiseInTimeField>(std::move(intervals), times);
 }
 
 bezmesh::AdvectionOptions vtkBezmeshFlow::AdvectionOptions(const Parameters& parameters)

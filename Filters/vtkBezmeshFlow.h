@@ -22,6 +22,7 @@
 #include <memory>
 #include <ostream>
 #include <string>
+#include <vector>
 
 class vtkDataObject;
 class vtkDataSet;
@@ -87,11 +88,13 @@ public:
     const Parameters& parameters, vtkDataSet* flowData, std::string& error);
 
   /**
-   * DATA_SET with two time steps of the dataset: linear in time between them (t0 < t1).
+   * DATA_SET from time steps of a temporal dataset: steps[k] at times[k] (increasing, at
+   * least two), piecewise linear in time in between (vtkBezmeshTimeInterpolatedField per
+   * interval), OutOfDomain outside [times.front(), times.back()].
    */
-  static std::unique_ptr<bezmesh::VelocityField> CreateBlendedDataSetField(
-    const Parameters& parameters, vtkDataSet* at0, double t0, vtkDataSet* at1, double t1,
-    std::string& error);
+  static std::unique_ptr<bezmesh::VelocityField> CreateTemporalDataSetField(
+    const Parameters& parameters, const std::vector<vtkDataSet*>& steps,
+    const std::vector<double>& times, std::string& error);
 
   // The kernel's advection options for the parameters (integrator, tolerance, sub-steps).
   static bezmesh::AdvectionOptions AdvectionOptions(const Parameters& parameters);

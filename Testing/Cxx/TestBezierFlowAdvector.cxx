@@ -16,11 +16,16 @@
 #include "vtkFieldData.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
+#include "vtkImageAlgorithm.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkObjectFactory.h"
 #include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTestErrorObserver.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -29,6 +34,55 @@
 #include <functional>
 #include <iostream>
 #include <string>
+#include <vector>
+
+// A temporal flow: time steps T = 0, 0.5, .., 2, the uniform velocity (T^2, 0) on
+// [-5, 5]^2 at step T. Records the times it was asked for.
+class TemporalFlowSource : public vtkImageAlgorithm
+{
+public:
+  static TemporalFlowSource* New();
+  vtkTypeMacro(TemporalFlowSource, vtkImageAlgorithm);
+  std::vector<double> Requested;
+
+protected:
+  TemporalFlowSource() { this->SetNumberOfInputPorts(0); }
+
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector* out) override
+  {
+    vtkInformation* info = out->GetInformationObject(0);
+    const double steps[5] = { 0.0, 0.5, 1.0, 1.5, 2.0 };
+    info->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), steps, 5);
+    const double range[2] = { 0.0, 2.0 };
+    info->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
+    const int extent[6] = { 0, 10, 0, 10, 0, 0 };
+    info->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+    return 1;
+  }
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* out) override
+  {
+    vtkInformation* info = out->GetInformationObject(0);
+    const double t = info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+    this->Requested.push_back(t);
+    vtkImageData* image = vtkImageData::GetData(out);
+    image->SetExtent(0, 10, 0, 10, 0, 0);
+    image->SetOrigin(-5, -5, 0);
+    image->SetSpacing(1, 1, 1);
+    vtkNew<vtkDoubleArray> v;
+    v->SetName("Flow");
+    v->SetNumberOfComponents(3);
+    v->SetNumberOfTuples(image->GetNumberOfPoints());
+    for (vtkIdType p = 0; p < image->GetNumberOfPoints(); ++p)
+    {
+      v->SetTuple3(p, t * t, 0.0, 0.0);
+    }
+    image->GetPointData()->AddArray(v);
+    image->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), t);
+    return 1;
+  }
+};
+vtkStandardNewMacro(TemporalFlowSource);
 
 namespace
 {
@@ -253,6 +307,54 @@ bool checkDataSetFlow(vtkUnstructuredGrid* mesh)
   return ok;
 }
 
+bool checkTemporalDataSetFlow(vtkUnstructuredGrid* mesh)
+{
+  bool ok = true;
+  vtkNew<vtkUnstructuredGrid> timed;
+  timed->DeepCopy(mesh);
+  vtkNew<vtkDoubleArray> time;
+  time->SetName(vtkBezmeshArrays::Time);
+  time->InsertNextValue(0.3);
+  timed->GetFieldData()->AddArray(time);
+  vtkNew<TemporalFlowSource> source;
+  vtkNew<vtkBezierFlowAdvector> advector;
+  advector->SetInputData(timed);
+  advector->SetFlowDataConnection(source->GetOutputPort());
+  advector->SetFlowTypeToDataSet();
+  advector->SetVectorArrayName("Flow");
+  advector->SetTimeStep(0.9);
+  advector->Update();
+  // [0.3, 1.2] needs the steps 0, 0.5, 1, 1.5, each asked for once.
+  ok &= check(source->Requested.size() >= 4 &&
+      std::vector<double>(source->Requested.end() - 4, source->Requested.end()) ==
+        std::vector<double>({ 0.0, 0.5, 1.0, 1.5 }),
+    "the time steps around [0.3, 1.2] are requested");
+  // u = (g(t), 0) with g the piecewise linear interpolant of T^2: RK4 of x' = g(t) is
+  // Simpson's rule, dt/6 (g(0.3) + 4 g(0.75) + g(1.2)) = 0.15 (0.15 + 2.5 + 1.5) = 0.6225.
+  const double shift = 0.9 / 6 * (0.15 + 4 * 0.625 + 1.5);
+  const double error = maxNodeError(timed, advector->GetOutput(), [&](const double p[3], double q[3]) {
+    q[0] = p[0] + shift;
+    q[1] = p[1];
+    q[2] = 0.0;
+  });
+  ok &= check(error < 1e-13, "temporal dataset flow blended in time, error " + std::to_string(error));
+  ok &= check(std::abs(fieldValue(advector->GetOutput(), vtkBezmeshArrays::Time) - 1.2) < 1e-15,
+    "time 0.3 + 0.9");
+
+  // [1.5, 2.4] leaves the advertised times.
+  time->SetValue(0, 1.5);
+  timed->Modified();
+  vtkNew<vtkTest::ErrorObserver> errors;
+  advector->AddObserver(vtkCommand::ErrorEvent, errors);
+  advector->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
+  advector->Update();
+  ok &= check(errors->GetError() &&
+      errors->GetErrorMessage().find("outside the time steps") != std::string::npos,
+    "a step beyond the dataset's times: " + errors->GetErrorMessage());
+  ok &= check(advector->GetOutput()->GetNumberOfCells() == 0, "beyond the times: empty output");
+  return ok;
+}
+
 // Runs `advector`, which must fail: an error naming `expected`, and an empty output.
 bool checkFails(vtkBezierFlowAdvector* advector, const std::string& expected, const std::string& what)
 {
@@ -351,6 +453,7 @@ int TestBezierFlowAdvector(int, char*[])
   ok &= checkQuarterTurn(mesh);
   ok &= checkTranslationAndTime(mesh);
   ok &= checkDataSetFlow(mesh);
+  ok &= checkTemporalDataSetFlow(mesh);
   ok &= checkBadInput(mesh);
 
   vtkNew<vtkBezierFlowAdvector> printed;
