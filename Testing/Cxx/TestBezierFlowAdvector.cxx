@@ -215,6 +215,8 @@ bool checkQuarterTurn(vtkUnstructuredGrid* mesh)
   advector->SetAdaptiveTolerance(1e-13);
   advector->Update();
   const double exactError = maxNodeError(mesh, advector->GetOutput(), turn(0.0, 1.0, cx, cy));
+  std::cout << "quarter turn of " << mesh->GetNumberOfCells() << " cells: RK4 vs its linear map "
+            << rk4Error << ", adaptive vs the rotation " << exactError << "\n";
   ok &= check(exactError < 1e-10, "adaptive quarter turn = the rotation, error " + std::to_string(exactError));
   return ok;
 }
