@@ -21,6 +21,8 @@ set(bezmesh_kernel_sources
   Simulation/Advection.cxx
   Operations/VertexDeletion.cxx
   Operations/Coarsening.cxx
+  Operations/Maintenance.cxx
+  Simulation/Simulation.cxx
   Operations/FieldTransfer.cxx
 )
 

@@ -31,6 +31,8 @@ bezmesh_add_kernel_test(TestTriangulateRegressions Operations/TestTriangulateReg
 bezmesh_add_kernel_test(TestVelocityField Simulation/TestVelocityField.cxx)
 bezmesh_add_kernel_test(TestIntegrators Simulation/TestIntegrators.cxx)
 bezmesh_add_kernel_test(TestAdvection Simulation/TestAdvection.cxx)
+bezmesh_add_kernel_test(TestMaintenance Operations/TestMaintenance.cxx)
+bezmesh_add_kernel_test(TestSimulation Simulation/TestSimulation.cxx)
 bezmesh_add_kernel_test(TestFieldTransfer Operations/TestFieldTransfer.cxx)
 
 # The kernel must stay free of VTK: fail if any file under Filters/Kernel includes a vtk header.

@@ -12,20 +12,19 @@ namespace bezmesh
 namespace
 {
 constexpr double Pi = 3.14159265358979323846;
+} // namespace
 
 double angleBetween(const Point2& u, const Point2& v)
 {
   return std::atan2(std::abs(cross(u, v)), u.dot(v));
 }
 
-// Interior angles at the three corners.
 std::array<double, 3> triangleAngles(const Point2& a, const Point2& b, const Point2& c)
 {
   return { { angleBetween(b - a, c - a), angleBetween(c - b, a - b),
     angleBetween(a - c, b - c) } };
 }
 
-// Circumcentre of a counter-clockwise triangle (relative to a, for accuracy).
 Point2 circumcentre(const Point2& a, const Point2& b, const Point2& c)
 {
   const Point2 ab = b - a;
@@ -35,7 +34,27 @@ Point2 circumcentre(const Point2& a, const Point2& b, const Point2& c)
   const double ac2 = ac.squaredNorm();
   return a + Point2(ac.y() * ab2 - ab.y() * ac2, ab.x() * ac2 - ac.x() * ab2) / d;
 }
-} // namespace
+
+bool encroachesLens(const Point2& a, const Point2& d, const Point2& b, const Point2& p)
+{
+  if (p == a || p == b)
+  {
+    return false;
+  }
+  if ((a - p).dot(b - p) < 0.0)
+  {
+    return true;
+  }
+  const Sign o1 = orient2d(a, d, p);
+  const Sign o2 = orient2d(d, b, p);
+  const Sign o3 = orient2d(b, a, p);
+  return o1 != Sign::Zero && o1 == o2 && o2 == o3;
+}
+
+double pieceTurn(const Point2& a, const Point2& d, const Point2& b)
+{
+  return std::max(angleBetween(d - a, b - a), angleBetween(d - b, a - b));
+}
 
 // --- Construction ------------------------------------------------------------------------
 
@@ -187,30 +206,15 @@ Point2 LogicalTriangulation::segmentControlPoint(int s) const
 bool LogicalTriangulation::encroaches(int s, const Point2& p) const
 {
   const Segment& seg = this->Segments[s];
-  const Point2& a = this->Vertices[seg.a].position;
-  const Point2& b = this->Vertices[seg.b].position;
-  if (p == a || p == b)
-  {
-    return false;
-  }
-  if ((a - p).dot(b - p) < 0.0)
-  {
-    return true;
-  }
-  const Point2 d = this->segmentControlPoint(s);
-  const Sign o1 = orient2d(a, d, p);
-  const Sign o2 = orient2d(d, b, p);
-  const Sign o3 = orient2d(b, a, p);
-  return o1 != Sign::Zero && o1 == o2 && o2 == o3;
+  return encroachesLens(this->Vertices[seg.a].position, this->segmentControlPoint(s),
+    this->Vertices[seg.b].position, p);
 }
 
 double LogicalTriangulation::segmentTurn(int s) const
 {
   const Segment& seg = this->Segments[s];
-  const Point2& a = this->Vertices[seg.a].position;
-  const Point2& b = this->Vertices[seg.b].position;
-  const Point2 d = this->segmentControlPoint(s);
-  return std::max(angleBetween(d - a, b - a), angleBetween(d - b, a - b));
+  return pieceTurn(this->Vertices[seg.a].position, this->segmentControlPoint(s),
+    this->Vertices[seg.b].position);
 }
 
 double LogicalTriangulation::sizeBound(const RefinementSettings& settings, const Point2& p) const

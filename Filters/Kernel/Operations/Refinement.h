@@ -49,6 +49,21 @@
 namespace bezmesh
 {
 
+// Geometry of the refinement, shared with the maintenance of a moving mesh
+// (Operations/Maintenance.h).
+// Angle in [0, pi] between two vectors.
+double angleBetween(const Point2& u, const Point2& v);
+// Interior angles at a, b, c.
+std::array<double, 3> triangleAngles(const Point2& a, const Point2& b, const Point2& c);
+// Circumcentre of a non-degenerate triangle (computed relative to a, for accuracy).
+Point2 circumcentre(const Point2& a, const Point2& b, const Point2& c);
+// p strictly inside the protective lens of the Bezier piece (a, d, b) (see the file
+// comment): the open diametral disk of chord ab, or the open control triangle (exact
+// orient2d); false for p at an end.
+bool encroachesLens(const Point2& a, const Point2& d, const Point2& b, const Point2& p);
+// Largest angle between the chord ab and the end tangents of the piece (a, d, b).
+double pieceTurn(const Point2& a, const Point2& d, const Point2& b);
+
 struct RefinementSettings
 {
   // Smallest logical angle (radians) wanted. Must be in (0, maxTerminatingMinAngle].

@@ -113,6 +113,9 @@ public:
     const std::function<bool(const StepReport&)>& onStep = {});
 
 private:
+  // One step of dt that ends at endTime (t + dt, or exactly the end of a run).
+  StepReport advanceTo(const VelocityField& field, double dt, double endTime);
+
   CurvedMesh Mesh;
   NodeFields Fields;
   SimulationSettings Settings;

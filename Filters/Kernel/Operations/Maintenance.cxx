@@ -1,0 +1,705 @@
+#include "Operations/Maintenance.h"
+
+#include "Mesh/PointLocation.h"
+#include "Operations/FieldTransfer.h"
+#include "Operations/Refinement.h"
+#include "Predicates/ExactPredicates.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <deque>
+#include <optional>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace bezmesh
+{
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+template <std::size_t N>
+std::vector<TriangleId> aliveOnly(const std::array<TriangleId, N>& ids)
+{
+  std::vector<TriangleId> alive;
+  for (const TriangleId t : ids)
+  {
+    if (t != NoId)
+    {
+      alive.push_back(t);
+    }
+  }
+  return alive;
+}
+
+// Carries point fields through one local operation: the triangles it replaces are captured
+// before, the nodes it creates or moves are interpolated in them after.
+class FieldCarrier
+{
+public:
+  FieldCarrier(const CurvedMesh& mesh, NodeFields* fields, MaintenanceReport& report)
+    : Mesh(mesh)
+    , Fields(fields)
+    , Report(report)
+  {
+  }
+
+  void capture(const std::vector<TriangleId>& before)
+  {
+    if (this->Fields)
+    {
+      this->Patch = captureFieldPatch(this->Mesh, *this->Fields, before);
+    }
+  }
+
+  void transfer(const std::vector<TriangleId>& after)
+  {
+    if (this->Fields && this->Patch)
+    {
+      const FieldTransferReport moved =
+        transferFieldPatch(this->Mesh, *this->Fields, *this->Patch, after);
+      this->Report.fieldNodesInterpolated += moved.nodesInterpolated + moved.nodesExtrapolated;
+      this->Patch.reset();
+    }
+  }
+
+private:
+  const CurvedMesh& Mesh;
+  NodeFields* Fields;
+  MaintenanceReport& Report;
+  std::optional<FieldPatch> Patch;
+};
+
+std::array<VertexId, 3> sortedCorners(const MeshTriangle& t)
+{
+  std::array<VertexId, 3> key = t.v;
+  std::sort(key.begin(), key.end());
+  return key;
+}
+
+std::pair<VertexId, VertexId> sortedEnds(const MeshEdge& e)
+{
+  return std::minmax(e.vertices[0], e.vertices[1]);
+}
+
+// One maintenance pass over a mesh; the steps of the file comment of Maintenance.h.
+class Maintainer
+{
+public:
+  Maintainer(CurvedMesh& mesh, const MaintenanceSettings& settings, NodeFields* fields)
+    : Mesh(mesh)
+    , Settings(settings)
+    , Carrier(mesh, fields, this->Report)
+  {
+  }
+
+  MaintenanceReport Report;
+
+  // Lawson flips from the seeds (every edge when empty); flipped triangles go to touched.
+  void flipToDelaunay(std::vector<EdgeId> seeds, std::vector<TriangleId>* touched)
+  {
+    std::vector<EdgeId> stack = seeds.empty() ? this->Mesh.edgeIds() : std::move(seeds);
+    std::vector<char> queued(this->Mesh.edgeIdEnd(), 0);
+    for (const EdgeId e : stack)
+    {
+      queued[e] = 1;
+    }
+    while (!stack.empty() && this->Report.status.isOk())
+    {
+      const EdgeId e = stack.back();
+      stack.pop_back();
+      queued[e] = 0;
+      if (!this->Mesh.isEdgeAlive(e) || this->Mesh.isLocallyDelaunay(e))
+      {
+        continue;
+      }
+      if (this->Report.flips >= this->Settings.maxFlips)
+      {
+        this->exhausted("flip budget of " + std::to_string(this->Settings.maxFlips));
+        return;
+      }
+      const FlipResult flip = this->flip(e);
+      if (!flip.done())
+      {
+        continue;
+      }
+      for (const TriangleId t : flip.triangles)
+      {
+        if (touched)
+        {
+          touched->push_back(t);
+        }
+        for (const EdgeId outer : this->Mesh.triangle(t).e)
+        {
+          if (outer >= static_cast<EdgeId>(queued.size()))
+          {
+            queued.resize(this->Mesh.edgeIdEnd(), 0);
+          }
+          if (outer != e && !queued[outer])
+          {
+            queued[outer] = 1;
+            stack.push_back(outer);
+          }
+        }
+      }
+    }
+  }
+
+  void smoothCurvedStars()
+  {
+    for (const EdgeId e : this->Mesh.edgeIds())
+    {
+      if (!this->Mesh.isEdgeAlive(e) || hasFixedControlPoint(e) ||
+        !edgeNeedsSmoothing(this->Mesh, e, this->Settings.smoothing))
+      {
+        continue;
+      }
+      const MeshEdge& edge = this->Mesh.edge(e);
+      this->Carrier.capture(aliveOnly(edge.triangles));
+      const SmoothingResult smoothed = smoothEdge(this->Mesh, e, this->Settings.smoothing);
+      if (smoothed.moved)
+      {
+        ++this->Report.smoothings;
+        this->Carrier.transfer(aliveOnly(this->Mesh.edge(e).triangles));
+      }
+    }
+  }
+
+  // Ruppert refinement on the logical mesh; see Maintenance.h, step 3.
+  void refine()
+  {
+    for (const EdgeId e : this->Mesh.edgeIds())
+    {
+      if (this->Mesh.edge(e).boundary.isTagged())
+      {
+        this->Pieces.push_back(e);
+      }
+    }
+    const std::vector<TriangleId> all = this->Mesh.triangleIds();
+    this->Triangles.assign(all.begin(), all.end());
+    while (this->Report.status.isOk())
+    {
+      if (!this->Pieces.empty())
+      {
+        const EdgeId e = this->Pieces.front();
+        this->Pieces.pop_front();
+        if (this->Mesh.isEdgeAlive(e) && this->Mesh.edge(e).boundary.isTagged() &&
+          this->pieceNeedsSplit(e))
+        {
+          this->splitPiece(e);
+        }
+        continue;
+      }
+      if (this->Triangles.empty())
+      {
+        return;
+      }
+      const TriangleId t = this->Triangles.front();
+      this->Triangles.pop_front();
+      if (this->Mesh.isTriangleAlive(t))
+      {
+        this->refineTriangle(t);
+      }
+    }
+  }
+
+  bool changedTopology() const
+  {
+    return this->Report.circumcentres + this->Report.boundarySplits > 0;
+  }
+
+private:
+  CurvedMesh& Mesh;
+  const MaintenanceSettings& Settings;
+  FieldCarrier Carrier;
+  std::deque<EdgeId> Pieces;
+  std::deque<TriangleId> Triangles;
+  std::set<std::array<VertexId, 3>> GivenUpTriangles;
+  std::set<std::pair<VertexId, VertexId>> GivenUpPieces;
+
+  void exhausted(const std::string& what)
+  {
+    this->Report.status =
+      Status::error(StatusCode::BudgetExhausted, "maintainMesh: " + what + " reached");
+  }
+
+  // Edges whose control point is not the maintenance's to move: the domain's boundary,
+  // and the boundary B-splines' de Boor points.
+  bool hasFixedControlPoint(EdgeId e) const
+  {
+    return this->Mesh.isBoundaryEdge(e) || this->Mesh.edge(e).boundary.isTagged();
+  }
+
+  // The curved flip, with the new edge straight first, then with the old control point.
+  FlipResult flip(EdgeId e)
+  {
+    this->Carrier.capture(aliveOnly(this->Mesh.edge(e).triangles));
+    FlipResult flip = this->Mesh.flipEdge(e, FlipPolicy::Straighten);
+    if (flip.refusal == Refusal::InvalidElement || flip.refusal == Refusal::UndecidedElement)
+    {
+      flip = this->Mesh.flipEdge(e, FlipPolicy::KeepControlPoint);
+    }
+    if (flip.done())
+    {
+      ++this->Report.flips;
+      this->Carrier.transfer(aliveOnly(flip.triangles));
+    }
+    else if (flip.refusal != Refusal::NotConvex)
+    {
+      ++this->Report.refusedFlips;
+    }
+    return flip;
+  }
+
+  double sizeBound() const
+  {
+    return this->Settings.maxSize > 0.0 ? this->Settings.maxSize
+                                        : std::numeric_limits<double>::infinity();
+  }
+
+  bool pieceEncroached(EdgeId e) const
+  {
+    const MeshEdge& edge = this->Mesh.edge(e);
+    const Point2& a = this->Mesh.position(edge.vertices[0]);
+    const Point2& b = this->Mesh.position(edge.vertices[1]);
+    for (const TriangleId t : edge.triangles)
+    {
+      if (t == NoId)
+      {
+        continue;
+      }
+      const VertexId opposite = this->Mesh.oppositeVertex(t, this->Mesh.edgeSlot(t, e));
+      if (encroachesLens(a, edge.controlPoint, b, this->Mesh.position(opposite)))
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  bool pieceNeedsSplit(EdgeId e) const
+  {
+    const MeshEdge& edge = this->Mesh.edge(e);
+    if (this->GivenUpPieces.count(sortedEnds(edge)))
+    {
+      return false;
+    }
+    const Point2& a = this->Mesh.position(edge.vertices[0]);
+    const Point2& b = this->Mesh.position(edge.vertices[1]);
+    return pieceTurn(a, edge.controlPoint, b) > this->Settings.maxBoundaryTurn ||
+      (b - a).norm() > this->sizeBound() || this->pieceEncroached(e);
+  }
+
+  bool insertionBudgetLeft()
+  {
+    if (this->Report.circumcentres + this->Report.boundarySplits >= this->Settings.maxInsertions)
+    {
+      this->exhausted("insertion budget of " + std::to_string(this->Settings.maxInsertions));
+      return false;
+    }
+    return true;
+  }
+
+  // Flips after a new vertex, then everything around it is looked at again.
+  void afterNewVertex(VertexId v, const std::vector<TriangleId>& created)
+  {
+    std::vector<EdgeId> seeds;
+    for (const TriangleId t : created)
+    {
+      for (const EdgeId e : this->Mesh.triangle(t).e)
+      {
+        seeds.push_back(e);
+      }
+    }
+    std::vector<TriangleId> touched;
+    this->flipToDelaunay(seeds, &touched);
+    for (const TriangleId t : this->Mesh.trianglesAround(v))
+    {
+      touched.push_back(t);
+    }
+    for (const TriangleId t : touched)
+    {
+      if (!this->Mesh.isTriangleAlive(t))
+      {
+        continue;
+      }
+      this->Triangles.push_back(t);
+      for (const EdgeId e : this->Mesh.triangle(t).e)
+      {
+        if (this->Mesh.edge(e).boundary.isTagged())
+        {
+          this->Pieces.push_back(e);
+        }
+      }
+    }
+  }
+
+  // Knot insertion at the middle of the piece's knot interval.
+  bool splitPiece(EdgeId e)
+  {
+    if (!this->insertionBudgetLeft())
+    {
+      return false;
+    }
+    const MeshEdge& edge = this->Mesh.edge(e);
+    const std::pair<VertexId, VertexId> ends = sortedEnds(edge);
+    this->Carrier.capture(aliveOnly(edge.triangles));
+    const SplitEdgeResult split = this->Mesh.splitEdge(e, 0.5);
+    if (!split.done())
+    {
+      ++this->Report.refusedInsertions;
+      this->GivenUpPieces.insert(ends);
+      return false;
+    }
+    ++this->Report.boundarySplits;
+    const std::vector<TriangleId> created = aliveOnly(split.triangles);
+    this->Carrier.transfer(created);
+    this->Pieces.push_back(split.halves[0]);
+    this->Pieces.push_back(split.halves[1]);
+    this->afterNewVertex(split.vertex, created);
+    return true;
+  }
+
+  void giveUp(TriangleId t)
+  {
+    this->GivenUpTriangles.insert(sortedCorners(this->Mesh.triangle(t)));
+  }
+
+  void requeue(TriangleId t)
+  {
+    if (this->Mesh.isTriangleAlive(t))
+    {
+      this->Triangles.push_back(t);
+    }
+  }
+
+  void refineTriangle(TriangleId t)
+  {
+    const MeshTriangle& tri = this->Mesh.triangle(t);
+    if (this->GivenUpTriangles.count(sortedCorners(tri)))
+    {
+      return;
+    }
+    const std::array<Point2, 3> p = this->Mesh.logicalTriangle(t);
+    const std::array<double, 3> angles = triangleAngles(p[0], p[1], p[2]);
+    const int apex =
+      static_cast<int>(std::min_element(angles.begin(), angles.end()) - angles.begin());
+    const double longest =
+      std::max({ (p[1] - p[0]).norm(), (p[2] - p[1]).norm(), (p[0] - p[2]).norm() });
+    const bool skinny = angles[apex] < this->Settings.minAngle;
+    if (!skinny && longest <= this->sizeBound())
+    {
+      return;
+    }
+    if (skinny && this->handledAsInputAngle(t, apex))
+    {
+      return;
+    }
+    const Point2 c = circumcentre(p[0], p[1], p[2]);
+    if (!isFinite(c))
+    {
+      this->giveUp(t);
+      return;
+    }
+    EdgeId blocking = NoId;
+    const TriangleId host = this->walkTowards(t, c, blocking);
+    if (blocking != NoId || host == NoId)
+    {
+      this->splitInstead(t, blocking);
+      return;
+    }
+    const EdgeId encroached = this->encroachedPieceAround(host, c);
+    if (encroached != NoId)
+    {
+      this->splitInstead(t, encroached);
+      return;
+    }
+    if (!this->insertCircumcentre(c, host))
+    {
+      this->giveUp(t);
+    }
+  }
+
+  // A skinny angle between two boundary pieces: the input's at a corner (left alone), else
+  // a sharp bend of the curve, where the longer piece is split.
+  bool handledAsInputAngle(TriangleId t, int apex)
+  {
+    const MeshTriangle& tri = this->Mesh.triangle(t);
+    const EdgeId first = tri.e[apex];
+    const EdgeId second = tri.e[(apex + 2) % 3];
+    if (!this->Mesh.edge(first).boundary.isTagged() ||
+      !this->Mesh.edge(second).boundary.isTagged())
+    {
+      return false;
+    }
+    if (this->Mesh.vertex(tri.v[apex]).corner)
+    {
+      ++this->Report.skippedInputAngle;
+      return true;
+    }
+    const BezierCurve a = this->Mesh.edgeCurve(first);
+    const BezierCurve b = this->Mesh.edgeCurve(second);
+    const EdgeId longer = (a.controlPoints().back() - a.controlPoints().front()).norm() >=
+        (b.controlPoints().back() - b.controlPoints().front()).norm()
+      ? first
+      : second;
+    this->splitInstead(t, longer);
+    return true;
+  }
+
+  void splitInstead(TriangleId t, EdgeId piece)
+  {
+    if (piece == NoId || !this->Mesh.edge(piece).boundary.isTagged())
+    {
+      this->giveUp(t);
+      return;
+    }
+    const std::array<VertexId, 3> key = sortedCorners(this->Mesh.triangle(t));
+    if (this->splitPiece(piece))
+    {
+      this->requeue(t);
+    }
+    else
+    {
+      this->GivenUpTriangles.insert(key);
+    }
+  }
+
+  // Straight walk on the logical mesh from t's centroid to c: the triangle containing c,
+  // or (blocking set, NoId returned) the first constraint edge in the way.
+  TriangleId walkTowards(TriangleId t, const Point2& c, EdgeId& blocking) const
+  {
+    const std::array<Point2, 3> start = this->Mesh.logicalTriangle(t);
+    const Point2 s = (start[0] + start[1] + start[2]) / 3.0;
+    const int budget = 4 * this->Mesh.triangleCount() + 16;
+    TriangleId current = t;
+    for (int step = 0; step < budget; ++step)
+    {
+      const MeshTriangle& tri = this->Mesh.triangle(current);
+      int exit = -1;
+      for (int k = 0; k < 3 && exit < 0; ++k)
+      {
+        const Point2& a = this->Mesh.position(tri.v[k]);
+        const Point2& b = this->Mesh.position(tri.v[(k + 1) % 3]);
+        if (orient2d(a, b, c) == Sign::Negative && orient2d(s, c, a) != orient2d(s, c, b))
+        {
+          exit = k;
+        }
+      }
+      for (int k = 0; k < 3 && exit < 0; ++k)
+      {
+        if (orient2d(this->Mesh.position(tri.v[k]), this->Mesh.position(tri.v[(k + 1) % 3]),
+              c) == Sign::Negative)
+        {
+          exit = k;
+        }
+      }
+      if (exit < 0)
+      {
+        return current;
+      }
+      if (this->Mesh.isConstraint(tri.e[exit]))
+      {
+        blocking = tri.e[exit];
+        return NoId;
+      }
+      current = tri.n[exit];
+    }
+    return NoId;
+  }
+
+  // A boundary piece on the border of c's Delaunay cavity whose lens holds c.
+  EdgeId encroachedPieceAround(TriangleId host, const Point2& c) const
+  {
+    constexpr std::size_t maxCavity = 4096;
+    std::vector<TriangleId> cavity{ host };
+    std::set<TriangleId> seen{ host };
+    for (std::size_t i = 0; i < cavity.size() && cavity.size() < maxCavity; ++i)
+    {
+      const MeshTriangle& tri = this->Mesh.triangle(cavity[i]);
+      for (int k = 0; k < 3; ++k)
+      {
+        const MeshEdge& edge = this->Mesh.edge(tri.e[k]);
+        if (edge.boundary.isTagged() &&
+          encroachesLens(this->Mesh.position(edge.vertices[0]), edge.controlPoint,
+            this->Mesh.position(edge.vertices[1]), c))
+        {
+          return tri.e[k];
+        }
+        const TriangleId next = tri.n[k];
+        if (next == NoId || this->Mesh.isConstraint(tri.e[k]) || seen.count(next))
+        {
+          continue;
+        }
+        const std::array<Point2, 3> q = this->Mesh.logicalTriangle(next);
+        if (incircle(q[0], q[1], q[2], c) == Sign::Positive)
+        {
+          seen.insert(next);
+          cavity.push_back(next);
+        }
+      }
+    }
+    return NoId;
+  }
+
+  bool insertCircumcentre(const Point2& c, TriangleId hint)
+  {
+    if (!this->insertionBudgetLeft())
+    {
+      return true; // not the triangle's fault; the budget ends the loop
+    }
+    const LocationResult located = locate(this->Mesh, c, hint);
+    if (located.status != LocationStatus::Found)
+    {
+      return false;
+    }
+    const TriangleId t = located.triangle;
+    const MeshTriangle& tri = this->Mesh.triangle(t);
+    std::vector<TriangleId> region{ t };
+    for (const TriangleId n : tri.n)
+    {
+      if (n != NoId)
+      {
+        region.push_back(n);
+      }
+    }
+    this->Carrier.capture(region);
+    InsertResult inserted = this->Mesh.insertAtCoordinates(t, located.coords);
+    if (inserted.done())
+    {
+      ++this->Report.circumcentres;
+      const std::vector<TriangleId> created = aliveOnly(inserted.triangles);
+      this->Carrier.transfer(created);
+      this->afterNewVertex(inserted.vertex, created);
+      return true;
+    }
+    if (inserted.refusal != Refusal::OnEdge)
+    {
+      return false;
+    }
+    // On an edge of t: the edge opposite the smallest coordinate.
+    const std::array<double, 3> w{ { located.coords.u, located.coords.v, located.coords.w } };
+    const int low = static_cast<int>(std::min_element(w.begin(), w.end()) - w.begin());
+    const EdgeId e = tri.e[(low + 1) % 3];
+    if (this->Mesh.isConstraint(e))
+    {
+      return this->Mesh.edge(e).boundary.isTagged() && this->splitPiece(e);
+    }
+    const SplitEdgeResult split = this->Mesh.splitEdgeAtPoint(e, c);
+    if (!split.done())
+    {
+      return false;
+    }
+    ++this->Report.circumcentres;
+    const std::vector<TriangleId> created = aliveOnly(split.triangles);
+    this->Carrier.transfer(created);
+    this->afterNewVertex(split.vertex, created);
+    return true;
+  }
+};
+
+} // namespace
+
+void MaintenanceReport::add(const MaintenanceReport& other)
+{
+  if (this->status.isOk() && !other.status.isOk())
+  {
+    this->status = other.status;
+  }
+  this->flips += other.flips;
+  this->refusedFlips += other.refusedFlips;
+  this->smoothings += other.smoothings;
+  this->circumcentres += other.circumcentres;
+  this->boundarySplits += other.boundarySplits;
+  this->refusedInsertions += other.refusedInsertions;
+  this->skippedInputAngle += other.skippedInputAngle;
+  this->deletions += other.deletions;
+  this->boundaryDeletions += other.boundaryDeletions;
+  this->fieldNodesInterpolated += other.fieldNodesInterpolated;
+}
+
+void validateMaintenanceSettings(const MaintenanceSettings& settings)
+{
+  auto require = [](bool ok, const std::string& what)
+  {
+    if (!ok)
+    {
+      throw InputError("maintainMesh: " + what);
+    }
+  };
+  require(std::isfinite(settings.minAngle) && settings.minAngle > 0.0 &&
+      settings.minAngle <= maxTerminatingMinAngle,
+    "minAngle must be in (0, " + std::to_string(maxTerminatingMinAngle) + "] radians");
+  require(std::isfinite(settings.maxSize) && settings.maxSize >= 0.0,
+    "maxSize must be finite and >= 0");
+  require(std::isfinite(settings.maxBoundaryTurn) && settings.maxBoundaryTurn > 0.0 &&
+      settings.maxBoundaryTurn <= Pi / 4.0,
+    "maxBoundaryTurn must be in (0, pi/4] radians");
+  require(settings.maxFlips >= 0, "maxFlips must be >= 0");
+  require(settings.maxInsertions >= 0, "maxInsertions must be >= 0");
+}
+
+MaintenanceReport maintainMesh(
+  CurvedMesh& mesh, const MaintenanceSettings& settings, NodeFields* fields)
+{
+  validateMaintenanceSettings(settings);
+  Maintainer maintainer(mesh, settings, fields);
+  if (settings.flip)
+  {
+    maintainer.flipToDelaunay({}, nullptr);
+  }
+  if (settings.smooth && maintainer.Report.status.isOk())
+  {
+    maintainer.smoothCurvedStars();
+  }
+  if (settings.refine && maintainer.Report.status.isOk())
+  {
+    maintainer.refine();
+    if (settings.smooth && maintainer.changedTopology())
+    {
+      maintainer.smoothCurvedStars();
+    }
+  }
+  return maintainer.Report;
+}
+
+MaintenanceReport flipAndSmooth(
+  CurvedMesh& mesh, const MaintenanceSettings& settings, NodeFields* fields)
+{
+  MaintenanceSettings light = settings;
+  light.refine = false;
+  return maintainMesh(mesh, light, fields);
+}
+
+MaintenanceReport coarsenMesh(
+  CurvedMesh& mesh, const MaintenanceSettings& settings, NodeFields* fields)
+{
+  validateMaintenanceSettings(settings);
+  MaintenanceReport report;
+  FieldTransferReport moved;
+  const CoarseningResult coarsened = fields
+    ? coarsenWithFields(mesh, *fields, settings.coarsening, &moved)
+    : coarsen(mesh, settings.coarsening);
+  report.fieldNodesInterpolated = moved.nodesInterpolated + moved.nodesExtrapolated;
+  report.status = coarsened.status;
+  report.deletions = coarsened.removed;
+  report.add(maintainMesh(mesh, settings, fields));
+  return report;
+}
+
+double smallestLogicalAngle(const CurvedMesh& mesh)
+{
+  double smallest = mesh.triangleCount() > 0 ? Pi : 0.0;
+  for (const TriangleId t : mesh.triangleIds())
+  {
+    const std::array<Point2, 3> p = mesh.logicalTriangle(t);
+    const std::array<double, 3> angles = triangleAngles(p[0], p[1], p[2]);
+    smallest = std::min(smallest, *std::min_element(angles.begin(), angles.end()));
+  }
+  return smallest;
+}
+
+} // namespace bezmesh

@@ -1,0 +1,243 @@
+#include "Operations/Maintenance.h"
+
+#include "OperationsTestSupport.h"
+#include "Operations/FieldTransfer.h"
+#include "Operations/Refinement.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+
+namespace bezmesh
+{
+namespace
+{
+// x -> A x: control points map to control points (a Bezier triangle's map is affine
+// invariant), so the boundary stays a B-spline and det J is scaled by det A.
+void applyLinearMap(CurvedMesh& mesh, const Eigen::Matrix2d& A)
+{
+  for (const VertexId v : mesh.vertexIds())
+  {
+    mesh.setVertexPosition(v, A * mesh.position(v));
+  }
+  for (const EdgeId e : mesh.edgeIds())
+  {
+    mesh.setEdgeControlPoint(e, A * mesh.controlPoint(e));
+  }
+}
+
+Eigen::Matrix2d shearMatrix(double s)
+{
+  Eigen::Matrix2d A;
+  A << 1.0, s, 0.0, 1.0;
+  return A;
+}
+
+// Validity and boundary consistency; the Delaunay property is checked where asserted.
+void expectSound(const CurvedMesh& mesh)
+{
+  MeshCheckOptions options;
+  options.checkDelaunay = false;
+  const MeshCheckReport report = mesh.check(options);
+  EXPECT_TRUE(report.valid) << (report.messages.empty() ? "" : report.messages.front());
+}
+
+// Points of every boundary curve at fixed parameters (knot insertion changes none).
+std::vector<Point2> boundarySamples(const CurvedMesh& mesh)
+{
+  std::vector<Point2> samples;
+  for (int loop = 0; loop < mesh.loopCount(); ++loop)
+  {
+    for (int curve = 0; curve < mesh.curveCount(loop); ++curve)
+    {
+      const QuadraticBSpline spline = mesh.boundaryCurve(loop, curve);
+      const double u0 = spline.knots().front();
+      const double u1 = spline.knots().back();
+      for (int k = 0; k <= 64; ++k)
+      {
+        samples.push_back(spline.evaluate(u0 + (u1 - u0) * k / 64.0));
+      }
+    }
+  }
+  return samples;
+}
+
+TEST(Maintenance, FreshTriangulationNeedsNothing)
+{
+  CurvedMesh mesh = test::circleMesh(0.3, 16);
+  const int triangles = mesh.triangleCount();
+  const MaintenanceReport report = maintainMesh(mesh, MaintenanceSettings());
+  EXPECT_TRUE(report.status.isOk()) << report.status.message();
+  EXPECT_EQ(report.flips, 0);
+  EXPECT_EQ(report.circumcentres, 0);
+  EXPECT_EQ(report.boundarySplits, 0);
+  EXPECT_EQ(mesh.triangleCount(), triangles);
+}
+
+// A shear of 1.5 spoils the angles; maintenance restores the Delaunay property and the
+// 0.45 rad bound by flips and insertions, without changing the boundary curve or the area
+// (insertion and knot insertion do not change the geometry; flips move interior edges only).
+TEST(Maintenance, RestoresAnglesAfterShear)
+{
+  CurvedMesh mesh = test::circleMesh(0.3, 16);
+  applyLinearMap(mesh, shearMatrix(1.5));
+  const double areaBefore = mesh.totalArea();
+  const std::vector<Point2> curveBefore = boundarySamples(mesh);
+  const double angleBefore = smallestLogicalAngle(mesh);
+  ASSERT_LT(angleBefore, 0.45);
+
+  const MaintenanceReport report = maintainMesh(mesh, MaintenanceSettings());
+  EXPECT_TRUE(report.status.isOk()) << report.status.message();
+  EXPECT_GT(report.flips, 0);
+  EXPECT_GT(report.circumcentres + report.boundarySplits, 0);
+  EXPECT_EQ(report.refusedInsertions, 0);
+  EXPECT_TRUE(mesh.isValid(true)); // Delaunay included
+  EXPECT_GE(smallestLogicalAngle(mesh), 0.45);
+  EXPECT_NEAR(mesh.totalArea(), areaBefore, 1e-12 * areaBefore);
+  const std::vector<Point2> curveAfter = boundarySamples(mesh);
+  ASSERT_EQ(curveAfter.size(), curveBefore.size());
+  for (std::size_t i = 0; i < curveAfter.size(); ++i)
+  {
+    EXPECT_LT((curveAfter[i] - curveBefore[i]).norm(), 1e-13);
+  }
+  std::cout << "shear 1.5: min angle " << angleBefore << " -> " << smallestLogicalAngle(mesh)
+            << " rad, flips " << report.flips << ", circumcentres " << report.circumcentres
+            << ", boundary splits " << report.boundarySplits << ", smoothings "
+            << report.smoothings << ", triangles " << mesh.triangleCount() << "\n";
+}
+
+TEST(Maintenance, SizeBoundOnEveryEdge)
+{
+  CurvedMesh mesh = test::circleMesh(0.0, 16);
+  MaintenanceSettings settings;
+  settings.maxSize = 0.2;
+  const MaintenanceReport report = maintainMesh(mesh, settings);
+  EXPECT_TRUE(report.status.isOk()) << report.status.message();
+  expectSound(mesh);
+  for (const EdgeId e : mesh.edgeIds())
+  {
+    const MeshEdge& edge = mesh.edge(e);
+    EXPECT_LE((mesh.position(edge.vertices[0]) - mesh.position(edge.vertices[1])).norm(), 0.2);
+  }
+  EXPECT_GE(smallestLogicalAngle(mesh), 0.45);
+}
+
+TEST(Maintenance, BoundaryPiecesTurningTooMuchAreSplit)
+{
+  CurvedMesh mesh = test::circleMesh(0.0, 16);
+  // Stretching by 4 along x makes the pieces at the ends of the ellipse turn more.
+  Eigen::Matrix2d A;
+  A << 4.0, 0.0, 0.0, 1.0;
+  applyLinearMap(mesh, A);
+  MaintenanceSettings settings;
+  settings.maxBoundaryTurn = 0.2;
+  const MaintenanceReport report = maintainMesh(mesh, settings);
+  EXPECT_TRUE(report.status.isOk()) << report.status.message();
+  EXPECT_GT(report.boundarySplits, 0);
+  expectSound(mesh);
+  for (const EdgeId e : mesh.edgeIds())
+  {
+    const MeshEdge& edge = mesh.edge(e);
+    if (edge.boundary.isTagged())
+    {
+      EXPECT_LE(pieceTurn(mesh.position(edge.vertices[0]), edge.controlPoint,
+                  mesh.position(edge.vertices[1])),
+        0.2);
+    }
+  }
+}
+
+TEST(Maintenance, InsertionBudgetEndsTheLoop)
+{
+  CurvedMesh mesh = test::circleMesh(0.3, 16);
+  applyLinearMap(mesh, shearMatrix(2.0));
+  MaintenanceSettings settings;
+  settings.maxInsertions = 3;
+  const MaintenanceReport report = maintainMesh(mesh, settings);
+  EXPECT_EQ(report.status.code(), StatusCode::BudgetExhausted);
+  EXPECT_EQ(report.circumcentres + report.boundarySplits, 3);
+  expectSound(mesh);
+}
+
+TEST(Maintenance, FlipAndSmoothDoesNotInsert)
+{
+  CurvedMesh mesh = test::circleMesh(0.3, 16);
+  applyLinearMap(mesh, shearMatrix(1.5));
+  const int vertices = mesh.vertexCount();
+  const MaintenanceReport report = flipAndSmooth(mesh, MaintenanceSettings());
+  EXPECT_GT(report.flips, 0);
+  EXPECT_EQ(report.circumcentres + report.boundarySplits, 0);
+  EXPECT_EQ(mesh.vertexCount(), vertices);
+  EXPECT_TRUE(mesh.isValid(true));
+}
+
+// A linear field is carried exactly through flips, insertions and knot insertions: the
+// nodes' values are interpolated in the old curved elements, where the quadratic
+// interpolant of a linear function of x is exact (f o B is quadratic in the parameters).
+TEST(Maintenance, CarriesLinearFieldExactly)
+{
+  CurvedMesh mesh = test::circleMesh(0.3, 16);
+  applyLinearMap(mesh, shearMatrix(1.5));
+  NodeFields fields;
+  const int f = fields.addField("f", 1);
+  auto linear = [](const Point2& p) { return std::vector<double>{ 2.0 * p.x() - 3.0 * p.y() + 0.5 }; };
+  fields.setFromFunction(mesh, f, linear);
+  const MaintenanceReport report = maintainMesh(mesh, MaintenanceSettings(), &fields);
+  ASSERT_TRUE(report.status.isOk()) << report.status.message();
+  EXPECT_GT(report.fieldNodesInterpolated, 0);
+  double worst = 0.0;
+  for (const VertexId v : mesh.vertexIds())
+  {
+    worst = std::max(worst, std::abs(fields.vertexValues(f, v)[0] - linear(mesh.position(v))[0]));
+  }
+  for (const EdgeId e : mesh.edgeIds())
+  {
+    const MeshEdge& edge = mesh.edge(e);
+    const Point2 node = 0.25 * (mesh.position(edge.vertices[0]) + mesh.position(edge.vertices[1])) +
+      0.5 * edge.controlPoint;
+    worst = std::max(worst, std::abs(fields.edgeValues(f, e)[0] - linear(node)[0]));
+  }
+  // Values of size ~5; interpolation chains of a few operations lose a few ulps each.
+  EXPECT_LT(worst, 1e-12);
+}
+
+TEST(Maintenance, BadSettingsThrow)
+{
+  CurvedMesh mesh = test::circleMesh(0.3, 16);
+  MaintenanceSettings settings;
+  settings.minAngle = 0.7;
+  EXPECT_THROW(maintainMesh(mesh, settings), InputError);
+  settings = MaintenanceSettings();
+  settings.minAngle = std::nan("");
+  EXPECT_THROW(maintainMesh(mesh, settings), InputError);
+  settings = MaintenanceSettings();
+  settings.maxSize = -1.0;
+  EXPECT_THROW(maintainMesh(mesh, settings), InputError);
+  settings = MaintenanceSettings();
+  settings.maxBoundaryTurn = 1.0;
+  EXPECT_THROW(maintainMesh(mesh, settings), InputError);
+  settings = MaintenanceSettings();
+  settings.maxInsertions = -1;
+  EXPECT_THROW(maintainMesh(mesh, settings), InputError);
+}
+
+// Coarsening a finely refined disc keeps it valid, removes vertices, and maintenance
+// restores the angle bound afterwards.
+TEST(Maintenance, CoarsenThenRepair)
+{
+  CurvedMesh mesh = test::circleMesh(0.08, 16);
+  const int before = mesh.vertexCount();
+  const MaintenanceReport report = coarsenMesh(mesh, MaintenanceSettings());
+  EXPECT_TRUE(report.status.isOk()) << report.status.message();
+  EXPECT_GT(report.deletions, 0);
+  EXPECT_LT(mesh.vertexCount(), before);
+  expectSound(mesh);
+  EXPECT_GE(smallestLogicalAngle(mesh), 0.45);
+  std::cout << "coarsen: " << before << " -> " << mesh.vertexCount() << " vertices ("
+            << report.deletions << " deleted, " << report.boundaryDeletions
+            << " on the boundary), then " << report.circumcentres << " circumcentres\n";
+}
+
+} // namespace
+} // namespace bezmesh

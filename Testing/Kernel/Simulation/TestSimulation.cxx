@@ -1,0 +1,341 @@
+#include "Simulation/Simulation.h"
+
+#include "Geometry/Shapes.h"
+#include "Operations/Triangulate.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <iostream>
+#include <limits>
+
+namespace bezmesh
+{
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+CurvedMesh meshOf(const Boundary& boundary, double maxSize)
+{
+  TriangulationSettings settings;
+  settings.refinement.maxSize = maxSize;
+  TriangulationResult r = triangulate(boundary, settings);
+  EXPECT_TRUE(r.status.isOk()) << r.status.message();
+  return r.mesh;
+}
+
+CurvedMesh discMesh(const Point2& centre, double radius, double maxSize, int controlPoints = 12)
+{
+  return meshOf(Boundary{ BoundaryLoop{ { circleSpline(centre, radius, controlPoints) } } },
+    maxSize);
+}
+
+void expectSound(const CurvedMesh& mesh)
+{
+  MeshCheckOptions options;
+  options.checkDelaunay = false;
+  const MeshCheckReport report = mesh.check(options);
+  EXPECT_TRUE(report.valid) << (report.messages.empty() ? "" : report.messages.front());
+}
+
+void expectSameMesh(const CurvedMesh& a, const CurvedMesh& b)
+{
+  ASSERT_EQ(a.vertexIds(), b.vertexIds());
+  ASSERT_EQ(a.edgeIds(), b.edgeIds());
+  ASSERT_EQ(a.triangleIds(), b.triangleIds());
+  for (const VertexId v : a.vertexIds())
+  {
+    EXPECT_EQ(a.position(v), b.position(v));
+  }
+  for (const EdgeId e : a.edgeIds())
+  {
+    EXPECT_EQ(a.controlPoint(e), b.controlPoint(e));
+    EXPECT_EQ(a.edge(e).vertices, b.edge(e).vertices);
+  }
+}
+
+// Objects left of x = 0 move right, those right of it move left, rigidly at speed 1.
+class ApproachField : public VelocityField
+{
+public:
+  Point2 velocity(const Point2& x, double) const override
+  {
+    return Point2(x.x() > 0.0 ? -1.0 : 1.0, 0.0);
+  }
+  bool isSteady() const override { return true; }
+};
+
+class NaNField : public VelocityField
+{
+public:
+  Point2 velocity(const Point2& x, double t) const override
+  {
+    return t > 0.05 ? Point2(std::nan(""), 0.0) : Point2(x.y(), 0.0);
+  }
+};
+
+// One full turn of a red blood cell about an off-centre point. The shape is carried rigidly,
+// so maintenance has nothing to repair: no vertex is inserted, and the area changes only by
+// RK4's amplification factor g of a rotation step, |g|^2 = 1 - h^6/72 + h^8/576 per step, a
+// 1e-13 effect at h = 2 pi / 1500: the area is kept to 1e-12 relative.
+TEST(Simulation, RigidRotationKeepsShapeAndArea)
+{
+  RedBloodCellOptions cell;
+  cell.controlPoints = 16;
+  cell.samplesPerControlPoint = 16;
+  cell.placement.scale = 0.25;
+  cell.placement.centre = Point2(1.5, 0.5);
+  const RedBloodCellFit fit = redBloodCell(cell);
+  ASSERT_TRUE(fit.status.isOk()) << fit.status.message();
+  CurvedMesh start = meshOf(Boundary{ BoundaryLoop{ { *fit.spline } } }, 0.0);
+  SimulationSettings settings;
+  settings.coarsenEvery = 0; // coarsening would trade vertices for others (see below)
+  const int steps = 1500;
+  settings.dt = 2.0 * Pi / steps;
+  MeshSimulation simulation(start, settings);
+  const RigidRotationField rotation(1.0, Point2(1.0, 0.0));
+  const MeshStatistics before = meshStatistics(simulation.mesh());
+  long inserted = 0;
+  const MeshSimulation::RunReport run = simulation.runTo(rotation, 2.0 * Pi,
+    [&inserted](const StepReport& step)
+    {
+      inserted += step.maintenance.circumcentres + step.maintenance.boundarySplits;
+      return true;
+    });
+  ASSERT_TRUE(run.status.isOk()) << run.status.message();
+  EXPECT_EQ(run.steps, steps);
+  EXPECT_EQ(simulation.time(), 2.0 * Pi);
+  EXPECT_EQ(simulation.step(), steps);
+  EXPECT_EQ(inserted, 0);
+  const MeshStatistics after = meshStatistics(simulation.mesh());
+  EXPECT_EQ(after.triangles, before.triangles);
+  EXPECT_NEAR(after.area, before.area, 1e-12 * before.area);
+  EXPECT_NEAR(after.objectAreas[0], before.objectAreas[0], 1e-12 * before.objectAreas[0]);
+  EXPECT_NEAR(after.minAngle, before.minAngle, 1e-6);
+  // Back where it started, up to RK4's phase error over a turn (h^4 / 120 per unit time).
+  double worst = 0.0;
+  for (const VertexId v : start.vertexIds())
+  {
+    worst = std::max(worst, (simulation.mesh().position(v) - start.position(v)).norm());
+  }
+  EXPECT_LT(worst, 1e-8);
+  expectSound(simulation.mesh());
+  std::cout << "rotation: area relative error " << (after.area - before.area) / before.area
+            << ", largest displacement after a turn " << worst << "\n";
+}
+
+// Shear stretches a disc into a slanted ellipse: maintenance refines, the mesh stays valid
+// and the area is kept (the shear is affine and area-preserving, RK4 integrates it exactly,
+// and insertions, flips and knot insertions do not change the domain).
+TEST(Simulation, ShearRefinesAndKeepsValidity)
+{
+  CurvedMesh start = discMesh(Point2::Zero(), 1.0, 0.4);
+  SimulationSettings settings;
+  settings.dt = 0.05;
+  settings.coarsenEvery = 0;
+  MeshSimulation simulation(start, settings);
+  const ShearField shear(1.0);
+  const double area = meshStatistics(start).area;
+  long refined = 0;
+  long flips = 0;
+  const MeshSimulation::RunReport run = simulation.runTo(shear, 3.0,
+    [&](const StepReport& step)
+    {
+      refined += step.maintenance.circumcentres + step.maintenance.boundarySplits;
+      flips += step.maintenance.flips;
+      EXPECT_GE(step.statistics.minAngle, 0.45 - 1e-12) << "step " << step.step;
+      return true;
+    });
+  ASSERT_TRUE(run.status.isOk()) << run.status.message();
+  EXPECT_GT(refined, 0);
+  EXPECT_GT(flips, 0);
+  expectSound(simulation.mesh());
+  const MeshStatistics after = meshStatistics(simulation.mesh());
+  EXPECT_NEAR(after.area, area, 1e-11 * area);
+  std::cout << "shear to t = 3: " << start.triangleCount() << " -> " << after.triangles
+            << " triangles, " << refined << " insertions, " << flips << " flips, min angle "
+            << after.minAngle << " rad, area relative error " << (after.area - area) / area
+            << "\n";
+}
+
+// A point field rides with the material: under the shear, f(x0) = 2 x0 + 3 y0 + 1 is, in
+// current coordinates, 2 (x - t y) + 3 y + 1, linear, so it is carried exactly through
+// every insertion and flip.
+TEST(Simulation, CarriesMaterialFieldThroughMaintenance)
+{
+  MeshSimulation simulation(discMesh(Point2::Zero(), 1.0, 0.4));
+  SimulationSettings settings;
+  settings.dt = 0.05;
+  simulation.setSettings(settings);
+  const int f = simulation.fields().addField("f", 1);
+  simulation.fields().setFromFunction(simulation.mesh(), f,
+    [](const Point2& p) { return std::vector<double>{ 2.0 * p.x() + 3.0 * p.y() + 1.0 }; });
+  const ShearField shear(1.0);
+  long interpolated = 0;
+  const MeshSimulation::RunReport run = simulation.runTo(shear, 2.0,
+    [&interpolated](const StepReport& step)
+    {
+      interpolated += step.maintenance.fieldNodesInterpolated;
+      return true;
+    });
+  ASSERT_TRUE(run.status.isOk()) << run.status.message();
+  EXPECT_GT(interpolated, 0);
+  const double t = simulation.time();
+  auto expected = [t](const Point2& p) { return 2.0 * (p.x() - t * p.y()) + 3.0 * p.y() + 1.0; };
+  const CurvedMesh& mesh = simulation.mesh();
+  double worst = 0.0;
+  for (const VertexId v : mesh.vertexIds())
+  {
+    worst = std::max(worst, std::abs(simulation.fields().vertexValues(f, v)[0] - expected(mesh.position(v))));
+  }
+  // Boundary vertices sit on the refitted curve, off their advected positions by the
+  // refit's residual, which is rounding only for this affine flow.
+  EXPECT_LT(worst, 1e-10);
+  std::cout << "material field after shear to t = 2: max error " << worst << ", "
+            << interpolated << " node values interpolated\n";
+}
+
+// A step far too large for the flow is saved by sub-stepping, with maintenance between the
+// sub-steps.
+TEST(Simulation, TooLargeStepIsSubStepped)
+{
+  MeshSimulation simulation(discMesh(Point2(0.0, 0.0), 1.0, 0.3));
+  // Differential rotation u = (3 - r^2 / 2) (-y, x): one RK4 step of dt = 1 scales radii
+  // by 1.5 at the centre and 0.51 at r = 1, so the disc would fold (Advection's test).
+  class DifferentialRotation : public VelocityField
+  {
+  public:
+    Point2 velocity(const Point2& x, double) const override
+    {
+      return (3.0 - 0.5 * x.squaredNorm()) * Point2(-x.y(), x.x());
+    }
+    bool isSteady() const override { return true; }
+  } swirl;
+  const StepReport step = simulation.advance(swirl, 1.0);
+  ASSERT_TRUE(step.status.isOk()) << step.status.message();
+  EXPECT_GT(step.advection.subSteps, 1);
+  EXPECT_EQ(simulation.time(), 1.0);
+  expectSound(simulation.mesh());
+  std::cout << "dt = 1 in a differential rotation: " << step.advection.subSteps << " sub-steps, smallest "
+            << step.advection.smallestFraction << " of dt\n";
+}
+
+// Two discs driven into each other: the step at which they would touch fails with a clear
+// message, and the state before it is kept.
+TEST(Simulation, CollisionIsDetectedAndStateKept)
+{
+  Boundary two{ BoundaryLoop{ { circleSpline(Point2(-1.2, 0.0), 1.0, 12) } },
+    BoundaryLoop{ { circleSpline(Point2(1.2, 0.0), 1.0, 12) } } };
+  SimulationSettings settings;
+  settings.dt = 0.02;
+  MeshSimulation simulation(meshOf(two, 0.0), settings);
+  const ApproachField approach;
+  CurvedMesh lastGood;
+  double lastTime = 0.0;
+  int lastStep = 0;
+  StepReport failed;
+  for (int i = 0; i < 200; ++i)
+  {
+    lastGood = simulation.mesh();
+    lastTime = simulation.time();
+    lastStep = simulation.step();
+    failed = simulation.advance(approach);
+    if (!failed.status.isOk())
+    {
+      break;
+    }
+  }
+  ASSERT_FALSE(failed.status.isOk()) << "the discs never met";
+  EXPECT_EQ(failed.status.code(), StatusCode::Degenerate);
+  EXPECT_NE(failed.status.message().find("collide"), std::string::npos) << failed.status.message();
+  EXPECT_EQ(simulation.time(), lastTime);
+  EXPECT_EQ(simulation.step(), lastStep);
+  expectSameMesh(simulation.mesh(), lastGood);
+  // The gap of 0.4 between the discs closes at t = 0.2; the splines lie within 3e-4 of the
+  // circles, on the axis at their knot points, inside: at t = 0.2 they are still apart,
+  // and the next step makes them overlap.
+  EXPECT_NEAR(lastTime, 0.2, 1e-12);
+  std::cout << "collision detected at step " << lastStep << " (t = " << lastTime << "): "
+            << failed.status.message() << "\n";
+}
+
+TEST(Simulation, NonFiniteVelocityKeepsState)
+{
+  SimulationSettings settings;
+  settings.dt = 0.04;
+  MeshSimulation simulation(discMesh(Point2::Zero(), 1.0, 0.5), settings);
+  const NaNField field;
+  ASSERT_TRUE(simulation.advance(field).status.isOk());
+  const CurvedMesh good = simulation.mesh();
+  const StepReport failed = simulation.advance(field);
+  EXPECT_EQ(failed.status.code(), StatusCode::InvalidInput);
+  EXPECT_NE(failed.status.message().find("NaN"), std::string::npos) << failed.status.message();
+  EXPECT_EQ(simulation.step(), 1);
+  EXPECT_EQ(simulation.time(), 0.04);
+  expectSameMesh(simulation.mesh(), good);
+}
+
+TEST(Simulation, BadInputThrows)
+{
+  CurvedMesh mesh = discMesh(Point2::Zero(), 1.0, 0.5);
+  SimulationSettings settings;
+  settings.dt = 0.0;
+  EXPECT_THROW(MeshSimulation(mesh, settings), InputError);
+  settings.dt = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(MeshSimulation(mesh, settings), InputError);
+  settings = SimulationSettings();
+  settings.coarsenEvery = -1;
+  EXPECT_THROW(MeshSimulation(mesh, settings), InputError);
+  EXPECT_THROW(MeshSimulation(CurvedMesh(), SimulationSettings()), InputError);
+  MeshSimulation simulation(mesh);
+  const UniformField uniform;
+  EXPECT_THROW(simulation.advance(uniform, -0.1), InputError);
+  EXPECT_THROW(simulation.runTo(uniform, std::nan("")), InputError);
+}
+
+// Equal state and settings give identical steps, and coarsening runs on schedule.
+TEST(Simulation, DeterministicWithCoarseningOnSchedule)
+{
+  SimulationSettings settings;
+  settings.dt = 0.05;
+  settings.coarsenEvery = 5;
+  const CurvedMesh start = discMesh(Point2::Zero(), 1.0, 0.3);
+  MeshSimulation first(start, settings);
+  MeshSimulation second(start, settings);
+  const ShearField shear(1.0);
+  for (int i = 0; i < 12; ++i)
+  {
+    const StepReport a = first.advance(shear);
+    const StepReport b = second.advance(shear);
+    ASSERT_TRUE(a.status.isOk()) << a.status.message();
+    EXPECT_EQ(a.coarsened, (i + 1) % 5 == 0) << "step " << i;
+    EXPECT_EQ(a.statistics.triangles, b.statistics.triangles);
+  }
+  expectSameMesh(first.mesh(), second.mesh());
+}
+
+// Restarting from a copy of the state (what a written frame holds) continues identically.
+TEST(Simulation, RestartFromStateContinuesIdentically)
+{
+  SimulationSettings settings;
+  settings.dt = 0.05;
+  settings.coarsenEvery = 4;
+  MeshSimulation whole(discMesh(Point2::Zero(), 1.0, 0.3), settings);
+  const ShearField shear(1.0);
+  for (int i = 0; i < 6; ++i)
+  {
+    ASSERT_TRUE(whole.advance(shear).status.isOk());
+  }
+  MeshSimulation restarted(whole.mesh(), settings, whole.time(), whole.step());
+  for (int i = 0; i < 6; ++i)
+  {
+    ASSERT_TRUE(whole.advance(shear).status.isOk());
+    ASSERT_TRUE(restarted.advance(shear).status.isOk());
+  }
+  EXPECT_EQ(whole.time(), restarted.time());
+  expectSameMesh(whole.mesh(), restarted.mesh());
+}
+
+} // namespace
+} // namespace bezmesh
