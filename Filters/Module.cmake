@@ -2,7 +2,9 @@
 # vtk_module_build's pass over the repository root.
 set(classes
   Filters/vtkBezierFlowAdvector
+  Filters/vtkBezierMeshMaintenance
   Filters/vtkBezierMeshQuality
+  Filters/vtkBezierMeshSimulation
   Filters/vtkBSplineBoundarySource
   Filters/vtkQuadraticBezierTriangulator
 )
@@ -14,6 +16,7 @@ set(headers
 set(private_classes
   Filters/vtkBezmeshConversion
   Filters/vtkBezmeshFlow
+  Filters/vtkBezmeshMaintenanceSettings
   Filters/vtkBezmeshVelocityFields
 )
 vtk_module_add_module(Bezmesh::Filters

@@ -52,6 +52,33 @@ constexpr const char* ControlNetTau = "ControlNetTau";
 constexpr const char* MinAngleDegrees = "MinAngleDegrees";
 // vtkSignedCharArray: 1 certified valid, 0 certified invalid, -1 undecided within the budget.
 constexpr const char* Valid = "Valid";
+
+// Reports of vtkBezierMeshMaintenance and vtkBezierMeshSimulation: field data arrays of one
+// tuple (vtkIdTypeArray unless noted), the counts of the last maintenance (of the last step
+// for the simulation: between sub-steps, after the move and the coarsening).
+constexpr const char* Flips = "Flips";
+constexpr const char* RefusedFlips = "RefusedFlips";     // non-Delaunay, flip not certified
+constexpr const char* Smoothings = "Smoothings";         // control points moved
+constexpr const char* Circumcentres = "Circumcentres";   // vertices inserted inside
+constexpr const char* BoundarySplits = "BoundarySplits"; // knot insertions
+constexpr const char* RefusedInsertions = "RefusedInsertions";
+constexpr const char* SkippedInputAngle = "SkippedInputAngle";
+constexpr const char* Deletions = "Deletions";           // vertices removed by coarsening
+constexpr const char* BoundaryDeletions = "BoundaryDeletions";
+constexpr const char* FieldNodesInterpolated = "FieldNodesInterpolated";
+// vtkStringArray: "Ok", or the kernel's message when a budget stopped the maintenance.
+constexpr const char* MaintenanceStatus = "MaintenanceStatus";
+
+// Statistics of the mesh (vtkBezierMeshSimulation), field data arrays of one tuple.
+constexpr const char* NumberOfTriangles = "NumberOfTriangles"; // vtkIdTypeArray
+constexpr const char* NumberOfVertices = "NumberOfVertices";   // vtkIdTypeArray
+constexpr const char* MinimumAngle = "MinimumAngle";       // vtkDoubleArray, logical, radians
+constexpr const char* MinimumJacobian = "MinimumJacobian"; // vtkDoubleArray, certified bound
+constexpr const char* MeshArea = "MeshArea";               // vtkDoubleArray
+// vtkDoubleArray, one tuple per boundary loop: the area it encloses.
+constexpr const char* ObjectAreas = "ObjectAreas";
+constexpr const char* SubSteps = "SubSteps";   // vtkIdTypeArray: accepted advection sub-steps
+constexpr const char* Coarsened = "Coarsened"; // vtkIdTypeArray: 1 when the step coarsened
 }
 
 #endif

@@ -4,7 +4,9 @@ vtk_add_test_cxx(BezmeshFiltersCxxTests tests
   TestBezmeshConversion.cxx
   TestBezmeshVelocityFields.cxx
   TestBezierFlowAdvector.cxx
+  TestBezierMeshMaintenance.cxx
   TestBezierMeshQuality.cxx
+  TestBezierMeshSimulation.cxx
   TestBSplineBoundarySource.cxx
   TestQuadraticBezierTriangulator.cxx
 )

@@ -1,0 +1,323 @@
+#include "vtkBezierMeshSimulation.h"
+
+#include "vtkBezmeshArrays.h"
+#include "vtkBezmeshConversion.h"
+#include "vtkBezmeshFlow.h"
+#include "vtkBezmeshMaintenanceSettings.h"
+
+#include "Operations/FieldTransfer.h"
+#include "Simulation/Simulation.h"
+
+#include "vtkDataSet.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+vtkStandardNewMacro(vtkBezierMeshSimulation);
+
+// The cached state: the simulation on the time grid StartTime + k TimeStep.
+struct vtkBezierMeshSimulation::vtkInternals
+{
+  std::unique_ptr<bezmesh::MeshSimulation> State;
+  vtkIdType FirstStep = 0;  // the input's step: State->step() - FirstStep grid steps done
+  std::string Settings;     // the settings the state was computed with
+  vtkMTimeType InputTime = 0; // MTime of the inputs then
+  bezmesh::StepReport LastReport; // of the step that led to State
+};
+
+namespace
+{
+void addValue(vtkFieldData* data, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->InsertNextValue(value);
+  data->AddArray(array);
+}
+
+void addCount(vtkFieldData* data, const char* name, vtkIdType value)
+{
+  vtkNew<vtkIdTypeArray> array;
+  array->SetName(name);
+  array->InsertNextValue(value);
+  data->AddArray(array);
+}
+
+void addStatistics(vtkFieldData* data, const bezmesh::MeshStatistics& statistics)
+{
+  addCount(data, vtkBezmeshArrays::NumberOfTriangles, statistics.triangles);
+  addCount(data, vtkBezmeshArrays::NumberOfVertices, statistics.vertices);
+  addValue(data, vtkBezmeshArrays::MinimumAngle, statistics.minAngle);
+  addValue(data, vtkBezmeshArrays::MinimumJacobian, statistics.minJacobian);
+  addValue(data, vtkBezmeshArrays::MeshArea, statistics.area);
+  vtkNew<vtkDoubleArray> areas;
+  areas->SetName(vtkBezmeshArrays::ObjectAreas);
+  for (double area : statistics.objectAreas)
+  {
+    areas->InsertNextValue(area);
+  }
+  data->AddArray(areas);
+}
+
+void addStepReport(vtkFieldData* data, const bezmesh::StepReport& report)
+{
+  addCount(data, vtkBezmeshArrays::SubSteps, report.advection.subSteps);
+  addCount(data, vtkBezmeshArrays::Coarsened, report.coarsened ? 1 : 0);
+  vtkBezmeshMaintenanceSettings::AddReport(data, report.maintenance);
+}
+
+vtkMTimeType inputsTime(vtkDataObject* mesh, vtkDataObject* flowData)
+{
+  vtkMTimeType time = mesh ? mesh->GetMTime() : 0;
+  if (flowData)
+  {
+    time = std::max(time, flowData->GetMTime());
+  }
+  return time;
+}
+}
+
+vtkBezierMeshSimulation::vtkBezierMeshSimulation()
+  : Internals(new vtkInternals)
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+vtkBezierMeshSimulation::~vtkBezierMeshSimulation() = default;
+
+int vtkBezierMeshSimulation::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+    return 1;
+  }
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkUnstructuredGrid");
+  return 1;
+}
+
+int vtkBezierMeshSimulation::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  if (!std::isfinite(this->StartTime) || !std::isfinite(this->EndTime) ||
+    !(this->EndTime > this->StartTime))
+  {
+    vtkErrorMacro("EndTime (" << this->EndTime << ") must be finite and after StartTime ("
+                              << this->StartTime << ")");
+    return 0;
+  }
+  std::vector<double> times(this->NumberOfTimeSteps + 1);
+  for (int i = 0; i <= this->NumberOfTimeSteps; ++i)
+  {
+    times[i] = i == this->NumberOfTimeSteps
+      ? this->EndTime
+      : this->StartTime + i * (this->EndTime - this->StartTime) / this->NumberOfTimeSteps;
+  }
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(),
+    static_cast<int>(times.size()));
+  const double range[2] = { this->StartTime, this->EndTime };
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
+  return 1;
+}
+
+int vtkBezierMeshSimulation::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // The initial mesh and the (steady) flow dataset are not asked for a time of ours.
+  for (int port = 0; port < 2; ++port)
+  {
+    for (int i = 0; i < inputVector[port]->GetNumberOfInformationObjects(); ++i)
+    {
+      inputVector[port]->GetInformationObject(i)->Remove(
+        vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+    }
+  }
+  return 1;
+}
+
+int vtkBezierMeshSimulation::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0], 0);
+  vtkDataSet* flowData = vtkDataSet::GetData(inputVector[1], 0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
+  output->Initialize();
+  this->NumberOfStepsTaken = 0;
+  this->Restarted = false;
+
+  const double dt = this->TimeStep;
+  if (!(dt > 0.0) || !std::isfinite(dt) || !std::isfinite(this->StartTime))
+  {
+    vtkErrorMacro("TimeStep must be > 0 and finite (not " << dt << "), StartTime finite");
+    return 0;
+  }
+  double t = this->StartTime;
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+  {
+    t = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+  }
+  if (!std::isfinite(t))
+  {
+    vtkErrorMacro("The requested time is not finite");
+    return 0;
+  }
+  t = std::max(t, this->StartTime);
+
+  const vtkBezmeshFlow::Parameters flow = vtkBezmeshFlow::ParametersOf(this);
+  std::string error;
+  std::unique_ptr<bezmesh::VelocityField> field = vtkBezmeshFlow::CreateField(flow, flowData, error);
+  if (!field)
+  {
+    vtkErrorMacro("The flow: " << error);
+    return 0;
+  }
+  bezmesh::SimulationSettings settings;
+  settings.dt = dt;
+  settings.advection = vtkBezmeshFlow::AdvectionOptions(flow);
+  settings.maintenance = vtkBezmeshMaintenanceSettings::SettingsOf(this);
+  settings.coarsenEvery = this->CoarsenEvery;
+  settings.maintainBetweenSubSteps = this->MaintainBetweenSubSteps;
+  settings.detectCollisions = this->DetectCollisions;
+  settings.checkEveryStep = this->CheckEveryStep;
+
+  // What the results depend on, to 17 digits: every setting but the advertised times.
+  std::ostringstream signature;
+  signature.precision(17);
+  vtkBezmeshFlow::Print(flow, signature, vtkIndent());
+  vtkBezmeshMaintenanceSettings::Print(settings.maintenance, signature, vtkIndent());
+  signature << dt << " " << this->StartTime << " " << this->CoarsenEvery << " "
+            << this->MaintainBetweenSubSteps << this->DetectCollisions << this->CheckEveryStep;
+  const vtkMTimeType inputTime = inputsTime(input, flowData);
+
+  // Grid steps to reach t; a time within 1e-9 dt of a grid time is that grid time.
+  const long target = static_cast<long>(std::floor((t - this->StartTime) / dt + 1e-9));
+  vtkInternals& cache = *this->Internals;
+  const bool reuse = cache.State && cache.Settings == signature.str() &&
+    cache.InputTime == inputTime && cache.State->step() - cache.FirstStep <= target;
+  if (!reuse)
+  {
+    cache.State.reset();
+    double inputTimeValue = 0.0;
+    vtkIdType firstStep = 0;
+    bezmesh::CurvedMesh mesh;
+    bezmesh::NodeFields fields;
+    if (!vtkBezmeshFlow::GetTimeAndStep(input, inputTimeValue, firstStep, error) ||
+      !vtkBezmeshConversion::MeshFromGrid(input, mesh, fields, error))
+    {
+      vtkErrorMacro("The input is not a Bezmesh mesh: " << error);
+      return 0;
+    }
+    try
+    {
+      cache.State = std::make_unique<bezmesh::MeshSimulation>(
+        std::move(mesh), settings, this->StartTime, static_cast<int>(firstStep));
+      cache.State->fields() = std::move(fields);
+    }
+    catch (const bezmesh::InputError& e)
+    {
+      vtkErrorMacro("The simulation refused its settings or input: " << e.what());
+      return 0;
+    }
+    cache.FirstStep = firstStep;
+    cache.Settings = signature.str();
+    cache.InputTime = inputTime;
+    cache.LastReport = bezmesh::StepReport();
+    this->Restarted = true;
+  }
+
+  const long done = cache.State->step() - cache.FirstStep;
+  const double gridTime = this->StartTime + target * dt;
+  const bool partial = t - gridTime > 1e-9 * dt;
+  const double stepsToTake = static_cast<double>(target - done) + (partial ? 1 : 0);
+  auto stepTo = [&](bezmesh::MeshSimulation& simulation, double endTime) {
+    bezmesh::MeshSimulation::RunReport run;
+    try
+    {
+      run = simulation.runTo(*field, endTime);
+    }
+    catch (const bezmesh::InputError& e)
+    {
+      vtkErrorMacro("A step was refused: " << e.what());
+      return false;
+    }
+    if (!run.status.isOk())
+    {
+      vtkErrorMacro("The step from t = " << run.last.time << " failed: " << run.status.message());
+      return false;
+    }
+    ++this->NumberOfStepsTaken;
+    this->UpdateProgress(this->NumberOfStepsTaken / stepsToTake);
+    if (run.steps > 0)
+    {
+      cache.LastReport = run.last;
+    }
+    return true;
+  };
+
+  for (long k = done; k < target; ++k)
+  {
+    if (!stepTo(*cache.State, this->StartTime + (k + 1) * dt))
+    {
+      return 0;
+    }
+    if (this->GetAbortExecute())
+    {
+      return 1;
+    }
+  }
+  const bezmesh::MeshSimulation* result = cache.State.get();
+  bezmesh::StepReport report = cache.LastReport;
+  std::unique_ptr<bezmesh::MeshSimulation> last;
+  if (partial)
+  {
+    // The partial step is taken on a copy, so the cache stays on the grid.
+    const bezmesh::StepReport gridReport = cache.LastReport;
+    last = std::make_unique<bezmesh::MeshSimulation>(*cache.State);
+    if (!stepTo(*last, t))
+    {
+      cache.LastReport = gridReport;
+      return 0;
+    }
+    report = cache.LastReport;
+    cache.LastReport = gridReport;
+    result = last.get();
+  }
+
+  output->ShallowCopy(vtkBezmeshConversion::GridFromMesh(result->mesh(), result->fields()));
+  vtkBezmeshFlow::SetTimeAndStep(output, t, result->step());
+  addStatistics(output->GetFieldData(), bezmesh::meshStatistics(result->mesh()));
+  addStepReport(output->GetFieldData(), report);
+  output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), t);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkBezierMeshSimulation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  vtkBezmeshFlow::Print(vtkBezmeshFlow::ParametersOf(this), os, indent);
+  os << indent << "TimeStep: " << this->TimeStep << "\n";
+  os << indent << "StartTime: " << this->StartTime << "\n";
+  os << indent << "EndTime: " << this->EndTime << "\n";
+  os << indent << "NumberOfTimeSteps: " << this->NumberOfTimeSteps << "\n";
+  vtkBezmeshMaintenanceSettings::Print(vtkBezmeshMaintenanceSettings::SettingsOf(this), os, indent);
+  os << indent << "CoarsenEvery: " << this->CoarsenEvery << "\n";
+  os << indent << "MaintainBetweenSubSteps: " << (this->MaintainBetweenSubSteps ? "On" : "Off") << "\n";
+  os << indent << "DetectCollisions: " << (this->DetectCollisions ? "On" : "Off") << "\n";
+  os << indent << "CheckEveryStep: " << (this->CheckEveryStep ? "On" : "Off") << "\n";
+  os << indent << "NumberOfStepsTaken: " << this->NumberOfStepsTaken << "\n";
+  os << indent << "Restarted: " << (this->Restarted ? "yes" : "no") << "\n";
+}
