@@ -23,6 +23,7 @@ set(bezmesh_kernel_sources
   Operations/Coarsening.cxx
   Operations/Maintenance.cxx
   Simulation/Simulation.cxx
+  Operations/BoundaryDeletion.cxx
   Operations/FieldTransfer.cxx
 )
 

@@ -50,13 +50,63 @@ std::vector<Point2> boundaryPositions(const CurvedMesh& mesh)
   return result;
 }
 
+// Selection order: boundary vertices Douglas-Peucker keeps, boundary candidates, interior.
+enum class BallKind
+{
+  KeptBoundary,
+  BoundaryCandidate,
+  Interior
+};
+
 struct Ball
 {
   VertexId vertex = NoId;
   Point2 centre = Point2::Zero();
   double radius = 0.0;
-  bool boundary = false;
+  BallKind kind = BallKind::Interior;
 };
+
+double boxDiagonal(const PointList& points)
+{
+  Point2 low = points.front();
+  Point2 high = points.front();
+  for (const Point2& p : points)
+  {
+    low = low.cwiseMin(p);
+    high = high.cwiseMax(p);
+  }
+  return (high - low).norm();
+}
+
+// The candidates of one curve: knots whose de Boor leg lost both ends.
+void curveCandidates(const CurvedMesh& mesh, int loop, int curve, double tolerance,
+  std::vector<VertexId>& out)
+{
+  const QuadraticBSpline spline = mesh.boundaryCurve(loop, curve);
+  const std::vector<EdgeId> edges = mesh.boundaryEdges(loop, curve);
+  const VertexId first = mesh.edge(edges.front()).vertices[0];
+  if (!spline.isClosed() && mesh.edge(edges.back()).vertices[1] == first)
+  {
+    return; // a teardrop: removeBoundaryVertex refuses it
+  }
+  const PointList& points = spline.deBoorPoints();
+  const int n = spline.deBoorPointCount();
+  std::vector<char> kept(points.size(), 0);
+  for (const int i : douglasPeucker(points, tolerance * boxDiagonal(points), spline.isClosed()))
+  {
+    kept[i] = 1;
+  }
+  for (int i = spline.isClosed() ? 0 : 1; i < spline.pieceCount(); ++i)
+  {
+    const int end = spline.middlePointIndex(i);
+    const int start = (end + n - 1) % n;
+    const VertexId v = mesh.edge(edges[i]).vertices[0];
+    if (!kept[start] && !kept[end] && !mesh.vertex(v).corner)
+    {
+      out.push_back(v);
+    }
+  }
+}
 
 bool meetsAny(const Ball& ball, const std::vector<Ball>& kept)
 {
@@ -72,6 +122,38 @@ bool meetsAny(const Ball& ball, const std::vector<Ball>& kept)
 }
 
 } // namespace
+
+std::vector<VertexId> boundaryCandidates(const CurvedMesh& mesh, double tolerance)
+{
+  if (!std::isfinite(tolerance) || tolerance < 0.0)
+  {
+    throw InputError("boundaryCandidates: the tolerance must be finite and >= 0");
+  }
+  std::vector<VertexId> result;
+  if (tolerance == 0.0)
+  {
+    return result; // even exactly collinear de Boor points stay
+  }
+  for (int l = 0; l < mesh.loopCount(); ++l)
+  {
+    for (int c = 0; c < mesh.curveCount(l); ++c)
+    {
+      curveCandidates(mesh, l, c, tolerance, result);
+    }
+  }
+  std::sort(result.begin(), result.end());
+  return result;
+}
+
+VertexDeletionResult removeVertex(CurvedMesh& mesh, VertexId v, const CoarseningOptions& options)
+{
+  if (v >= 0 && v < mesh.vertexIdEnd() && mesh.isVertexAlive(v) &&
+    mesh.vertex(v).boundary.isBoundary() && mesh.vertex(v).triangle != NoId)
+  {
+    return removeBoundaryVertex(mesh, v, options.boundaryDeletion);
+  }
+  return deleteVertex(mesh, v, options.deletion);
+}
 
 double defaultSpacing(const CurvedMesh& mesh, VertexId v, double grading)
 {
@@ -97,17 +179,27 @@ CoarseningResult coarsen(CurvedMesh& mesh, const CoarseningOptions& options)
   {
     throw InputError("coarsen: maxDeletions must be >= 0");
   }
+  if (!std::isfinite(options.boundaryTolerance) || options.boundaryTolerance < 0.0)
+  {
+    throw InputError("coarsen: boundaryTolerance must be finite and >= 0");
+  }
   CoarseningResult result;
   result.verticesBefore = mesh.vertexCount();
 
   const std::vector<Point2> boundary = boundaryPositions(mesh);
+  const std::vector<VertexId> candidates = boundaryCandidates(mesh, options.boundaryTolerance);
+  result.boundaryCandidates = static_cast<int>(candidates.size());
   std::vector<Ball> balls;
   for (const VertexId v : mesh.vertexIds())
   {
     Ball ball;
     ball.vertex = v;
     ball.centre = mesh.position(v);
-    ball.boundary = isBoundaryVertex(mesh, v);
+    const bool onBoundary = isBoundaryVertex(mesh, v);
+    result.boundaryVertices += onBoundary ? 1 : 0;
+    ball.kind = !onBoundary ? BallKind::Interior
+      : (std::binary_search(candidates.begin(), candidates.end(), v) ? BallKind::BoundaryCandidate
+                                                                   : BallKind::KeptBoundary);
     double f = 0.0;
     if (options.spacing)
     {
@@ -121,7 +213,7 @@ CoarseningResult coarsen(CurvedMesh& mesh, const CoarseningOptions& options)
     else
     {
       f = meanEdgeLength(mesh, v);
-      if (!ball.boundary)
+      if (!onBoundary)
       {
         f = std::max(f, options.grading * nearestDistance(ball.centre, boundary));
       }
@@ -132,37 +224,38 @@ CoarseningResult coarsen(CurvedMesh& mesh, const CoarseningOptions& options)
   std::stable_sort(balls.begin(), balls.end(),
     [](const Ball& x, const Ball& y)
     {
-      if (x.boundary != y.boundary)
+      if (x.kind != y.kind)
       {
-        return x.boundary;
+        return x.kind < y.kind;
       }
       return x.radius < y.radius;
     });
 
   std::vector<Ball> kept;
+  std::vector<VertexId> doomedBoundary;
   std::vector<VertexId> doomed;
   for (const Ball& ball : balls)
   {
-    if (ball.boundary)
-    {
-      ++result.boundaryVertices;
-      kept.push_back(ball);
-    }
-    else if (!meetsAny(ball, kept))
+    if (ball.kind == BallKind::KeptBoundary || !meetsAny(ball, kept))
     {
       kept.push_back(ball);
     }
     else
     {
-      doomed.push_back(ball.vertex);
+      (ball.kind == BallKind::Interior ? doomed : doomedBoundary).push_back(ball.vertex);
     }
   }
   result.selected = static_cast<int>(kept.size());
+  std::sort(doomedBoundary.begin(), doomedBoundary.end());
   std::sort(doomed.begin(), doomed.end());
+  const std::size_t boundaryCount = doomedBoundary.size();
+  doomed.insert(doomed.begin(), doomedBoundary.begin(), doomedBoundary.end());
 
   int attempts = 0;
-  for (const VertexId v : doomed)
+  for (std::size_t k = 0; k < doomed.size(); ++k)
   {
+    const VertexId v = doomed[k];
+    const bool onBoundary = k < boundaryCount;
     if (attempts == options.maxDeletions)
     {
       result.status = Status::error(StatusCode::BudgetExhausted,
@@ -170,15 +263,27 @@ CoarseningResult coarsen(CurvedMesh& mesh, const CoarseningOptions& options)
       break;
     }
     ++attempts;
-    const VertexDeletionResult deletion = deleteVertex(mesh, v, options.deletion);
-    if (deletion.done())
+    bool done = false;
+    if (options.remove)
     {
-      ++result.removed;
+      done = options.remove(mesh, v);
+    }
+    else if (onBoundary)
+    {
+      const BoundaryDeletionResult removal =
+        removeBoundaryVertex(mesh, v, options.boundaryDeletion);
+      done = removal.done();
+      result.maxDeviation = done ? std::max(result.maxDeviation, removal.relativeDeviation)
+                                 : result.maxDeviation;
     }
     else
     {
-      ++result.refused;
+      done = deleteVertex(mesh, v, options.deletion).done();
     }
+    result.removed += done ? 1 : 0;
+    result.refused += done ? 0 : 1;
+    result.boundaryRemoved += done && onBoundary ? 1 : 0;
+    result.boundaryRefused += !done && onBoundary ? 1 : 0;
   }
   result.verticesAfter = mesh.vertexCount();
   return result;

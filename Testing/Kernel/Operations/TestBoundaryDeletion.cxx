@@ -1,0 +1,360 @@
+#include "Operations/BoundaryDeletion.h"
+
+#include "../Mesh/MeshTestSupport.h"
+#include "OperationsTestSupport.h"
+
+#include "Geometry/Shapes.h"
+#include "Mesh/CurvedMesh.h"
+#include "Operations/Triangulate.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+#include <vector>
+
+using namespace bezmesh;
+
+namespace
+{
+
+void expectValid(const CurvedMesh& mesh)
+{
+  std::ostringstream out;
+  EXPECT_TRUE(mesh.isValid(true, &out)) << out.str();
+}
+
+bool sameNumber(double p, double q)
+{
+  return (std::isnan(p) && std::isnan(q)) || p == q;
+}
+
+// Every record, alive or dead, by id, bit for bit.
+void expectSameRecords(const CurvedMesh& before, const CurvedMesh& after)
+{
+  ASSERT_EQ(before.vertexIdEnd(), after.vertexIdEnd());
+  ASSERT_EQ(before.edgeIdEnd(), after.edgeIdEnd());
+  ASSERT_EQ(before.triangleIdEnd(), after.triangleIdEnd());
+  for (VertexId v = 0; v < before.vertexIdEnd(); ++v)
+  {
+    ASSERT_EQ(before.isVertexAlive(v), after.isVertexAlive(v));
+    if (before.isVertexAlive(v))
+    {
+      const MeshVertex& x = before.vertex(v);
+      const MeshVertex& y = after.vertex(v);
+      EXPECT_TRUE(x.position == y.position && x.triangle == y.triangle &&
+        x.corner == y.corner && x.boundary.loop == y.boundary.loop &&
+        x.boundary.curve == y.boundary.curve &&
+        sameNumber(x.boundary.parameter, y.boundary.parameter) &&
+        x.boundary.endingCurve == y.boundary.endingCurve &&
+        sameNumber(x.boundary.endingParameter, y.boundary.endingParameter))
+        << "vertex " << v;
+    }
+  }
+  for (EdgeId e = 0; e < before.edgeIdEnd(); ++e)
+  {
+    ASSERT_EQ(before.isEdgeAlive(e), after.isEdgeAlive(e));
+    if (before.isEdgeAlive(e))
+    {
+      const MeshEdge& x = before.edge(e);
+      const MeshEdge& y = after.edge(e);
+      EXPECT_TRUE(x.vertices == y.vertices && x.triangles == y.triangles &&
+        x.controlPoint == y.controlPoint && x.constraint == y.constraint &&
+        x.boundary.loop == y.boundary.loop && x.boundary.curve == y.boundary.curve &&
+        x.boundary.piece == y.boundary.piece &&
+        sameNumber(x.boundary.startParameter, y.boundary.startParameter) &&
+        sameNumber(x.boundary.endParameter, y.boundary.endParameter))
+        << "edge " << e;
+    }
+  }
+  for (TriangleId t = 0; t < before.triangleIdEnd(); ++t)
+  {
+    ASSERT_EQ(before.isTriangleAlive(t), after.isTriangleAlive(t));
+    if (before.isTriangleAlive(t))
+    {
+      const MeshTriangle& x = before.triangle(t);
+      const MeshTriangle& y = after.triangle(t);
+      EXPECT_TRUE(x.v == y.v && x.e == y.e && x.n == y.n && x.objectId == y.objectId)
+        << "triangle " << t;
+    }
+  }
+}
+
+// max |a(t) - b(t)| at 64 parameters per piece of a over [first, last] of a (closed
+// curves wrap, so two parameterisations of one period compare point by point).
+double curveDistance(const QuadraticBSpline& a, const QuadraticBSpline& b)
+{
+  double result = 0.0;
+  for (int i = 0; i < a.pieceCount(); ++i)
+  {
+    const auto [t0, t1] = a.pieceRange(i);
+    for (int k = 0; k <= 64; ++k)
+    {
+      const double t = t0 + (t1 - t0) * k / 64.0;
+      result = std::max(result, (a.evaluate(t) - b.evaluate(t)).norm());
+    }
+  }
+  return result;
+}
+
+// The vertex tagged with the first knot of the curve's piece `piece`.
+VertexId pieceStart(const CurvedMesh& mesh, int loop, int curve, int piece)
+{
+  return mesh.edge(mesh.boundaryEdges(loop, curve)[piece]).vertices[0];
+}
+
+CurvedMesh meshOf(const BoundaryLoop& loop, double maxSize)
+{
+  TriangulationSettings settings;
+  settings.refinement.maxSize = maxSize;
+  TriangulationResult result = triangulate(Boundary{ loop }, settings);
+  EXPECT_TRUE(result.status.isOk()) << result.status.message();
+  return std::move(result.mesh);
+}
+
+// A fan of three triangles (centre, q_i, q_{i+1}) under a closed 3-piece spline.
+CurvedMesh threePieceDisk()
+{
+  const QuadraticBSpline spline = circleSpline(Point2::Zero(), 1.0, 3);
+  MeshInput input;
+  input.vertices.push_back(Point2::Zero());
+  input.vertexBoundary.emplace_back();
+  for (int i = 0; i < 3; ++i)
+  {
+    input.vertices.push_back(spline.knotPoint(i));
+    VertexBoundaryTag tag;
+    tag.loop = 0;
+    tag.curve = 0;
+    tag.parameter = spline.knot(i);
+    if (i == 0)
+    {
+      tag.endingCurve = 0;
+      tag.endingParameter = spline.lastParameter();
+    }
+    input.vertexBoundary.push_back(tag);
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    const VertexId a = 1 + i;
+    const VertexId b = 1 + (i + 1) % 3;
+    input.triangles.push_back({ { 0, a, b } });
+    input.edgeControlPoints.push_back({ { test::mid(input.vertices[0], input.vertices[a]),
+      spline.deBoorPoint(spline.middlePointIndex(i)),
+      test::mid(input.vertices[b], input.vertices[0]) } });
+  }
+  return CurvedMesh::fromTriangles(input);
+}
+
+} // namespace
+
+// A knot inserted by splitEdge (Boehm) is removed again: the old curve lies in the space
+// of the remaining knots, so the least-squares refit reproduces it. 1e-12: the fit and the
+// evaluations are a few dozen flops on coordinates of size 1 (rounding ~1e-15 each).
+TEST(BoundaryDeletion, InsertedKnotIsRemovedExactly)
+{
+  CurvedMesh mesh = test::circleMesh(0.4, 12);
+  expectValid(mesh);
+  const QuadraticBSpline original = mesh.boundaryCurve(0, 0);
+  const std::vector<EdgeId> edges = mesh.boundaryEdges(0, 0);
+  const int piecesBefore = original.pieceCount();
+  for (const int piece : { 3, 0, piecesBefore - 1 })
+  {
+    CurvedMesh work = mesh;
+    const EdgeId e = work.boundaryEdges(0, 0)[piece];
+    const SplitEdgeResult split = work.splitEdge(e, 0.37);
+    ASSERT_TRUE(split.done()) << split.status.message();
+    EXPECT_EQ(work.boundaryCurve(0, 0).pieceCount(), piecesBefore + 1);
+    const BoundaryDeletionResult removed = removeBoundaryVertex(work, split.vertex);
+    ASSERT_TRUE(removed.done()) << removed.status.message();
+    EXPECT_EQ(removed.boundaryRefusal, BoundaryRefusal::None);
+    EXPECT_LT(removed.deviation, 1e-12);
+    const QuadraticBSpline back = work.boundaryCurve(0, 0);
+    EXPECT_EQ(back.knots(), original.knots()); // the other knots are untouched
+    EXPECT_LT(curveDistance(original, back), 1e-12);
+    for (int i = 0; i < original.deBoorPointCount(); ++i)
+    {
+      EXPECT_LT((back.deBoorPoint(i) - original.deBoorPoint(i)).norm(), 1e-12);
+    }
+    // The vertices are the knot points of the curve (a and b moved by rounding only).
+    for (int i = 0; i < piecesBefore; ++i)
+    {
+      EXPECT_LT((work.position(pieceStart(work, 0, 0, i)) - original.knotPoint(i)).norm(), 1e-12);
+    }
+    EXPECT_EQ(work.vertexCount(), mesh.vertexCount());
+    expectValid(work);
+  }
+  (void)edges;
+}
+
+// The seam of a closed curve: a knot inserted at u_0 + 0.5 of a curve rotated so that
+// this knot is u_0. Removing the seam vertex gives back the unrotated curve (compared
+// point by point, the period is kept) and the next vertex becomes the seam.
+TEST(BoundaryDeletion, SeamKnotIsRemovedExactly)
+{
+  const QuadraticBSpline circle = circleSpline(Point2::Zero(), 1.0, 12);
+  QuadraticBSpline inserted = circle;
+  ASSERT_EQ(inserted.insertKnot(0.5), 1);
+  std::vector<double> knots(inserted.knots().begin() + 1, inserted.knots().end());
+  knots.push_back(inserted.knot(1) + 12.0);
+  PointList points(inserted.deBoorPoints().begin() + 1, inserted.deBoorPoints().end());
+  points.push_back(inserted.deBoorPoint(0));
+  BoundaryLoop loop;
+  loop.curves.push_back(QuadraticBSpline(points, knots, true));
+  EXPECT_LT(curveDistance(circle, loop.curves[0]), 1e-15);
+  CurvedMesh mesh = meshOf(loop, 0.4);
+  const VertexId seam = pieceStart(mesh, 0, 0, 0);
+  EXPECT_EQ(mesh.vertex(seam).boundary.parameter, 0.5);
+  const BoundaryDeletionResult removed = removeBoundaryVertex(mesh, seam);
+  ASSERT_TRUE(removed.done()) << removed.status.message();
+  const QuadraticBSpline back = mesh.boundaryCurve(0, 0);
+  EXPECT_EQ(back.knot(0), 1.0);
+  EXPECT_EQ(back.lastParameter(), 13.0);
+  EXPECT_LT(curveDistance(circle, back), 1e-12);
+  EXPECT_EQ(mesh.vertex(removed.b).boundary.endingCurve, 0);
+  EXPECT_EQ(mesh.vertex(removed.b).boundary.endingParameter, 13.0);
+  expectValid(mesh);
+}
+
+// A straight side of a rectangle lies in every spline space: removing any of its inner
+// knots keeps it exactly; its corners are refused, the mesh bit-identical.
+TEST(BoundaryDeletion, StraightSideAndCorners)
+{
+  CurvedMesh mesh = meshOf(rectangleLoop(Point2(0, 0), Point2(2, 1), 4, 2), 0.3);
+  expectValid(mesh);
+  const QuadraticBSpline bottom = mesh.boundaryCurve(0, 0);
+  ASSERT_GE(bottom.pieceCount(), 4);
+  const int piecesBefore = bottom.pieceCount();
+  // Corners and ends: refused.
+  for (const VertexId v : mesh.vertexIds())
+  {
+    if (mesh.vertex(v).corner)
+    {
+      const CurvedMesh before = mesh;
+      const BoundaryDeletionResult refused = removeBoundaryVertex(mesh, v);
+      EXPECT_FALSE(refused.done());
+      EXPECT_EQ(refused.boundaryRefusal, BoundaryRefusal::Corner);
+      EXPECT_EQ(refused.refusal, DeletionRefusal::BoundaryVertex);
+      expectSameRecords(before, mesh);
+    }
+  }
+  // The first inner knot (its neighbour a is the corner, which stays), then the middle.
+  const VertexId corner = pieceStart(mesh, 0, 0, 0);
+  const Point2 cornerPosition = mesh.position(corner);
+  const BoundaryDeletionResult first = removeBoundaryVertex(mesh, pieceStart(mesh, 0, 0, 1));
+  ASSERT_TRUE(first.done()) << first.status.message();
+  EXPECT_EQ(first.a, corner);
+  EXPECT_EQ(mesh.position(corner), cornerPosition); // bit for bit: a de Boor point
+  const BoundaryDeletionResult middle = removeBoundaryVertex(mesh, pieceStart(mesh, 0, 0, 1));
+  ASSERT_TRUE(middle.done()) << middle.status.message();
+  const QuadraticBSpline after = mesh.boundaryCurve(0, 0);
+  EXPECT_EQ(after.pieceCount(), piecesBefore - 2);
+  // C(t) = (t / 2, 0) on the bottom side (knots 0..4 over x in [0, 2]) before and after.
+  EXPECT_LT(curveDistance(after, bottom), 1e-12);
+  EXPECT_LT(first.deviation, 1e-12);
+  EXPECT_LT(middle.deviation, 1e-12);
+  expectValid(mesh);
+}
+
+// Refusals leave the mesh bit-identical: a deviation above the bound, too few pieces, a
+// curve that would cross the other loop of a thin annulus.
+TEST(BoundaryDeletion, RefusalsLeaveTheMeshUnchanged)
+{
+  {
+    // Merging two pieces of a 12-piece circle moves the curve by ~1e-3 (relative ~4e-4).
+    CurvedMesh mesh = test::circleMesh(0.4, 12);
+    const CurvedMesh before = mesh;
+    BoundaryDeletionOptions options;
+    options.maxDeviation = 1e-6;
+    const BoundaryDeletionResult refused =
+      removeBoundaryVertex(mesh, pieceStart(mesh, 0, 0, 2), options);
+    EXPECT_EQ(refused.boundaryRefusal, BoundaryRefusal::Deviation);
+    EXPECT_EQ(refused.refusal, DeletionRefusal::Blocked);
+    EXPECT_EQ(refused.status.code(), StatusCode::Degenerate);
+    EXPECT_GT(refused.relativeDeviation, 1e-6);
+    std::printf("12-piece circle: merging two pieces deviates by %.3g (relative %.3g)\n",
+      refused.deviation, refused.relativeDeviation);
+    expectSameRecords(before, mesh);
+    options.maxDeviation = 1.0;
+    const BoundaryDeletionResult done =
+      removeBoundaryVertex(mesh, pieceStart(mesh, 0, 0, 2), options);
+    EXPECT_TRUE(done.done()) << done.status.message();
+    EXPECT_EQ(done.deviation, refused.deviation); // the same fit, decided by the bound
+    expectValid(mesh);
+  }
+  {
+    // Three pieces: a knot removal would leave two.
+    CurvedMesh mesh = threePieceDisk();
+    expectValid(mesh);
+    ASSERT_EQ(mesh.boundaryCurve(0, 0).pieceCount(), 3);
+    const CurvedMesh before = mesh;
+    BoundaryDeletionOptions options;
+    options.maxDeviation = 1.0;
+    const BoundaryDeletionResult refused =
+      removeBoundaryVertex(mesh, pieceStart(mesh, 0, 0, 1), options);
+    EXPECT_EQ(refused.boundaryRefusal, BoundaryRefusal::TooFewPieces);
+    expectSameRecords(before, mesh);
+  }
+  {
+    // A thin annulus (radii 1 and 0.97): removing outer knots one after the other (no
+    // deviation bound) flattens the outer curve until it would cut a triangle or the
+    // inner loop; every removal before that leaves a valid mesh.
+    BoundaryLoop outer;
+    outer.curves.push_back(circleSpline(Point2::Zero(), 1.0, 8));
+    BoundaryLoop inner;
+    const QuadraticBSpline hole = circleSpline(Point2::Zero(), 0.97, 8);
+    const PointList reversed(hole.deBoorPoints().rbegin(), hole.deBoorPoints().rend());
+    inner.curves.push_back(QuadraticBSpline::uniformClosed(reversed));
+    TriangulationResult result = triangulate(Boundary{ outer, inner }, TriangulationSettings());
+    ASSERT_TRUE(result.status.isOk()) << result.status.message();
+    CurvedMesh& mesh = result.mesh;
+    expectValid(mesh);
+    BoundaryDeletionOptions options;
+    options.maxDeviation = 1.0;
+    BoundaryDeletionResult refused;
+    CurvedMesh before = mesh;
+    int removals = 0;
+    while (mesh.boundaryCurve(0, 0).pieceCount() > 3)
+    {
+      before = mesh;
+      refused = removeBoundaryVertex(mesh, pieceStart(mesh, 0, 0, 1), options);
+      if (!refused.done())
+      {
+        break;
+      }
+      ++removals;
+      ASSERT_TRUE(mesh.isValid()) << "after " << removals << " removals";
+    }
+    std::printf("thin annulus: %d outer knots removed, then %s\n", removals,
+      boundaryRefusalName(refused.boundaryRefusal));
+    EXPECT_FALSE(refused.done());
+    EXPECT_TRUE(refused.boundaryRefusal == BoundaryRefusal::InvalidElement ||
+      refused.boundaryRefusal == BoundaryRefusal::Crossing)
+      << boundaryRefusalName(refused.boundaryRefusal) << ": " << refused.status.message();
+    expectSameRecords(before, mesh);
+  }
+}
+
+TEST(BoundaryDeletion, BadInput)
+{
+  CurvedMesh mesh = test::circleMesh(0.4, 12);
+  const CurvedMesh before = mesh;
+  EXPECT_THROW(removeBoundaryVertex(mesh, -1), InputError);
+  EXPECT_THROW(removeBoundaryVertex(mesh, mesh.vertexIdEnd()), InputError);
+  VertexId interior = NoId;
+  for (const VertexId v : mesh.vertexIds())
+  {
+    interior = mesh.vertex(v).boundary.isBoundary() ? interior : v;
+  }
+  ASSERT_NE(interior, NoId);
+  EXPECT_THROW(removeBoundaryVertex(mesh, interior), InputError);
+  BoundaryDeletionOptions options;
+  options.maxDeviation = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(removeBoundaryVertex(mesh, pieceStart(mesh, 0, 0, 1), options), InputError);
+  options.maxDeviation = -1.0;
+  EXPECT_THROW(removeBoundaryVertex(mesh, pieceStart(mesh, 0, 0, 1), options), InputError);
+  expectSameRecords(before, mesh);
+  EXPECT_STREQ(boundaryRefusalName(BoundaryRefusal::Crossing), "Crossing");
+}
