@@ -17,8 +17,16 @@ add_executable(MeshFigures MeshFigures/MeshFigures.cxx)
 target_link_libraries(MeshFigures PRIVATE bezmesh_kernel)
 target_compile_options(MeshFigures PRIVATE ${bezmesh_warning_flags})
 
+# The moving mesh's figures (kernel only): rotation, shear, reversed vortex, cells past a
+# cylinder.
+add_executable(MovingMeshFigures MovingMeshFigures/MovingMeshFigures.cxx)
+target_link_libraries(MovingMeshFigures PRIVATE bezmesh_kernel)
+target_compile_options(MovingMeshFigures PRIVATE ${bezmesh_warning_flags})
+
 if(BUILD_TESTING)
   add_test(NAME Example.MeshFigures COMMAND MeshFigures 1)
+  # The two short cases; the vortex and the cylinder take minutes (run them by hand).
+  add_test(NAME Example.MovingMeshFigures COMMAND MovingMeshFigures rotation shear)
   # The main job must keep working: run it and check what it wrote.
   add_test(NAME Example.MeshCells
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:MeshCells>

@@ -2,7 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/SparseCore>
-#include <Eigen/SparseQR>
+#include <Eigen/SparseCholesky>
 
 #include <algorithm>
 #include <cmath>
@@ -212,6 +212,14 @@ Point2 foldTip(const Quad& c)
   const double t = (c[0] - c[1]).dot(second) / second.squaredNorm();
   const double s = 1.0 - t;
   return s * s * c[0] + 2.0 * s * t * c[1] + t * t * c[2];
+}
+
+// Whether two boxes come within margin of each other: pieces farther apart cannot meet,
+// so the search need not start on them (which keeps it near linear for long curves).
+bool boxesNear(const Eigen::AlignedBox2d& a, const Eigen::AlignedBox2d& b, double margin)
+{
+  return a.min().x() <= b.max().x() + margin && b.min().x() <= a.max().x() + margin &&
+    a.min().y() <= b.max().y() + margin && b.min().y() <= a.max().y() + margin;
 }
 
 struct PiecePair
@@ -639,17 +647,23 @@ ControlPointFit QuadraticBSpline::fitControlPoints(
   design.setFromTriplets(entries.begin(), entries.end()); // sums duplicates (n = 3 wraps)
   design.makeCompressed();
 
-  Eigen::SparseQR<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> qr;
-  qr.compute(design);
-  if (qr.info() != Eigen::Success || qr.rank() < n)
+  // Normal equations: the B-spline design matrix is banded (cyclically for a closed loop)
+  // and well conditioned for samples spread over every knot interval, so a sparse
+  // Cholesky factorisation is accurate and an order of magnitude faster than sparse QR.
+  // A knot interval without enough samples shows as a (near) zero pivot.
+  const Eigen::SparseMatrix<double> normal = design.transpose() * design;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(normal);
+  const double largest = normal.coeffs().cwiseAbs().maxCoeff();
+  const bool singular = ldlt.info() != Eigen::Success ||
+    ldlt.vectorD().minCoeff() <= 1e-12 * largest;
+  if (singular)
   {
     return ControlPointFit{ *this, 0.0, 0.0,
       Status::error(StatusCode::Degenerate,
         std::string(where) + ": the samples do not determine all " + std::to_string(n) +
-          " de Boor points (rank " + std::to_string(qr.rank()) +
-          "); some knot interval has too few samples") };
+          " de Boor points (a singular fit); some knot interval has too few samples") };
   }
-  const Eigen::MatrixX2d solution = qr.solve(rhs);
+  const Eigen::MatrixX2d solution = ldlt.solve(Eigen::MatrixX2d(design.transpose() * rhs));
   PointList fitted(n);
   for (int j = 0; j < n; ++j)
   {
@@ -920,6 +934,12 @@ SelfIntersection QuadraticBSpline::findSelfIntersection(double relativeResolutio
     }
   }
 
+  std::vector<Eigen::AlignedBox2d> boxes;
+  boxes.reserve(count);
+  for (const Quad& q : pieces)
+  {
+    boxes.push_back(boundsOf(q));
+  }
   std::vector<PiecePair> work;
   for (int i = 0; i < count; ++i)
   {
@@ -933,7 +953,7 @@ SelfIntersection QuadraticBSpline::findSelfIntersection(double relativeResolutio
       {
         work.push_back({ pieces[j], pieces[i], j, i, 0, true });
       }
-      else
+      else if (boxesNear(boxes[i], boxes[j], 0.0))
       {
         work.push_back({ pieces[i], pieces[j], i, j, 0, false });
       }
@@ -975,10 +995,19 @@ CurveIntersection findCurveIntersection(const QuadraticBSpline& a, const Quadrat
   {
     piecesB.push_back(toQuad(b.bezierPiece(j)));
   }
+  std::vector<Eigen::AlignedBox2d> boxesB;
+  boxesB.reserve(countB);
+  for (const Quad& q : piecesB)
+  {
+    boxesB.push_back(boundsOf(q));
+  }
+  // Leaves meet within 2 resolution (leavesMeet); twice that is a safe margin.
+  const double margin = 4.0 * resolution;
   std::vector<PiecePair> work;
   for (int i = 0; i < countA; ++i)
   {
     const Quad pieceA = toQuad(a.bezierPiece(i));
+    const Eigen::AlignedBox2d boxA = boundsOf(pieceA);
     for (int j = 0; j < countB; ++j)
     {
       if (chainAB && i == countA - 1 && j == 0)
@@ -992,7 +1021,7 @@ CurveIntersection findCurveIntersection(const QuadraticBSpline& a, const Quadrat
         const Quad reversedB{ { piecesB[j][2], piecesB[j][1], piecesB[j][0] } };
         work.push_back({ reversedA, reversedB, i, j, 0, true });
       }
-      else
+      else if (boxesNear(boxA, boxesB[j], margin))
       {
         work.push_back({ pieceA, piecesB[j], i, j, 0, false });
       }

@@ -363,9 +363,13 @@ private:
     return true;
   }
 
+  // The triangle stays below the bound in this call (counted as a refused insertion).
   void giveUp(TriangleId t)
   {
-    this->GivenUpTriangles.insert(sortedCorners(this->Mesh.triangle(t)));
+    if (this->GivenUpTriangles.insert(sortedCorners(this->Mesh.triangle(t))).second)
+    {
+      ++this->Report.refusedInsertions;
+    }
   }
 
   void requeue(TriangleId t)
@@ -462,9 +466,9 @@ private:
     {
       this->requeue(t);
     }
-    else
+    else if (this->Report.status.isOk())
     {
-      this->GivenUpTriangles.insert(key);
+      this->GivenUpTriangles.insert(key); // counted by splitPiece
     }
   }
 
@@ -686,6 +690,7 @@ MaintenanceReport coarsenMesh(
   report.fieldNodesInterpolated = moved.nodesInterpolated + moved.nodesExtrapolated;
   report.status = coarsened.status;
   report.deletions = coarsened.removed;
+  report.boundaryDeletions = coarsened.boundaryRemoved;
   report.add(maintainMesh(mesh, settings, fields));
   return report;
 }

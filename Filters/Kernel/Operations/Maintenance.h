@@ -79,7 +79,7 @@ struct MaintenanceReport
   long smoothings = 0;       // control points moved
   long circumcentres = 0;    // vertices inserted inside the domain
   long boundarySplits = 0;   // knot insertions
-  long refusedInsertions = 0;
+  long refusedInsertions = 0; // skinny or large triangles left: no certified insertion found
   long skippedInputAngle = 0;
   long deletions = 0;        // interior and boundary vertices removed (coarsenMesh)
   long boundaryDeletions = 0;
