@@ -149,6 +149,19 @@ StepReport MeshSimulation::advanceTo(const VelocityField& field, double dt, doub
   report.advection = advect(this->Mesh, field, this->Time, dt, options);
   if (!report.advection.status.isOk())
   {
+    // Elements that cannot be kept valid are often the squeeze of a contact: name the
+    // contact when the last valid sub-step already shows it.
+    if (report.advection.status.code() == StatusCode::Degenerate && this->Settings.detectCollisions)
+    {
+      const Status contact = detectCollisions(this->Mesh);
+      if (!contact.isOk())
+      {
+        return fail(Status::error(contact.code(),
+          contact.message() + " (at t = " + std::to_string(report.advection.timeReached) +
+            ", where the step could not be continued: " + report.advection.status.message() +
+            ")"));
+      }
+    }
     return fail(report.advection.status);
   }
   report.maintenance.add(maintainMesh(this->Mesh, maintenance, fields));

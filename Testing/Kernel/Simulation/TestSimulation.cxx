@@ -1,10 +1,12 @@
 #include "Simulation/Simulation.h"
 
+#include "Geometry/OutlineFit.h"
 #include "Geometry/Shapes.h"
 #include "Operations/Triangulate.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <iostream>
@@ -258,6 +260,168 @@ TEST(Simulation, CollisionIsDetectedAndStateKept)
   EXPECT_NEAR(lastTime, 0.2, 1e-12);
   std::cout << "collision detected at step " << lastStep << " (t = " << lastTime << "): "
             << failed.status.message() << "\n";
+}
+
+// A horseshoe (outer radius 1, inner 0.55, opening 70 degrees wide towards +x) as one
+// fitted closed B-spline.
+QuadraticBSpline horseshoe()
+{
+  PointList outline;
+  const double open = 35.0 * Pi / 180.0;
+  const int arc = 120;
+  for (int k = 0; k <= arc; ++k)
+  {
+    const double a = open + (2.0 * Pi - 2.0 * open) * k / arc;
+    outline.emplace_back(std::cos(a), std::sin(a));
+  }
+  for (int k = arc; k >= 0; --k)
+  {
+    const double a = open + (2.0 * Pi - 2.0 * open) * k / arc;
+    outline.emplace_back(0.55 * std::cos(a), 0.55 * std::sin(a));
+  }
+  const OutlineFitResult fit = fitClosedOutline(outline, 40);
+  EXPECT_TRUE(fit.status.isOk()) << fit.status.message();
+  return *fit.spline;
+}
+
+// A pinch: the two arms of one object pushed through each other (every node of the upper
+// arm right of x = 0.3 moved down by 0.8, so its tip crosses into the lower arm). The mesh
+// is not valid there any more, but detectCollisions judges the boundary alone: the loop
+// meets itself. (In a Lipschitz flow two material points never meet in finite time, and
+// a squeeze inverts elements before the boundary touches itself: MeshSimulation then
+// reports the inversion, or the contact when the last valid sub-step shows it.)
+TEST(Simulation, PinchIsDetected)
+{
+  CurvedMesh mesh = meshOf(Boundary{ BoundaryLoop{ { horseshoe() } } }, 0.0);
+  ASSERT_TRUE(detectCollisions(mesh).isOk()) << detectCollisions(mesh).message();
+  const Point2 down(0.0, -0.8);
+  auto inUpperArm = [](const Point2& p) { return p.x() > 0.3 && p.y() > 0.0; };
+  for (const EdgeId e : mesh.edgeIds())
+  {
+    const MeshEdge& edge = mesh.edge(e);
+    if (inUpperArm(mesh.position(edge.vertices[0])) && inUpperArm(mesh.position(edge.vertices[1])))
+    {
+      mesh.setEdgeControlPoint(e, edge.controlPoint + down);
+    }
+  }
+  for (const VertexId v : mesh.vertexIds())
+  {
+    if (inUpperArm(mesh.position(v)))
+    {
+      mesh.setVertexPosition(v, mesh.position(v) + down);
+    }
+  }
+  const Status pinch = detectCollisions(mesh);
+  EXPECT_EQ(pinch.code(), StatusCode::Degenerate);
+  EXPECT_NE(pinch.message().find("pinch"), std::string::npos) << pinch.message();
+  EXPECT_NE(pinch.message().find("loop 0"), std::string::npos) << pinch.message();
+  std::cout << pinch.message() << "\n";
+}
+
+// Largest | |x - c| - r | over dense samples of the boundary curves.
+double radialError(const CurvedMesh& mesh, const Point2& centre, double radius)
+{
+  double worst = 0.0;
+  for (int loop = 0; loop < mesh.loopCount(); ++loop)
+  {
+    for (int curve = 0; curve < mesh.curveCount(loop); ++curve)
+    {
+      const QuadraticBSpline spline = mesh.boundaryCurve(loop, curve);
+      const double u0 = spline.knots().front();
+      const double u1 = spline.knots().back();
+      for (int k = 0; k < 2048; ++k)
+      {
+        const double u = u0 + (u1 - u0) * k / 2048.0;
+        worst = std::max(worst, std::abs((spline.evaluate(u) - centre).norm() - radius));
+      }
+    }
+  }
+  return worst;
+}
+
+// LeVeque's reversed single vortex, T = 8: the disc of radius 0.15 at (0.5, 0.75) is wound
+// into a spiral until T/2 and unwound by T, where the exact solution is the disc again.
+// Every step must succeed with a sound mesh. Figures (dt = 0.01, default maintenance):
+// 160 triangles at t = 0, 349 at T/2, area error 1.45e-4 and max radial error 1.19e-3 at
+// T, about 0.8 % of the radius: the round trip's boundary error (the refit's O(h^3) per
+// step, and Douglas-Peucker's 1e-3 boundary tolerance at every coarsening). The bounds
+// below are twice those figures: a regression in the refit or the coarsening shows.
+TEST(Simulation, ReversedVortexReturnsTheDisc)
+{
+  const Point2 centre(0.5, 0.75);
+  const double radius = 0.15;
+  SimulationSettings settings;
+  settings.dt = 0.01;
+  MeshSimulation simulation(discMesh(centre, radius, 0.05, 16), settings);
+  const double area = meshStatistics(simulation.mesh()).area;
+  const ReversedVortexField vortex(8.0);
+  int atHalf = 0;
+  const MeshSimulation::RunReport run = simulation.runTo(vortex, 8.0,
+    [&atHalf](const StepReport& step)
+    {
+      if (step.step == 399)
+      {
+        atHalf = step.statistics.triangles;
+      }
+      return true;
+    });
+  ASSERT_TRUE(run.status.isOk()) << run.status.message();
+  EXPECT_EQ(run.steps, 800);
+  expectSound(simulation.mesh());
+  const double areaError = std::abs(meshStatistics(simulation.mesh()).area - area) / area;
+  const double shapeError = radialError(simulation.mesh(), centre, radius);
+  EXPECT_LT(areaError, 3e-4);
+  EXPECT_LT(shapeError, 2.5e-3);
+  EXPECT_GT(atHalf, simulation.mesh().triangleCount() / 4); // the spiral needs more
+  std::cout << "reversed vortex T = 8: " << atHalf << " triangles at T/2, "
+            << simulation.mesh().triangleCount() << " at T, area error " << areaError
+            << ", max radial error " << shapeError << "\n";
+}
+
+// The paper's experiment in small: two red blood cells (micrometres) carried past a
+// cylinder of radius 6 in the potential flow around it, one on each side of the
+// stagnation streamline, until they are downstream. The flow is area-preserving: each
+// cell's area is kept up to the refit and the boundary coarsening.
+TEST(Simulation, RedBloodCellsPastACylinder)
+{
+  Boundary cells;
+  for (const Point2& c : { Point2(-16.0, -3.5), Point2(-16.0, 3.5) })
+  {
+    RedBloodCellOptions cell;
+    cell.placement.centre = c;
+    const RedBloodCellFit fit = redBloodCell(cell);
+    ASSERT_TRUE(fit.status.isOk()) << fit.status.message();
+    cells.push_back(BoundaryLoop{ { *fit.spline } });
+  }
+  SimulationSettings settings;
+  settings.dt = 0.2;
+  MeshSimulation simulation(meshOf(cells, 0.0), settings);
+  const std::vector<double> areas = meshStatistics(simulation.mesh()).objectAreas;
+  const CylinderFlowField flow(1.0, 6.0);
+  double smallestAngle = Pi;
+  const MeshSimulation::RunReport run = simulation.runTo(flow, 32.0,
+    [&smallestAngle](const StepReport& step)
+    {
+      smallestAngle = std::min(smallestAngle, step.statistics.minAngle);
+      return true;
+    });
+  ASSERT_TRUE(run.status.isOk()) << run.status.message();
+  expectSound(simulation.mesh());
+  const MeshStatistics end = meshStatistics(simulation.mesh());
+  ASSERT_EQ(end.objectAreas.size(), 2u);
+  for (int k = 0; k < 2; ++k)
+  {
+    EXPECT_NEAR(end.objectAreas[k], areas[k], 1e-3 * areas[k]) << "cell " << k;
+  }
+  // Downstream: every vertex right of the cylinder's centre.
+  for (const VertexId v : simulation.mesh().vertexIds())
+  {
+    EXPECT_GT(simulation.mesh().position(v).x(), 0.0);
+  }
+  std::cout << "2 cells past a cylinder to t = 32: " << end.triangles << " triangles, areas "
+            << (end.objectAreas[0] - areas[0]) / areas[0] << ", "
+            << (end.objectAreas[1] - areas[1]) / areas[1] << " relative, min angle over the run "
+            << smallestAngle << " rad\n";
 }
 
 TEST(Simulation, NonFiniteVelocityKeepsState)
