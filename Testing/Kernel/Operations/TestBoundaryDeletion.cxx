@@ -158,7 +158,6 @@ TEST(BoundaryDeletion, InsertedKnotIsRemovedExactly)
   CurvedMesh mesh = test::circleMesh(0.4, 12);
   expectValid(mesh);
   const QuadraticBSpline original = mesh.boundaryCurve(0, 0);
-  const std::vector<EdgeId> edges = mesh.boundaryEdges(0, 0);
   const int piecesBefore = original.pieceCount();
   for (const int piece : { 3, 0, piecesBefore - 1 })
   {
@@ -186,7 +185,6 @@ TEST(BoundaryDeletion, InsertedKnotIsRemovedExactly)
     EXPECT_EQ(work.vertexCount(), mesh.vertexCount());
     expectValid(work);
   }
-  (void)edges;
 }
 
 // The seam of a closed curve: a knot inserted at u_0 + 0.5 of a curve rotated so that
@@ -263,7 +261,7 @@ TEST(BoundaryDeletion, StraightSideAndCorners)
 TEST(BoundaryDeletion, RefusalsLeaveTheMeshUnchanged)
 {
   {
-    // Merging two pieces of a 12-piece circle moves the curve by ~1e-3 (relative ~4e-4).
+    // Merging two pieces of a 12-piece circle moves the curve by 4.0e-3 (relative 1.4e-3).
     CurvedMesh mesh = test::circleMesh(0.4, 12);
     const CurvedMesh before = mesh;
     BoundaryDeletionOptions options;
