@@ -356,3 +356,41 @@ TEST(BoundaryDeletion, BadInput)
   expectSameRecords(before, mesh);
   EXPECT_STREQ(boundaryRefusalName(BoundaryRefusal::Crossing), "Crossing");
 }
+
+// The inner loop of an annulus runs clockwise: the domain is concave there, so the new
+// piece bulges into the domain and the re-triangulated star reaches past the old chord.
+// A knot inserted there by splitEdge comes out again exactly, and coarse removals on a
+// refined hole keep the mesh valid.
+TEST(BoundaryDeletion, InnerLoopOfAnAnnulus)
+{
+  BoundaryLoop outer;
+  outer.curves.push_back(circleSpline(Point2::Zero(), 1.0, 12));
+  BoundaryLoop inner;
+  const QuadraticBSpline hole = circleSpline(Point2::Zero(), 0.5, 12);
+  const PointList reversed(hole.deBoorPoints().rbegin(), hole.deBoorPoints().rend());
+  inner.curves.push_back(QuadraticBSpline::uniformClosed(reversed));
+  TriangulationSettings settings;
+  settings.refinement.maxSize = 0.1;
+  TriangulationResult result = triangulate(Boundary{ outer, inner }, settings);
+  ASSERT_TRUE(result.status.isOk()) << result.status.message();
+  CurvedMesh& mesh = result.mesh;
+  expectValid(mesh);
+  const QuadraticBSpline original = mesh.boundaryCurve(1, 0);
+  const SplitEdgeResult split = mesh.splitEdge(mesh.boundaryEdges(1, 0)[2], 0.5);
+  ASSERT_TRUE(split.done()) << split.status.message();
+  const BoundaryDeletionResult back = removeBoundaryVertex(mesh, split.vertex);
+  ASSERT_TRUE(back.done()) << back.status.message();
+  EXPECT_LT(curveDistance(original, mesh.boundaryCurve(1, 0)), 1e-12);
+  expectValid(mesh);
+  // Every other knot of the hole, where the bound allows it.
+  int removed = 0;
+  const int pieces = original.pieceCount();
+  for (int k = 1; k < pieces / 2; ++k)
+  {
+    removed += removeBoundaryVertex(mesh, pieceStart(mesh, 1, 0, k)).done() ? 1 : 0;
+  }
+  std::printf("annulus hole: %d of %d knots removed\n", removed, pieces / 2 - 1);
+  EXPECT_GT(removed, 0);
+  EXPECT_EQ(mesh.boundaryCurve(1, 0).pieceCount(), pieces - removed);
+  expectValid(mesh);
+}
