@@ -25,6 +25,7 @@ set(bezmesh_kernel_sources
   Simulation/Simulation.cxx
   Operations/BoundaryDeletion.cxx
   Operations/FieldTransfer.cxx
+  Operations/KnotSliding.cxx
 )
 
 add_library(bezmesh_kernel STATIC ${bezmesh_kernel_sources})

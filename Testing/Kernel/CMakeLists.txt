@@ -35,6 +35,7 @@ bezmesh_add_kernel_test(TestAdvection Simulation/TestAdvection.cxx)
 bezmesh_add_kernel_test(TestMaintenance Operations/TestMaintenance.cxx)
 bezmesh_add_kernel_test(TestSimulation Simulation/TestSimulation.cxx)
 bezmesh_add_kernel_test(TestFieldTransfer Operations/TestFieldTransfer.cxx)
+bezmesh_add_kernel_test(TestKnotSliding Operations/TestKnotSliding.cxx)
 
 # The kernel must stay free of VTK: fail if any file under Filters/Kernel includes a vtk header.
 add_test(NAME KernelHasNoVTKHeader
