@@ -12,6 +12,11 @@ add_executable(MeshCells MeshCells/MeshCells.cxx)
 target_link_libraries(MeshCells PRIVATE Bezmesh::Filters bezmesh_example_render VTK::IOXML)
 target_compile_options(MeshCells PRIVATE ${bezmesh_warning_flags})
 
+# The paper's experiment: red blood cells carried past a cylinder (the main job).
+add_executable(RedBloodCells RedBloodCells/RedBloodCells.cxx)
+target_link_libraries(RedBloodCells PRIVATE Bezmesh::Filters bezmesh_example_render VTK::IOXML)
+target_compile_options(RedBloodCells PRIVATE ${bezmesh_warning_flags})
+
 # The triangulator's figures (kernel only).
 add_executable(MeshFigures MeshFigures/MeshFigures.cxx)
 target_link_libraries(MeshFigures PRIVATE bezmesh_kernel)
@@ -33,4 +38,10 @@ if(BUILD_TESTING)
             -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/MeshCells-output
             -P ${CMAKE_CURRENT_SOURCE_DIR}/MeshCells/CheckMeshCells.cmake)
   bezmesh_mark_opengl_test(Example.MeshCells)
+  # A short run of the experiment (t = 3): every output written and consistent.
+  add_test(NAME Example.RedBloodCells
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:RedBloodCells>
+            -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/RedBloodCells-output
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/RedBloodCells/CheckRedBloodCells.cmake)
+  bezmesh_mark_opengl_test(Example.RedBloodCells)
 endif()

@@ -159,9 +159,25 @@ void addMeshScene(vtkRenderer* renderer, vtkUnstructuredGrid* grid,
     renderer->AddActor2D(title);
   }
 
-  renderer->GetActiveCamera()->ParallelProjectionOn();
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->ParallelProjectionOn();
+  const std::array<double, 4>& view = options.view;
+  if (view[0] < view[1])
+  {
+    // Parallel scale is half the height shown; widen it when the region is wider than
+    // the picture's aspect.
+    const double aspect = static_cast<double>(options.width) / options.height;
+    const double cx = 0.5 * (view[0] + view[1]);
+    const double cy = 0.5 * (view[2] + view[3]);
+    camera->SetFocalPoint(cx, cy, 0.0);
+    camera->SetPosition(cx, cy, 1.0);
+    camera->SetViewUp(0.0, 1.0, 0.0);
+    camera->SetParallelScale(0.5 * std::max(view[3] - view[2], (view[1] - view[0]) / aspect));
+    renderer->ResetCameraClippingRange();
+    return;
+  }
   renderer->ResetCamera();
-  renderer->GetActiveCamera()->Zoom(1.1);
+  camera->Zoom(1.1);
 }
 
 void setUpMeshWindow(vtkRenderWindow* window, vtkUnstructuredGrid* grid,

@@ -29,6 +29,9 @@ struct PictureOptions
   int height = 900;
   std::string colorArray; // cell array to colour by; empty: one colour
   std::string title;
+  // Region shown (xmin, xmax, ymin, ymax), the same for every frame of a series; when
+  // empty (xmin >= xmax) the camera frames the scene.
+  std::array<double, 4> view{ { 0.0, 0.0, 0.0, 0.0 } };
 };
 
 // Curved edges of a grid of VTK_QUADRATIC_TRIANGLE cells as polylines, each shared edge
