@@ -13,6 +13,7 @@ set(bezmesh_kernel_sources
   Geometry/BoundaryFile.cxx
   Mesh/CurvedMesh.cxx
   Mesh/PointLocation.cxx
+  Mesh/CanonicalMesh.cxx
   Operations/Smoothing.cxx
   Operations/Triangulate.cxx
   Operations/Refinement.cxx

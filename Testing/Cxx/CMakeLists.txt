@@ -2,6 +2,7 @@
 vtk_add_test_cxx(BezmeshFiltersCxxTests tests
   NO_VALID NO_OUTPUT
   TestBezmeshConversion.cxx
+  TestCanonicalMeshRoundTrip.cxx
   TestBezmeshVelocityFields.cxx
   TestBezierFlowAdvector.cxx
   TestBezierMeshMaintenance.cxx

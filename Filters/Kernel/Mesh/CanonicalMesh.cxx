@@ -1,0 +1,194 @@
+#include "Mesh/CanonicalMesh.h"
+
+#include <cstdint>
+#include <cstring>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+namespace bezmesh
+{
+namespace
+{
+// Vertex id -> index in the canonical input, NoId for dead and isolated vertices.
+std::vector<VertexId> keptVertices(const CurvedMesh& mesh)
+{
+  std::vector<char> used(mesh.vertexIdEnd(), 0);
+  for (const TriangleId t : mesh.triangleIds())
+  {
+    for (const VertexId v : mesh.triangle(t).v)
+    {
+      used[v] = 1;
+    }
+  }
+  std::vector<VertexId> index(mesh.vertexIdEnd(), NoId);
+  VertexId next = 0;
+  for (VertexId v = 0; v < mesh.vertexIdEnd(); ++v)
+  {
+    if (used[v])
+    {
+      index[v] = next++;
+    }
+  }
+  return index;
+}
+
+// A grid keeps the tag of a boundary point only (BoundaryLoopId >= 0).
+VertexBoundaryTag storedTag(const VertexBoundaryTag& tag)
+{
+  return tag.isBoundary() ? tag : VertexBoundaryTag();
+}
+bool sameBits(double a, double b)
+{
+  std::uint64_t x;
+  std::uint64_t y;
+  std::memcpy(&x, &a, sizeof x);
+  std::memcpy(&y, &b, sizeof y);
+  return x == y;
+}
+
+bool samePoint(const Point2& a, const Point2& b)
+{
+  return sameBits(a.x(), b.x()) && sameBits(a.y(), b.y());
+}
+
+bool sameTag(const VertexBoundaryTag& a, const VertexBoundaryTag& b)
+{
+  return a.loop == b.loop && a.curve == b.curve && sameBits(a.parameter, b.parameter) &&
+    a.endingCurve == b.endingCurve && sameBits(a.endingParameter, b.endingParameter);
+}
+
+bool sameTag(const EdgeBoundaryTag& a, const EdgeBoundaryTag& b)
+{
+  return a.loop == b.loop && a.curve == b.curve && a.piece == b.piece &&
+    sameBits(a.startParameter, b.startParameter) && sameBits(a.endParameter, b.endParameter);
+}
+
+bool sameVertex(const MeshVertex& a, const MeshVertex& b)
+{
+  return samePoint(a.position, b.position) && a.triangle == b.triangle &&
+    sameTag(a.boundary, b.boundary) && a.corner == b.corner && a.alive == b.alive;
+}
+
+bool sameEdge(const MeshEdge& a, const MeshEdge& b)
+{
+  return a.vertices == b.vertices && a.triangles == b.triangles &&
+    samePoint(a.controlPoint, b.controlPoint) && sameTag(a.boundary, b.boundary) &&
+    a.constraint == b.constraint && a.alive == b.alive;
+}
+
+bool sameTriangle(const MeshTriangle& a, const MeshTriangle& b)
+{
+  return a.v == b.v && a.e == b.e && a.n == b.n && a.objectId == b.objectId && a.alive == b.alive;
+}
+
+// Compares the records of one kind; alive flags first, then the records themselves.
+template <typename Record>
+bool sameRecords(const CurvedMesh& a, const CurvedMesh& b, std::int32_t endA, std::int32_t endB,
+  const char* kind, bool (CurvedMesh::*alive)(std::int32_t) const,
+  const Record& (CurvedMesh::*record)(std::int32_t) const,
+  bool (*same)(const Record&, const Record&), std::string* difference)
+{
+  std::ostringstream why;
+  if (endA != endB)
+  {
+    why << kind << " id ranges differ: " << endA << " and " << endB;
+  }
+  for (std::int32_t i = 0; why.tellp() == 0 && i < endA; ++i)
+  {
+    const bool inA = (a.*alive)(i);
+    const bool inB = (b.*alive)(i);
+    if (inA != inB)
+    {
+      why << kind << " " << i << " is alive in one mesh only";
+    }
+    else if (inA && !same((a.*record)(i), (b.*record)(i)))
+    {
+      why << kind << " " << i << " differs";
+    }
+  }
+  if (why.tellp() == 0)
+  {
+    return true;
+  }
+  if (difference)
+  {
+    *difference = why.str();
+  }
+  return false;
+}
+} // namespace
+
+bool identicalRecords(const CurvedMesh& a, const CurvedMesh& b, std::string* difference)
+{
+  return sameRecords<MeshVertex>(a, b, a.vertexIdEnd(), b.vertexIdEnd(), "vertex",
+           &CurvedMesh::isVertexAlive, &CurvedMesh::vertex, &sameVertex, difference) &&
+    sameRecords<MeshEdge>(a, b, a.edgeIdEnd(), b.edgeIdEnd(), "edge", &CurvedMesh::isEdgeAlive,
+      &CurvedMesh::edge, &sameEdge, difference) &&
+    sameRecords<MeshTriangle>(a, b, a.triangleIdEnd(), b.triangleIdEnd(), "triangle",
+      &CurvedMesh::isTriangleAlive, &CurvedMesh::triangle, &sameTriangle, difference);
+}
+
+MeshInput canonicalMeshInput(const CurvedMesh& mesh)
+{
+  const std::vector<VertexId> index = keptVertices(mesh);
+  MeshInput input;
+  for (VertexId v = 0; v < mesh.vertexIdEnd(); ++v)
+  {
+    if (index[v] == NoId)
+    {
+      continue;
+    }
+    const MeshVertex& record = mesh.vertex(v);
+    input.vertices.push_back(record.position);
+    input.vertexBoundary.push_back(storedTag(record.boundary));
+    input.corners.push_back(static_cast<char>(record.corner));
+  }
+  for (const TriangleId t : mesh.triangleIds())
+  {
+    const MeshTriangle& record = mesh.triangle(t);
+    std::array<VertexId, 3> v;
+    std::array<Point2, 3> controls;
+    for (int i = 0; i < 3; ++i)
+    {
+      v[i] = index[record.v[i]];
+      controls[i] = mesh.controlPoint(record.e[i]);
+    }
+    input.triangles.push_back(v);
+    input.edgeControlPoints.push_back(controls);
+    input.objectIds.push_back(record.objectId);
+  }
+  return input;
+}
+
+CurvedMesh canonicalMesh(const CurvedMesh& mesh, CompactionMaps* maps)
+{
+  CurvedMesh canonical = CurvedMesh::fromTriangles(canonicalMeshInput(mesh));
+  canonical.setValidityOptions(mesh.validityOptions());
+  if (maps)
+  {
+    CompactionMaps result;
+    result.vertices = keptVertices(mesh);
+    result.edges.assign(mesh.edgeIdEnd(), NoId);
+    for (const EdgeId e : mesh.edgeIds())
+    {
+      const MeshEdge& record = mesh.edge(e);
+      const VertexId a = result.vertices[record.vertices[0]];
+      const VertexId b = result.vertices[record.vertices[1]];
+      if (a != NoId && b != NoId)
+      {
+        result.edges[e] = canonical.edgeBetween(a, b);
+      }
+    }
+    result.triangles.assign(mesh.triangleIdEnd(), NoId);
+    TriangleId next = 0;
+    for (const TriangleId t : mesh.triangleIds())
+    {
+      result.triangles[t] = next++;
+    }
+    *maps = std::move(result);
+  }
+  return canonical;
+}
+
+} // namespace bezmesh

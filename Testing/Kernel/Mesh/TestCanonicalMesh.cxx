@@ -1,0 +1,234 @@
+// canonicalMesh: the mesh rebuilt by fromTriangles from its own records, as a frame gives
+// it back; idempotent, geometry unchanged, maps right.
+#include "Mesh/CanonicalMesh.h"
+
+#include "Geometry/Shapes.h"
+#include "Operations/Triangulate.h"
+#include "Simulation/Simulation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace bezmesh
+{
+namespace
+{
+CurvedMesh meshOf(const Boundary& boundary, double maxSize)
+{
+  TriangulationSettings settings;
+  settings.refinement.maxSize = maxSize;
+  TriangulationResult r = triangulate(boundary, settings);
+  EXPECT_TRUE(r.status.isOk()) << r.status.message();
+  return r.mesh;
+}
+
+// A disc and a rectangle (closed curve, seam, chained open curves, corners), two objects.
+CurvedMesh twoObjects()
+{
+  Boundary boundary{ BoundaryLoop{ { circleSpline(Point2(0.0, 0.0), 1.0, 12) } },
+    rectangleLoop(Point2(2.0, -1.0), Point2(4.0, 1.0), 3, 2) };
+  return meshOf(boundary, 0.4);
+}
+
+// The same mesh after a step of a shear flow: flips, insertions, smoothing, compaction.
+CurvedMesh shearedStep()
+{
+  SimulationSettings settings;
+  settings.dt = 0.3;
+  MeshSimulation simulation(twoObjects(), settings);
+  const ShearField shear(1.0);
+  const StepReport report = simulation.advance(shear);
+  EXPECT_TRUE(report.status.isOk()) << report.status.message();
+  return simulation.mesh();
+}
+
+void expectIdempotent(const CurvedMesh& mesh)
+{
+  const CurvedMesh once = canonicalMesh(mesh);
+  const CurvedMesh twice = canonicalMesh(once);
+  std::string why;
+  EXPECT_TRUE(identicalRecords(once, twice, &why)) << why;
+  EXPECT_TRUE(once.isValid(true));
+}
+
+// The geometry is unchanged: every old record has its image with the same data.
+void expectSameGeometry(const CurvedMesh& mesh, const CurvedMesh& canonical, const CompactionMaps& maps)
+{
+  EXPECT_EQ(canonical.triangleCount(), mesh.triangleCount());
+  EXPECT_EQ(canonical.edgeCount(), mesh.edgeCount());
+  for (const VertexId v : mesh.vertexIds())
+  {
+    const VertexId w = maps.vertices[v];
+    ASSERT_NE(w, NoId);
+    EXPECT_EQ(canonical.position(w), mesh.position(v));
+    EXPECT_EQ(canonical.vertex(w).corner, mesh.vertex(v).corner);
+    EXPECT_EQ(canonical.vertex(w).boundary.loop, mesh.vertex(v).boundary.loop);
+  }
+  for (const EdgeId e : mesh.edgeIds())
+  {
+    const EdgeId f = maps.edges[e];
+    ASSERT_NE(f, NoId);
+    EXPECT_EQ(canonical.controlPoint(f), mesh.controlPoint(e));
+    const EdgeBoundaryTag& a = mesh.edge(e).boundary;
+    const EdgeBoundaryTag& b = canonical.edge(f).boundary;
+    EXPECT_EQ(a.loop, b.loop);
+    EXPECT_EQ(a.curve, b.curve);
+    EXPECT_EQ(a.piece, b.piece);
+    if (a.isTagged())
+    {
+      EXPECT_EQ(a.startParameter, b.startParameter);
+      EXPECT_EQ(a.endParameter, b.endParameter);
+      // A tagged edge runs in its curve's direction in both meshes.
+      EXPECT_EQ(maps.vertices[mesh.edge(e).vertices[0]], canonical.edge(f).vertices[0]);
+    }
+  }
+  for (const TriangleId t : mesh.triangleIds())
+  {
+    const TriangleId u = maps.triangles[t];
+    ASSERT_NE(u, NoId);
+    EXPECT_EQ(canonical.triangle(u).objectId, mesh.triangle(t).objectId);
+    for (int i = 0; i < 3; ++i)
+    {
+      EXPECT_EQ(canonical.triangle(u).v[i], maps.vertices[mesh.triangle(t).v[i]]);
+      EXPECT_EQ(canonical.triangle(u).e[i], maps.edges[mesh.triangle(t).e[i]]);
+    }
+    EXPECT_EQ(canonical.bezierTriangle(u), mesh.bezierTriangle(t));
+  }
+  // The boundary B-splines are rebuilt bit for bit.
+  ASSERT_EQ(canonical.loopCount(), mesh.loopCount());
+  for (int l = 0; l < mesh.loopCount(); ++l)
+  {
+    ASSERT_EQ(canonical.curveCount(l), mesh.curveCount(l));
+    for (int c = 0; c < mesh.curveCount(l); ++c)
+    {
+      const QuadraticBSpline a = mesh.boundaryCurve(l, c);
+      const QuadraticBSpline b = canonical.boundaryCurve(l, c);
+      ASSERT_EQ(a.deBoorPointCount(), b.deBoorPointCount());
+      for (int i = 0; i < a.deBoorPointCount(); ++i)
+      {
+        EXPECT_EQ(a.deBoorPoint(i), b.deBoorPoint(i));
+      }
+      EXPECT_EQ(a.isClosed(), b.isClosed());
+    }
+  }
+}
+
+TEST(CanonicalMesh, TriangulatedMeshIsRebuiltWithTheSameGeometry)
+{
+  const CurvedMesh mesh = twoObjects();
+  CompactionMaps maps;
+  const CurvedMesh canonical = canonicalMesh(mesh, &maps);
+  expectSameGeometry(mesh, canonical, maps);
+  expectIdempotent(mesh);
+  EXPECT_EQ(canonical.totalArea(), mesh.totalArea());
+}
+
+TEST(CanonicalMesh, MeshAfterAStepIsRebuiltAndIdempotent)
+{
+  const CurvedMesh mesh = shearedStep();
+  CompactionMaps maps;
+  const CurvedMesh canonical = canonicalMesh(mesh, &maps);
+  expectSameGeometry(mesh, canonical, maps);
+  expectIdempotent(mesh);
+}
+
+TEST(CanonicalMesh, NumberingDiffersFromACompactedMeshButTheRecordsAreCanonical)
+{
+  // After flips and insertions the compacted mesh's edges are not in fromTriangles order:
+  // the reason canonicalMesh exists. (If this ever stops holding, the test still checks
+  // that canonicalMesh is a fixed point.)
+  const CurvedMesh mesh = shearedStep();
+  const CurvedMesh canonical = canonicalMesh(mesh);
+  std::string why;
+  EXPECT_FALSE(identicalRecords(mesh, canonical, &why));
+  EXPECT_FALSE(why.empty());
+  EXPECT_TRUE(identicalRecords(canonical, canonicalMesh(canonical)));
+}
+
+TEST(CanonicalMesh, CanonicalStateMakesTheSameStepAsItsRebuiltCopy)
+{
+  // Two simulations from canonicalMesh(m) and canonicalMesh(canonicalMesh(m)) step alike.
+  SimulationSettings settings;
+  settings.dt = 0.2;
+  const CurvedMesh start = canonicalMesh(shearedStep());
+  MeshSimulation a(start, settings);
+  MeshSimulation b(canonicalMesh(start), settings);
+  const ShearField shear(1.0);
+  ASSERT_TRUE(a.advance(shear).status.isOk());
+  ASSERT_TRUE(b.advance(shear).status.isOk());
+  std::string why;
+  EXPECT_TRUE(identicalRecords(a.mesh(), b.mesh(), &why)) << why;
+}
+
+TEST(CanonicalMesh, DeadRecordsAndIsolatedVerticesAreDropped)
+{
+  CurvedMesh mesh = twoObjects();
+  const int triangles = mesh.triangleCount();
+  // Remove one triangle at the boundary; an isolated vertex is added too.
+  TriangleId boundaryTriangle = NoId;
+  for (const TriangleId t : mesh.triangleIds())
+  {
+    for (int i = 0; i < 3 && boundaryTriangle == NoId; ++i)
+    {
+      if (mesh.triangle(t).n[i] == NoId)
+      {
+        boundaryTriangle = t;
+      }
+    }
+  }
+  ASSERT_NE(boundaryTriangle, NoId);
+  mesh.removeTriangle(boundaryTriangle);
+  const VertexId isolated = mesh.addVertex(Point2(10.0, 10.0));
+  CompactionMaps maps;
+  const CurvedMesh canonical = canonicalMesh(mesh, &maps);
+  EXPECT_EQ(canonical.triangleCount(), triangles - 1);
+  EXPECT_EQ(maps.triangles[boundaryTriangle], NoId);
+  EXPECT_EQ(maps.vertices[isolated], NoId);
+  EXPECT_EQ(canonical.vertexIdEnd(), canonical.vertexCount());
+  EXPECT_EQ(canonical.edgeIdEnd(), canonical.edgeCount());
+  EXPECT_EQ(canonical.triangleIdEnd(), canonical.triangleCount());
+  for (VertexId v = 0; v < canonical.vertexIdEnd(); ++v)
+  {
+    EXPECT_NE(canonical.vertex(v).triangle, NoId);
+  }
+}
+
+TEST(CanonicalMesh, ValidityOptionsAreKept)
+{
+  CurvedMesh mesh = twoObjects();
+  mesh.setValidityOptions(SubdivisionOptions{ 77, 0.0 });
+  EXPECT_EQ(canonicalMesh(mesh).validityOptions().maxSubTriangles, 77);
+}
+
+TEST(CanonicalMesh, EmptyMeshGivesAnEmptyMesh)
+{
+  const CurvedMesh canonical = canonicalMesh(CurvedMesh());
+  EXPECT_EQ(canonical.triangleCount(), 0);
+  EXPECT_EQ(canonical.vertexCount(), 0);
+}
+
+TEST(CanonicalMesh, IdenticalRecordsNamesTheFirstDifference)
+{
+  const CurvedMesh mesh = canonicalMesh(twoObjects());
+  CurvedMesh moved = mesh;
+  moved.setVertexPosition(3, mesh.position(3) + Point2(0.0, std::ldexp(1.0, -40)));
+  std::string why;
+  EXPECT_FALSE(identicalRecords(mesh, moved, &why));
+  EXPECT_EQ(why, "vertex 3 differs");
+  CurvedMesh negativeZero = mesh;
+  // -0.0 == 0.0 but the bits differ: a bit-for-bit comparison must see it.
+  const VertexId v = 0;
+  Point2 p = mesh.position(v);
+  if (p.x() == 0.0)
+  {
+    p.x() = std::signbit(p.x()) ? 0.0 : -0.0;
+    negativeZero.setVertexPosition(v, p);
+    EXPECT_FALSE(identicalRecords(mesh, negativeZero));
+  }
+  EXPECT_TRUE(identicalRecords(mesh, mesh));
+}
+} // namespace
+} // namespace bezmesh
