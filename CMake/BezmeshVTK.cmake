@@ -42,3 +42,10 @@ endfunction()
 bezmesh_build_module()
 
 add_subdirectory(Examples)
+
+# The ParaView plugin (Plugin/): on by default when ParaView's development files are found.
+find_package(ParaView QUIET COMPONENTS RemotingCore RemotingServerManager RemotingClientServerStream)
+option(BEZMESH_WITH_PLUGIN "Build the ParaView plugin in Plugin/ (needs ParaView)" "${ParaView_FOUND}")
+if(BEZMESH_WITH_PLUGIN)
+  add_subdirectory(Plugin)
+endif()
