@@ -42,6 +42,7 @@ endfunction()
 bezmesh_build_module()
 
 add_subdirectory(Examples)
+add_subdirectory(Apps)
 
 # The ParaView plugin (Plugin/): on by default when ParaView's development files are found.
 find_package(ParaView QUIET COMPONENTS RemotingCore RemotingServerManager RemotingClientServerStream)

@@ -1,0 +1,2 @@
+# Programs for users (not examples): the bezmesh command line.
+add_subdirectory(bezmesh)

@@ -1,0 +1,26 @@
+# bezmesh: a simulation from the shell (see bezmesh.cxx and --help).
+find_package(VTK REQUIRED COMPONENTS IOXML IOLegacy)
+add_executable(bezmesh bezmesh.cxx)
+target_link_libraries(bezmesh PRIVATE Bezmesh::Filters bezmesh_kernel VTK::IOXML VTK::IOLegacy)
+target_compile_options(bezmesh PRIVATE ${bezmesh_warning_flags})
+
+if(BUILD_TESTING)
+  set(out "${CMAKE_CURRENT_BINARY_DIR}/Testing")
+  set(check "${CMAKE_CURRENT_SOURCE_DIR}/Testing")
+  # --help exits 0 and documents every option of the table in bezmesh.cxx with its default.
+  add_test(NAME App.bezmesh.Help
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bezmesh>
+            -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/bezmesh.cxx -P ${check}/CheckHelp.cmake)
+  # A short run: the frames, a valid .pvd listing them, the CSV header and rows.
+  add_test(NAME App.bezmesh.ShortRun
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bezmesh> -DOUTPUT=${out}/short
+            -P ${check}/CheckShortRun.cmake)
+  # Bad input: a message on stderr and a non-zero exit.
+  add_test(NAME App.bezmesh.BadInput
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bezmesh> -DOUTPUT=${out}/bad
+            -P ${check}/CheckBadInput.cmake)
+  # A restart from a middle frame ends with the same files, byte for byte.
+  add_test(NAME App.bezmesh.Restart
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bezmesh> -DOUTPUT=${out}/restart
+            -P ${check}/CheckRestart.cmake)
+endif()
