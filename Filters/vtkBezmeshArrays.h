@@ -63,6 +63,7 @@ constexpr const char* Circumcentres = "Circumcentres";   // vertices inserted in
 constexpr const char* BoundarySplits = "BoundarySplits"; // knot insertions
 constexpr const char* RefusedInsertions = "RefusedInsertions";
 constexpr const char* SkippedInputAngle = "SkippedInputAngle";
+constexpr const char* KnotSlides = "KnotSlides"; // secant-length snaps at corners
 constexpr const char* Deletions = "Deletions";           // vertices removed by coarsening
 constexpr const char* BoundaryDeletions = "BoundaryDeletions";
 constexpr const char* FieldNodesInterpolated = "FieldNodesInterpolated";

@@ -50,6 +50,7 @@ void vtkBezmeshMaintenanceSettings::AddReport(
   addCount(data, vtkBezmeshArrays::BoundarySplits, report.boundarySplits);
   addCount(data, vtkBezmeshArrays::RefusedInsertions, report.refusedInsertions);
   addCount(data, vtkBezmeshArrays::SkippedInputAngle, report.skippedInputAngle);
+  addCount(data, vtkBezmeshArrays::KnotSlides, report.knotSlides);
   addCount(data, vtkBezmeshArrays::Deletions, report.deletions);
   addCount(data, vtkBezmeshArrays::BoundaryDeletions, report.boundaryDeletions);
   addCount(data, vtkBezmeshArrays::FieldNodesInterpolated, report.fieldNodesInterpolated);

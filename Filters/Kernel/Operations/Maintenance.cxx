@@ -2,6 +2,7 @@
 
 #include "Mesh/PointLocation.h"
 #include "Operations/FieldTransfer.h"
+#include "Operations/KnotSliding.h"
 #include "Operations/Refinement.h"
 #include "Predicates/ExactPredicates.h"
 
@@ -9,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <deque>
+#include <limits>
 #include <optional>
 #include <set>
 #include <string>
@@ -73,6 +75,19 @@ private:
   std::optional<FieldPatch> Patch;
 };
 
+// Diagonal of the vertices' bounding box.
+double extent(const CurvedMesh& mesh)
+{
+  Point2 low = Point2::Constant(std::numeric_limits<double>::infinity());
+  Point2 high = -low;
+  for (const VertexId v : mesh.vertexIds())
+  {
+    low = low.cwiseMin(mesh.position(v));
+    high = high.cwiseMax(mesh.position(v));
+  }
+  return mesh.vertexCount() > 0 ? (high - low).norm() : 0.0;
+}
+
 std::array<VertexId, 3> sortedCorners(const MeshTriangle& t)
 {
   std::array<VertexId, 3> key = t.v;
@@ -93,6 +108,7 @@ public:
     : Mesh(mesh)
     , Settings(settings)
     , Carrier(mesh, fields, this->Report)
+    , ShortestPiece(1e-6 * extent(mesh))
   {
   }
 
@@ -219,6 +235,8 @@ private:
   std::deque<TriangleId> Triangles;
   std::set<std::array<VertexId, 3>> GivenUpTriangles;
   std::set<std::pair<VertexId, VertexId>> GivenUpPieces;
+  std::set<VertexId> SnappedCorners;
+  double ShortestPiece;
 
   void exhausted(const std::string& what)
   {
@@ -260,11 +278,17 @@ private:
                                         : std::numeric_limits<double>::infinity();
   }
 
+  // The vertex opposite the piece lies in its lens. At a corner, the pieces of the two
+  // curves encroach on each other whenever the input angle is small; splitting them for
+  // it would never end (Ruppert's small-angle problem), so a boundary vertex opposite a
+  // piece that ends at a corner does not count: secant snapping handles the corner.
   bool pieceEncroached(EdgeId e) const
   {
     const MeshEdge& edge = this->Mesh.edge(e);
     const Point2& a = this->Mesh.position(edge.vertices[0]);
     const Point2& b = this->Mesh.position(edge.vertices[1]);
+    const bool atCorner =
+      this->Mesh.vertex(edge.vertices[0]).corner || this->Mesh.vertex(edge.vertices[1]).corner;
     for (const TriangleId t : edge.triangles)
     {
       if (t == NoId)
@@ -272,6 +296,10 @@ private:
         continue;
       }
       const VertexId opposite = this->Mesh.oppositeVertex(t, this->Mesh.edgeSlot(t, e));
+      if (atCorner && this->Mesh.vertex(opposite).boundary.isBoundary())
+      {
+        continue;
+      }
       if (encroachesLens(a, edge.controlPoint, b, this->Mesh.position(opposite)))
       {
         return true;
@@ -346,6 +374,14 @@ private:
     }
     const MeshEdge& edge = this->Mesh.edge(e);
     const std::pair<VertexId, VertexId> ends = sortedEnds(edge);
+    // A floor against cascades the angle rules cannot stop (near small input angles).
+    if ((this->Mesh.position(ends.first) - this->Mesh.position(ends.second)).norm() <
+      this->ShortestPiece)
+    {
+      ++this->Report.refusedInsertions;
+      this->GivenUpPieces.insert(ends);
+      return false;
+    }
     this->Carrier.capture(aliveOnly(edge.triangles));
     const SplitEdgeResult split = this->Mesh.splitEdge(e, 0.5);
     if (!split.done())
@@ -441,7 +477,10 @@ private:
     }
     if (this->Mesh.vertex(tri.v[apex]).corner)
     {
-      ++this->Report.skippedInputAngle;
+      if (!this->snapCorner(tri.v[apex]))
+      {
+        ++this->Report.skippedInputAngle;
+      }
       return true;
     }
     const BezierCurve a = this->Mesh.edgeCurve(first);
@@ -451,6 +490,52 @@ private:
       ? first
       : second;
     this->splitInstead(t, longer);
+    return true;
+  }
+
+  // Secant-length snapping (section 7) at a corner, once per call: equal secants make the
+  // triangle at the corner isosceles, the best its input angle allows.
+  bool snapCorner(VertexId corner)
+  {
+    if (!this->SnappedCorners.insert(corner).second)
+    {
+      return false;
+    }
+    std::vector<VertexId> region{ corner };
+    for (const VertexId near : this->Mesh.verticesAround(corner))
+    {
+      region.push_back(near);
+      for (const VertexId far : this->Mesh.verticesAround(near))
+      {
+        region.push_back(far);
+      }
+    }
+    this->Carrier.capture(trianglesTouching(this->Mesh, region));
+    KnotSlideOptions options;
+    options.restoreDelaunay = false; // the flips below carry the fields
+    const KnotSlideResult snap = snapCornerSecants(this->Mesh, corner, options);
+    if (!snap.done() || !snap.slid)
+    {
+      return false;
+    }
+    ++this->Report.knotSlides;
+    const std::vector<TriangleId> changed = trianglesTouching(this->Mesh, region);
+    this->Carrier.transfer(changed);
+    std::vector<EdgeId> seeds;
+    for (const TriangleId t : changed)
+    {
+      for (const EdgeId e : this->Mesh.triangle(t).e)
+      {
+        seeds.push_back(e);
+      }
+    }
+    std::vector<TriangleId> touched;
+    this->flipToDelaunay(seeds, &touched);
+    touched.insert(touched.end(), changed.begin(), changed.end());
+    for (const TriangleId t : touched)
+    {
+      this->requeue(t);
+    }
     return true;
   }
 
@@ -620,6 +705,7 @@ void MaintenanceReport::add(const MaintenanceReport& other)
   this->boundarySplits += other.boundarySplits;
   this->refusedInsertions += other.refusedInsertions;
   this->skippedInputAngle += other.skippedInputAngle;
+  this->knotSlides += other.knotSlides;
   this->deletions += other.deletions;
   this->boundaryDeletions += other.boundaryDeletions;
   this->fieldNodesInterpolated += other.fieldNodesInterpolated;

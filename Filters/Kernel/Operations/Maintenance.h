@@ -22,8 +22,11 @@
 //       the curved mesh (Mesh/PointLocation.h) and inserted by insertAtCoordinates (on an
 //       interior edge: splitEdgeAtPoint); Lawson flips seeded by the new triangles follow.
 //       Small input angles (section 7): a triangle whose small angle lies between two
-//       boundary pieces meeting at a corner is left alone (counted in skippedInputAngle);
-//       at a vertex that is not a corner, the longer of the two pieces is split instead.
+//       boundary pieces meeting at a corner gets secant-length snapping, once per corner
+//       and call (Operations/KnotSliding.h: the far knot of the longer piece slides along
+//       its de Boor leg until both secants are equal), and is otherwise left alone
+//       (counted in skippedInputAngle); at a vertex that is not a corner, the longer of
+//       the two pieces is split instead.
 //    An insertion that the certificate refuses is counted, and its triangle is not tried
 //    again in this call.
 // Every operation certifies the triangles it creates and is refused otherwise, so the mesh
@@ -81,6 +84,7 @@ struct MaintenanceReport
   long boundarySplits = 0;   // knot insertions
   long refusedInsertions = 0; // skinny or large triangles left: no certified insertion found
   long skippedInputAngle = 0;
+  long knotSlides = 0;       // secant-length snaps at corners (knot sliding)
   long deletions = 0;        // interior and boundary vertices removed (coarsenMesh)
   long boundaryDeletions = 0;
   long fieldNodesInterpolated = 0; // field values recomputed by interpolation

@@ -202,6 +202,41 @@ TEST(Maintenance, CarriesLinearFieldExactly)
   EXPECT_LT(worst, 1e-12);
 }
 
+// Figure 13(b): a shear u = (y, 0) for t = 0.3 lengthens the secant above the axis at each
+// corner of a 15 deg lens and shortens the one below, so the lopped corners are no longer
+// isosceles; maintenance snaps both back by knot sliding (section 7), keeping the mesh
+// valid.
+TEST(Maintenance, SnapsCornerSecantsAfterShear)
+{
+  constexpr double Degree = 3.14159265358979323846 / 180.0;
+  TriangulationResult lens = triangulate(test::lens(5 * Degree, 10 * Degree));
+  ASSERT_TRUE(lens.status.isOk()) << lens.status.message();
+  CurvedMesh mesh = std::move(lens.mesh);
+  applyLinearMap(mesh, shearMatrix(0.3));
+  const MaintenanceReport report = maintainMesh(mesh, MaintenanceSettings());
+  EXPECT_TRUE(report.status.isOk()) << report.status.message();
+  EXPECT_EQ(report.knotSlides, 2);
+  expectSound(mesh);
+  for (const VertexId c : mesh.vertexIds())
+  {
+    if (!mesh.vertex(c).corner)
+    {
+      continue;
+    }
+    std::vector<double> secants;
+    for (const EdgeId e : mesh.edgesAround(c))
+    {
+      if (mesh.edge(e).boundary.isTagged())
+      {
+        const MeshEdge& edge = mesh.edge(e);
+        secants.push_back((mesh.position(edge.vertices[0]) - mesh.position(edge.vertices[1])).norm());
+      }
+    }
+    ASSERT_EQ(secants.size(), 2u);
+    EXPECT_NEAR(secants[0], secants[1], 1e-12 * secants[0]) << "corner " << c;
+  }
+}
+
 TEST(Maintenance, BadSettingsThrow)
 {
   CurvedMesh mesh = test::circleMesh(0.3, 16);
