@@ -66,3 +66,19 @@ foreach(step RANGE 5)
     message(FATAL_ERROR "stats.csv row ${line}: area ${area}, min angle ${angle} deg")
   endif()
 endforeach()
+
+# A dataset flow: the BezierControlPoint array of the first frame as the velocity, u = x
+# (inside the unit disc), with the adaptive integrator. The disc of radius 1/2 grows by
+# exp(2 t): area pi/4 exp(0.1) = 0.8680 at t = 0.05.
+execute_process(COMMAND "${PROGRAM}" --shape circle --circle-radius 0.5 --control-points 12
+    --flow dataset --dataset "${OUTPUT}/frame_000000.vtu" --vectors BezierControlPoint
+    --integrator adaptive --end-time 0.05 --dt 0.01 --every 5 --output "${OUTPUT}/dataset"
+  RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the dataset run exited with ${rc}: ${err}")
+endif()
+file(STRINGS "${OUTPUT}/dataset/stats.csv" rows)
+list(GET rows -1 last)
+if(NOT last MATCHES "^5,0\\.05[0-9]*,[0-9]+,[0-9]+,[^,]+,[^,]+,0\\.868[0-9]*,")
+  message(FATAL_ERROR "dataset run, last row: ${last} (area 0.868 expected)")
+endif()
