@@ -3,6 +3,10 @@
 #include "Geometry/Shapes.h"
 #include "Operations/Maintenance.h"
 #include "Operations/Triangulate.h"
+#include "Simulation/Advection.h"
+#include "Simulation/VelocityField.h"
+
+#include "OperationsTestSupport.h"
 
 #include <gtest/gtest.h>
 
@@ -18,30 +22,6 @@ namespace
 constexpr double Pi = 3.14159265358979323846;
 constexpr double Degree = Pi / 180.0;
 
-// An open circular arc from p to q turning 2 phi, as a quadratic spline of `pieces` pieces
-// with knots 0..pieces (the triangulator tests' lens arcs).
-QuadraticBSpline arc(const Point2& p, const Point2& q, double phi, int pieces)
-{
-  const Point2 u = (q - p).normalized();
-  const Point2 left(-u.y(), u.x());
-  const double half = 0.5 * (q - p).norm();
-  const double radius = half / std::sin(phi);
-  const Point2 centre = 0.5 * (p + q) + left * (half / std::tan(phi));
-  const double start = std::atan2((p - centre).y(), (p - centre).x());
-  const double alpha = 2.0 * phi / pieces;
-  PointList points{ p };
-  std::vector<double> knots{ 0.0 };
-  for (int j = 0; j < pieces; ++j)
-  {
-    const double a = start + (j + 0.5) * alpha;
-    points.push_back(
-      centre + radius / std::cos(0.5 * alpha) * Point2(std::cos(a), std::sin(a)));
-    knots.push_back(j + 1.0);
-  }
-  points.push_back(q);
-  return QuadraticBSpline(points, knots, false);
-}
-
 CurvedMesh meshOf(const Boundary& boundary, double maxSize = 0.0)
 {
   TriangulationSettings settings;
@@ -51,15 +31,7 @@ CurvedMesh meshOf(const Boundary& boundary, double maxSize = 0.0)
   return std::move(result.mesh);
 }
 
-// The lens between two circular arcs from A = (0, 0) to B = (1, 0), corners of
-// phi1 + phi2 at A and B; the arcs have 3 and 4 pieces, so their chords differ.
-Boundary lens(double phi1, double phi2)
-{
-  BoundaryLoop loop;
-  loop.curves = { arc(Point2(0, 0), Point2(1, 0), phi1, 3),
-    arc(Point2(1, 0), Point2(0, 0), phi2, 4) };
-  return { loop };
-}
+using test::lens;
 
 void expectValid(const CurvedMesh& mesh)
 {
@@ -535,6 +507,46 @@ TEST(KnotSliding, SkinnyLensCornerSnappedAfterTheFlowSpoiledIt)
             << preview.secantsBefore[1] << " -> " << after.secantsAfter[0] << ", "
             << after.secantsAfter[1] << "; slid vertex moved " << preview.maxDisplacement
             << std::endl;
+}
+
+TEST(KnotSliding, ShearedLensCornersSnappedBack)
+{
+  // Figure 13(b): a shear u = (y, 0) for t = 0.3 keeps the corners (on y = 0) but lengthens
+  // the secant above the axis and shortens the one below, so the lopped corners of a
+  // 15 deg lens are no longer isosceles; snapping restores them at both corners.
+  CurvedMesh mesh = meshOf(lens(5 * Degree, 10 * Degree));
+  const AdvectionResult moved = advect(mesh, ShearField(1.0), 0.0, 0.3);
+  ASSERT_TRUE(moved.status.isOk()) << moved.status.message();
+  std::vector<VertexId> corners;
+  for (const VertexId v : mesh.vertexIds())
+  {
+    if (mesh.vertex(v).corner)
+    {
+      corners.push_back(v);
+    }
+  }
+  ASSERT_EQ(corners.size(), 2u);
+  std::vector<std::array<double, 2>> before;
+  for (const VertexId c : corners)
+  {
+    CurvedMesh probe = mesh;
+    before.push_back(snapCornerSecants(probe, c).secantsBefore);
+    EXPECT_GT(std::abs(before.back()[0] - before.back()[1]),
+      SecantSnapTolerance * std::max(before.back()[0], before.back()[1]));
+  }
+  EXPECT_EQ(snapSkinnyCorners(mesh, 0.45), 2);
+  MeshCheckOptions noDelaunay; // advection does not flip; maintenance will
+  noDelaunay.checkDelaunay = false;
+  const MeshCheckReport report = mesh.check(noDelaunay);
+  EXPECT_TRUE(report.valid) << (report.messages.empty() ? "" : report.messages.front());
+  for (std::size_t i = 0; i < corners.size(); ++i)
+  {
+    const KnotSlideResult after = snapCornerSecants(mesh, corners[i]);
+    expectEqualSecants(after);
+    std::cout << "sheared 15 deg lens, corner " << corners[i] << ": secants " << before[i][0]
+              << ", " << before[i][1] << " -> " << after.secantsAfter[0] << ", "
+              << after.secantsAfter[1] << std::endl;
+  }
 }
 
 TEST(KnotSliding, SnapSkinnyCornersOnlyBelowTheAngle)
