@@ -1,5 +1,5 @@
 # The ParaView plugin: Bezmesh/ holds paraview.plugin, the plugin's CMakeLists and the
-# server-manager XML.
+# server-manager XML; Testing/ the pvbatch tests.
 find_package(ParaView REQUIRED COMPONENTS RemotingCore RemotingServerManager RemotingClientServerStream)
 message(STATUS "Bezmesh: ParaView ${ParaView_VERSION} plugin")
 
@@ -12,3 +12,7 @@ paraview_plugin_build(
   PLUGINS ${bezmesh_plugins}
   LIBRARY_SUBDIRECTORY "paraview-plugins"
   DISABLE_XML_DOCUMENTATION ON)
+
+if(BUILD_TESTING)
+  add_subdirectory(Testing)
+endif()
