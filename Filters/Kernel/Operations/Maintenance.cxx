@@ -251,14 +251,23 @@ private:
     return this->Mesh.isBoundaryEdge(e) || this->Mesh.edge(e).boundary.isTagged();
   }
 
-  // The curved flip, with the new edge straight first, then with the old control point.
+  // The curved flip, with the new edge straight first, then with the old control point;
+  // when both are refused, the quad's curved interior sides are straightened (each move
+  // certified) and the straight flip tried once more: a skinny triangle whose flip the
+  // curvature forbids would otherwise stay, and keep attracting insertions.
   FlipResult flip(EdgeId e)
   {
-    this->Carrier.capture(aliveOnly(this->Mesh.edge(e).triangles));
+    const std::vector<TriangleId> quad = aliveOnly(this->Mesh.edge(e).triangles);
+    this->Carrier.capture(quad);
     FlipResult flip = this->Mesh.flipEdge(e, FlipPolicy::Straighten);
     if (flip.refusal == Refusal::InvalidElement || flip.refusal == Refusal::UndecidedElement)
     {
       flip = this->Mesh.flipEdge(e, FlipPolicy::KeepControlPoint);
+    }
+    if ((flip.refusal == Refusal::InvalidElement || flip.refusal == Refusal::UndecidedElement) &&
+      this->straightenSides(e, quad))
+    {
+      flip = this->Mesh.flipEdge(e, FlipPolicy::Straighten);
     }
     if (flip.done())
     {
@@ -270,6 +279,50 @@ private:
       ++this->Report.refusedFlips;
     }
     return flip;
+  }
+
+  // Moves the control points of the quad's interior sides to their chords' midpoints
+  // (each move certified by the mesh); true when one moved. The fields are carried.
+  bool straightenSides(EdgeId e, const std::vector<TriangleId>& quad)
+  {
+    std::vector<TriangleId> region;
+    std::vector<EdgeId> sides;
+    for (const TriangleId t : quad)
+    {
+      for (const EdgeId side : this->Mesh.triangle(t).e)
+      {
+        if (side == e || this->hasFixedControlPoint(side))
+        {
+          continue;
+        }
+        sides.push_back(side);
+        for (const TriangleId n : this->Mesh.edge(side).triangles)
+        {
+          region.push_back(n);
+        }
+      }
+    }
+    std::sort(region.begin(), region.end());
+    region.erase(std::unique(region.begin(), region.end()), region.end());
+    this->Carrier.capture(region);
+    bool moved = false;
+    for (const EdgeId side : sides)
+    {
+      const MeshEdge& edge = this->Mesh.edge(side);
+      const Point2 chordMid =
+        0.5 * (this->Mesh.position(edge.vertices[0]) + this->Mesh.position(edge.vertices[1]));
+      if (edge.controlPoint != chordMid && this->Mesh.moveEdgeControlPoint(side, chordMid).done())
+      {
+        moved = true;
+      }
+    }
+    if (moved)
+    {
+      ++this->Report.straightenings;
+      this->Carrier.transfer(region);
+    }
+    this->Carrier.capture(quad);
+    return moved;
   }
 
   double sizeBound() const
@@ -706,6 +759,7 @@ void MaintenanceReport::add(const MaintenanceReport& other)
   this->refusedInsertions += other.refusedInsertions;
   this->skippedInputAngle += other.skippedInputAngle;
   this->knotSlides += other.knotSlides;
+  this->straightenings += other.straightenings;
   this->deletions += other.deletions;
   this->boundaryDeletions += other.boundaryDeletions;
   this->fieldNodesInterpolated += other.fieldNodesInterpolated;

@@ -5,7 +5,9 @@
 // 1. Flips (5.2.2): Lawson flips of the logical mesh until every flippable edge is locally
 //    Delaunay (exact incircle). Each flip is the curved flip of CurvedMesh::flipEdge (the
 //    logical edge and the four control-net edges), certified: first with the new edge
-//    straight, then keeping the old control point; refused flips are counted and left.
+//    straight, then keeping the old control point, and when both are refused, once more
+//    straight after the quad's curved interior sides were straightened (each move
+//    certified); flips still refused are counted and left.
 // 2. Smoothing (5.2.4, 6): every interior edge whose star is badly curved
 //    (edgeNeedsSmoothing: max |det J / (2 A) - 1| above the threshold) gets its control
 //    point smoothed (smoothEdge: NLopt minimax, patch-local, certified).
@@ -85,6 +87,7 @@ struct MaintenanceReport
   long refusedInsertions = 0; // skinny or large triangles left: no certified insertion found
   long skippedInputAngle = 0;
   long knotSlides = 0;       // secant-length snaps at corners (knot sliding)
+  long straightenings = 0;   // quads straightened so that a refused flip could be retried
   long deletions = 0;        // interior and boundary vertices removed (coarsenMesh)
   long boundaryDeletions = 0;
   long fieldNodesInterpolated = 0; // field values recomputed by interpolation

@@ -1,6 +1,7 @@
 #include "Simulation/Simulation.h"
 
 #include "Geometry/Shapes.h"
+#include "Mesh/CanonicalMesh.h"
 
 #include <algorithm>
 #include <cmath>
@@ -191,7 +192,10 @@ StepReport MeshSimulation::advanceTo(const VelocityField& field, double dt, doub
           (checked.messages.empty() ? std::string() : ": " + checked.messages.front())));
     }
   }
-  const CompactionMaps maps = this->Mesh.compact();
+  // Canonical ids (the mesh exactly as a written frame gives it back), so that a restart
+  // from a frame continues bit for bit like the uninterrupted run.
+  CompactionMaps maps;
+  this->Mesh = canonicalMesh(this->Mesh, &maps);
   this->Fields.remap(maps);
   this->Time = endTime;
   ++this->Step;

@@ -18,9 +18,10 @@
 // moves) and are carried through every maintenance operation by interpolation.
 //
 // State: the mesh, the fields, time() and step() are the whole state; two simulations
-// with equal state and settings make identical steps (everything is deterministic). The
-// mesh is compacted (ids renumbered densely) at the end of every step, so the state of a
-// restart from a written frame matches the uninterrupted run.
+// with equal state and settings make identical steps (everything is deterministic). At
+// the end of every step the mesh is made canonical (Mesh/CanonicalMesh.h: rebuilt the way
+// a written frame is read back), so a restart from a frame matches the uninterrupted run
+// bit for bit.
 #ifndef bezmesh_Simulation_h
 #define bezmesh_Simulation_h
 

@@ -3,6 +3,7 @@
 #include "Mesh/CanonicalMesh.h"
 
 #include "Geometry/Shapes.h"
+#include "Operations/Maintenance.h"
 #include "Operations/Triangulate.h"
 #include "Simulation/Simulation.h"
 
@@ -135,15 +136,21 @@ TEST(CanonicalMesh, MeshAfterAStepIsRebuiltAndIdempotent)
   expectIdempotent(mesh);
 }
 
-TEST(CanonicalMesh, NumberingDiffersFromACompactedMeshButTheRecordsAreCanonical)
+TEST(CanonicalMesh, SimulationStepsEndCanonicalCompactedMeshesDoNot)
 {
-  // After flips and insertions the compacted mesh's edges are not in fromTriangles order:
-  // the reason canonicalMesh exists. (If this ever stops holding, the test still checks
-  // that canonicalMesh is a fixed point.)
-  const CurvedMesh mesh = shearedStep();
-  const CurvedMesh canonical = canonicalMesh(mesh);
+  // MeshSimulation ends every step with the canonical mesh (what a frame gives back).
+  const CurvedMesh stepped = shearedStep();
   std::string why;
-  EXPECT_FALSE(identicalRecords(mesh, canonical, &why));
+  EXPECT_TRUE(identicalRecords(stepped, canonicalMesh(stepped), &why)) << why;
+  // After insertions and flips, a compacted mesh's edges are not in fromTriangles order:
+  // the reason canonicalMesh exists.
+  CurvedMesh changed = stepped;
+  MaintenanceSettings finer;
+  finer.maxSize = 0.3;
+  ASSERT_GT(maintainMesh(changed, finer).circumcentres, 0);
+  changed.compact();
+  const CurvedMesh canonical = canonicalMesh(changed);
+  EXPECT_FALSE(identicalRecords(changed, canonical, &why));
   EXPECT_FALSE(why.empty());
   EXPECT_TRUE(identicalRecords(canonical, canonicalMesh(canonical)));
 }
