@@ -44,9 +44,15 @@ bezmesh_build_module()
 add_subdirectory(Examples)
 add_subdirectory(Apps)
 
-# The ParaView plugin (Plugin/): on by default when ParaView's development files are found.
+# The ParaView plugin (Plugin/): on by default when ParaView's development files are found,
+# except in sanitizer builds (pvbatch cannot load an AddressSanitizer-instrumented plugin).
 find_package(ParaView QUIET COMPONENTS RemotingCore RemotingServerManager RemotingClientServerStream)
-option(BEZMESH_WITH_PLUGIN "Build the ParaView plugin in Plugin/ (needs ParaView)" "${ParaView_FOUND}")
+if(ParaView_FOUND AND NOT BEZMESH_SANITIZE)
+  set(bezmesh_plugin_default ON)
+else()
+  set(bezmesh_plugin_default OFF)
+endif()
+option(BEZMESH_WITH_PLUGIN "Build the ParaView plugin in Plugin/ (needs ParaView)" ${bezmesh_plugin_default})
 if(BEZMESH_WITH_PLUGIN)
   add_subdirectory(Plugin)
 endif()
