@@ -19,18 +19,14 @@
 //
 // Usage: RedBloodCells [output-folder] [end-time] [frame-every]
 //   defaults: output/red-blood-cells 48 5 (time in units of cell radius / speed; dt = 0.1)
-#include "vtkBSplineBoundarySource.h"
-#include "vtkBezierMeshSimulation.h"
 #include "vtkBezmeshArrays.h"
-#include "vtkQuadraticBezierTriangulator.h"
 
+#include "RedBloodCellsPipeline.h"
 #include "RenderCurvedMesh.h"
 
-#include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkNew.h"
-#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkXMLUnstructuredGridWriter.h"
@@ -51,11 +47,10 @@ namespace
 {
 constexpr double Pi = 3.14159265358979323846;
 
-// The experiment's constants (micrometres; the free stream has unit speed).
-constexpr double ObstacleRadius = 6.0;
-constexpr double TimeStep = 0.1;
-constexpr int Columns = 2;
-constexpr int Rows = 4;
+using red_blood_cells::Columns;
+using red_blood_cells::ObstacleRadius;
+using red_blood_cells::Rows;
+using red_blood_cells::TimeStep;
 
 const char* usage = "Usage: RedBloodCells [output-folder] [end-time] [frame-every]\n"
                     "  defaults: output/red-blood-cells 48 5\n";
@@ -92,23 +87,6 @@ vtkIdType fieldSize(vtkFieldData* data, const char* name)
 {
   vtkDataArray* array = data ? data->GetArray(name) : nullptr;
   return array ? array->GetNumberOfTuples() * array->GetNumberOfComponents() : 0;
-}
-
-// The obstacle as a closed polyline, for the pictures.
-void obstacleOutline(vtkPolyData* outline)
-{
-  vtkNew<vtkPoints> points;
-  vtkNew<vtkCellArray> lines;
-  const int n = 256;
-  lines->InsertNextCell(n + 1);
-  for (int k = 0; k <= n; ++k)
-  {
-    const double a = 2.0 * Pi * (k % n) / n;
-    lines->InsertCellPoint(
-      points->InsertNextPoint(ObstacleRadius * std::cos(a), ObstacleRadius * std::sin(a), 0.0));
-  }
-  outline->SetPoints(points);
-  outline->SetLines(lines);
 }
 
 class StatisticsFile
@@ -191,19 +169,13 @@ void writeFrame(vtkUnstructuredGrid* grid, const std::filesystem::path& path)
 void writeSnapshot(vtkUnstructuredGrid* grid, vtkPolyData* obstacle, double time,
   const std::filesystem::path& path)
 {
-  bezmesh_examples::PictureOptions picture;
-  picture.width = 1400;
-  picture.height = 700;
-  picture.view = { { -38.0, 30.0, -17.0, 17.0 } };
+  bezmesh_examples::PictureOptions picture = red_blood_cells::snapshotOptions();
   std::ostringstream title;
   title << "t = " << std::fixed << std::setprecision(1) << time << ": " << Columns * Rows
         << " red blood cells, " << grid->GetNumberOfCells() << " curved triangles";
   picture.title = title.str();
-  bezmesh_examples::Overlay outline;
-  outline.lines = obstacle;
-  outline.color = { { 0.0, 0.0, 0.0 } };
-  outline.lineWidth = 3.0;
-  if (!bezmesh_examples::writeMeshPicture(grid, { outline }, picture, path.string()))
+  if (!bezmesh_examples::writeMeshPicture(
+        grid, { red_blood_cells::obstacleOverlay(obstacle) }, picture, path.string()))
   {
     fail("could not write " + path.string());
   }
@@ -228,31 +200,13 @@ int main(int argc, char* argv[])
   std::filesystem::create_directories(out / "frames");
   const auto start = std::chrono::steady_clock::now();
 
-  // Two columns of four cells upstream, off the stagnation streamline y = 0 (a cell across
-  // it would be torn in two by the flow, which is out of scope).
   vtkNew<vtkBSplineBoundarySource> cells;
-  cells->SetShapeToRedBloodCell();
-  cells->SetCenter(-34.0, -8.25);
-  cells->SetNumberOfCopies(Columns, Rows);
-  cells->SetCopySpacing(10.0, 5.5);
   vtkNew<vtkQuadraticBezierTriangulator> triangulator;
-  triangulator->SetInputConnection(cells->GetOutputPort());
-  triangulator->SetMinimumAngle(0.45);
   vtkNew<vtkBezierMeshSimulation> simulation;
-  simulation->SetInputConnection(triangulator->GetOutputPort());
-  simulation->SetFlowTypeToCylinderFlow();
-  simulation->SetFreeStreamSpeed(1.0);
-  simulation->SetCylinderRadius(ObstacleRadius);
-  simulation->SetCenter(0.0, 0.0);
-  simulation->SetTimeStep(TimeStep);
-  simulation->SetStartTime(0.0);
-  simulation->SetEndTime(steps * TimeStep);
-  simulation->SetNumberOfTimeSteps(steps);
-  simulation->SetMinimumAngle(0.45);
-  simulation->SetCoarsenEvery(20);
+  red_blood_cells::connectExperiment(cells, triangulator, simulation, steps);
 
   vtkNew<vtkPolyData> obstacle;
-  obstacleOutline(obstacle);
+  red_blood_cells::obstacleOutline(obstacle);
   StatisticsFile statistics(out / "statistics.csv", Columns * Rows);
   std::vector<std::pair<double, std::string>> frames;
   const std::vector<int> snapshots = { 0, steps / 3, (2 * steps) / 3, steps };

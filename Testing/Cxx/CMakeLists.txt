@@ -21,10 +21,14 @@ vtk_add_test_cxx(BezmeshFiltersImageTests imageTests
   NO_OUTPUT
   TestMeshedRedBloodCell.cxx
   TestMeshedAnnulus.cxx
+  TestRedBloodCellsEarly.cxx
+  TestRedBloodCellsLate.cxx
+  TestReversedVortexHalfway.cxx
 )
 vtk_test_cxx_executable(BezmeshFiltersImageTests imageTests
   RENDERING_FACTORY DISABLE_FLOATING_POINT_EXCEPTIONS)
 target_link_libraries(BezmeshFiltersImageTests PRIVATE bezmesh_example_render)
+target_include_directories(BezmeshFiltersImageTests PRIVATE "${PROJECT_SOURCE_DIR}/Examples/RedBloodCells")
 target_compile_definitions(BezmeshFiltersImageTests PRIVATE "BEZMESH_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")
 foreach(source IN LISTS imageTests)
   get_filename_component(test "${source}" NAME_WE)
