@@ -52,6 +52,28 @@ require(abs(b[1] - (1 + t * t) ** 0.5) < 2e-3 and abs(b[0] + (1 + t * t) ** 0.5)
         "sheared x extent [%r, %r], expected +-%r" % (b[0], b[1], (1 + t * t) ** 0.5))
 require(b[1] - initial[1] > 0.04, "the default flow did not move the shape visibly")
 
+# The other filters' proxies: one Uniform step of the Advector (u = (1, 0), dt = 0.5: the
+# mesh shifts by exactly 0.5, RK4 being exact for a constant field), the Maintenance and the
+# Quality; and the Data Set flow from the optional Flow Data input (u = (1, 0) on a plane).
+from paraview import simple
+advector = simple.BezierFlowAdvector(Input=triangulator, FlowType="Uniform", TimeStep=0.5)
+maintenance = simple.BezierMeshMaintenance(Input=advector)
+checked = simple.BezierMeshQuality(Input=maintenance)
+checked.UpdatePipeline()
+moved = fetch(checked, 0.0)
+check_every_cell_valid(moved)
+start = fetch(triangulator, 0.0).GetBounds()
+require(abs(moved.GetBounds()[0] - start[0] - 0.5) < 1e-12 and abs(moved.GetBounds()[1] - start[1] - 0.5) < 1e-12,
+        "uniform step: x bounds %s, from %s" % (moved.GetBounds()[:2], start[:2]))
+require(moved.GetFieldData().GetArray("Time").GetValue(0) == 0.5, "advector Time")
+plane = simple.Plane(Origin=[-3, -3, 0], Point1=[3, -3, 0], Point2=[-3, 3, 0], XResolution=6, YResolution=6)
+field = simple.Calculator(Input=plane, ResultArrayName="u", Function="iHat")
+datasetAdvector = simple.BezierFlowAdvector(Input=triangulator, FlowData=field, FlowType="Data Set",
+                                            VectorArrayName="u", TimeStep=0.25)
+datasetAdvector.UpdatePipeline()
+shifted = fetch(datasetAdvector, 0.0).GetBounds()
+require(abs(shifted[0] - start[0] - 0.25) < 1e-12, "data set flow: x bounds %s" % (shifted[:2],))
+
 # Curved cells drawn curved: the filters' Representation hint picks the plugin's
 # representation, whose Nonlinear Subdivision Level defaults to 3.
 view = CreateRenderView()

@@ -67,8 +67,11 @@ else:
         require(got["cells"] == expected["cells"],
                 "t = %s: cells per object %s, serial %s" % (key, got["cells"], expected["cells"]))
         for loop, (a, b) in enumerate(zip(got["areas"], expected["areas"])):
-            # Each object's mesh is built and moved by the same operations whichever rank
-            # holds it, so its area agrees to rounding (1e-12 relative).
+            # The source gives both runs each loop bit for bit, and each object gets the same
+            # cells; its nodes differ only in the last bits (1-2 ulp, measured: the
+            # triangulator's arithmetic depends on the other loops it meshes with), so the
+            # areas agree to ~1e-15 relative. 1e-12 leaves room for that rounding and fails
+            # on any real difference (a cell more or less changes an area by ~1e-3).
             require(abs(a - b) <= 1e-12 * abs(b),
                     "t = %s, object %d: area %.17g, serial %.17g" % (key, loop, a, b))
     print("TestBezmeshPluginParallel: %d ranks agree with the serial run" % ranks)
