@@ -21,6 +21,7 @@ option(BUILD_SHARED_LIBS "Build the VTK module as a shared library" ON)
 option(BUILD_TESTING "Build the tests" ON)
 option(BEZMESH_WITH_VTK "Build the VTK module, its tests and examples (off: kernel only)" ON)
 option(BEZMESH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(BEZMESH_BENCHMARKS "Build the Google Benchmark programs in Benchmarks/ (scripts/run-benchmarks.sh)" OFF)
 
 set(bezmesh_warning_flags -Wall -Wextra)
 if(BEZMESH_SANITIZE)
@@ -57,6 +58,10 @@ if(BUILD_TESTING)
   set(bezmesh_gmp_libraries ${bezmesh_gmpxx_library} ${bezmesh_gmp_library})
   add_subdirectory(Testing/Kernel)
   add_subdirectory(Testing/Fuzz)
+endif()
+
+if(BEZMESH_BENCHMARKS)
+  add_subdirectory(Benchmarks)
 endif()
 
 if(BEZMESH_WITH_VTK)

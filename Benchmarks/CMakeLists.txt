@@ -1,0 +1,25 @@
+# Google Benchmark programs (DESIGN.md section 6): speed and memory, measured and printed,
+# never asserted. scripts/run-benchmarks.sh builds them in build-bench/ and prints the table.
+# They use the kernel only; Gmsh (Debian's libgmsh-dev) is optional and enables the
+# remesh-from-scratch comparison.
+find_package(benchmark REQUIRED)
+find_path(bezmesh_gmsh_include gmsh.h)
+find_library(bezmesh_gmsh_library gmsh)
+if(bezmesh_gmsh_include AND bezmesh_gmsh_library)
+  set(BEZMESH_HAVE_GMSH ON)
+  message(STATUS "Benchmarks: Gmsh found (${bezmesh_gmsh_library}), remesh comparison on")
+else()
+  set(BEZMESH_HAVE_GMSH OFF)
+  message(STATUS "Benchmarks: Gmsh not found (apt install libgmsh-dev), remesh comparison off")
+endif()
+
+# bezmesh_add_benchmark(<name> <sources>...): a benchmark program over the kernel, in bin/.
+function(bezmesh_add_benchmark name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE bezmesh_kernel benchmark::benchmark)
+  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_compile_options(${name} PRIVATE ${bezmesh_warning_flags})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+endfunction()
+
+# Programs (one per figure that matters):
