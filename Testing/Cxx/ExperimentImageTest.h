@@ -5,6 +5,7 @@
 
 #include "vtkBezierMeshSimulation.h"
 
+#include "RedBloodCellsPipeline.h"
 #include "RenderCurvedMesh.h"
 
 #include "vtkNew.h"
@@ -33,6 +34,23 @@ inline int compareSimulationPicture(vtkBezierMeshSimulation* simulation, double 
   window->Render();
   const int result = vtkRegressionTestImage(window);
   return result == vtkRegressionTester::PASSED ? EXIT_SUCCESS : EXIT_FAILURE;
+}
+
+// The paper's experiment (Examples/RedBloodCells) at `time`, against the baseline.
+inline int compareExperimentFrame(double time, int argc, char* argv[])
+{
+  const int steps = static_cast<int>(time / red_blood_cells::TimeStep + 0.5);
+  vtkNew<vtkBSplineBoundarySource> cells;
+  vtkNew<vtkQuadraticBezierTriangulator> triangulator;
+  vtkNew<vtkBezierMeshSimulation> simulation;
+  red_blood_cells::connectExperiment(cells, triangulator, simulation, steps);
+  vtkNew<vtkPolyData> obstacle;
+  red_blood_cells::obstacleOutline(obstacle);
+  bezmesh_examples::PictureOptions options = red_blood_cells::snapshotOptions();
+  options.width = 700;
+  options.height = 350;
+  return compareSimulationPicture(
+    simulation, time, { red_blood_cells::obstacleOverlay(obstacle) }, options, argc, argv);
 }
 
 #endif

@@ -55,6 +55,20 @@ bezmesh::CurvedMesh afterSteps(int steps)
   return simulation.mesh();
 }
 
+// The mesh with its first flippable edge flipped (a flip keeps ids and turns the edge, so
+// the numbering is no longer the one a frame gives back).
+bezmesh::CurvedMesh flippedOnce(bezmesh::CurvedMesh mesh)
+{
+  for (const bezmesh::EdgeId e : mesh.edgeIds())
+  {
+    if (mesh.flipEdge(e).done())
+    {
+      break;
+    }
+  }
+  return mesh;
+}
+
 bool sameAsFrame(const bezmesh::CurvedMesh& mesh, const std::string& name, const std::string& file)
 {
   bool ok = check(mesh.triangleCount() > 0, name + ": a mesh");
@@ -97,8 +111,12 @@ int TestCanonicalMeshRoundTrip(int argc, char* argv[])
   bool ok = sameAsFrame(twoObjects(), "triangulated", directory + "/TestCanonicalMesh0.vtu");
   const bezmesh::CurvedMesh stepped = afterSteps(3);
   std::string why;
-  ok &= check(!bezmesh::identicalRecords(stepped, bezmesh::canonicalMesh(stepped), &why),
-    "a stepped mesh is not canonical by itself (else this test proves little)");
+  ok &= check(bezmesh::identicalRecords(stepped, bezmesh::canonicalMesh(stepped), &why),
+    "a simulation step ends with a canonical mesh: " + why);
   ok &= sameAsFrame(stepped, "after 3 steps", directory + "/TestCanonicalMesh3.vtu");
+  const bezmesh::CurvedMesh flipped = flippedOnce(stepped);
+  ok &= check(!bezmesh::identicalRecords(flipped, bezmesh::canonicalMesh(flipped), &why),
+    "a flipped mesh is not canonical by itself (else this test proves little)");
+  ok &= sameAsFrame(flipped, "after a flip", directory + "/TestCanonicalMesh4.vtu");
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -17,16 +17,32 @@ namespace bezmesh
 namespace test
 {
 
+// The boundary triangulated with the size bound (0: none).
+inline CurvedMesh meshOf(const Boundary& boundary, double maxSize)
+{
+  TriangulationSettings settings;
+  settings.refinement.maxSize = maxSize;
+  TriangulationResult result = triangulate(boundary, settings);
+  EXPECT_TRUE(result.status.isOk()) << result.status.message();
+  return std::move(result.mesh);
+}
+
 // The unit circle (controlPoints de Boor points) triangulated with the size bound.
 inline CurvedMesh circleMesh(double maxSize, int controlPoints)
 {
   BoundaryLoop loop;
   loop.curves.push_back(bezmesh::circleSpline(Point2::Zero(), 1.0, controlPoints));
-  TriangulationSettings settings;
-  settings.refinement.maxSize = maxSize;
-  TriangulationResult result = triangulate(Boundary{ loop }, settings);
-  EXPECT_TRUE(result.status.isOk()) << result.status.message();
-  return std::move(result.mesh);
+  return meshOf(Boundary{ loop }, maxSize);
+}
+
+// Every invariant but the Delaunay one (a moved mesh is Delaunay only after maintenance,
+// and refused flips may leave an edge).
+inline void expectSound(const CurvedMesh& mesh)
+{
+  MeshCheckOptions options;
+  options.checkDelaunay = false;
+  const MeshCheckReport report = mesh.check(options);
+  EXPECT_TRUE(report.valid) << (report.messages.empty() ? "" : report.messages.front());
 }
 
 // An open circular arc from p to q turning 2 phi, as a quadratic spline of `pieces` pieces

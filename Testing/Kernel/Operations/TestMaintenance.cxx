@@ -13,6 +13,8 @@ namespace bezmesh
 {
 namespace
 {
+using test::expectSound;
+
 // x -> A x: control points map to control points (a Bezier triangle's map is affine
 // invariant), so the boundary stays a B-spline and det J is scaled by det A.
 void applyLinearMap(CurvedMesh& mesh, const Eigen::Matrix2d& A)
@@ -32,15 +34,6 @@ Eigen::Matrix2d shearMatrix(double s)
   Eigen::Matrix2d A;
   A << 1.0, s, 0.0, 1.0;
   return A;
-}
-
-// Validity and boundary consistency; the Delaunay property is checked where asserted.
-void expectSound(const CurvedMesh& mesh)
-{
-  MeshCheckOptions options;
-  options.checkDelaunay = false;
-  const MeshCheckReport report = mesh.check(options);
-  EXPECT_TRUE(report.valid) << (report.messages.empty() ? "" : report.messages.front());
 }
 
 // Points of every boundary curve at fixed parameters (knot insertion changes none).

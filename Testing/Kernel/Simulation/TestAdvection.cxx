@@ -1,5 +1,7 @@
 #include "Simulation/Advection.h"
 
+#include "../Operations/OperationsTestSupport.h"
+
 #include "Geometry/Shapes.h"
 #include "Operations/Triangulate.h"
 
@@ -14,16 +16,14 @@ namespace bezmesh
 {
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
+using test::expectSound;
 
 CurvedMesh meshOf(const BoundaryLoop& loop, double maxSize)
 {
-  TriangulationSettings settings;
-  settings.refinement.maxSize = maxSize;
-  TriangulationResult r = triangulate(Boundary{ loop }, settings);
-  EXPECT_TRUE(r.status.isOk()) << r.status.message();
-  return r.mesh;
+  return test::meshOf(Boundary{ loop }, maxSize);
 }
+
+constexpr double Pi = 3.14159265358979323846;
 
 CurvedMesh circleMesh(double maxSize = 0.35)
 {
@@ -40,15 +40,6 @@ bool allCertified(const CurvedMesh& mesh)
     }
   }
   return true;
-}
-
-// Validity and boundary consistency (C1 refit, tags); Delaunay is maintenance's business.
-void expectSound(const CurvedMesh& mesh)
-{
-  MeshCheckOptions options;
-  options.checkDelaunay = false;
-  const MeshCheckReport report = mesh.check(options);
-  EXPECT_TRUE(report.valid) << (report.messages.empty() ? "" : report.messages.front());
 }
 
 // Bit-for-bit comparison of geometry and topology.

@@ -1,8 +1,9 @@
 #include "Simulation/Simulation.h"
 
+#include "../Operations/OperationsTestSupport.h"
 #include "Geometry/OutlineFit.h"
 #include "Geometry/Shapes.h"
-#include "Operations/Triangulate.h"
+#include "Mesh/CanonicalMesh.h"
 
 #include <gtest/gtest.h>
 
@@ -11,50 +12,28 @@
 #include <complex>
 #include <iostream>
 #include <limits>
+#include <string>
 
 namespace bezmesh
 {
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
+using test::expectSound;
+using test::meshOf;
 
-CurvedMesh meshOf(const Boundary& boundary, double maxSize)
+// Bit for bit, every record (a failed step must leave the state exactly as it was).
+void expectSameMesh(const CurvedMesh& a, const CurvedMesh& b)
 {
-  TriangulationSettings settings;
-  settings.refinement.maxSize = maxSize;
-  TriangulationResult r = triangulate(boundary, settings);
-  EXPECT_TRUE(r.status.isOk()) << r.status.message();
-  return r.mesh;
+  std::string why;
+  EXPECT_TRUE(identicalRecords(a, b, &why)) << why;
 }
+
+constexpr double Pi = 3.14159265358979323846;
 
 CurvedMesh discMesh(const Point2& centre, double radius, double maxSize, int controlPoints = 12)
 {
   return meshOf(Boundary{ BoundaryLoop{ { circleSpline(centre, radius, controlPoints) } } },
     maxSize);
-}
-
-void expectSound(const CurvedMesh& mesh)
-{
-  MeshCheckOptions options;
-  options.checkDelaunay = false;
-  const MeshCheckReport report = mesh.check(options);
-  EXPECT_TRUE(report.valid) << (report.messages.empty() ? "" : report.messages.front());
-}
-
-void expectSameMesh(const CurvedMesh& a, const CurvedMesh& b)
-{
-  ASSERT_EQ(a.vertexIds(), b.vertexIds());
-  ASSERT_EQ(a.edgeIds(), b.edgeIds());
-  ASSERT_EQ(a.triangleIds(), b.triangleIds());
-  for (const VertexId v : a.vertexIds())
-  {
-    EXPECT_EQ(a.position(v), b.position(v));
-  }
-  for (const EdgeId e : a.edgeIds())
-  {
-    EXPECT_EQ(a.controlPoint(e), b.controlPoint(e));
-    EXPECT_EQ(a.edge(e).vertices, b.edge(e).vertices);
-  }
 }
 
 // Objects left of x = 0 move right, those right of it move left, rigidly at speed 1.
