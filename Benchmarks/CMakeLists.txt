@@ -23,3 +23,11 @@ function(bezmesh_add_benchmark name)
 endfunction()
 
 # Programs (one per figure that matters):
+bezmesh_add_benchmark(BenchmarkBoundaryError BenchmarkBoundaryError.cxx)
+if(BEZMESH_HAVE_GMSH)
+  # Remeshing from scratch with Gmsh at order 2 against a Bezmesh step, side by side.
+  bezmesh_add_benchmark(BenchmarkRemesh BenchmarkRemesh.cxx)
+  target_include_directories(BenchmarkRemesh PRIVATE "${bezmesh_gmsh_include}")
+  target_link_libraries(BenchmarkRemesh PRIVATE "${bezmesh_gmsh_library}")
+  target_compile_definitions(BenchmarkRemesh PRIVATE BEZMESH_HAVE_GMSH=1)
+endif()
