@@ -1,0 +1,100 @@
+#!/usr/bin/env bash
+# Sets up everything, builds the Google Benchmark programs of Benchmarks/ and runs them,
+# then prints one table (issue 6): times, counters and the targets met or missed. Safe to
+# rerun: installs only what is missing, rebuilds incrementally, and overwrites the results.
+#
+#   bash scripts/run-benchmarks.sh [--quick] [--filter REGEX]
+#
+#   --quick          sets BEZMESH_BENCH_QUICK=1: programs skip their largest sizes
+#   --filter REGEX   runs only the benchmarks matching REGEX (--benchmark_filter)
+#   --help           prints this help
+#
+# Builds in build-bench/ (Release, kernel only: no VTK, no tests); each program writes
+# build-bench/results/<program>.json, which Benchmarks/print_table.py reads.
+set -euo pipefail
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build="$root/build-bench"
+results="$build/results"
+programs=(BenchmarkKernel BenchmarkStep BenchmarkRemesh BenchmarkBoundaryError)
+
+usage() {
+  sed -n '2,13p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+}
+
+quick=0
+filter=""
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --quick) quick=1 ;;
+    --filter)
+      if [ $# -lt 2 ]; then echo "run-benchmarks: --filter needs a REGEX" >&2; exit 2; fi
+      filter=$2; shift ;;
+    --filter=*) filter=${1#--filter=} ;;
+    -h|--help) usage; exit 0 ;;
+    *) echo "run-benchmarks: unknown option $1" >&2; usage >&2; exit 2 ;;
+  esac
+  shift
+done
+
+# Gmsh is a dependency of the benchmarks alone (the remesh-from-scratch comparison), so
+# it is installed here rather than by install-deps.sh, the same idempotent way.
+install_if_missing() {
+  local package=$1
+  if dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
+    return
+  fi
+  echo "run-benchmarks: installing $package"
+  local sudo=""
+  if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+  export DEBIAN_FRONTEND=noninteractive
+  $sudo apt-get update -q
+  $sudo apt-get install -y -q --no-install-recommends "$package"
+}
+
+bash "$root/scripts/install-deps.sh"
+install_if_missing libgmsh-dev
+
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DBEZMESH_BENCHMARKS=ON \
+  -DBEZMESH_WITH_VTK=OFF -DBUILD_TESTING=OFF
+cmake --build "$build" -j "$(nproc)" --target bezmesh_kernel
+
+# Program by program, so that one that is absent (not registered, or BenchmarkRemesh
+# without Gmsh) or does not compile leaves the others to run; a stale executable of a
+# program that failed to build is not run.
+built=()
+for program in "${programs[@]}"; do
+  if cmake --build "$build" -j "$(nproc)" --target "$program"; then
+    built+=("$program")
+  else
+    echo "run-benchmarks: $program not built (no such target, or the build error above), skipped"
+  fi
+done
+
+# Results of an earlier run must not pass for this run's.
+mkdir -p "$results"
+for program in "${programs[@]}"; do
+  rm -f "$results/$program.json"
+done
+
+export BEZMESH_BENCH_QUICK=$quick
+benchmark_args=(--benchmark_out_format=json)
+if [ -n "$filter" ]; then benchmark_args+=("--benchmark_filter=$filter"); fi
+
+failed=()
+for program in "${built[@]}"; do
+  executable="$build/bin/$program"
+  echo "run-benchmarks: running $program"
+  if ! "$executable" "${benchmark_args[@]}" "--benchmark_out=$results/$program.json"; then
+    echo "run-benchmarks: $program failed" >&2
+    failed+=("$program")
+  fi
+done
+
+echo
+/usr/bin/python3 "$root/Benchmarks/print_table.py" "$results"
+
+if [ ${#failed[@]} -gt 0 ]; then
+  echo "run-benchmarks: failed: ${failed[*]}" >&2
+  exit 1
+fi
