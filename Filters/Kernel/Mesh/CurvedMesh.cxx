@@ -606,6 +606,11 @@ CurvedMesh CurvedMesh::fromTriangles(const MeshInput& input)
   }
 
   CurvedMesh mesh;
+  // A planar mesh has about V + T edges (Euler); reserving avoids regrowing every record.
+  mesh.Vertices.reserve(vertexCount);
+  mesh.Triangles.reserve(triangleCount);
+  mesh.Edges.reserve(vertexCount + triangleCount);
+  mesh.EdgeMap.reserve(vertexCount + triangleCount);
   for (std::size_t v = 0; v < vertexCount; ++v)
   {
     const VertexId id = mesh.addVertex(input.vertices[v]);
@@ -623,26 +628,27 @@ CurvedMesh CurvedMesh::fromTriangles(const MeshInput& input)
   for (std::size_t t = 0; t < triangleCount; ++t)
   {
     const std::array<VertexId, 3>& v = input.triangles[t];
-    const std::string name = std::string(where) + ": triangle " + std::to_string(t);
+    // Built only for a message: a string per triangle would cost more than the rest.
+    auto name = [&] { return std::string(where) + ": triangle " + std::to_string(t); };
     for (int i = 0; i < 3; ++i)
     {
       if (v[i] < 0 || static_cast<std::size_t>(v[i]) >= vertexCount)
       {
-        throw InputError(name + " has a vertex id out of range");
+        throw InputError(name() + " has a vertex id out of range");
       }
       if (!isFinite(input.edgeControlPoints[t][i]))
       {
-        throw InputError(name + " has a NaN or infinite control point");
+        throw InputError(name() + " has a NaN or infinite control point");
       }
     }
     if (v[0] == v[1] || v[1] == v[2] || v[2] == v[0])
     {
-      throw InputError(name + " repeats a vertex");
+      throw InputError(name() + " repeats a vertex");
     }
     if (orient2d(input.vertices[v[0]], input.vertices[v[1]], input.vertices[v[2]]) !=
       Sign::Positive)
     {
-      throw InputError(name + " is clockwise or flat");
+      throw InputError(name() + " is clockwise or flat");
     }
     for (int i = 0; i < 3; ++i)
     {
@@ -659,7 +665,7 @@ CurvedMesh CurvedMesh::fromTriangles(const MeshInput& input)
       const int side = record.vertices[0] == a ? 0 : 1;
       if (record.triangles[side] != NoId)
       {
-        throw InputError(name + ": edge (" + std::to_string(a) + ", " + std::to_string(b) +
+        throw InputError(name() + ": edge (" + std::to_string(a) + ", " + std::to_string(b) +
           ") is used twice in the same direction (inconsistent orientation or more than two "
           "triangles)");
       }
@@ -669,7 +675,7 @@ CurvedMesh CurvedMesh::fromTriangles(const MeshInput& input)
         { 1.0, control.cwiseAbs().maxCoeff(), record.controlPoint.cwiseAbs().maxCoeff() });
       if ((control - record.controlPoint).cwiseAbs().maxCoeff() > 1e-13 * scale)
       {
-        throw InputError(name + ": the control point of edge (" + std::to_string(a) + ", " +
+        throw InputError(name() + ": the control point of edge (" + std::to_string(a) + ", " +
           std::to_string(b) + ") differs from the one given by its other triangle");
       }
     }
@@ -1050,9 +1056,51 @@ std::vector<EdgeId> CurvedMesh::boundaryEdges(int loop, int curve) const
   return edges;
 }
 
+CurvedMesh::CurveEdges CurvedMesh::allBoundaryEdges() const
+{
+  CurveEdges edges;
+  for (EdgeId e = 0; e < this->edgeIdEnd(); ++e)
+  {
+    const MeshEdge& record = this->Edges[e];
+    if (record.alive && record.boundary.isTagged())
+    {
+      const std::size_t loop = static_cast<std::size_t>(record.boundary.loop);
+      const std::size_t curve = static_cast<std::size_t>(record.boundary.curve);
+      if (edges.size() <= loop)
+      {
+        edges.resize(loop + 1);
+      }
+      if (edges[loop].size() <= curve)
+      {
+        edges[loop].resize(curve + 1);
+      }
+      edges[loop][curve].push_back(e);
+    }
+  }
+  for (std::vector<std::vector<EdgeId>>& loop : edges)
+  {
+    for (std::vector<EdgeId>& curve : loop)
+    {
+      std::sort(curve.begin(), curve.end(), [this](EdgeId a, EdgeId b)
+        { return this->Edges[a].boundary.piece < this->Edges[b].boundary.piece; });
+    }
+  }
+  return edges;
+}
+
 QuadraticBSpline CurvedMesh::boundaryCurve(int loop, int curve) const
 {
-  const std::vector<EdgeId> edges = this->boundaryEdges(loop, curve);
+  return this->boundaryCurve(loop, curve, this->boundaryEdges(loop, curve));
+}
+
+QuadraticBSpline CurvedMesh::boundaryCurve(
+  int loop, int curve, const std::vector<EdgeId>& edges) const
+{
+  if (edges.empty())
+  {
+    throw InputError("CurvedMesh::boundaryEdges: no edge of loop " + std::to_string(loop) +
+      " curve " + std::to_string(curve));
+  }
   const std::string name = "CurvedMesh::boundaryCurve(" + std::to_string(loop) + ", " +
     std::to_string(curve) + ")";
   for (std::size_t k = 0; k < edges.size(); ++k)
@@ -1114,11 +1162,15 @@ BoundaryLoop CurvedMesh::boundaryLoop(int loop) const
 
 Boundary CurvedMesh::boundary() const
 {
-  Boundary result;
-  const int loops = this->loopCount();
-  for (int l = 0; l < loops; ++l)
+  const CurveEdges edges = this->allBoundaryEdges();
+  Boundary result(edges.size());
+  for (std::size_t l = 0; l < edges.size(); ++l)
   {
-    result.push_back(this->boundaryLoop(l));
+    for (std::size_t c = 0; c < edges[l].size(); ++c)
+    {
+      result[l].curves.push_back(
+        this->boundaryCurve(static_cast<int>(l), static_cast<int>(c), edges[l][c]));
+    }
   }
   return result;
 }
@@ -1981,69 +2033,69 @@ void CurvedMesh::checkBoundary(double tolerance, MeshCheckReport& report) const
     ++report.boundaryErrors;
     addMessage(report, "boundary: " + message);
   };
-  std::map<CurveKey, int> curves;
-  for (const MeshEdge& e : this->Edges)
+  const CurveEdges curveEdges = this->allBoundaryEdges();
+  for (std::size_t l = 0; l < curveEdges.size(); ++l)
   {
-    if (e.alive && e.boundary.isTagged())
+    for (std::size_t c = 0; c < curveEdges[l].size(); ++c)
     {
-      ++curves[{ e.boundary.loop, e.boundary.curve }];
-    }
-  }
-  for (const auto& entry : curves)
-  {
-    const int loop = entry.first.first;
-    const int curve = entry.first.second;
-    const std::string name =
-      "loop " + std::to_string(loop) + " curve " + std::to_string(curve);
-    try
-    {
-      const QuadraticBSpline spline = this->boundaryCurve(loop, curve);
-      const std::vector<EdgeId> edges = this->boundaryEdges(loop, curve);
-      double extent = 0.0;
-      for (const Point2& d : spline.deBoorPoints())
+      const std::vector<EdgeId>& edges = curveEdges[l][c];
+      if (edges.empty())
       {
-        extent = std::max(extent, d.cwiseAbs().maxCoeff());
+        continue;
       }
-      const double allowed = tolerance * std::max(extent, 1.0);
-      for (std::size_t k = 0; k < edges.size(); ++k)
+      const int loop = static_cast<int>(l);
+      const int curve = static_cast<int>(c);
+      const std::string name =
+        "loop " + std::to_string(loop) + " curve " + std::to_string(curve);
+      try
       {
-        const MeshEdge& e = this->Edges[edges[k]];
-        const VertexId start = e.vertices[0];
-        // C1: the vertex is the knot point the spline's knots put on its de Boor leg.
-        const double gap = (spline.knotPoint(static_cast<int>(k)) -
-          this->Vertices[start].position).norm();
-        if (gap > allowed)
+        const QuadraticBSpline spline = this->boundaryCurve(loop, curve, edges);
+        double extent = 0.0;
+        for (const Point2& d : spline.deBoorPoints())
         {
-          boundaryError(name + ": vertex " + std::to_string(start) + " is " +
-            std::to_string(gap) + " from the knot point (not C1)");
+          extent = std::max(extent, d.cwiseAbs().maxCoeff());
         }
-        const VertexBoundaryTag& tag = this->Vertices[start].boundary;
-        const bool startsHere = tag.loop == loop && tag.curve == curve &&
-          tag.parameter == e.boundary.startParameter;
-        if (!startsHere)
+        const double allowed = tolerance * std::max(extent, 1.0);
+        for (std::size_t k = 0; k < edges.size(); ++k)
         {
-          boundaryError(name + ": vertex " + std::to_string(start) +
-            " is not tagged with the knot of piece " + std::to_string(k));
+          const MeshEdge& e = this->Edges[edges[k]];
+          const VertexId start = e.vertices[0];
+          // C1: the vertex is the knot point the spline's knots put on its de Boor leg.
+          const double gap = (spline.knotPoint(static_cast<int>(k)) -
+            this->Vertices[start].position).norm();
+          if (gap > allowed)
+          {
+            boundaryError(name + ": vertex " + std::to_string(start) + " is " +
+              std::to_string(gap) + " from the knot point (not C1)");
+          }
+          const VertexBoundaryTag& tag = this->Vertices[start].boundary;
+          const bool startsHere = tag.loop == loop && tag.curve == curve &&
+            tag.parameter == e.boundary.startParameter;
+          if (!startsHere)
+          {
+            boundaryError(name + ": vertex " + std::to_string(start) +
+              " is not tagged with the knot of piece " + std::to_string(k));
+          }
         }
-      }
-      const MeshEdge& last = this->Edges[edges.back()];
-      const VertexBoundaryTag& endTag = this->Vertices[last.vertices[1]].boundary;
-      if (endTag.loop != loop || endTag.endingCurve != curve ||
-        endTag.endingParameter != last.boundary.endParameter)
-      {
-        boundaryError(name + ": the last vertex does not record the curve's last knot");
-      }
-      for (const EdgeId e : edges)
-      {
-        if (this->Edges[e].triangles[0] == NoId && this->Edges[e].triangles[1] == NoId)
+        const MeshEdge& last = this->Edges[edges.back()];
+        const VertexBoundaryTag& endTag = this->Vertices[last.vertices[1]].boundary;
+        if (endTag.loop != loop || endTag.endingCurve != curve ||
+          endTag.endingParameter != last.boundary.endParameter)
         {
-          boundaryError(name + ": edge " + std::to_string(e) + " has no triangle");
+          boundaryError(name + ": the last vertex does not record the curve's last knot");
+        }
+        for (const EdgeId e : edges)
+        {
+          if (this->Edges[e].triangles[0] == NoId && this->Edges[e].triangles[1] == NoId)
+          {
+            boundaryError(name + ": edge " + std::to_string(e) + " has no triangle");
+          }
         }
       }
-    }
-    catch (const InputError& error)
-    {
-      boundaryError(error.what());
+      catch (const InputError& error)
+      {
+        boundaryError(error.what());
+      }
     }
   }
 }

@@ -338,6 +338,13 @@ public:
   // vertex that is not a corner, open otherwise. Throws InputError if the tags do not form
   // a chain (gaps, repeated pieces) or give fewer than 3 de Boor points.
   QuadraticBSpline boundaryCurve(int loop, int curve) const;
+  // The same from the curve's edges as boundaryEdges gives them (no pass over the mesh).
+  QuadraticBSpline boundaryCurve(int loop, int curve, const std::vector<EdgeId>& edges) const;
+  // boundaryEdges of every curve at once, edges[loop][curve] (empty for a curve index no
+  // edge is tagged with), in one pass over the edges: boundaryEdges is a pass per call, so
+  // a loop over all curves with it costs curves x edges.
+  using CurveEdges = std::vector<std::vector<std::vector<EdgeId>>>;
+  CurveEdges allBoundaryEdges() const;
   BoundaryLoop boundaryLoop(int loop) const;
   Boundary boundary() const;
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <string>
 #include <utility>
@@ -230,6 +231,47 @@ bool certified(const CurvedMesh& mesh, TriangleId t)
     mesh.certify(t).validity == Validity::Valid;
 }
 
+// The axis-aligned box of some points (a B-spline lies in its de Boor points' hull).
+struct ControlBox
+{
+  Point2 low = Point2::Constant(std::numeric_limits<double>::infinity());
+  Point2 high = Point2::Constant(-std::numeric_limits<double>::infinity());
+
+  void add(const Point2& p)
+  {
+    this->low = this->low.cwiseMin(p);
+    this->high = this->high.cwiseMax(p);
+  }
+  bool overlaps(const ControlBox& other) const
+  {
+    return (this->low.array() <= other.high.array()).all() &&
+      (other.low.array() <= this->high.array()).all();
+  }
+};
+
+ControlBox controlBox(const PointList& points)
+{
+  ControlBox box;
+  for (const Point2& p : points)
+  {
+    box.add(p);
+  }
+  return box;
+}
+
+// The box of a curve's de Boor points, read off its edges (ends and control points).
+ControlBox edgesBox(const CurvedMesh& mesh, const std::vector<EdgeId>& edges)
+{
+  ControlBox box;
+  for (const EdgeId e : edges)
+  {
+    box.add(mesh.position(mesh.edge(e).vertices[0]));
+    box.add(mesh.position(mesh.edge(e).vertices[1]));
+    box.add(mesh.controlPoint(e));
+  }
+  return box;
+}
+
 // The new curve meets itself or another boundary curve (undecided counts as meeting).
 bool curveCrosses(const CurvedMesh& mesh, const QuadraticBSpline& curve, int loop, int index)
 {
@@ -238,16 +280,21 @@ bool curveCrosses(const CurvedMesh& mesh, const QuadraticBSpline& curve, int loo
   {
     return true;
   }
-  for (int l = 0; l < mesh.loopCount(); ++l)
+  const ControlBox box = controlBox(curve.deBoorPoints());
+  const CurvedMesh::CurveEdges curves = mesh.allBoundaryEdges();
+  for (std::size_t l = 0; l < curves.size(); ++l)
   {
-    for (int c = 0; c < mesh.curveCount(l); ++c)
+    for (std::size_t c = 0; c < curves[l].size(); ++c)
     {
-      if (l == loop && c == index)
+      const int other = static_cast<int>(c);
+      const bool sameLoop = static_cast<int>(l) == loop;
+      if ((sameLoop && other == index) || curves[l][c].empty() ||
+        !box.overlaps(edgesBox(mesh, curves[l][c])))
       {
-        continue;
+        continue; // a curve meets no curve outside its de Boor points' box
       }
-      const CurveIntersection meet =
-        findCurveIntersection(curve, mesh.boundaryCurve(l, c), l == loop);
+      const CurveIntersection meet = findCurveIntersection(
+        curve, mesh.boundaryCurve(static_cast<int>(l), other, curves[l][c]), sameLoop);
       if (!meet.status.isOk() || meet.found)
       {
         return true;

@@ -79,11 +79,10 @@ double boxDiagonal(const PointList& points)
 }
 
 // The candidates of one curve: knots whose de Boor leg lost both ends.
-void curveCandidates(const CurvedMesh& mesh, int loop, int curve, double tolerance,
-  std::vector<VertexId>& out)
+void curveCandidates(const CurvedMesh& mesh, int loop, int curve,
+  const std::vector<EdgeId>& edges, double tolerance, std::vector<VertexId>& out)
 {
-  const QuadraticBSpline spline = mesh.boundaryCurve(loop, curve);
-  const std::vector<EdgeId> edges = mesh.boundaryEdges(loop, curve);
+  const QuadraticBSpline spline = mesh.boundaryCurve(loop, curve, edges);
   const VertexId first = mesh.edge(edges.front()).vertices[0];
   if (!spline.isClosed() && mesh.edge(edges.back()).vertices[1] == first)
   {
@@ -134,11 +133,15 @@ std::vector<VertexId> boundaryCandidates(const CurvedMesh& mesh, double toleranc
   {
     return result; // even exactly collinear de Boor points stay
   }
-  for (int l = 0; l < mesh.loopCount(); ++l)
+  const CurvedMesh::CurveEdges curves = mesh.allBoundaryEdges();
+  for (std::size_t l = 0; l < curves.size(); ++l)
   {
-    for (int c = 0; c < mesh.curveCount(l); ++c)
+    for (std::size_t c = 0; c < curves[l].size(); ++c)
     {
-      curveCandidates(mesh, l, c, tolerance, result);
+      if (!curves[l][c].empty())
+      {
+        curveCandidates(mesh, static_cast<int>(l), static_cast<int>(c), curves[l][c], tolerance, result);
+      }
     }
   }
   std::sort(result.begin(), result.end());

@@ -164,22 +164,40 @@ public:
     }
   }
 
+  // edgeNeedsSmoothing for every edge, deciding each triangle once (it is in three stars)
+  // and again only after a smoothing moved one of its control points.
   void smoothCurvedStars()
   {
+    SmoothingOptions options = this->Settings.smoothing;
+    options.validity = this->Mesh.validityOptions();
+    enum Need : char { Unknown, No, Yes };
+    std::vector<char> need(this->Mesh.triangleIdEnd(), Unknown);
+    auto triangleNeeds = [&](TriangleId t)
+    {
+      if (need[t] == Unknown)
+      {
+        need[t] = triangleNeedsSmoothing(this->Mesh.bezierTriangle(t), options) ? Yes : No;
+      }
+      return need[t] == Yes;
+    };
     for (const EdgeId e : this->Mesh.edgeIds())
     {
-      if (!this->Mesh.isEdgeAlive(e) || hasFixedControlPoint(e) ||
-        !edgeNeedsSmoothing(this->Mesh, e, this->Settings.smoothing))
+      if (!this->Mesh.isEdgeAlive(e) || hasFixedControlPoint(e))
       {
         continue;
       }
-      const MeshEdge& edge = this->Mesh.edge(e);
-      this->Carrier.capture(aliveOnly(edge.triangles));
+      const std::array<TriangleId, 2> star = this->Mesh.edge(e).triangles;
+      if (!triangleNeeds(star[0]) && !triangleNeeds(star[1]))
+      {
+        continue;
+      }
+      this->Carrier.capture(aliveOnly(star));
       const SmoothingResult smoothed = smoothEdge(this->Mesh, e, this->Settings.smoothing);
       if (smoothed.moved)
       {
         ++this->Report.smoothings;
-        this->Carrier.transfer(aliveOnly(this->Mesh.edge(e).triangles));
+        this->Carrier.transfer(aliveOnly(star));
+        need[star[0]] = need[star[1]] = Unknown;
       }
     }
   }

@@ -622,26 +622,43 @@ bool starCertifiedValid(const ControlPointStar& star, const SubdivisionOptions& 
   return true;
 }
 
+// A trigger needs the deviation to a few digits, not to 1e-9.
+double triggerDeviation(const QuadraticTriangle& t)
+{
+  const CurvatureQuality q = curvatureQuality(t, SubdivisionOptions{ 1000, 1e-6 });
+  return q.status.code() == StatusCode::Degenerate ? kHuge : q.deviation;
+}
+
 double starCurvatureDeviation(const ControlPointStar& star)
 {
   requireWellFormedStar(star, "starCurvatureDeviation");
   double deviation = 0.0;
   for (const QuadraticTriangle& t : star.triangles)
   {
-    // A trigger needs the deviation to a few digits, not to 1e-9.
-    const CurvatureQuality q = curvatureQuality(t, SubdivisionOptions{ 1000, 1e-6 });
-    deviation = std::max(deviation,
-      q.status.code() == StatusCode::Degenerate ? kHuge : q.deviation);
+    deviation = std::max(deviation, triggerDeviation(t));
   }
   return deviation;
+}
+
+bool triangleNeedsSmoothing(const QuadraticTriangle& t, const SmoothingOptions& options)
+{
+  requireValidOptions(options, "triangleNeedsSmoothing");
+  return certifyValidity(t, options.validity).validity != Validity::Valid ||
+    triggerDeviation(t) > options.curvatureThreshold;
 }
 
 bool needsSmoothing(const ControlPointStar& star, const SmoothingOptions& options)
 {
   requireWellFormedStar(star, "needsSmoothing");
   requireValidOptions(options, "needsSmoothing");
-  return !starCertifiedValid(star, options.validity) ||
-    starCurvatureDeviation(star) > options.curvatureThreshold;
+  for (const QuadraticTriangle& t : star.triangles)
+  {
+    if (triangleNeedsSmoothing(t, options))
+    {
+      return true;
+    }
+  }
+  return false;
 }
 
 SmoothingResult smoothControlPoint(const ControlPointStar& star, const SmoothingOptions& options)

@@ -148,6 +148,12 @@ ControlPointStar edgeStar(const CurvedMesh& mesh, EdgeId e);
 SmoothingResult smoothEdge(
   CurvedMesh& mesh, EdgeId e, const SmoothingOptions& options = SmoothingOptions());
 
+// The per-triangle part of needsSmoothing: t is not certified valid (with `validity`) or
+// its curvature deviation exceeds curvatureThreshold. needsSmoothing(star) is true exactly
+// when this is true for some triangle of the star, so a sweep over many stars can decide
+// each triangle once.
+bool triangleNeedsSmoothing(const QuadraticTriangle& t, const SmoothingOptions& options);
+
 // needsSmoothing for the star of interior edge e (the mesh's validity budget).
 bool edgeNeedsSmoothing(
   const CurvedMesh& mesh, EdgeId e, const SmoothingOptions& options = SmoothingOptions());

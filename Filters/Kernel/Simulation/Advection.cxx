@@ -44,34 +44,33 @@ BatchAdvance advancePoints(const VelocityField& field, const PointList& points, 
 
 std::vector<CurvePlan> planCurves(const CurvedMesh& mesh, int samplesPerPiece)
 {
-  std::map<std::pair<int, int>, bool> curves;
-  for (const EdgeId e : mesh.edgeIds())
-  {
-    const EdgeBoundaryTag& tag = mesh.edge(e).boundary;
-    if (tag.isTagged())
-    {
-      curves[{ tag.loop, tag.curve }] = true;
-    }
-  }
+  const CurvedMesh::CurveEdges curves = mesh.allBoundaryEdges();
   std::vector<CurvePlan> plans;
-  for (const auto& entry : curves)
+  for (std::size_t l = 0; l < curves.size(); ++l)
   {
-    CurvePlan plan{ mesh.boundaryCurve(entry.first.first, entry.first.second),
-      mesh.boundaryEdges(entry.first.first, entry.first.second), {}, 0 };
-    for (int i = 0; i < plan.spline.pieceCount(); ++i)
+    for (std::size_t c = 0; c < curves[l].size(); ++c)
     {
-      const auto range = plan.spline.pieceRange(i);
-      for (int k = 0; k < samplesPerPiece; ++k)
+      if (curves[l][c].empty())
       {
-        plan.parameters.push_back(
-          range.first + (range.second - range.first) * k / samplesPerPiece);
+        continue;
       }
+      CurvePlan plan{ mesh.boundaryCurve(static_cast<int>(l), static_cast<int>(c), curves[l][c]),
+        curves[l][c], {}, 0 };
+      for (int i = 0; i < plan.spline.pieceCount(); ++i)
+      {
+        const auto range = plan.spline.pieceRange(i);
+        for (int k = 0; k < samplesPerPiece; ++k)
+        {
+          plan.parameters.push_back(
+            range.first + (range.second - range.first) * k / samplesPerPiece);
+        }
+      }
+      if (!plan.spline.isClosed())
+      {
+        plan.parameters.push_back(plan.spline.lastParameter());
+      }
+      plans.push_back(std::move(plan));
     }
-    if (!plan.spline.isClosed())
-    {
-      plan.parameters.push_back(plan.spline.lastParameter());
-    }
-    plans.push_back(std::move(plan));
   }
   return plans;
 }

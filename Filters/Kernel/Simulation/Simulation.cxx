@@ -4,9 +4,12 @@
 #include "Mesh/CanonicalMesh.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <string>
+#include <thread>
 #include <utility>
 
 namespace bezmesh
@@ -55,7 +58,335 @@ Status stepFailure(const Status& why, int step, double time)
   return Status::error(why.code(),
     "step " + std::to_string(step) + " at t = " + std::to_string(time) + ": " + why.message());
 }
+
+// Steps 1-3 of a step on one mesh (advect, maintain, coarsen when due), filling in the
+// report's advection and maintenance. After a failed advection the mesh is the last valid
+// sub-step's.
+Status moveAndMaintain(CurvedMesh& mesh, NodeFields& fields, const VelocityField& field,
+  double time, double dt, int step, const SimulationSettings& settings, StepReport& report)
+{
+  NodeFields* carried = fields.fieldCount() > 0 ? &fields : nullptr;
+  const MaintenanceSettings& maintenance = settings.maintenance;
+  AdvectionOptions options = settings.advection;
+  if (settings.maintainBetweenSubSteps)
+  {
+    options.betweenSubSteps = [&report, &maintenance, carried](CurvedMesh& moved, double)
+    { report.maintenance.add(flipAndSmooth(moved, maintenance, carried)); };
+  }
+  report.advection = advect(mesh, field, time, dt, options);
+  if (!report.advection.status.isOk())
+  {
+    return report.advection.status;
+  }
+  report.maintenance.add(maintainMesh(mesh, maintenance, carried));
+  const int every = settings.coarsenEvery;
+  if (every > 0 && (step + 1) % every == 0)
+  {
+    report.maintenance.add(coarsenMesh(mesh, maintenance, carried));
+    report.coarsened = true;
+  }
+  return Status::ok();
+}
+
+// --- Objects: the connected parts of a mesh, stepped apart -------------------------------
+
+// The vertices kept by canonicalMeshInput (corners of alive triangles, ascending) and the
+// alive triangles (ascending): input vertex i is vertices[i], input triangle j triangles[j].
+struct InputIds
+{
+  std::vector<VertexId> vertices;
+  std::vector<TriangleId> triangles;
+};
+
+InputIds inputIds(const CurvedMesh& mesh)
+{
+  InputIds ids;
+  ids.triangles = mesh.triangleIds();
+  std::vector<char> used(mesh.vertexIdEnd(), 0);
+  for (const TriangleId t : ids.triangles)
+  {
+    for (const VertexId v : mesh.triangle(t).v)
+    {
+      used[v] = 1;
+    }
+  }
+  for (VertexId v = 0; v < mesh.vertexIdEnd(); ++v)
+  {
+    if (used[v])
+    {
+      ids.vertices.push_back(v);
+    }
+  }
+  return ids;
+}
+
+// The connected part of every input triangle (triangles sharing a vertex are in one
+// part), parts numbered in the order of their first triangle.
+std::vector<int> partOfTriangles(const MeshInput& input, int& parts)
+{
+  std::vector<int> root(input.vertices.size());
+  for (std::size_t v = 0; v < root.size(); ++v)
+  {
+    root[v] = static_cast<int>(v);
+  }
+  auto find = [&root](int v)
+  {
+    while (root[v] != v)
+    {
+      root[v] = root[root[v]];
+      v = root[v];
+    }
+    return v;
+  };
+  for (const auto& t : input.triangles)
+  {
+    root[find(t[1])] = find(t[0]);
+    root[find(t[2])] = find(t[0]);
+  }
+  std::vector<int> partOfRoot(root.size(), -1);
+  std::vector<int> part(input.triangles.size());
+  parts = 0;
+  for (std::size_t j = 0; j < part.size(); ++j)
+  {
+    int& p = partOfRoot[find(input.triangles[j][0])];
+    if (p < 0)
+    {
+      p = parts++;
+    }
+    part[j] = p;
+  }
+  return part;
+}
+
+struct ObjectPart
+{
+  CurvedMesh mesh;
+  NodeFields fields;
+  std::vector<int> loops; // loop l of the part is loop loops[l] of the whole mesh
+  StepReport report;
+  Status status;
+};
+
+// A NodeFields with the fields of `like` and no values.
+NodeFields emptyFieldsLike(const NodeFields& like)
+{
+  NodeFields fields;
+  for (int f = 0; f < like.fieldCount(); ++f)
+  {
+    fields.addField(like.name(f), like.components(f));
+  }
+  return fields;
+}
+
+void copyVertexValues(const NodeFields& from, VertexId a, NodeFields& to, VertexId b)
+{
+  for (int f = 0; f < from.fieldCount(); ++f)
+  {
+    std::copy_n(from.vertexValues(f, a), from.components(f), to.vertexValues(f, b));
+  }
+}
+
+void copyEdgeValues(const NodeFields& from, EdgeId a, NodeFields& to, EdgeId b)
+{
+  for (int f = 0; f < from.fieldCount(); ++f)
+  {
+    std::copy_n(from.edgeValues(f, a), from.components(f), to.edgeValues(f, b));
+  }
+}
+
+// The edges' values of triangle `from` of one mesh to triangle `to` of another with the
+// same vertices in the same order (so slot i holds the same edge in both).
+void copyTriangleEdgeValues(const CurvedMesh& fromMesh, TriangleId from, const NodeFields& fromFields,
+  const CurvedMesh& toMesh, TriangleId to, NodeFields& toFields)
+{
+  for (int i = 0; i < 3; ++i)
+  {
+    copyEdgeValues(fromFields, fromMesh.triangle(from).e[i], toFields, toMesh.triangle(to).e[i]);
+  }
+}
+
+// The parts of the mesh (see Simulation.h), each with its fields.
+std::vector<ObjectPart> splitIntoParts(const CurvedMesh& mesh, const NodeFields& fields,
+  const MeshInput& input, const std::vector<int>& partOf, int parts)
+{
+  const InputIds ids = inputIds(mesh);
+  std::vector<MeshInput> inputs(parts);
+  std::vector<std::vector<int>> triangles(parts); // input triangles of each part
+  std::vector<ObjectPart> result(parts);
+  // Vertices numbered in each part in ascending order, as canonicalMeshInput numbers them:
+  // an object is then stepped the same whether it is alone in its mesh or not.
+  std::vector<int> partOfVertex(input.vertices.size(), -1);
+  for (std::size_t j = 0; j < input.triangles.size(); ++j)
+  {
+    for (const VertexId v : input.triangles[j])
+    {
+      partOfVertex[v] = partOf[j];
+    }
+  }
+  std::vector<int> local(input.vertices.size(), -1);
+  for (std::size_t v = 0; v < input.vertices.size(); ++v)
+  {
+    const int p = partOfVertex[v];
+    if (p < 0)
+    {
+      continue;
+    }
+    MeshInput& in = inputs[p];
+    local[v] = static_cast<int>(in.vertices.size());
+    in.vertices.push_back(input.vertices[v]);
+    in.corners.push_back(input.corners[v]);
+    VertexBoundaryTag tag = input.vertexBoundary[v];
+    if (tag.isBoundary())
+    {
+      std::vector<int>& loops = result[p].loops;
+      const auto known = std::find(loops.begin(), loops.end(), tag.loop);
+      tag.loop = static_cast<int>(known - loops.begin());
+      if (known == loops.end())
+      {
+        loops.push_back(input.vertexBoundary[v].loop);
+      }
+    }
+    in.vertexBoundary.push_back(tag);
+  }
+  for (std::size_t j = 0; j < input.triangles.size(); ++j)
+  {
+    const int p = partOf[j];
+    MeshInput& in = inputs[p];
+    const auto& t = input.triangles[j];
+    in.triangles.push_back({ { local[t[0]], local[t[1]], local[t[2]] } });
+    in.edgeControlPoints.push_back(input.edgeControlPoints[j]);
+    in.objectIds.push_back(input.objectIds[j]);
+    triangles[p].push_back(static_cast<int>(j));
+  }
+  for (int p = 0; p < parts; ++p)
+  {
+    ObjectPart& part = result[p];
+    part.mesh = CurvedMesh::fromTriangles(inputs[p]);
+    part.mesh.setValidityOptions(mesh.validityOptions());
+    if (fields.fieldCount() == 0)
+    {
+      continue;
+    }
+    part.fields = emptyFieldsLike(fields);
+    for (std::size_t k = 0; k < triangles[p].size(); ++k)
+    {
+      const int j = triangles[p][k];
+      const TriangleId t = static_cast<TriangleId>(k); // fromTriangles numbers in order
+      for (int i = 0; i < 3; ++i)
+      {
+        copyVertexValues(fields, ids.vertices[input.triangles[j][i]], part.fields,
+          part.mesh.triangle(t).v[i]);
+      }
+      copyTriangleEdgeValues(mesh, ids.triangles[j], fields, part.mesh, t, part.fields);
+    }
+  }
+  return result;
+}
+
+// The parts joined again, in order, as one canonical mesh (what canonicalMesh would give:
+// part by part, the canonical input of each).
+void joinParts(std::vector<ObjectPart>& parts, const CurvedMesh& like, CurvedMesh& mesh,
+  NodeFields& fields)
+{
+  MeshInput joined;
+  std::vector<CurvedMesh> canonical(parts.size());
+  for (std::size_t p = 0; p < parts.size(); ++p)
+  {
+    CompactionMaps maps;
+    canonical[p] = canonicalMesh(parts[p].mesh, &maps);
+    parts[p].fields.remap(maps);
+    const MeshInput in = canonicalMeshInput(canonical[p]);
+    const VertexId offset = static_cast<VertexId>(joined.vertices.size());
+    for (std::size_t v = 0; v < in.vertices.size(); ++v)
+    {
+      joined.vertices.push_back(in.vertices[v]);
+      joined.corners.push_back(in.corners[v]);
+      VertexBoundaryTag tag = in.vertexBoundary[v];
+      if (tag.isBoundary())
+      {
+        tag.loop = parts[p].loops.at(tag.loop);
+      }
+      joined.vertexBoundary.push_back(tag);
+    }
+    for (std::size_t j = 0; j < in.triangles.size(); ++j)
+    {
+      std::array<VertexId, 3> corners = in.triangles[j];
+      for (VertexId& v : corners)
+      {
+        v += offset;
+      }
+      joined.triangles.push_back(corners);
+      joined.edgeControlPoints.push_back(in.edgeControlPoints[j]);
+      joined.objectIds.push_back(in.objectIds[j]);
+    }
+  }
+  mesh = CurvedMesh::fromTriangles(joined);
+  mesh.setValidityOptions(like.validityOptions());
+  fields = emptyFieldsLike(parts.empty() ? NodeFields() : parts.front().fields);
+  if (fields.fieldCount() == 0)
+  {
+    return;
+  }
+  TriangleId t = 0;
+  for (std::size_t p = 0; p < parts.size(); ++p)
+  {
+    for (const TriangleId own : canonical[p].triangleIds())
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        copyVertexValues(parts[p].fields, canonical[p].triangle(own).v[i], fields,
+          mesh.triangle(t).v[i]);
+      }
+      copyTriangleEdgeValues(canonical[p], own, parts[p].fields, mesh, t, fields);
+      ++t;
+    }
+  }
+}
+
+// The advection figures of the parts as one: every part moved over the whole dt.
+void addAdvection(AdvectionResult& total, const AdvectionResult& part, bool first)
+{
+  if (first)
+  {
+    total = part;
+    return;
+  }
+  total.subSteps = std::max(total.subSteps, part.subSteps);
+  total.attempts += part.attempts;
+  total.smallestFraction = std::min(total.smallestFraction, part.smallestFraction);
+  total.maxBoundaryResidual = std::max(total.maxBoundaryResidual, part.maxBoundaryResidual);
+  total.timeReached = std::min(total.timeReached, part.timeReached);
+}
 } // namespace
+
+ParallelFor threadedFor(int threads)
+{
+  if (threads < 1)
+  {
+    throw InputError("threadedFor: threads must be >= 1");
+  }
+  return [threads](int count, const std::function<void(int)>& body)
+  {
+    std::atomic<int> next{ 0 };
+    auto work = [&]()
+    {
+      for (int i = next++; i < count; i = next++)
+      {
+        body(i);
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int k = 1; k < std::min(threads, count); ++k)
+    {
+      pool.emplace_back(work);
+    }
+    work();
+    for (std::thread& thread : pool)
+    {
+      thread.join();
+    }
+  };
+}
 
 MeshStatistics meshStatistics(const CurvedMesh& mesh)
 {
@@ -128,53 +459,91 @@ StepReport MeshSimulation::advanceTo(const VelocityField& field, double dt, doub
   StepReport report;
   report.step = this->Step;
   report.time = this->Time;
-  CurvedMesh savedMesh = this->Mesh;
-  NodeFields savedFields = this->Fields;
   auto fail = [&](const Status& why)
   {
-    this->Mesh = std::move(savedMesh);
-    this->Fields = std::move(savedFields);
     report.status = stepFailure(why, report.step, report.time);
     report.statistics = meshStatistics(this->Mesh);
     return report;
   };
-  NodeFields* fields = this->Fields.fieldCount() > 0 ? &this->Fields : nullptr;
-  const MaintenanceSettings& maintenance = this->Settings.maintenance;
-
-  AdvectionOptions options = this->Settings.advection;
-  if (this->Settings.maintainBetweenSubSteps)
+  CurvedMesh mesh;
+  NodeFields fields;
+  const MeshInput input = canonicalMeshInput(this->Mesh);
+  int parts = 0;
+  const std::vector<int> partOf = partOfTriangles(input, parts);
+  Status moved;
+  if (parts > 1)
   {
-    options.betweenSubSteps = [&report, &maintenance, fields](CurvedMesh& mesh, double)
-    { report.maintenance.add(flipAndSmooth(mesh, maintenance, fields)); };
+    std::vector<ObjectPart> pieces = splitIntoParts(this->Mesh, this->Fields, input, partOf, parts);
+    std::vector<std::exception_ptr> thrown(parts);
+    auto stepPart = [&](int p)
+    {
+      ObjectPart& part = pieces[p];
+      try
+      {
+        part.status = moveAndMaintain(part.mesh, part.fields, field, this->Time, dt, this->Step,
+          this->Settings, part.report);
+      }
+      catch (...)
+      {
+        thrown[p] = std::current_exception(); // rethrown below, on the caller's thread
+      }
+    };
+    if (this->Settings.parallelFor && field.isThreadSafe())
+    {
+      this->Settings.parallelFor(parts, stepPart);
+    }
+    else
+    {
+      for (int p = 0; p < parts; ++p)
+      {
+        stepPart(p);
+      }
+    }
+    for (const std::exception_ptr& error : thrown)
+    {
+      if (error)
+      {
+        std::rethrow_exception(error);
+      }
+    }
+    for (int p = 0; p < parts; ++p)
+    {
+      addAdvection(report.advection, pieces[p].report.advection, p == 0);
+      report.maintenance.add(pieces[p].report.maintenance);
+      report.coarsened = report.coarsened || pieces[p].report.coarsened;
+      if (moved.isOk() && !pieces[p].status.isOk())
+      {
+        moved = pieces[p].status;
+        report.advection.status = moved;
+      }
+    }
+    joinParts(pieces, this->Mesh, mesh, fields);
   }
-  report.advection = advect(this->Mesh, field, this->Time, dt, options);
-  if (!report.advection.status.isOk())
+  else
+  {
+    mesh = this->Mesh;
+    fields = this->Fields;
+    moved = moveAndMaintain(mesh, fields, field, this->Time, dt, this->Step, this->Settings, report);
+  }
+  if (!moved.isOk())
   {
     // Elements that cannot be kept valid are often the squeeze of a contact: name the
     // contact when the last valid sub-step already shows it.
-    if (report.advection.status.code() == StatusCode::Degenerate && this->Settings.detectCollisions)
+    if (moved.code() == StatusCode::Degenerate && this->Settings.detectCollisions)
     {
-      const Status contact = detectCollisions(this->Mesh);
+      const Status contact = detectCollisions(mesh);
       if (!contact.isOk())
       {
         return fail(Status::error(contact.code(),
           contact.message() + " (at t = " + std::to_string(report.advection.timeReached) +
-            ", where the step could not be continued: " + report.advection.status.message() +
-            ")"));
+            ", where the step could not be continued: " + moved.message() + ")"));
       }
     }
-    return fail(report.advection.status);
-  }
-  report.maintenance.add(maintainMesh(this->Mesh, maintenance, fields));
-  const int every = this->Settings.coarsenEvery;
-  if (every > 0 && (this->Step + 1) % every == 0)
-  {
-    report.maintenance.add(coarsenMesh(this->Mesh, maintenance, fields));
-    report.coarsened = true;
+    return fail(moved);
   }
   if (this->Settings.detectCollisions)
   {
-    const Status collision = detectCollisions(this->Mesh);
+    const Status collision = detectCollisions(mesh);
     if (!collision.isOk())
     {
       return fail(collision);
@@ -184,7 +553,7 @@ StepReport MeshSimulation::advanceTo(const VelocityField& field, double dt, doub
   {
     MeshCheckOptions check;
     check.checkDelaunay = false; // refused flips may leave non-Delaunay edges
-    const MeshCheckReport checked = this->Mesh.check(check);
+    const MeshCheckReport checked = mesh.check(check);
     if (!checked.valid)
     {
       return fail(Status::error(StatusCode::Degenerate,
@@ -193,10 +562,20 @@ StepReport MeshSimulation::advanceTo(const VelocityField& field, double dt, doub
     }
   }
   // Canonical ids (the mesh exactly as a written frame gives it back), so that a restart
-  // from a frame continues bit for bit like the uninterrupted run.
-  CompactionMaps maps;
-  this->Mesh = canonicalMesh(this->Mesh, &maps);
-  this->Fields.remap(maps);
+  // from a frame continues bit for bit like the uninterrupted run; joined parts already
+  // are.
+  if (parts > 1)
+  {
+    this->Mesh = std::move(mesh);
+    this->Fields = std::move(fields);
+  }
+  else
+  {
+    CompactionMaps maps;
+    this->Mesh = canonicalMesh(mesh, &maps);
+    fields.remap(maps);
+    this->Fields = std::move(fields);
+  }
   this->Time = endTime;
   ++this->Step;
   report.time = this->Time;

@@ -13,8 +13,15 @@
 //    step fails), and, when checkEveryStep, mesh.check() (every invariant of DESIGN.md
 //    section 4 but the Delaunay one, which refused flips may leave).
 // A step that fails anywhere leaves the mesh, the fields, the time and the step count
-// exactly as they were before it (the state is copied before the step), and its report
-// says why. Point fields (fields()) ride with the material (a node keeps its values as it
+// exactly as they were before it, and its report says why.
+//
+// Objects: when the mesh falls apart into several connected parts (cells meshed alone,
+// as in the paper's experiment), steps 1-3 run on each part as a mesh of its own (part k
+// holds the k-th part in the order of its lowest triangle id, its loops numbered in
+// order), then the parts are joined again in that order and step 4 runs on the whole.
+// An operation then costs what its object costs, not what the whole mesh costs, and the
+// parts can go in parallel (settings.parallelFor, for a field that isThreadSafe); the
+// result does not depend on how the parts were run. Point fields (fields()) ride with the material (a node keeps its values as it
 // moves) and are carried through every maintenance operation by interpolation.
 //
 // State: the mesh, the fields, time() and step() are the whole state; two simulations
@@ -38,6 +45,14 @@
 namespace bezmesh
 {
 
+// Runs body(i) for every i in [0, count), in any order, perhaps several at once on other
+// threads, and returns when all are done. The VTK filters pass vtkSMPTools::For.
+using ParallelFor = std::function<void(int count, const std::function<void(int)>& body)>;
+
+// A ParallelFor on `threads` std::threads (1: in the calling thread), for callers
+// without VTK (benchmarks, the kernel's tests).
+ParallelFor threadedFor(int threads);
+
 struct SimulationSettings
 {
   double dt = 0.01; // > 0, finite
@@ -48,6 +63,9 @@ struct SimulationSettings
   bool maintainBetweenSubSteps = true;
   bool detectCollisions = true;
   bool checkEveryStep = true;
+  // How the objects of a mesh of several parts are stepped (see the file comment); empty:
+  // one after the other.
+  ParallelFor parallelFor;
 };
 
 // Figures of a mesh, the columns of the experiment's statistics.

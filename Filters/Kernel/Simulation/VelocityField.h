@@ -59,6 +59,10 @@ public:
 
   // True when the velocity does not depend on t.
   virtual bool isSteady() const { return false; }
+
+  // True when velocity and sample may be called from several threads at once (the
+  // simulation then steps its objects in parallel; see SimulationSettings::parallelFor).
+  virtual bool isThreadSafe() const { return false; }
 };
 
 // The Status of a failed sample taken at (x, t), with a message naming `where`; Ok for a
@@ -70,6 +74,7 @@ Status sampleError(const FieldSample& sample, const Point2& x, double t, const c
 class UniformField : public VelocityField
 {
 public:
+  bool isThreadSafe() const override { return true; } // immutable
   explicit UniformField(const Point2& U = Point2(1.0, 0.0));
   Point2 velocity(const Point2& x, double t) const override;
   bool isSteady() const override { return true; }
@@ -84,6 +89,7 @@ private:
 class RigidRotationField : public VelocityField
 {
 public:
+  bool isThreadSafe() const override { return true; } // immutable
   explicit RigidRotationField(double omega = 1.0, const Point2& centre = Point2::Zero());
   Point2 velocity(const Point2& x, double t) const override;
   bool isSteady() const override { return true; }
@@ -97,6 +103,7 @@ private:
 class ShearField : public VelocityField
 {
 public:
+  bool isThreadSafe() const override { return true; } // immutable
   explicit ShearField(double rate = 1.0);
   Point2 velocity(const Point2& x, double t) const override;
   bool isSteady() const override { return true; }
@@ -113,6 +120,7 @@ private:
 class CylinderFlowField : public VelocityField
 {
 public:
+  bool isThreadSafe() const override { return true; } // immutable
   // Throws InputError unless a > 0 and U, a, centre are finite.
   explicit CylinderFlowField(double U = 1.0, double a = 1.0, const Point2& centre = Point2::Zero());
   Point2 velocity(const Point2& x, double t) const override;
@@ -141,6 +149,7 @@ private:
 class ChannelCylinderFlowField : public VelocityField
 {
 public:
+  bool isThreadSafe() const override { return true; } // immutable
   static constexpr int allImages = -1;
   // Throws InputError unless 0 < a < H, K >= -1, all finite.
   ChannelCylinderFlowField(double U = 1.0, double a = 0.25, double H = 1.0, int K = 10,
@@ -167,6 +176,7 @@ private:
 class ReversedVortexField : public VelocityField
 {
 public:
+  bool isThreadSafe() const override { return true; } // immutable
   // Throws InputError unless T > 0 and finite.
   explicit ReversedVortexField(double T = 8.0);
   Point2 velocity(const Point2& x, double t) const override;

@@ -482,3 +482,114 @@ TEST(Simulation, RestartFromStateContinuesIdentically)
 
 } // namespace
 } // namespace bezmesh
+
+namespace bezmesh
+{
+namespace
+{
+// Two discs that never meet in a shear (rows y = -2 and y = 2), with the material field
+// f = x + 2 y, coarsened every 2 steps: the mesh falls apart into two parts.
+MeshSimulation twoDiscs(const ParallelFor& parallelFor)
+{
+  Boundary discs{ BoundaryLoop{ { circleSpline(Point2(0.0, -2.0), 1.0, 12) } },
+    BoundaryLoop{ { circleSpline(Point2(0.0, 2.0), 1.0, 12) } } };
+  SimulationSettings settings;
+  settings.dt = 0.1;
+  settings.coarsenEvery = 2;
+  settings.parallelFor = parallelFor;
+  MeshSimulation simulation(meshOf(discs, 0.3), settings);
+  const int f = simulation.fields().addField("f", 1);
+  simulation.fields().setFromFunction(simulation.mesh(), f,
+    [](const Point2& x) { return std::vector<double>{ x.x() + 2.0 * x.y() }; });
+  return simulation;
+}
+
+// Objects are stepped apart, each on a mesh of its own: on two threads, bit for bit as on
+// one, and the joined mesh is already canonical (a frame of it restarts identically).
+TEST(Simulation, ObjectsSteppedInParallelAsInSeries)
+{
+  MeshSimulation serial = twoDiscs(ParallelFor());
+  MeshSimulation parallel = twoDiscs(threadedFor(2));
+  const ShearField shear(0.5);
+  for (int s = 0; s < 5; ++s)
+  {
+    ASSERT_TRUE(serial.advance(shear).status.isOk());
+    ASSERT_TRUE(parallel.advance(shear).status.isOk());
+    expectSameMesh(serial.mesh(), parallel.mesh());
+    expectSameMesh(parallel.mesh(), canonicalMesh(parallel.mesh()));
+    expectSound(parallel.mesh());
+  }
+  for (const VertexId v : serial.mesh().vertexIds())
+  {
+    EXPECT_EQ(*serial.fields().vertexValues(0, v), *parallel.fields().vertexValues(0, v));
+  }
+  EXPECT_EQ(serial.mesh().loopCount(), 2);
+}
+
+// Two meshes as one (b's vertices after a's, b's loops renumbered after a's).
+CurvedMesh sideBySide(const CurvedMesh& a, const CurvedMesh& b)
+{
+  MeshInput joined = canonicalMeshInput(a);
+  const MeshInput second = canonicalMeshInput(b);
+  const VertexId offset = static_cast<VertexId>(joined.vertices.size());
+  for (std::size_t v = 0; v < second.vertices.size(); ++v)
+  {
+    joined.vertices.push_back(second.vertices[v]);
+    joined.corners.push_back(second.corners[v]);
+    VertexBoundaryTag tag = second.vertexBoundary[v];
+    tag.loop = tag.isBoundary() ? tag.loop + a.loopCount() : tag.loop;
+    joined.vertexBoundary.push_back(tag);
+  }
+  for (std::size_t j = 0; j < second.triangles.size(); ++j)
+  {
+    const auto& t = second.triangles[j];
+    joined.triangles.push_back({ { t[0] + offset, t[1] + offset, t[2] + offset } });
+    joined.edgeControlPoints.push_back(second.edgeControlPoints[j]);
+    joined.objectIds.push_back(second.objectIds[j] + a.loopCount());
+  }
+  return CurvedMesh::fromTriangles(joined);
+}
+
+// A part's step is its object's step alone: the lower disc stepped beside the upper one
+// is the lower disc stepped by itself, vertex for vertex (the joined mesh lists the parts
+// in order), and the material field rides along exactly (f is linear, the shear is too).
+TEST(Simulation, ObjectSteppedApartIsTheObjectAlone)
+{
+  const CurvedMesh lowerDisc = canonicalMesh(
+    meshOf(Boundary{ BoundaryLoop{ { circleSpline(Point2(0.0, -2.0), 1.0, 12) } } }, 0.3));
+  const CurvedMesh upperDisc =
+    meshOf(Boundary{ BoundaryLoop{ { circleSpline(Point2(0.0, 2.0), 1.0, 12) } } }, 0.3);
+  SimulationSettings settings;
+  settings.dt = 0.1;
+  settings.coarsenEvery = 2;
+  settings.parallelFor = threadedFor(2);
+  MeshSimulation both(sideBySide(lowerDisc, upperDisc), settings);
+  const int f = both.fields().addField("f", 1);
+  both.fields().setFromFunction(both.mesh(), f,
+    [](const Point2& x) { return std::vector<double>{ x.x() + 2.0 * x.y() }; });
+  MeshSimulation alone(lowerDisc, settings);
+  const ShearField shear(0.5);
+  for (int s = 0; s < 4; ++s)
+  {
+    ASSERT_TRUE(both.advance(shear).status.isOk());
+    ASSERT_TRUE(alone.advance(shear).status.isOk());
+  }
+  const CurvedMesh& lower = alone.mesh();
+  ASSERT_LT(lower.vertexIdEnd(), both.mesh().vertexIdEnd());
+  for (VertexId v = 0; v < lower.vertexIdEnd(); ++v)
+  {
+    EXPECT_EQ(lower.position(v), both.mesh().position(v));
+  }
+  EXPECT_EQ(meshStatistics(both.mesh()).objectAreas.front(), meshStatistics(lower).objectAreas.front());
+  double worst = 0.0;
+  const double t = both.time();
+  for (const VertexId v : both.mesh().vertexIds())
+  {
+    // f rides with the material: f(x) = x0 + 2 y0 with x0 = x - 0.5 t y, y0 = y.
+    const Point2 x = both.mesh().position(v);
+    worst = std::max(worst, std::abs(*both.fields().vertexValues(0, v) - (x.x() - 0.5 * t * x.y() + 2.0 * x.y())));
+  }
+  EXPECT_LT(worst, 1e-12);
+}
+} // namespace
+} // namespace bezmesh
