@@ -23,6 +23,7 @@ function(bezmesh_add_benchmark name)
 endfunction()
 
 # Programs (one per figure that matters):
+bezmesh_add_benchmark(BenchmarkStep BenchmarkStep.cxx)
 bezmesh_add_benchmark(BenchmarkBoundaryError BenchmarkBoundaryError.cxx)
 if(BEZMESH_HAVE_GMSH)
   # Remeshing from scratch with Gmsh at order 2 against a Bezmesh step, side by side.

@@ -192,6 +192,7 @@ int vtkBezierMeshSimulation::RequestData(
   settings.maintainBetweenSubSteps = this->MaintainBetweenSubSteps;
   settings.detectCollisions = this->DetectCollisions;
   settings.checkEveryStep = this->CheckEveryStep;
+  settings.parallelFor = vtkBezmeshFlow::SMPParallelFor(); // the same result on any backend
 
   // What the results depend on, to 17 digits: every setting but the advertised times.
   std::ostringstream signature;

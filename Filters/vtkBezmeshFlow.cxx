@@ -10,6 +10,7 @@
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkNew.h"
+#include "vtkSMPTools.h"
 
 #include <algorithm>
 #include <cmath>
@@ -268,4 +269,19 @@ void vtkBezmeshFlow::SetTimeAndStep(vtkDataObject* data, double time, vtkIdType 
   s->InsertNextValue(step);
   data->GetFieldData()->AddArray(t);
   data->GetFieldData()->AddArray(s);
+}
+
+bezmesh::ParallelFor vtkBezmeshFlow::SMPParallelFor()
+{
+  return [](int count, const std::function<void(int)>& body)
+  {
+    vtkSMPTools::For(0, count, 1,
+      [&body](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          body(static_cast<int>(i));
+        }
+      });
+  };
 }

@@ -14,6 +14,7 @@
 #include "vtkBezmeshFlowTypes.h"
 
 #include "Simulation/Advection.h"
+#include "Simulation/Simulation.h"
 #include "Simulation/VelocityField.h"
 
 #include "vtkIndent.h"
@@ -114,6 +115,13 @@ public:
 
   // Writes the Time (vtkDoubleArray) and Step (vtkIdTypeArray) field data arrays.
   static void SetTimeAndStep(vtkDataObject* data, double time, vtkIdType step);
+
+  /**
+   * The simulation's objects stepped through vtkSMPTools::For, one object per task: in
+   * parallel on the SMP backend in use (VTK_SMP_BACKEND_IN_USE=STDThread, say; ParaView's
+   * VTK defaults to Sequential) and as many threads as it is given.
+   */
+  static bezmesh::ParallelFor SMPParallelFor();
 };
 
 #endif

@@ -28,8 +28,10 @@
 #include "vtkDataSet.h"
 #include "vtkDataSetReader.h"
 #include "vtkNew.h"
+#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkVersionMacros.h"
 #include "vtkXMLGenericDataObjectReader.h"
 #include "vtkXMLUnstructuredGridReader.h"
 #include "vtkXMLUnstructuredGridWriter.h"
@@ -567,6 +569,7 @@ bezmesh::SimulationSettings simulationSettings(const Values& values, const vtkBe
   s.maintainBetweenSubSteps = flag(values, "sub-step-maintenance");
   s.detectCollisions = flag(values, "collisions");
   s.checkEveryStep = flag(values, "check");
+  s.parallelFor = vtkBezmeshFlow::SMPParallelFor();
   bezmesh::MaintenanceSettings& m = s.maintenance;
   m.minAngle = number(values, "min-angle");
   m.maxSize = number(values, "max-size");
@@ -893,8 +896,21 @@ int run(int argc, char* argv[])
 }
 } // namespace
 
+// Objects are stepped in parallel on VTK's STDThread backend unless the user chose one
+// (VTK_SMP_BACKEND_IN_USE); results are the same on any backend.
+void useAllCores()
+{
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 1, 0)
+  if (!std::getenv("VTK_SMP_BACKEND_IN_USE"))
+  {
+    vtkSMPTools::SetBackend("STDThread");
+  }
+#endif
+}
+
 int main(int argc, char* argv[])
 {
+  useAllCores();
   try
   {
     return run(argc, argv);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <iostream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <utility>
 
@@ -1294,6 +1295,69 @@ FlipResult CurvedMesh::flipEdge(EdgeId e, FlipPolicy policy)
   result.edge = e;
   result.triangles = { { left, right } };
   return result;
+}
+
+CurvedMesh::SavedRecords CurvedMesh::saveStarRecords(VertexId v) const
+{
+  SavedRecords saved;
+  std::set<TriangleId> triangles;
+  std::set<EdgeId> edges;
+  std::set<VertexId> vertices;
+  for (const TriangleId t : this->trianglesAround(v))
+  {
+    triangles.insert(t);
+    for (int i = 0; i < 3; ++i)
+    {
+      vertices.insert(this->Triangles[t].v[i]);
+      if (this->Triangles[t].n[i] != NoId)
+      {
+        triangles.insert(this->Triangles[t].n[i]);
+      }
+    }
+  }
+  for (const TriangleId t : triangles)
+  {
+    saved.triangles.emplace_back(t, this->Triangles[t]);
+    edges.insert(this->Triangles[t].e.begin(), this->Triangles[t].e.end());
+  }
+  for (const EdgeId e : edges)
+  {
+    saved.edges.emplace_back(e, this->Edges[e]);
+  }
+  for (const VertexId w : vertices)
+  {
+    saved.vertices.emplace_back(w, this->Vertices[w]);
+  }
+  return saved;
+}
+
+void CurvedMesh::restoreRecords(const SavedRecords& saved)
+{
+  // Flips change edges' ends, so their keys go first and come back with the old ends.
+  for (const auto& entry : saved.edges)
+  {
+    const MeshEdge& now = this->Edges[entry.first];
+    if (now.alive)
+    {
+      this->EdgeMap.erase(edgeKey(now.vertices[0], now.vertices[1]));
+    }
+  }
+  for (const auto& entry : saved.edges)
+  {
+    this->Edges[entry.first] = entry.second;
+    if (entry.second.alive)
+    {
+      this->EdgeMap[edgeKey(entry.second.vertices[0], entry.second.vertices[1])] = entry.first;
+    }
+  }
+  for (const auto& entry : saved.triangles)
+  {
+    this->Triangles[entry.first] = entry.second;
+  }
+  for (const auto& entry : saved.vertices)
+  {
+    this->Vertices[entry.first] = entry.second;
+  }
 }
 
 InsertResult CurvedMesh::insertInTriangle(TriangleId t, const Point2& p)

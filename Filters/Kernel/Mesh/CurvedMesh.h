@@ -354,6 +354,19 @@ public:
   // flipped). Refused for constraint edges, a quad that is not strictly convex, and
   // new triangles that are not certified valid.
   FlipResult flipEdge(EdgeId e, FlipPolicy policy = FlipPolicy::KeepControlPoint);
+
+  // The records a flip of an edge around v can change: the triangles around v and their
+  // neighbours, the edges of these and the vertices of the triangles around v. Flips of
+  // edges of the star of v (which stay inside it) are undone exactly, record for record,
+  // by restoreRecords; no other operation may happen in between.
+  struct SavedRecords
+  {
+    std::vector<std::pair<VertexId, MeshVertex>> vertices;
+    std::vector<std::pair<EdgeId, MeshEdge>> edges;
+    std::vector<std::pair<TriangleId, MeshTriangle>> triangles;
+  };
+  SavedRecords saveStarRecords(VertexId v) const;
+  void restoreRecords(const SavedRecords& saved);
   // The same decision without changing the mesh (result.edge/triangles unset).
   FlipResult canFlip(EdgeId e, FlipPolicy policy = FlipPolicy::KeepControlPoint) const;
 

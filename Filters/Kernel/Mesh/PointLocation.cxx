@@ -191,11 +191,16 @@ WalkResult walkLogical(
   }
 }
 
+double defaultLocationEps(const CurvedMesh& mesh)
+{
+  return 1e-12 * std::max(meshExtent(mesh), 1.0);
+}
+
 LocationResult locate(
   const CurvedMesh& mesh, const Point2& p, TriangleId hint, const LocationOptions& options)
 {
   requireLocationInput(mesh, p, options, "locate");
-  const double eps = options.eps > 0.0 ? options.eps : 1e-12 * std::max(meshExtent(mesh), 1.0);
+  const double eps = options.eps > 0.0 ? options.eps : defaultLocationEps(mesh);
   const WalkResult walk = walkLogical(mesh, p, hint, options);
   LocationResult result;
   result.steps = walk.steps;

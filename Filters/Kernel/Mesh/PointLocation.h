@@ -59,6 +59,11 @@ struct LocationOptions
   bool bruteForceFallback = true;
 };
 
+// The eps locate uses when LocationOptions::eps is 0: 1e-12 times the mesh's extent (the
+// largest |coordinate| of a vertex or control point), at least 1e-12. It takes a pass over
+// the mesh, so a caller that locates many points computes it once and passes it.
+double defaultLocationEps(const CurvedMesh& mesh);
+
 // Finds the curved triangle of mesh containing p, starting the walk at hint (any alive
 // triangle when hint is NoId or dead). Throws InputError if p is not finite, the mesh is
 // empty, or the options are malformed (negative maxSteps, non-finite or negative eps).

@@ -109,6 +109,7 @@ public:
     , Settings(settings)
     , Carrier(mesh, fields, this->Report)
     , ShortestPiece(1e-6 * extent(mesh))
+    , LocationEps(defaultLocationEps(mesh))
   {
   }
 
@@ -255,6 +256,7 @@ private:
   std::set<std::pair<VertexId, VertexId>> GivenUpPieces;
   std::set<VertexId> SnappedCorners;
   double ShortestPiece;
+  double LocationEps;
 
   void exhausted(const std::string& what)
   {
@@ -711,7 +713,9 @@ private:
     {
       return true; // not the triangle's fault; the budget ends the loop
     }
-    const LocationResult located = locate(this->Mesh, c, hint);
+    LocationOptions options;
+    options.eps = this->LocationEps; // once per pass: the default costs a pass over the mesh
+    const LocationResult located = locate(this->Mesh, c, hint, options);
     if (located.status != LocationStatus::Found)
     {
       return false;

@@ -292,7 +292,15 @@ VertexDeletionResult deleteVertex(CurvedMesh& mesh, VertexId v, const VertexDele
   }
   result.degree = static_cast<int>(mesh.verticesAround(v).size());
 
-  CurvedMesh work = mesh;
+  // Until the hole is filled only flips of v's spokes change the mesh: a refusal undoes
+  // them from the saved records (a copy of the whole mesh would cost what the mesh costs).
+  const CurvedMesh::SavedRecords saved = mesh.saveStarRecords(v);
+  auto refuseAndRestore = [&](DeletionRefusal refusal, StatusCode code, const std::string& why)
+  {
+    mesh.restoreRecords(saved);
+    return refuse(result, refusal, code, why);
+  };
+  CurvedMesh& work = mesh;
   std::vector<VertexId> link = work.verticesAround(v);
   const std::vector<VertexId> originalLink = link;
   while (link.size() > 3)
@@ -334,7 +342,7 @@ VertexDeletionResult deleteVertex(CurvedMesh& mesh, VertexId v, const VertexDele
     bool allDelaunay = true;
     if (!clipEars(work, link, triangles, allDelaunay))
     {
-      return refuse(result, DeletionRefusal::Blocked, StatusCode::Degenerate,
+      return refuseAndRestore(DeletionRefusal::Blocked, StatusCode::Degenerate,
         "the link of vertex " + std::to_string(v) + " (degree " + std::to_string(link.size()) +
           ") could not be triangulated");
     }
@@ -349,7 +357,7 @@ VertexDeletionResult deleteVertex(CurvedMesh& mesh, VertexId v, const VertexDele
   {
     if (!certifiedFill(work, triangles[i], outer))
     {
-      return refuse(result, DeletionRefusal::InvalidElement, StatusCode::Degenerate,
+      return refuseAndRestore(DeletionRefusal::InvalidElement, StatusCode::Degenerate,
         "a triangle of the hole left by vertex " + std::to_string(v) +
           " is not certified valid");
     }
@@ -373,7 +381,6 @@ VertexDeletionResult deleteVertex(CurvedMesh& mesh, VertexId v, const VertexDele
   {
     result.delaunayFlips = restoreHole(work, originalLink, options.policy);
   }
-  mesh = std::move(work);
   return result;
 }
 

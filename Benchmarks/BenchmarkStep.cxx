@@ -1,0 +1,291 @@
+// BenchmarkStep: the cost of one simulation step (MeshSimulation::advance: advect, maintain,
+// coarsen every 20 steps, check) per 1000 curved triangles, from 1e3 to 1e6 triangles, in
+// two shapes of problem:
+// - Cells: a grid of Evans-Fung red blood cells (about 250 triangles each) in a shear flow
+//   (rows slide past each other, every cell is strained by 1% per step);
+// - Disc: one large disc in the same shear.
+// and the memory the mesh holds per triangle (live heap bytes counted by a global operator
+// new, after the mesh is built; and the peak during the steps, per triangle).
+//
+// Counters: triangles, ms_per_1000_triangles, bytes_per_triangle, peak_bytes_per_triangle,
+// threads. BEZMESH_BENCH_QUICK=1 skips the 1e6 sizes.
+#include "Geometry/Shapes.h"
+#include "Mesh/CanonicalMesh.h"
+#include "Operations/Triangulate.h"
+#include "Simulation/Simulation.h"
+#include "Simulation/VelocityField.h"
+
+#include <benchmark/benchmark.h>
+
+#include <malloc.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <new>
+#include <stdexcept>
+
+// Live and peak heap bytes, for memory per triangle (malloc_usable_size: what the
+// allocator really holds for each block).
+namespace
+{
+std::atomic<long long> liveBytes{ 0 };
+std::atomic<long long> peakBytes{ 0 };
+
+void* countedAllocation(std::size_t size)
+{
+  void* p = std::malloc(size == 0 ? 1 : size);
+  if (!p)
+  {
+    throw std::bad_alloc();
+  }
+  const long long live = liveBytes += static_cast<long long>(malloc_usable_size(p));
+  long long peak = peakBytes.load();
+  while (live > peak && !peakBytes.compare_exchange_weak(peak, live))
+  {
+  }
+  return p;
+}
+
+void countedRelease(void* p) noexcept
+{
+  if (p)
+  {
+    liveBytes -= static_cast<long long>(malloc_usable_size(p));
+    std::free(p);
+  }
+}
+} // namespace
+
+void* operator new(std::size_t size)
+{
+  return countedAllocation(size);
+}
+void* operator new[](std::size_t size)
+{
+  return countedAllocation(size);
+}
+void operator delete(void* p) noexcept
+{
+  countedRelease(p);
+}
+void operator delete[](void* p) noexcept
+{
+  countedRelease(p);
+}
+void operator delete(void* p, std::size_t) noexcept
+{
+  countedRelease(p);
+}
+void operator delete[](void* p, std::size_t) noexcept
+{
+  countedRelease(p);
+}
+
+namespace
+{
+using namespace bezmesh;
+
+constexpr double CellSpacing = 10.0;   // um; a cell is 7.8 um wide and 2.6 um thick
+constexpr double CellMaxSize = 0.55;   // about 250 triangles per cell
+constexpr double StrainPerStep = 0.01; // shear rate x dt
+
+CurvedMesh triangulated(const Boundary& boundary, double maxSize)
+{
+  TriangulationSettings settings;
+  settings.refinement.maxSize = maxSize;
+  TriangulationResult result = triangulate(boundary, settings);
+  if (!result.status.isOk())
+  {
+    throw std::runtime_error("triangulation failed: " + result.status.message());
+  }
+  return std::move(result.mesh);
+}
+
+CurvedMesh oneCell()
+{
+  RedBloodCellFit fit = redBloodCell();
+  if (!fit.status.isOk())
+  {
+    throw std::runtime_error("red blood cell fit failed: " + fit.status.message());
+  }
+  return triangulated(Boundary{ BoundaryLoop{ { *fit.spline } } }, CellMaxSize);
+}
+
+// copies x copies... of one meshed cell on a grid centred at the origin, as one mesh with
+// one loop and one object per cell (what triangulating the grid of loops would give, up to
+// numbering, without meshing every cell again).
+CurvedMesh cellGrid(const CurvedMesh& cell, int cells)
+{
+  const int columns = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(cells))));
+  const int rows = (cells + columns - 1) / columns;
+  const MeshInput one = canonicalMeshInput(cell);
+  MeshInput grid;
+  for (int k = 0; k < cells; ++k)
+  {
+    const Point2 offset((k % columns - 0.5 * (columns - 1)) * CellSpacing,
+      (k / columns - 0.5 * (rows - 1)) * CellSpacing);
+    const VertexId first = static_cast<VertexId>(grid.vertices.size());
+    for (std::size_t i = 0; i < one.vertices.size(); ++i)
+    {
+      grid.vertices.push_back(one.vertices[i] + offset);
+      VertexBoundaryTag tag = one.vertexBoundary[i];
+      if (tag.isBoundary())
+      {
+        tag.loop = k;
+      }
+      grid.vertexBoundary.push_back(tag);
+      grid.corners.push_back(one.corners[i]);
+    }
+    for (std::size_t t = 0; t < one.triangles.size(); ++t)
+    {
+      std::array<VertexId, 3> v = one.triangles[t];
+      std::array<Point2, 3> c = one.edgeControlPoints[t];
+      for (int j = 0; j < 3; ++j)
+      {
+        v[j] += first;
+        c[j] += offset;
+      }
+      grid.triangles.push_back(v);
+      grid.edgeControlPoints.push_back(c);
+      grid.objectIds.push_back(k);
+    }
+  }
+  return CurvedMesh::fromTriangles(grid);
+}
+
+// A disc of radius 1 whose mesh has about `triangles` triangles (an equilateral-ish mesh
+// of edge h has about 2 pi / (sqrt(3) h^2) triangles in the unit disc).
+CurvedMesh largeDisc(int triangles)
+{
+  const double h = std::sqrt(2.0 * 3.14159265358979323846 / (std::sqrt(3.0) * triangles)) * 2.1;
+  const int controlPoints = std::max(12, static_cast<int>(2.0 * 3.14159265358979323846 / h / 2.0));
+  return triangulated(
+    Boundary{ BoundaryLoop{ { circleSpline(Point2::Zero(), 1.0, controlPoints) } } }, h);
+}
+
+bool quick()
+{
+  const char* value = std::getenv("BEZMESH_BENCH_QUICK");
+  return value && std::string(value) == "1";
+}
+
+SimulationSettings stepSettings(double dt, int threads)
+{
+  SimulationSettings settings;
+  settings.dt = dt;
+  settings.parallelFor = threads > 1 ? threadedFor(threads) : ParallelFor();
+  return settings;
+}
+
+// Times `simulation`'s steps; the mesh was built before, so its bytes are known.
+void timeSteps(benchmark::State& state, MeshSimulation& simulation, const VelocityField& field,
+  long long meshBytes)
+{
+  const int threads = static_cast<int>(state.range(1));
+  long long triangleSteps = 0;
+  peakBytes = liveBytes.load();
+  const long long before = liveBytes.load();
+  double seconds = 0.0;
+  for (auto _ : state)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    const StepReport report = simulation.advance(field);
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!report.status.isOk())
+    {
+      state.SkipWithError(("step failed: " + report.status.message()).c_str());
+      break;
+    }
+    triangleSteps += simulation.mesh().triangleCount();
+  }
+  const double steps = static_cast<double>(state.iterations());
+  const double triangles = triangleSteps / std::max(1.0, steps);
+  state.counters["triangles"] = triangles;
+  state.counters["threads"] = threads;
+  state.counters["ms_per_1000_triangles"] = 1e3 * seconds / std::max(1.0, steps) / (triangles / 1e3);
+  state.counters["bytes_per_triangle"] = static_cast<double>(meshBytes) / triangles;
+  state.counters["peak_bytes_per_triangle"] =
+    static_cast<double>(peakBytes.load() - before + meshBytes) / triangles;
+}
+
+// Builds the simulation (mesh bytes counted), steps it twice untimed (the first steps of
+// a fresh triangulation are maintenance's busiest), then times steps.
+template <typename MakeMesh>
+void benchmarkSteps(benchmark::State& state, MakeMesh makeMesh, double rate, double dt)
+{
+  const int target = static_cast<int>(state.range(0));
+  if (quick() && target >= 1000000)
+  {
+    state.SkipWithError("skipped (BEZMESH_BENCH_QUICK=1)");
+    for (auto _ : state)
+    {
+    }
+    return;
+  }
+  const ShearField field(rate);
+  const long long before = liveBytes.load();
+  MeshSimulation simulation(makeMesh(target), stepSettings(dt, static_cast<int>(state.range(1))));
+  const long long meshBytes = liveBytes.load() - before;
+  for (int warm = 0; warm < 2; ++warm)
+  {
+    simulation.advance(field);
+  }
+  timeSteps(state, simulation, field, meshBytes);
+}
+
+void BM_StepCells(benchmark::State& state)
+{
+  static const CurvedMesh cell = oneCell();
+  const double dt = 0.1;
+  benchmarkSteps(
+    state,
+    [](int target)
+    { return cellGrid(cell, std::max(1, static_cast<int>(std::lround(target / double(cell.triangleCount()))))); },
+    StrainPerStep / dt, dt);
+}
+
+void BM_StepDisc(benchmark::State& state)
+{
+  const double dt = 0.01;
+  benchmarkSteps(state, largeDisc, StrainPerStep / dt, dt);
+}
+
+// Steps timed per size: the shear strains every object by 1% per step, so the count is
+// fixed (a steady shear would stretch a disc without end); 20 steps include one
+// coarsening (every 20 steps), so the cost is the amortized one up to 1e5 triangles.
+int timedSteps(int triangles)
+{
+  return triangles >= 1000000 ? 3 : 20;
+}
+
+void registerSteps(const char* name, void (*function)(benchmark::State&))
+{
+  for (const int threads : { 1, 2 })
+  {
+    for (const int n : { 1000, 10000, 100000, 1000000 })
+    {
+      benchmark::RegisterBenchmark(name, function)
+        ->ArgNames({ "triangles", "threads" })
+        ->Args({ n, threads })
+        ->Iterations(timedSteps(n))
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+    }
+  }
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  registerSteps("BM_StepCells", BM_StepCells);
+  registerSteps("BM_StepDisc", BM_StepDisc);
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
