@@ -34,6 +34,8 @@ namespace
 {
 std::atomic<long long> liveBytes{ 0 };
 std::atomic<long long> peakBytes{ 0 };
+// Off while steps are timed: two threads updating one counter would slow both.
+std::atomic<bool> counting{ true };
 
 void* countedAllocation(std::size_t size)
 {
@@ -41,6 +43,10 @@ void* countedAllocation(std::size_t size)
   if (!p)
   {
     throw std::bad_alloc();
+  }
+  if (!counting.load(std::memory_order_relaxed))
+  {
+    return p;
   }
   const long long live = liveBytes += static_cast<long long>(malloc_usable_size(p));
   long long peak = peakBytes.load();
@@ -52,11 +58,11 @@ void* countedAllocation(std::size_t size)
 
 void countedRelease(void* p) noexcept
 {
-  if (p)
+  if (p && counting.load(std::memory_order_relaxed))
   {
     liveBytes -= static_cast<long long>(malloc_usable_size(p));
-    std::free(p);
   }
+  std::free(p);
 }
 } // namespace
 
@@ -181,15 +187,27 @@ SimulationSettings stepSettings(double dt, int threads)
   return settings;
 }
 
-// Times `simulation`'s steps; the mesh was built before, so its bytes are known.
-void timeSteps(benchmark::State& state, MeshSimulation& simulation, const VelocityField& field,
-  long long meshBytes)
+// The heap the mesh holds and the peak of one step, per triangle (the step untimed: the
+// bookkeeping of every allocation would slow the timed ones).
+void measureMemory(benchmark::State& state, MeshSimulation& simulation,
+  const VelocityField& field, long long meshBytes)
+{
+  const double triangles = simulation.mesh().triangleCount();
+  const long long before = liveBytes.load();
+  peakBytes = before;
+  simulation.advance(field);
+  state.counters["bytes_per_triangle"] = static_cast<double>(meshBytes) / triangles;
+  state.counters["peak_bytes_per_triangle"] =
+    static_cast<double>(peakBytes.load() - before + meshBytes) / triangles;
+}
+
+// Times `simulation`'s steps.
+void timeSteps(benchmark::State& state, MeshSimulation& simulation, const VelocityField& field)
 {
   const int threads = static_cast<int>(state.range(1));
   long long triangleSteps = 0;
-  peakBytes = liveBytes.load();
-  const long long before = liveBytes.load();
   double seconds = 0.0;
+  counting = false;
   for (auto _ : state)
   {
     const auto start = std::chrono::steady_clock::now();
@@ -202,18 +220,17 @@ void timeSteps(benchmark::State& state, MeshSimulation& simulation, const Veloci
     }
     triangleSteps += simulation.mesh().triangleCount();
   }
+  counting = true;
   const double steps = static_cast<double>(state.iterations());
   const double triangles = triangleSteps / std::max(1.0, steps);
   state.counters["triangles"] = triangles;
   state.counters["threads"] = threads;
   state.counters["ms_per_1000_triangles"] = 1e3 * seconds / std::max(1.0, steps) / (triangles / 1e3);
-  state.counters["bytes_per_triangle"] = static_cast<double>(meshBytes) / triangles;
-  state.counters["peak_bytes_per_triangle"] =
-    static_cast<double>(peakBytes.load() - before + meshBytes) / triangles;
 }
 
 // Builds the simulation (mesh bytes counted), steps it twice untimed (the first steps of
-// a fresh triangulation are maintenance's busiest), then times steps.
+// a fresh triangulation are maintenance's busiest; the second measures the peak), then
+// times steps.
 template <typename MakeMesh>
 void benchmarkSteps(benchmark::State& state, MakeMesh makeMesh, double rate, double dt)
 {
@@ -230,11 +247,9 @@ void benchmarkSteps(benchmark::State& state, MakeMesh makeMesh, double rate, dou
   const long long before = liveBytes.load();
   MeshSimulation simulation(makeMesh(target), stepSettings(dt, static_cast<int>(state.range(1))));
   const long long meshBytes = liveBytes.load() - before;
-  for (int warm = 0; warm < 2; ++warm)
-  {
-    simulation.advance(field);
-  }
-  timeSteps(state, simulation, field, meshBytes);
+  simulation.advance(field);
+  measureMemory(state, simulation, field, meshBytes);
+  timeSteps(state, simulation, field);
 }
 
 void BM_StepCells(benchmark::State& state)

@@ -88,6 +88,21 @@ Status moveAndMaintain(CurvedMesh& mesh, NodeFields& fields, const VelocityField
   return Status::ok();
 }
 
+// Every invariant but the Delaunay one (refused flips may leave non-Delaunay edges).
+Status checkAfterStep(const CurvedMesh& mesh)
+{
+  MeshCheckOptions check;
+  check.checkDelaunay = false;
+  const MeshCheckReport checked = mesh.check(check);
+  if (checked.valid)
+  {
+    return Status::ok();
+  }
+  return Status::error(StatusCode::Degenerate,
+    "the mesh failed its check after the step" +
+      (checked.messages.empty() ? std::string() : ": " + checked.messages.front()));
+}
+
 // --- Objects: the connected parts of a mesh, stepped apart -------------------------------
 
 // The vertices kept by canonicalMeshInput (corners of alive triangles, ascending) and the
@@ -163,9 +178,55 @@ struct ObjectPart
   CurvedMesh mesh;
   NodeFields fields;
   std::vector<int> loops; // loop l of the part is loop loops[l] of the whole mesh
-  StepReport report;
+  StepReport report;      // with the statistics of the part after its step
   Status status;
 };
+
+// One part's share of a step, all that needs only the part: steps 1-3, the check, the
+// canonical numbering and the statistics.
+void stepPart(ObjectPart& part, const VelocityField& field, double time, double dt, int step,
+  const SimulationSettings& settings)
+{
+  part.status =
+    moveAndMaintain(part.mesh, part.fields, field, time, dt, step, settings, part.report);
+  if (part.status.isOk() && settings.checkEveryStep)
+  {
+    part.status = checkAfterStep(part.mesh);
+  }
+  if (!part.status.isOk())
+  {
+    return;
+  }
+  CompactionMaps maps;
+  part.mesh = canonicalMesh(part.mesh, &maps);
+  part.fields.remap(maps);
+  part.report.statistics = meshStatistics(part.mesh);
+}
+
+// The statistics of the joined mesh from those of its parts (loop areas back in the whole
+// mesh's numbering).
+MeshStatistics joinedStatistics(const std::vector<ObjectPart>& parts, int loops)
+{
+  MeshStatistics total;
+  total.minAngle = std::numeric_limits<double>::infinity();
+  total.minJacobian = std::numeric_limits<double>::infinity();
+  total.objectAreas.assign(loops, 0.0);
+  for (const ObjectPart& part : parts)
+  {
+    const MeshStatistics& s = part.report.statistics;
+    total.triangles += s.triangles;
+    total.vertices += s.vertices;
+    total.edges += s.edges;
+    total.minAngle = std::min(total.minAngle, s.minAngle);
+    total.minJacobian = std::min(total.minJacobian, s.minJacobian);
+    total.area += s.area;
+    for (std::size_t l = 0; l < s.objectAreas.size(); ++l)
+    {
+      total.objectAreas.at(part.loops.at(l)) = s.objectAreas[l];
+    }
+  }
+  return total;
+}
 
 // A NodeFields with the fields of `like` and no values.
 NodeFields emptyFieldsLike(const NodeFields& like)
@@ -283,19 +344,15 @@ std::vector<ObjectPart> splitIntoParts(const CurvedMesh& mesh, const NodeFields&
   return result;
 }
 
-// The parts joined again, in order, as one canonical mesh (what canonicalMesh would give:
-// part by part, the canonical input of each).
+// The canonical parts joined again, in order, as one canonical mesh (what canonicalMesh
+// would give: part by part, the canonical input of each).
 void joinParts(std::vector<ObjectPart>& parts, const CurvedMesh& like, CurvedMesh& mesh,
   NodeFields& fields)
 {
   MeshInput joined;
-  std::vector<CurvedMesh> canonical(parts.size());
   for (std::size_t p = 0; p < parts.size(); ++p)
   {
-    CompactionMaps maps;
-    canonical[p] = canonicalMesh(parts[p].mesh, &maps);
-    parts[p].fields.remap(maps);
-    const MeshInput in = canonicalMeshInput(canonical[p]);
+    const MeshInput in = canonicalMeshInput(parts[p].mesh);
     const VertexId offset = static_cast<VertexId>(joined.vertices.size());
     for (std::size_t v = 0; v < in.vertices.size(); ++v)
     {
@@ -330,14 +387,14 @@ void joinParts(std::vector<ObjectPart>& parts, const CurvedMesh& like, CurvedMes
   TriangleId t = 0;
   for (std::size_t p = 0; p < parts.size(); ++p)
   {
-    for (const TriangleId own : canonical[p].triangleIds())
+    const CurvedMesh& part = parts[p].mesh;
+    for (const TriangleId own : part.triangleIds())
     {
       for (int i = 0; i < 3; ++i)
       {
-        copyVertexValues(parts[p].fields, canonical[p].triangle(own).v[i], fields,
-          mesh.triangle(t).v[i]);
+        copyVertexValues(parts[p].fields, part.triangle(own).v[i], fields, mesh.triangle(t).v[i]);
       }
-      copyTriangleEdgeValues(canonical[p], own, parts[p].fields, mesh, t, fields);
+      copyTriangleEdgeValues(part, own, parts[p].fields, mesh, t, fields);
       ++t;
     }
   }
@@ -471,17 +528,16 @@ StepReport MeshSimulation::advanceTo(const VelocityField& field, double dt, doub
   int parts = 0;
   const std::vector<int> partOf = partOfTriangles(input, parts);
   Status moved;
+  bool advectionFailed = false;
   if (parts > 1)
   {
     std::vector<ObjectPart> pieces = splitIntoParts(this->Mesh, this->Fields, input, partOf, parts);
     std::vector<std::exception_ptr> thrown(parts);
-    auto stepPart = [&](int p)
+    auto stepOne = [&](int p)
     {
-      ObjectPart& part = pieces[p];
       try
       {
-        part.status = moveAndMaintain(part.mesh, part.fields, field, this->Time, dt, this->Step,
-          this->Settings, part.report);
+        stepPart(pieces[p], field, this->Time, dt, this->Step, this->Settings);
       }
       catch (...)
       {
@@ -490,13 +546,13 @@ StepReport MeshSimulation::advanceTo(const VelocityField& field, double dt, doub
     };
     if (this->Settings.parallelFor && field.isThreadSafe())
     {
-      this->Settings.parallelFor(parts, stepPart);
+      this->Settings.parallelFor(parts, stepOne);
     }
     else
     {
       for (int p = 0; p < parts; ++p)
       {
-        stepPart(p);
+        stepOne(p);
       }
     }
     for (const std::exception_ptr& error : thrown)
@@ -514,22 +570,28 @@ StepReport MeshSimulation::advanceTo(const VelocityField& field, double dt, doub
       if (moved.isOk() && !pieces[p].status.isOk())
       {
         moved = pieces[p].status;
-        report.advection.status = moved;
+        advectionFailed = !pieces[p].report.advection.status.isOk();
+        report.advection.status = pieces[p].report.advection.status;
       }
     }
-    joinParts(pieces, this->Mesh, mesh, fields);
+    if (moved.isOk() || advectionFailed)
+    {
+      joinParts(pieces, this->Mesh, mesh, fields); // on failure, to name a contact below
+      report.statistics = joinedStatistics(pieces, this->Mesh.loopCount());
+    }
   }
   else
   {
     mesh = this->Mesh;
     fields = this->Fields;
     moved = moveAndMaintain(mesh, fields, field, this->Time, dt, this->Step, this->Settings, report);
+    advectionFailed = !report.advection.status.isOk();
   }
   if (!moved.isOk())
   {
     // Elements that cannot be kept valid are often the squeeze of a contact: name the
     // contact when the last valid sub-step already shows it.
-    if (moved.code() == StatusCode::Degenerate && this->Settings.detectCollisions)
+    if (advectionFailed && moved.code() == StatusCode::Degenerate && this->Settings.detectCollisions)
     {
       const Status contact = detectCollisions(mesh);
       if (!contact.isOk())
@@ -549,16 +611,12 @@ StepReport MeshSimulation::advanceTo(const VelocityField& field, double dt, doub
       return fail(collision);
     }
   }
-  if (this->Settings.checkEveryStep)
+  if (this->Settings.checkEveryStep && parts <= 1) // parts were checked one by one
   {
-    MeshCheckOptions check;
-    check.checkDelaunay = false; // refused flips may leave non-Delaunay edges
-    const MeshCheckReport checked = mesh.check(check);
-    if (!checked.valid)
+    const Status checked = checkAfterStep(mesh);
+    if (!checked.isOk())
     {
-      return fail(Status::error(StatusCode::Degenerate,
-        "the mesh failed its check after the step" +
-          (checked.messages.empty() ? std::string() : ": " + checked.messages.front())));
+      return fail(checked);
     }
   }
   // Canonical ids (the mesh exactly as a written frame gives it back), so that a restart
@@ -575,11 +633,11 @@ StepReport MeshSimulation::advanceTo(const VelocityField& field, double dt, doub
     this->Mesh = canonicalMesh(mesh, &maps);
     fields.remap(maps);
     this->Fields = std::move(fields);
+    report.statistics = meshStatistics(this->Mesh);
   }
   this->Time = endTime;
   ++this->Step;
   report.time = this->Time;
-  report.statistics = meshStatistics(this->Mesh);
   return report;
 }
 
