@@ -355,6 +355,9 @@ public:
   // new triangles that are not certified valid.
   FlipResult flipEdge(EdgeId e, FlipPolicy policy = FlipPolicy::KeepControlPoint);
 
+  // The same decision without changing the mesh (result.edge/triangles unset).
+  FlipResult canFlip(EdgeId e, FlipPolicy policy = FlipPolicy::KeepControlPoint) const;
+
   // The records a flip of an edge around v can change: the triangles around v and their
   // neighbours, the edges of these and the vertices of the triangles around v. Flips of
   // edges of the star of v (which stay inside it) are undone exactly, record for record,
@@ -367,8 +370,6 @@ public:
   };
   SavedRecords saveStarRecords(VertexId v) const;
   void restoreRecords(const SavedRecords& saved);
-  // The same decision without changing the mesh (result.edge/triangles unset).
-  FlipResult canFlip(EdgeId e, FlipPolicy policy = FlipPolicy::KeepControlPoint) const;
 
   // Splits curved triangle t at the point p (inside it, off its edges) by de Casteljau:
   // the geometry is unchanged exactly; the new interior edges get the split's control

@@ -3,6 +3,7 @@
 #include "../Mesh/MeshTestSupport.h"
 #include "OperationsTestSupport.h"
 #include "Geometry/Shapes.h"
+#include "Mesh/CanonicalMesh.h"
 #include "Mesh/CurvedMesh.h"
 #include "Operations/Triangulate.h"
 #include "Predicates/ExactPredicates.h"
@@ -17,6 +18,7 @@
 #include <random>
 #include <set>
 #include <sstream>
+#include <string>
 #include <vector>
 
 using namespace bezmesh;
@@ -418,3 +420,34 @@ TEST(VertexDeletion, BadInput)
   EXPECT_EQ(knot.refusal, DeletionRefusal::BoundaryVertex);
   expectSameRecords(circleBefore, circle);
 }
+
+namespace bezmesh
+{
+namespace
+{
+// deleteVertex's rollback: every spoke of an interior vertex flipped that can be, then the
+// saved star records put back, gives the mesh again record for record.
+TEST(VertexDeletion, SavedStarRecordsUndoSpokeFlips)
+{
+  CurvedMesh mesh = test::circleMesh(0.3, 12);
+  const CurvedMesh before = mesh;
+  int flipped = 0;
+  for (const VertexId v : before.vertexIds())
+  {
+    if (before.vertex(v).boundary.isBoundary() || before.verticesAround(v).size() < 5)
+    {
+      continue;
+    }
+    const CurvedMesh::SavedRecords saved = mesh.saveStarRecords(v);
+    for (const EdgeId spoke : mesh.edgesAround(v))
+    {
+      flipped += mesh.flipEdge(spoke, FlipPolicy::Straighten).done() ? 1 : 0;
+    }
+    mesh.restoreRecords(saved);
+    std::string why;
+    ASSERT_TRUE(identicalRecords(before, mesh, &why)) << "vertex " << v << ": " << why;
+  }
+  EXPECT_GT(flipped, 10); // the test flipped something
+}
+} // namespace
+} // namespace bezmesh
