@@ -46,9 +46,8 @@
 //   speedup_vs_gmsh                     Gmsh's time per triangle over ours (at near-equal
 //                                       counts this is the ratio of the times; per
 //                                       triangle, the few % of count mismatch cancel)
-//   gmsh_threads, bezmesh_threads       threads each side used: the Bezmesh step runs on
-//                                       one thread for now (threads across objects are being
-//                                       added to the kernel; the argument is already here).
+//   gmsh_threads, bezmesh_threads       threads each side used (Bezmesh: its objects in
+//                                       parallel through threadedFor; one disc is one object)
 // BEZMESH_BENCH_QUICK=1 in the environment skips the 1e5-triangle cases.
 #include "Geometry/Shapes.h"
 #include "Operations/Triangulate.h"
@@ -446,7 +445,7 @@ void reportCounters(benchmark::State& state, const Totals& totals, int threads)
   state.counters["speedup_vs_gmsh"] = gmshMsPer1000 / ourMsPer1000;
   state.counters["poles_per_loop"] = totals.poles / totals.loops;
   state.counters["gmsh_threads"] = threads;
-  state.counters["bezmesh_threads"] = 1; // see the file comment
+  state.counters["bezmesh_threads"] = threads; // objects in parallel (one disc: no gain)
 }
 
 void stepAgainstRemesh(benchmark::State& state, Scenario (*makeScenario)(int))
@@ -457,6 +456,7 @@ void stepAgainstRemesh(benchmark::State& state, Scenario (*makeScenario)(int))
   try
   {
     Scenario scenario = makeScenario(wanted);
+    scenario.settings.parallelFor = threads > 1 ? threadedFor(threads) : ParallelFor();
     MeshSimulation simulation(std::move(scenario.mesh), scenario.settings);
     // One step before the timed ones, so that none of them is the first after meshing.
     if (!simulation.advance(*scenario.flow).status.isOk())
