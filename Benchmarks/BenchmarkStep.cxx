@@ -103,6 +103,9 @@ CurvedMesh triangulated(const Boundary& boundary, double maxSize)
 {
   TriangulationSettings settings;
   settings.refinement.maxSize = maxSize;
+  // The default budgets (1e6) are for one call of a pipeline, not for a 1e6-triangle disc.
+  settings.refinement.maxInsertions = 20000000;
+  settings.refinement.maxIterations = 20000000;
   TriangulationResult result = triangulate(boundary, settings);
   if (!result.status.isOk())
   {
@@ -244,12 +247,19 @@ void benchmarkSteps(benchmark::State& state, MakeMesh makeMesh, double rate, dou
     return;
   }
   const ShearField field(rate);
-  const long long before = liveBytes.load();
-  MeshSimulation simulation(makeMesh(target), stepSettings(dt, static_cast<int>(state.range(1))));
-  const long long meshBytes = liveBytes.load() - before;
-  simulation.advance(field);
-  measureMemory(state, simulation, field, meshBytes);
-  timeSteps(state, simulation, field);
+  try
+  {
+    const long long before = liveBytes.load();
+    MeshSimulation simulation(makeMesh(target), stepSettings(dt, static_cast<int>(state.range(1))));
+    const long long meshBytes = liveBytes.load() - before;
+    simulation.advance(field);
+    measureMemory(state, simulation, field, meshBytes);
+    timeSteps(state, simulation, field);
+  }
+  catch (const std::exception& error)
+  {
+    state.SkipWithError(error.what());
+  }
 }
 
 void BM_StepCells(benchmark::State& state)
