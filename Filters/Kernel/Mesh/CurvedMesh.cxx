@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <utility>
 
 namespace bezmesh
@@ -188,6 +189,7 @@ EdgeId CurvedMesh::newEdge(VertexId a, VertexId b, const Point2& controlPoint)
   {
     e = this->FreeEdges.back();
     this->FreeEdges.pop_back();
+    this->FreeLowWater[1] = std::min(this->FreeLowWater[1], this->FreeEdges.size());
   }
   else
   {
@@ -220,6 +222,7 @@ TriangleId CurvedMesh::newTriangle()
   {
     t = this->FreeTriangles.back();
     this->FreeTriangles.pop_back();
+    this->FreeLowWater[2] = std::min(this->FreeLowWater[2], this->FreeTriangles.size());
   }
   else
   {
@@ -740,6 +743,7 @@ VertexId CurvedMesh::addVertex(const Point2& p)
   {
     v = this->FreeVertices.back();
     this->FreeVertices.pop_back();
+    this->FreeLowWater[0] = std::min(this->FreeLowWater[0], this->FreeVertices.size());
   }
   else
   {
@@ -797,6 +801,22 @@ TriangleId CurvedMesh::addTriangle(VertexId a, VertexId b, VertexId c, int objec
 
 void CurvedMesh::removeTriangle(TriangleId t)
 {
+  this->removeTriangleKnowing(t, NoId);
+}
+
+void CurvedMesh::removeTrianglesAround(VertexId v)
+{
+  for (const TriangleId t : this->trianglesAround(v))
+  {
+    this->removeTriangleKnowing(t, v);
+  }
+  this->Vertices[v].triangle = NoId;
+}
+
+// removeTriangle; `leaving` (or NoId) is a vertex whose other triangles are all going, so
+// that no search for one is needed.
+void CurvedMesh::removeTriangleKnowing(TriangleId t, VertexId leaving)
+{
   const MeshTriangle tri = this->triangle(t);
   for (int i = 0; i < 3; ++i)
   {
@@ -843,7 +863,7 @@ void CurvedMesh::removeTriangle(TriangleId t)
         break;
       }
     }
-    for (TriangleId s = 0; v.triangle == NoId && s < this->triangleIdEnd(); ++s)
+    for (TriangleId s = 0; v.triangle == NoId && tri.v[i] != leaving && s < this->triangleIdEnd(); ++s)
     {
       const MeshTriangle& other = this->Triangles[s];
       if (other.alive && (other.v[0] == tri.v[i] || other.v[1] == tri.v[i] ||
@@ -1358,6 +1378,64 @@ void CurvedMesh::restoreRecords(const SavedRecords& saved)
   {
     this->Vertices[entry.first] = entry.second;
   }
+}
+
+CurvedMesh::Checkpoint CurvedMesh::checkpoint(const std::vector<VertexId>& vertices,
+  const std::vector<EdgeId>& edges, const std::vector<TriangleId>& triangles)
+{
+  Checkpoint point;
+  for (const VertexId v : std::set<VertexId>(vertices.begin(), vertices.end()))
+  {
+    point.records.vertices.emplace_back(v, this->Vertices[v]);
+  }
+  for (const EdgeId e : std::set<EdgeId>(edges.begin(), edges.end()))
+  {
+    point.records.edges.emplace_back(e, this->Edges[e]);
+  }
+  for (const TriangleId t : std::set<TriangleId>(triangles.begin(), triangles.end()))
+  {
+    point.records.triangles.emplace_back(t, this->Triangles[t]);
+  }
+  point.ends = { { this->Vertices.size(), this->Edges.size(), this->Triangles.size() } };
+  point.freeSizes = { { this->FreeVertices.size(), this->FreeEdges.size(), this->FreeTriangles.size() } };
+  point.alive = { { this->AliveVertices, this->AliveEdges, this->AliveTriangles } };
+  this->FreeLowWater = point.freeSizes;
+  return point;
+}
+
+void CurvedMesh::rollBack(const Checkpoint& point)
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    if (this->FreeLowWater[k] < point.freeSizes[k])
+    {
+      throw std::logic_error("CurvedMesh::rollBack: the operation took records it had not freed");
+    }
+  }
+  // Keys of edges the operation appended go here, those of the saved edges in
+  // restoreRecords, which puts the saved ones back.
+  auto dropKey = [this](EdgeId e)
+  {
+    const MeshEdge& now = this->Edges[e];
+    if (now.alive)
+    {
+      this->EdgeMap.erase(edgeKey(now.vertices[0], now.vertices[1]));
+    }
+  };
+  for (std::size_t e = point.ends[1]; e < this->Edges.size(); ++e)
+  {
+    dropKey(static_cast<EdgeId>(e));
+  }
+  this->Vertices.resize(point.ends[0]);
+  this->Edges.resize(point.ends[1]);
+  this->Triangles.resize(point.ends[2]);
+  this->FreeVertices.resize(point.freeSizes[0]);
+  this->FreeEdges.resize(point.freeSizes[1]);
+  this->FreeTriangles.resize(point.freeSizes[2]);
+  this->restoreRecords(point.records);
+  this->AliveVertices = point.alive[0];
+  this->AliveEdges = point.alive[1];
+  this->AliveTriangles = point.alive[2];
 }
 
 InsertResult CurvedMesh::insertInTriangle(TriangleId t, const Point2& p)

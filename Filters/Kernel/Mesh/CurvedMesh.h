@@ -417,8 +417,28 @@ public:
   // Removes t; edges left without a triangle are removed, the others become boundary
   // edges of the remaining domain; vertices left without a triangle become isolated.
   void removeTriangle(TriangleId t);
+  // Removes every triangle around v (in trianglesAround order), leaving v isolated, as
+  // removeTriangle would one by one but without its search of the whole mesh for another
+  // triangle of v once v's last neighbour around it is gone.
+  void removeTrianglesAround(VertexId v);
   // Removes a vertex without incident triangles. Throws InputError otherwise.
   void removeIsolatedVertex(VertexId v);
+
+  // A rollback point for an operation that changes the given records (and any it
+  // creates): rollBack restores them, record for record, with the free lists, the counts
+  // and the edge lookup, provided nothing else changed and the operation took no more
+  // records from the free lists than it gave back to them before (removals first); it
+  // throws std::logic_error when that proviso was broken.
+  struct Checkpoint
+  {
+    SavedRecords records;
+    std::array<std::size_t, 3> ends{};      // vertex, edge, triangle id ends
+    std::array<std::size_t, 3> freeSizes{}; // the free lists' sizes
+    std::array<int, 3> alive{};
+  };
+  Checkpoint checkpoint(const std::vector<VertexId>& vertices, const std::vector<EdgeId>& edges,
+    const std::vector<TriangleId>& triangles);
+  void rollBack(const Checkpoint& point);
   void setEdgeControlPoint(EdgeId e, const Point2& p);
   // Moves vertex v to p without any check (advection moves all nodes, then certifies).
   void setVertexPosition(VertexId v, const Point2& p);
@@ -450,6 +470,7 @@ private:
   void deleteEdge(EdgeId e);
   TriangleId newTriangle();
   void linkTriangle(TriangleId t, const std::array<VertexId, 3>& v, int objectId);
+  void removeTriangleKnowing(TriangleId t, VertexId leaving);
   void setEdgeSide(EdgeId e, VertexId from, TriangleId t);
   void renumberPiecesFrom(EdgeId e);
   SplitEdgeResult splitEdgeImpl(EdgeId e, double s, const Point2* exact);
@@ -468,6 +489,8 @@ private:
   std::vector<VertexId> FreeVertices;
   std::vector<EdgeId> FreeEdges;
   std::vector<TriangleId> FreeTriangles;
+  // The smallest sizes the free lists had since the last checkpoint (rollBack's proviso).
+  std::array<std::size_t, 3> FreeLowWater{};
   std::unordered_map<std::uint64_t, EdgeId> EdgeMap;
   int AliveVertices = 0;
   int AliveEdges = 0;

@@ -304,6 +304,34 @@ bool curveCrosses(const CurvedMesh& mesh, const QuadraticBSpline& curve, int loo
   return false;
 }
 
+// What removing the star of a boundary vertex and retagging its curve can change: the star
+// and its neighbours with their edges and vertices, and every edge and vertex of the curve.
+CurvedMesh::Checkpoint checkpointOfRemoval(CurvedMesh& mesh, const std::vector<TriangleId>& star,
+  const std::vector<VertexId>& curveVertices, const std::vector<EdgeId>& curveEdges)
+{
+  std::vector<TriangleId> triangles = star;
+  std::vector<VertexId> vertices = curveVertices;
+  std::vector<EdgeId> edges = curveEdges;
+  for (const TriangleId t : star)
+  {
+    const MeshTriangle& record = mesh.triangle(t);
+    vertices.insert(vertices.end(), record.v.begin(), record.v.end());
+    for (const TriangleId n : record.n)
+    {
+      if (n != NoId)
+      {
+        triangles.push_back(n);
+      }
+    }
+  }
+  for (const TriangleId t : triangles)
+  {
+    const MeshTriangle& record = mesh.triangle(t);
+    edges.insert(edges.end(), record.e.begin(), record.e.end());
+  }
+  return mesh.checkpoint(vertices, edges, triangles);
+}
+
 DeletionRefusal baseRefusal(BoundaryRefusal refusal)
 {
   switch (refusal)
@@ -445,7 +473,7 @@ BoundaryDeletionResult removeBoundaryVertex(
         " (relative) at " + name);
   }
 
-  CurvedMesh work = mesh;
+  CurvedMesh& work = mesh;
   const std::vector<VertexId> link = work.verticesAround(v);
   const std::vector<TriangleId> star = work.trianglesAround(v);
   result.degree = static_cast<int>(link.size());
@@ -474,11 +502,16 @@ BoundaryDeletionResult removeBoundaryVertex(
       saved.push_back(saveEdge(work, link[j], link[j + 1]));
     }
   }
-  const int objectId = work.triangle(star.front()).objectId;
-  for (const TriangleId t : star)
+  // From here the mesh changes; a refusal rolls it back (a copy of the whole mesh would
+  // cost what the mesh costs, for every boundary vertex coarsening tries).
+  const CurvedMesh::Checkpoint before = checkpointOfRemoval(work, star, lists.vertices, edges);
+  auto refuseAndRollBack = [&](BoundaryRefusal refusal, const std::string& why)
   {
-    work.removeTriangle(t);
-  }
+    work.rollBack(before);
+    return refuse(result, refusal, why);
+  };
+  const int objectId = work.triangle(star.front()).objectId;
+  work.removeTrianglesAround(v);
   work.removeIsolatedVertex(v);
   std::vector<TriangleId> created;
   for (const Triple& triple : triangles)
@@ -536,13 +569,13 @@ BoundaryDeletionResult removeBoundaryVertex(
   {
     if (!certified(work, t))
     {
-      return refuse(result, BoundaryRefusal::InvalidElement,
+      return refuseAndRollBack(BoundaryRefusal::InvalidElement,
         "triangle " + std::to_string(t) + " would not be certified valid after removing " + name);
     }
   }
   if (curveCrosses(work, work.boundaryCurve(result.loop, result.curve), result.loop, result.curve))
   {
-    return refuse(result, BoundaryRefusal::Crossing,
+    return refuseAndRollBack(BoundaryRefusal::Crossing,
       "the curve without " + name + " meets itself or another curve");
   }
 
@@ -558,7 +591,6 @@ BoundaryDeletionResult removeBoundaryVertex(
   result.delaunayFlips = work.restoreDelaunay(delaunay).flips;
   result.clipped = triangles.size() > 1;
   result.triangle = created.empty() ? NoId : created.back();
-  mesh = std::move(work);
   return result;
 }
 

@@ -362,12 +362,8 @@ VertexDeletionResult deleteVertex(CurvedMesh& mesh, VertexId v, const VertexDele
           " is not certified valid");
     }
   }
-  const std::vector<TriangleId> star = work.trianglesAround(v);
-  const int objectId = work.triangle(star[0]).objectId;
-  for (const TriangleId t : star)
-  {
-    work.removeTriangle(t);
-  }
+  const int objectId = work.triangle(work.trianglesAround(v).front()).objectId;
+  work.removeTrianglesAround(v);
   work.removeIsolatedVertex(v);
   for (const Triple& triple : triangles)
   {

@@ -332,6 +332,16 @@ TEST(BoundaryDeletion, RefusalsLeaveTheMeshUnchanged)
       refused.boundaryRefusal == BoundaryRefusal::Crossing)
       << boundaryRefusalName(refused.boundaryRefusal) << ": " << refused.status.message();
     expectSameRecords(before, mesh);
+    // The refusal came after the star was replaced: the rollback also put back the edge
+    // lookup and the free lists, so the mesh goes on working.
+    expectValid(mesh);
+    for (const EdgeId e : mesh.edgeIds())
+    {
+      EXPECT_EQ(mesh.edgeBetween(mesh.edge(e).vertices[0], mesh.edge(e).vertices[1]), e);
+    }
+    const BoundaryDeletionResult onInner = removeBoundaryVertex(mesh, pieceStart(mesh, 1, 0, 1), options);
+    EXPECT_TRUE(onInner.done()) << onInner.status.message();
+    expectValid(mesh);
   }
 }
 
