@@ -16,13 +16,16 @@
 // exactly as they were before it, and its report says why.
 //
 // Objects: when the mesh falls apart into several connected parts (cells meshed alone,
-// as in the paper's experiment), steps 1-3 run on each part as a mesh of its own (part k
-// holds the k-th part in the order of its lowest triangle id, its loops numbered in
-// order), then the parts are joined again in that order and step 4 runs on the whole.
-// An operation then costs what its object costs, not what the whole mesh costs, and the
-// parts can go in parallel (settings.parallelFor, for a field that isThreadSafe); the
-// result does not depend on how the parts were run. Point fields (fields()) ride with the material (a node keeps its values as it
-// moves) and are carried through every maintenance operation by interpolation.
+// as in the paper's experiment), steps 1-3, the check and the canonical numbering run on
+// each part as a mesh of its own (part k holds the k-th part in the order of its lowest
+// triangle id, its vertices and loops numbered in order), then the parts are joined again
+// in that order and collisions are detected on the whole. An operation then costs what
+// its object costs, not what the whole mesh costs, and the parts can go in parallel
+// (settings.parallelFor, for a field that isThreadSafe); the result does not depend on
+// how the parts were run, and an object steps as it would alone in its mesh.
+//
+// Point fields (fields()) ride with the material (a node keeps its values as it moves)
+// and are carried through every maintenance operation by interpolation.
 //
 // State: the mesh, the fields, time() and step() are the whole state; two simulations
 // with equal state and settings make identical steps (everything is deterministic). At
