@@ -137,31 +137,20 @@ CurvedMesh cellGrid(const CurvedMesh& cell, int cells)
   {
     const Point2 offset((k % columns - 0.5 * (columns - 1)) * CellSpacing,
       (k / columns - 0.5 * (rows - 1)) * CellSpacing);
-    const VertexId first = static_cast<VertexId>(grid.vertices.size());
-    for (std::size_t i = 0; i < one.vertices.size(); ++i)
+    MeshInput moved = one;
+    for (Point2& p : moved.vertices)
     {
-      grid.vertices.push_back(one.vertices[i] + offset);
-      VertexBoundaryTag tag = one.vertexBoundary[i];
-      if (tag.isBoundary())
-      {
-        tag.loop = k;
-      }
-      grid.vertexBoundary.push_back(tag);
-      grid.corners.push_back(one.corners[i]);
+      p += offset;
     }
-    for (std::size_t t = 0; t < one.triangles.size(); ++t)
+    for (std::array<Point2, 3>& controls : moved.edgeControlPoints)
     {
-      std::array<VertexId, 3> v = one.triangles[t];
-      std::array<Point2, 3> c = one.edgeControlPoints[t];
-      for (int j = 0; j < 3; ++j)
+      for (Point2& c : controls)
       {
-        v[j] += first;
-        c[j] += offset;
+        c += offset;
       }
-      grid.triangles.push_back(v);
-      grid.edgeControlPoints.push_back(c);
-      grid.objectIds.push_back(k);
     }
+    moved.objectIds.assign(moved.triangles.size(), k);
+    appendMeshInput(grid, moved, { k });
   }
   return CurvedMesh::fromTriangles(grid);
 }

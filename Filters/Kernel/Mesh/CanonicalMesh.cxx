@@ -161,6 +161,33 @@ MeshInput canonicalMeshInput(const CurvedMesh& mesh)
   return input;
 }
 
+void appendMeshInput(MeshInput& joined, const MeshInput& part, const std::vector<int>& loops)
+{
+  const VertexId offset = static_cast<VertexId>(joined.vertices.size());
+  for (std::size_t v = 0; v < part.vertices.size(); ++v)
+  {
+    joined.vertices.push_back(part.vertices[v]);
+    joined.corners.push_back(part.corners.empty() ? 0 : part.corners[v]);
+    VertexBoundaryTag tag = part.vertexBoundary.empty() ? VertexBoundaryTag() : part.vertexBoundary[v];
+    if (tag.isBoundary())
+    {
+      tag.loop = loops.at(tag.loop);
+    }
+    joined.vertexBoundary.push_back(tag);
+  }
+  for (std::size_t j = 0; j < part.triangles.size(); ++j)
+  {
+    std::array<VertexId, 3> corners = part.triangles[j];
+    for (VertexId& v : corners)
+    {
+      v += offset;
+    }
+    joined.triangles.push_back(corners);
+    joined.edgeControlPoints.push_back(part.edgeControlPoints[j]);
+    joined.objectIds.push_back(part.objectIds.empty() ? 0 : part.objectIds[j]);
+  }
+}
+
 CurvedMesh canonicalMesh(const CurvedMesh& mesh, CompactionMaps* maps)
 {
   CurvedMesh canonical = CurvedMesh::fromTriangles(canonicalMeshInput(mesh));

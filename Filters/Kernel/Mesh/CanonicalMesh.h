@@ -29,6 +29,7 @@
 #include "Mesh/CurvedMesh.h"
 
 #include <string>
+#include <vector>
 
 namespace bezmesh
 {
@@ -40,6 +41,11 @@ CurvedMesh canonicalMesh(const CurvedMesh& mesh, CompactionMaps* maps = nullptr)
 // The MeshInput that canonicalMesh hands to fromTriangles (vertex i of the input is the
 // i-th vertex kept, triangle j the j-th alive triangle).
 MeshInput canonicalMeshInput(const CurvedMesh& mesh);
+
+// Appends `part` to `joined`: its vertices after joined's (its triangles renumbered to
+// match), boundary loop l of part becoming loop loops.at(l); positions, control points,
+// corner flags and object ids are kept. Meshes side by side, as one input.
+void appendMeshInput(MeshInput& joined, const MeshInput& part, const std::vector<int>& loops);
 
 // True when a and b have the same records bit for bit: the same id ranges, alive flags,
 // positions, control points, adjacency, boundary tags (NaN parameters compare by their

@@ -105,46 +105,17 @@ Status checkAfterStep(const CurvedMesh& mesh)
 
 // --- Objects: the connected parts of a mesh, stepped apart -------------------------------
 
-// The vertices kept by canonicalMeshInput (corners of alive triangles, ascending) and the
-// alive triangles (ascending): input vertex i is vertices[i], input triangle j triangles[j].
-struct InputIds
+// The connected part of every alive triangle, in ascending id order (the order of
+// canonicalMeshInput's triangles): triangles sharing a vertex are in one part, parts
+// numbered in the order of their first triangle.
+std::vector<int> partOfTriangles(const CurvedMesh& mesh, int& parts)
 {
-  std::vector<VertexId> vertices;
-  std::vector<TriangleId> triangles;
-};
-
-InputIds inputIds(const CurvedMesh& mesh)
-{
-  InputIds ids;
-  ids.triangles = mesh.triangleIds();
-  std::vector<char> used(mesh.vertexIdEnd(), 0);
-  for (const TriangleId t : ids.triangles)
-  {
-    for (const VertexId v : mesh.triangle(t).v)
-    {
-      used[v] = 1;
-    }
-  }
-  for (VertexId v = 0; v < mesh.vertexIdEnd(); ++v)
-  {
-    if (used[v])
-    {
-      ids.vertices.push_back(v);
-    }
-  }
-  return ids;
-}
-
-// The connected part of every input triangle (triangles sharing a vertex are in one
-// part), parts numbered in the order of their first triangle.
-std::vector<int> partOfTriangles(const MeshInput& input, int& parts)
-{
-  std::vector<int> root(input.vertices.size());
+  std::vector<VertexId> root(mesh.vertexIdEnd());
   for (std::size_t v = 0; v < root.size(); ++v)
   {
-    root[v] = static_cast<int>(v);
+    root[v] = static_cast<VertexId>(v);
   }
-  auto find = [&root](int v)
+  auto find = [&root](VertexId v)
   {
     while (root[v] != v)
     {
@@ -153,17 +124,19 @@ std::vector<int> partOfTriangles(const MeshInput& input, int& parts)
     }
     return v;
   };
-  for (const auto& t : input.triangles)
+  const std::vector<TriangleId> triangles = mesh.triangleIds();
+  for (const TriangleId t : triangles)
   {
-    root[find(t[1])] = find(t[0]);
-    root[find(t[2])] = find(t[0]);
+    const std::array<VertexId, 3>& v = mesh.triangle(t).v;
+    root[find(v[1])] = find(v[0]);
+    root[find(v[2])] = find(v[0]);
   }
   std::vector<int> partOfRoot(root.size(), -1);
-  std::vector<int> part(input.triangles.size());
+  std::vector<int> part(triangles.size());
   parts = 0;
   for (std::size_t j = 0; j < part.size(); ++j)
   {
-    int& p = partOfRoot[find(input.triangles[j][0])];
+    int& p = partOfRoot[find(mesh.triangle(triangles[j]).v[0])];
     if (p < 0)
     {
       p = parts++;
@@ -267,10 +240,11 @@ void copyTriangleEdgeValues(const CurvedMesh& fromMesh, TriangleId from, const N
 }
 
 // The parts of the mesh (see Simulation.h), each with its fields.
-std::vector<ObjectPart> splitIntoParts(const CurvedMesh& mesh, const NodeFields& fields,
-  const MeshInput& input, const std::vector<int>& partOf, int parts)
+std::vector<ObjectPart> splitIntoParts(
+  const CurvedMesh& mesh, const NodeFields& fields, const std::vector<int>& partOf, int parts)
 {
-  const InputIds ids = inputIds(mesh);
+  const MeshInput input = canonicalMeshInput(mesh);
+  const std::vector<TriangleId> ids = mesh.triangleIds(); // input triangle j is ids[j]
   std::vector<MeshInput> inputs(parts);
   std::vector<std::vector<int>> triangles(parts); // input triangles of each part
   std::vector<ObjectPart> result(parts);
@@ -335,10 +309,9 @@ std::vector<ObjectPart> splitIntoParts(const CurvedMesh& mesh, const NodeFields&
       const TriangleId t = static_cast<TriangleId>(k); // fromTriangles numbers in order
       for (int i = 0; i < 3; ++i)
       {
-        copyVertexValues(fields, ids.vertices[input.triangles[j][i]], part.fields,
-          part.mesh.triangle(t).v[i]);
+        copyVertexValues(fields, mesh.triangle(ids[j]).v[i], part.fields, part.mesh.triangle(t).v[i]);
       }
-      copyTriangleEdgeValues(mesh, ids.triangles[j], fields, part.mesh, t, part.fields);
+      copyTriangleEdgeValues(mesh, ids[j], fields, part.mesh, t, part.fields);
     }
   }
   return result;
@@ -352,30 +325,7 @@ void joinParts(std::vector<ObjectPart>& parts, const CurvedMesh& like, CurvedMes
   MeshInput joined;
   for (std::size_t p = 0; p < parts.size(); ++p)
   {
-    const MeshInput in = canonicalMeshInput(parts[p].mesh);
-    const VertexId offset = static_cast<VertexId>(joined.vertices.size());
-    for (std::size_t v = 0; v < in.vertices.size(); ++v)
-    {
-      joined.vertices.push_back(in.vertices[v]);
-      joined.corners.push_back(in.corners[v]);
-      VertexBoundaryTag tag = in.vertexBoundary[v];
-      if (tag.isBoundary())
-      {
-        tag.loop = parts[p].loops.at(tag.loop);
-      }
-      joined.vertexBoundary.push_back(tag);
-    }
-    for (std::size_t j = 0; j < in.triangles.size(); ++j)
-    {
-      std::array<VertexId, 3> corners = in.triangles[j];
-      for (VertexId& v : corners)
-      {
-        v += offset;
-      }
-      joined.triangles.push_back(corners);
-      joined.edgeControlPoints.push_back(in.edgeControlPoints[j]);
-      joined.objectIds.push_back(in.objectIds[j]);
-    }
+    appendMeshInput(joined, canonicalMeshInput(parts[p].mesh), parts[p].loops);
   }
   mesh = CurvedMesh::fromTriangles(joined);
   mesh.setValidityOptions(like.validityOptions());
@@ -524,14 +474,13 @@ StepReport MeshSimulation::advanceTo(const VelocityField& field, double dt, doub
   };
   CurvedMesh mesh;
   NodeFields fields;
-  const MeshInput input = canonicalMeshInput(this->Mesh);
   int parts = 0;
-  const std::vector<int> partOf = partOfTriangles(input, parts);
+  const std::vector<int> partOf = partOfTriangles(this->Mesh, parts);
   Status moved;
   bool advectionFailed = false;
   if (parts > 1)
   {
-    std::vector<ObjectPart> pieces = splitIntoParts(this->Mesh, this->Fields, input, partOf, parts);
+    std::vector<ObjectPart> pieces = splitIntoParts(this->Mesh, this->Fields, partOf, parts);
     std::vector<std::exception_ptr> thrown(parts);
     auto stepOne = [&](int p)
     {

@@ -526,26 +526,20 @@ TEST(Simulation, ObjectsSteppedInParallelAsInSeries)
   EXPECT_EQ(serial.mesh().loopCount(), 2);
 }
 
-// Two meshes as one (b's vertices after a's, b's loops renumbered after a's).
+// Two meshes as one (b's vertices after a's, b's loops and objects numbered after a's).
 CurvedMesh sideBySide(const CurvedMesh& a, const CurvedMesh& b)
 {
   MeshInput joined = canonicalMeshInput(a);
-  const MeshInput second = canonicalMeshInput(b);
-  const VertexId offset = static_cast<VertexId>(joined.vertices.size());
-  for (std::size_t v = 0; v < second.vertices.size(); ++v)
+  const std::size_t first = joined.triangles.size();
+  std::vector<int> loops;
+  for (int l = 0; l < b.loopCount(); ++l)
   {
-    joined.vertices.push_back(second.vertices[v]);
-    joined.corners.push_back(second.corners[v]);
-    VertexBoundaryTag tag = second.vertexBoundary[v];
-    tag.loop = tag.isBoundary() ? tag.loop + a.loopCount() : tag.loop;
-    joined.vertexBoundary.push_back(tag);
+    loops.push_back(a.loopCount() + l);
   }
-  for (std::size_t j = 0; j < second.triangles.size(); ++j)
+  appendMeshInput(joined, canonicalMeshInput(b), loops);
+  for (std::size_t j = first; j < joined.objectIds.size(); ++j)
   {
-    const auto& t = second.triangles[j];
-    joined.triangles.push_back({ { t[0] + offset, t[1] + offset, t[2] + offset } });
-    joined.edgeControlPoints.push_back(second.edgeControlPoints[j]);
-    joined.objectIds.push_back(second.objectIds[j] + a.loopCount());
+    joined.objectIds[j] += a.loopCount();
   }
   return CurvedMesh::fromTriangles(joined);
 }
