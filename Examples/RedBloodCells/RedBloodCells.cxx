@@ -200,13 +200,9 @@ int main(int argc, char* argv[])
   std::filesystem::create_directories(out / "frames");
   const auto start = std::chrono::steady_clock::now();
 
-  vtkNew<vtkBSplineBoundarySource> cells;
-  vtkNew<vtkQuadraticBezierTriangulator> triangulator;
-  vtkNew<vtkBezierMeshSimulation> simulation;
-  red_blood_cells::connectExperiment(cells, triangulator, simulation, steps);
-
-  vtkNew<vtkPolyData> obstacle;
-  red_blood_cells::obstacleOutline(obstacle);
+  red_blood_cells::Experiment experiment(steps);
+  vtkBezierMeshSimulation* simulation = experiment.simulation;
+  vtkPolyData* obstacle = experiment.obstacle;
   StatisticsFile statistics(out / "statistics.csv", Columns * Rows);
   std::vector<std::pair<double, std::string>> frames;
   const std::vector<int> snapshots = { 0, steps / 3, (2 * steps) / 3, steps };

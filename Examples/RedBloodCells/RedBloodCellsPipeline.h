@@ -77,6 +77,22 @@ inline bezmesh_examples::Overlay obstacleOverlay(vtkPolyData* outline)
   return overlay;
 }
 
+// The experiment's pipeline for `steps` time steps, with the obstacle's outline for its
+// pictures: what the example and the image tests both build.
+struct Experiment
+{
+  explicit Experiment(int steps)
+  {
+    connectExperiment(this->cells, this->triangulator, this->simulation, steps);
+    obstacleOutline(this->obstacle);
+  }
+
+  vtkNew<vtkBSplineBoundarySource> cells;
+  vtkNew<vtkQuadraticBezierTriangulator> triangulator;
+  vtkNew<vtkBezierMeshSimulation> simulation;
+  vtkNew<vtkPolyData> obstacle;
+};
+
 // The same region in every snapshot (the cells' whole way past the obstacle).
 inline bezmesh_examples::PictureOptions snapshotOptions()
 {

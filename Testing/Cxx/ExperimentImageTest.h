@@ -40,17 +40,12 @@ inline int compareSimulationPicture(vtkBezierMeshSimulation* simulation, double 
 inline int compareExperimentFrame(double time, int argc, char* argv[])
 {
   const int steps = static_cast<int>(time / red_blood_cells::TimeStep + 0.5);
-  vtkNew<vtkBSplineBoundarySource> cells;
-  vtkNew<vtkQuadraticBezierTriangulator> triangulator;
-  vtkNew<vtkBezierMeshSimulation> simulation;
-  red_blood_cells::connectExperiment(cells, triangulator, simulation, steps);
-  vtkNew<vtkPolyData> obstacle;
-  red_blood_cells::obstacleOutline(obstacle);
+  red_blood_cells::Experiment experiment(steps);
   bezmesh_examples::PictureOptions options = red_blood_cells::snapshotOptions();
   options.width = 700;
   options.height = 350;
-  return compareSimulationPicture(
-    simulation, time, { red_blood_cells::obstacleOverlay(obstacle) }, options, argc, argv);
+  return compareSimulationPicture(experiment.simulation, time,
+    { red_blood_cells::obstacleOverlay(experiment.obstacle) }, options, argc, argv);
 }
 
 #endif
