@@ -1317,40 +1317,6 @@ FlipResult CurvedMesh::flipEdge(EdgeId e, FlipPolicy policy)
   return result;
 }
 
-CurvedMesh::SavedRecords CurvedMesh::saveStarRecords(VertexId v) const
-{
-  SavedRecords saved;
-  std::set<TriangleId> triangles;
-  std::set<EdgeId> edges;
-  std::set<VertexId> vertices;
-  for (const TriangleId t : this->trianglesAround(v))
-  {
-    triangles.insert(t);
-    for (int i = 0; i < 3; ++i)
-    {
-      vertices.insert(this->Triangles[t].v[i]);
-      if (this->Triangles[t].n[i] != NoId)
-      {
-        triangles.insert(this->Triangles[t].n[i]);
-      }
-    }
-  }
-  for (const TriangleId t : triangles)
-  {
-    saved.triangles.emplace_back(t, this->Triangles[t]);
-    edges.insert(this->Triangles[t].e.begin(), this->Triangles[t].e.end());
-  }
-  for (const EdgeId e : edges)
-  {
-    saved.edges.emplace_back(e, this->Edges[e]);
-  }
-  for (const VertexId w : vertices)
-  {
-    saved.vertices.emplace_back(w, this->Vertices[w]);
-  }
-  return saved;
-}
-
 void CurvedMesh::restoreRecords(const SavedRecords& saved)
 {
   // Flips change edges' ends, so their keys go first and come back with the old ends.
@@ -1401,6 +1367,32 @@ CurvedMesh::Checkpoint CurvedMesh::checkpoint(const std::vector<VertexId>& verti
   point.alive = { { this->AliveVertices, this->AliveEdges, this->AliveTriangles } };
   this->FreeLowWater = point.freeSizes;
   return point;
+}
+
+CurvedMesh::Checkpoint CurvedMesh::checkpointStar(VertexId v,
+  const std::vector<VertexId>& moreVertices, const std::vector<EdgeId>& moreEdges)
+{
+  std::vector<TriangleId> triangles = this->trianglesAround(v);
+  std::vector<VertexId> vertices = moreVertices;
+  std::vector<EdgeId> edges = moreEdges;
+  for (std::size_t k = 0, star = triangles.size(); k < star; ++k)
+  {
+    const MeshTriangle& record = this->Triangles[triangles[k]];
+    vertices.insert(vertices.end(), record.v.begin(), record.v.end());
+    for (const TriangleId n : record.n)
+    {
+      if (n != NoId)
+      {
+        triangles.push_back(n);
+      }
+    }
+  }
+  for (const TriangleId t : triangles)
+  {
+    const MeshTriangle& record = this->Triangles[t];
+    edges.insert(edges.end(), record.e.begin(), record.e.end());
+  }
+  return this->checkpoint(vertices, edges, triangles);
 }
 
 void CurvedMesh::rollBack(const Checkpoint& point)

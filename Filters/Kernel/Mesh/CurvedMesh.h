@@ -358,19 +358,6 @@ public:
   // The same decision without changing the mesh (result.edge/triangles unset).
   FlipResult canFlip(EdgeId e, FlipPolicy policy = FlipPolicy::KeepControlPoint) const;
 
-  // The records a flip of an edge around v can change: the triangles around v and their
-  // neighbours, the edges of these and the vertices of the triangles around v. Flips of
-  // edges of the star of v (which stay inside it) are undone exactly, record for record,
-  // by restoreRecords; no other operation may happen in between.
-  struct SavedRecords
-  {
-    std::vector<std::pair<VertexId, MeshVertex>> vertices;
-    std::vector<std::pair<EdgeId, MeshEdge>> edges;
-    std::vector<std::pair<TriangleId, MeshTriangle>> triangles;
-  };
-  SavedRecords saveStarRecords(VertexId v) const;
-  void restoreRecords(const SavedRecords& saved);
-
   // Splits curved triangle t at the point p (inside it, off its edges) by de Casteljau:
   // the geometry is unchanged exactly; the new interior edges get the split's control
   // points. Throws InputError if p is not finite.
@@ -429,6 +416,12 @@ public:
   // and the edge lookup, provided nothing else changed and the operation took no more
   // records from the free lists than it gave back to them before (removals first); it
   // throws std::logic_error when that proviso was broken.
+  struct SavedRecords
+  {
+    std::vector<std::pair<VertexId, MeshVertex>> vertices;
+    std::vector<std::pair<EdgeId, MeshEdge>> edges;
+    std::vector<std::pair<TriangleId, MeshTriangle>> triangles;
+  };
   struct Checkpoint
   {
     SavedRecords records;
@@ -439,6 +432,12 @@ public:
   Checkpoint checkpoint(const std::vector<VertexId>& vertices, const std::vector<EdgeId>& edges,
     const std::vector<TriangleId>& triangles);
   void rollBack(const Checkpoint& point);
+  // The checkpoint of what flips of v's spokes, or removing v's star and filling the
+  // hole, can change: the triangles around v and their neighbours, the edges of these,
+  // the vertices of the triangles around v, and the given further records (the curve a
+  // boundary vertex's removal retags, say).
+  Checkpoint checkpointStar(VertexId v, const std::vector<VertexId>& moreVertices = {},
+    const std::vector<EdgeId>& moreEdges = {});
   void setEdgeControlPoint(EdgeId e, const Point2& p);
   // Moves vertex v to p without any check (advection moves all nodes, then certifies).
   void setVertexPosition(VertexId v, const Point2& p);
@@ -471,6 +470,7 @@ private:
   TriangleId newTriangle();
   void linkTriangle(TriangleId t, const std::array<VertexId, 3>& v, int objectId);
   void removeTriangleKnowing(TriangleId t, VertexId leaving);
+  void restoreRecords(const SavedRecords& saved);
   void setEdgeSide(EdgeId e, VertexId from, TriangleId t);
   void renumberPiecesFrom(EdgeId e);
   SplitEdgeResult splitEdgeImpl(EdgeId e, double s, const Point2* exact);

@@ -304,34 +304,6 @@ bool curveCrosses(const CurvedMesh& mesh, const QuadraticBSpline& curve, int loo
   return false;
 }
 
-// What removing the star of a boundary vertex and retagging its curve can change: the star
-// and its neighbours with their edges and vertices, and every edge and vertex of the curve.
-CurvedMesh::Checkpoint checkpointOfRemoval(CurvedMesh& mesh, const std::vector<TriangleId>& star,
-  const std::vector<VertexId>& curveVertices, const std::vector<EdgeId>& curveEdges)
-{
-  std::vector<TriangleId> triangles = star;
-  std::vector<VertexId> vertices = curveVertices;
-  std::vector<EdgeId> edges = curveEdges;
-  for (const TriangleId t : star)
-  {
-    const MeshTriangle& record = mesh.triangle(t);
-    vertices.insert(vertices.end(), record.v.begin(), record.v.end());
-    for (const TriangleId n : record.n)
-    {
-      if (n != NoId)
-      {
-        triangles.push_back(n);
-      }
-    }
-  }
-  for (const TriangleId t : triangles)
-  {
-    const MeshTriangle& record = mesh.triangle(t);
-    edges.insert(edges.end(), record.e.begin(), record.e.end());
-  }
-  return mesh.checkpoint(vertices, edges, triangles);
-}
-
 DeletionRefusal baseRefusal(BoundaryRefusal refusal)
 {
   switch (refusal)
@@ -504,7 +476,7 @@ BoundaryDeletionResult removeBoundaryVertex(
   }
   // From here the mesh changes; a refusal rolls it back (a copy of the whole mesh would
   // cost what the mesh costs, for every boundary vertex coarsening tries).
-  const CurvedMesh::Checkpoint before = checkpointOfRemoval(work, star, lists.vertices, edges);
+  const CurvedMesh::Checkpoint before = work.checkpointStar(v, lists.vertices, edges);
   auto refuseAndRollBack = [&](BoundaryRefusal refusal, const std::string& why)
   {
     work.rollBack(before);

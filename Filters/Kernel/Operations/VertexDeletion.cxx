@@ -292,12 +292,12 @@ VertexDeletionResult deleteVertex(CurvedMesh& mesh, VertexId v, const VertexDele
   }
   result.degree = static_cast<int>(mesh.verticesAround(v).size());
 
-  // Until the hole is filled only flips of v's spokes change the mesh: a refusal undoes
-  // them from the saved records (a copy of the whole mesh would cost what the mesh costs).
-  const CurvedMesh::SavedRecords saved = mesh.saveStarRecords(v);
+  // Until the hole is filled only flips of v's spokes change the mesh: a refusal rolls
+  // them back (a copy of the whole mesh would cost what the mesh costs).
+  const CurvedMesh::Checkpoint before = mesh.checkpointStar(v);
   auto refuseAndRestore = [&](DeletionRefusal refusal, StatusCode code, const std::string& why)
   {
-    mesh.restoreRecords(saved);
+    mesh.rollBack(before);
     return refuse(result, refusal, code, why);
   };
   CurvedMesh& work = mesh;

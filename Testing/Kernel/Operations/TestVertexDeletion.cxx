@@ -425,9 +425,9 @@ namespace bezmesh
 {
 namespace
 {
-// deleteVertex's rollback: every spoke of an interior vertex flipped that can be, then the
-// saved star records put back, gives the mesh again record for record.
-TEST(VertexDeletion, SavedStarRecordsUndoSpokeFlips)
+// deleteVertex's rollback: every spoke of an interior vertex flipped that can be, then
+// rolled back to the star's checkpoint, gives the mesh again record for record.
+TEST(VertexDeletion, StarCheckpointUndoesSpokeFlips)
 {
   CurvedMesh mesh = test::circleMesh(0.3, 12);
   const CurvedMesh before = mesh;
@@ -438,12 +438,12 @@ TEST(VertexDeletion, SavedStarRecordsUndoSpokeFlips)
     {
       continue;
     }
-    const CurvedMesh::SavedRecords saved = mesh.saveStarRecords(v);
+    const CurvedMesh::Checkpoint saved = mesh.checkpointStar(v);
     for (const EdgeId spoke : mesh.edgesAround(v))
     {
       flipped += mesh.flipEdge(spoke, FlipPolicy::Straighten).done() ? 1 : 0;
     }
-    mesh.restoreRecords(saved);
+    mesh.rollBack(saved);
     std::string why;
     ASSERT_TRUE(identicalRecords(before, mesh, &why)) << "vertex " << v << ": " << why;
   }
