@@ -3,10 +3,11 @@
 #include "Predicates/ExactPredicates.h"
 #include "Predicates/TriangleValidity.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 #include <set>
 #include <string>
 #include <utility>
@@ -231,43 +232,26 @@ bool certified(const CurvedMesh& mesh, TriangleId t)
     mesh.certify(t).validity == Validity::Valid;
 }
 
-// The axis-aligned box of some points (a B-spline lies in its de Boor points' hull).
-struct ControlBox
+// The box of some points (a B-spline lies in its de Boor points' hull).
+Eigen::AlignedBox2d controlBox(const PointList& points)
 {
-  Point2 low = Point2::Constant(std::numeric_limits<double>::infinity());
-  Point2 high = Point2::Constant(-std::numeric_limits<double>::infinity());
-
-  void add(const Point2& p)
-  {
-    this->low = this->low.cwiseMin(p);
-    this->high = this->high.cwiseMax(p);
-  }
-  bool overlaps(const ControlBox& other) const
-  {
-    return (this->low.array() <= other.high.array()).all() &&
-      (other.low.array() <= this->high.array()).all();
-  }
-};
-
-ControlBox controlBox(const PointList& points)
-{
-  ControlBox box;
+  Eigen::AlignedBox2d box;
   for (const Point2& p : points)
   {
-    box.add(p);
+    box.extend(p);
   }
   return box;
 }
 
 // The box of a curve's de Boor points, read off its edges (ends and control points).
-ControlBox edgesBox(const CurvedMesh& mesh, const std::vector<EdgeId>& edges)
+Eigen::AlignedBox2d edgesBox(const CurvedMesh& mesh, const std::vector<EdgeId>& edges)
 {
-  ControlBox box;
+  Eigen::AlignedBox2d box;
   for (const EdgeId e : edges)
   {
-    box.add(mesh.position(mesh.edge(e).vertices[0]));
-    box.add(mesh.position(mesh.edge(e).vertices[1]));
-    box.add(mesh.controlPoint(e));
+    box.extend(mesh.position(mesh.edge(e).vertices[0]));
+    box.extend(mesh.position(mesh.edge(e).vertices[1]));
+    box.extend(mesh.controlPoint(e));
   }
   return box;
 }
@@ -280,7 +264,7 @@ bool curveCrosses(const CurvedMesh& mesh, const QuadraticBSpline& curve, int loo
   {
     return true;
   }
-  const ControlBox box = controlBox(curve.deBoorPoints());
+  const Eigen::AlignedBox2d box = controlBox(curve.deBoorPoints());
   const CurvedMesh::CurveEdges curves = mesh.allBoundaryEdges();
   for (std::size_t l = 0; l < curves.size(); ++l)
   {
@@ -289,7 +273,7 @@ bool curveCrosses(const CurvedMesh& mesh, const QuadraticBSpline& curve, int loo
       const int other = static_cast<int>(c);
       const bool sameLoop = static_cast<int>(l) == loop;
       if ((sameLoop && other == index) || curves[l][c].empty() ||
-        !box.overlaps(edgesBox(mesh, curves[l][c])))
+        !box.intersects(edgesBox(mesh, curves[l][c])))
       {
         continue; // a curve meets no curve outside its de Boor points' box
       }
