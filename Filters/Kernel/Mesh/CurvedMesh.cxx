@@ -201,7 +201,7 @@ EdgeId CurvedMesh::newEdge(VertexId a, VertexId b, const Point2& controlPoint)
   record.vertices = { { a, b } };
   record.controlPoint = controlPoint;
   record.alive = true;
-  this->EdgeMap[edgeKey(a, b)] = e;
+  this->EdgeMap.assign(edgeKey(a, b), e);
   ++this->AliveEdges;
   return e;
 }
@@ -281,8 +281,7 @@ void CurvedMesh::linkTriangle(TriangleId t, const std::array<VertexId, 3>& v, in
 
 EdgeId CurvedMesh::edgeBetween(VertexId a, VertexId b) const
 {
-  const auto found = this->EdgeMap.find(edgeKey(a, b));
-  return found == this->EdgeMap.end() ? NoId : found->second;
+  return this->EdgeMap.find(edgeKey(a, b), NoId);
 }
 
 int CurvedMesh::edgeSlot(TriangleId t, EdgeId e) const
@@ -999,6 +998,7 @@ CompactionMaps CurvedMesh::compact()
     v.triangle = mapTriangle(v.triangle);
   }
   this->EdgeMap.clear();
+  this->EdgeMap.reserve(edges.size());
   for (std::size_t i = 0; i < edges.size(); ++i)
   {
     MeshEdge& e = edges[i];
@@ -1007,7 +1007,7 @@ CompactionMaps CurvedMesh::compact()
       e.vertices[k] = maps.vertices[e.vertices[k]];
       e.triangles[k] = mapTriangle(e.triangles[k]);
     }
-    this->EdgeMap[edgeKey(e.vertices[0], e.vertices[1])] = static_cast<EdgeId>(i);
+    this->EdgeMap.assign(edgeKey(e.vertices[0], e.vertices[1]), static_cast<EdgeId>(i));
   }
   for (MeshTriangle& t : triangles)
   {
@@ -1307,7 +1307,7 @@ FlipResult CurvedMesh::flipEdge(EdgeId e, FlipPolicy policy)
   record.vertices = { { b, d } };
   record.triangles = { { NoId, NoId } };
   record.controlPoint = first[4];
-  this->EdgeMap[edgeKey(b, d)] = e;
+  this->EdgeMap.assign(edgeKey(b, d), e);
   // Two triangles of one edge have the same object unless the edge is an interface, which is
   // a tagged constraint and never flipped.
   this->linkTriangle(left, { { a, b, d } }, objectLeft);
@@ -1333,7 +1333,7 @@ void CurvedMesh::restoreRecords(const SavedRecords& saved)
     this->Edges[entry.first] = entry.second;
     if (entry.second.alive)
     {
-      this->EdgeMap[edgeKey(entry.second.vertices[0], entry.second.vertices[1])] = entry.first;
+      this->EdgeMap.assign(edgeKey(entry.second.vertices[0], entry.second.vertices[1]), entry.first);
     }
   }
   for (const auto& entry : saved.triangles)
@@ -1685,7 +1685,7 @@ SplitEdgeResult CurvedMesh::splitEdgeImpl(EdgeId e, double s, const Point2* exac
   this->Edges[e].vertices = { { a, v } };
   this->Edges[e].triangles = { { NoId, NoId } };
   this->Edges[e].controlPoint = toA;
-  this->EdgeMap[edgeKey(a, v)] = e;
+  this->EdgeMap.assign(edgeKey(a, v), e);
   const EdgeId second = this->newEdge(v, b, toB);
   this->Edges[second].constraint = record.constraint;
   if (record.boundary.isTagged())

@@ -48,6 +48,7 @@
 #include "Geometry/BezierTriangle.h"
 #include "Geometry/BoundaryLoop.h"
 #include "Geometry/Point.h"
+#include "Mesh/EdgeTable.h"
 #include "Geometry/QuadraticBSpline.h"
 #include "Predicates/TriangleValidity.h"
 #include "Status.h"
@@ -57,7 +58,6 @@
 #include <iosfwd>
 #include <limits>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 namespace bezmesh
@@ -491,7 +491,7 @@ private:
   std::vector<TriangleId> FreeTriangles;
   // The smallest sizes the free lists had since the last checkpoint (rollBack's proviso).
   std::array<std::size_t, 3> FreeLowWater{};
-  std::unordered_map<std::uint64_t, EdgeId> EdgeMap;
+  EdgeTable EdgeMap;
   int AliveVertices = 0;
   int AliveEdges = 0;
   int AliveTriangles = 0;

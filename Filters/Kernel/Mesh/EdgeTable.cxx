@@ -1,0 +1,142 @@
+#include "Mesh/EdgeTable.h"
+
+#include <utility>
+
+namespace bezmesh
+{
+
+namespace
+{
+constexpr std::size_t MinimumSlots = 16;
+
+// At most 70% of the slots hold a key: linear probing then reads 2.2 slots on average for
+// a key that is there.
+bool overloaded(std::size_t count, std::size_t slots)
+{
+  return 10 * count > 7 * slots;
+}
+
+std::size_t slotsFor(std::size_t count)
+{
+  std::size_t slots = MinimumSlots;
+  while (overloaded(count, slots))
+  {
+    slots *= 2;
+  }
+  return slots;
+}
+} // namespace
+
+std::size_t EdgeTable::home(Key key) const
+{
+  // Fibonacci hashing: the multiply spreads neighbouring vertex ids over the whole table
+  // (the high bits are the best mixed, hence the shift rather than a mask).
+  const Key mixed = (key ^ (key >> 29)) * 0x9E3779B97F4A7C15ull;
+  return static_cast<std::size_t>(mixed >> this->Shift);
+}
+
+EdgeTable::Value EdgeTable::find(Key key, Value missing) const
+{
+  if (this->Count == 0)
+  {
+    return missing;
+  }
+  for (std::size_t slot = this->home(key);; slot = this->next(slot))
+  {
+    const Slot& s = this->Slots[slot];
+    if (s.key() == key)
+    {
+      return s.value;
+    }
+    if (s.empty())
+    {
+      return missing;
+    }
+  }
+}
+
+void EdgeTable::assign(Key key, Value value)
+{
+  if (overloaded(this->Count + 1, this->Slots.size()))
+  {
+    this->rehash(slotsFor(this->Count + 1));
+  }
+  std::size_t slot = this->home(key);
+  while (!this->Slots[slot].empty() && this->Slots[slot].key() != key)
+  {
+    slot = this->next(slot);
+  }
+  if (this->Slots[slot].empty())
+  {
+    ++this->Count;
+  }
+  this->Slots[slot] = slotOf(key, value);
+}
+
+void EdgeTable::erase(Key key)
+{
+  if (this->Count == 0)
+  {
+    return;
+  }
+  std::size_t hole = this->home(key);
+  while (this->Slots[hole].key() != key)
+  {
+    if (this->Slots[hole].empty())
+    {
+      return;
+    }
+    hole = this->next(hole);
+  }
+  // Backward shift: move up every later key of the run that the hole would cut off from
+  // its home slot, so that lookups never need a tombstone.
+  const std::size_t mask = this->Slots.size() - 1;
+  for (std::size_t slot = this->next(hole); !this->Slots[slot].empty(); slot = this->next(slot))
+  {
+    const std::size_t distanceFromHome = (slot - this->home(this->Slots[slot].key())) & mask;
+    const std::size_t distanceToHole = (slot - hole) & mask;
+    if (distanceFromHome >= distanceToHole)
+    {
+      this->Slots[hole] = this->Slots[slot];
+      hole = slot;
+    }
+  }
+  this->Slots[hole] = Slot();
+  --this->Count;
+}
+
+void EdgeTable::clear()
+{
+  this->Slots.clear();
+  this->Count = 0;
+  this->Shift = 64;
+}
+
+void EdgeTable::reserve(std::size_t count)
+{
+  if (overloaded(count, this->Slots.size()))
+  {
+    this->rehash(slotsFor(count));
+  }
+}
+
+void EdgeTable::rehash(std::size_t slotCount)
+{
+  std::vector<Slot> old(slotCount);
+  std::swap(old, this->Slots);
+  this->Count = 0;
+  this->Shift = 64;
+  for (std::size_t slots = slotCount; slots > 1; slots /= 2)
+  {
+    --this->Shift;
+  }
+  for (const Slot& s : old)
+  {
+    if (!s.empty())
+    {
+      this->assign(s.key(), s.value);
+    }
+  }
+}
+
+} // namespace bezmesh

@@ -1,0 +1,63 @@
+// EdgeTable: the map from an edge's two vertices to its id that CurvedMesh::edgeBetween
+// answers from.
+//
+// Open addressing with linear probing in one flat array (a power of two of 12-byte slots,
+// at most 70% full) and backward-shift deletion, so there are no tombstones: a lookup reads
+// one or two neighbouring slots instead of chasing an std::unordered_map node, a copy of
+// the mesh is one array copy, and an edge costs 17-34 bytes instead of about 32 and a heap
+// block. The table is never iterated, so its slot order cannot change any result.
+#ifndef bezmesh_EdgeTable_h
+#define bezmesh_EdgeTable_h
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace bezmesh
+{
+
+class EdgeTable
+{
+public:
+  using Key = std::uint64_t;
+  using Value = std::int32_t;
+  // No key is this: keys pack two vertex ids >= 0 as (low << 32) | high.
+  static constexpr Key EmptyKey = ~Key(0);
+
+  // The value stored for key, or `missing`.
+  Value find(Key key, Value missing) const;
+  // Stores value for key (replacing the one there).
+  void assign(Key key, Value value);
+  // Removes key; nothing if it is absent.
+  void erase(Key key);
+  std::size_t size() const { return this->Count; }
+  void clear();
+  // Room for `count` keys without growing.
+  void reserve(std::size_t count);
+
+private:
+  // The key in two halves: 12 bytes a slot rather than an aligned 16.
+  struct Slot
+  {
+    std::uint32_t low = ~std::uint32_t(0);
+    std::uint32_t high = ~std::uint32_t(0);
+    Value value = 0;
+    Key key() const { return (Key(this->low) << 32) | this->high; }
+    bool empty() const { return this->key() == EmptyKey; }
+  };
+  static Slot slotOf(Key key, Value value)
+  {
+    return Slot{ static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key), value };
+  }
+  std::size_t home(Key key) const;
+  std::size_t next(std::size_t slot) const { return (slot + 1) & (this->Slots.size() - 1); }
+  void rehash(std::size_t slotCount);
+
+  std::vector<Slot> Slots;
+  std::size_t Count = 0;
+  int Shift = 64; // 64 - log2(slot count): home() keeps the hash's top bits
+};
+
+} // namespace bezmesh
+
+#endif

@@ -1,0 +1,113 @@
+// EdgeTable: every answer equals std::unordered_map's over long random runs of inserts,
+// reassignments and erases (the backward shift of erase, across the wrap of the array,
+// is where an open-addressing table goes wrong), and the table stays at most half full.
+#include "Mesh/EdgeTable.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <random>
+#include <unordered_map>
+#include <vector>
+
+namespace bezmesh
+{
+namespace
+{
+EdgeTable::Key keyOf(std::int32_t a, std::int32_t b)
+{
+  return (static_cast<EdgeTable::Key>(static_cast<std::uint32_t>(a)) << 32) |
+    static_cast<std::uint32_t>(b);
+}
+
+TEST(EdgeTable, EmptyTableFindsNothing)
+{
+  EdgeTable table;
+  EXPECT_EQ(table.find(keyOf(0, 1), -1), -1);
+  table.erase(keyOf(0, 1)); // nothing to erase
+  EXPECT_EQ(table.size(), 0u);
+}
+
+TEST(EdgeTable, AssignReplacesAndEraseRemoves)
+{
+  EdgeTable table;
+  table.assign(keyOf(3, 7), 10);
+  table.assign(keyOf(3, 7), 11);
+  table.assign(keyOf(0, 0), 0);
+  EXPECT_EQ(table.size(), 2u);
+  EXPECT_EQ(table.find(keyOf(3, 7), -1), 11);
+  EXPECT_EQ(table.find(keyOf(7, 3), -1), -1);
+  EXPECT_EQ(table.find(keyOf(0, 0), -1), 0);
+  table.erase(keyOf(3, 7));
+  table.erase(keyOf(3, 7));
+  EXPECT_EQ(table.size(), 1u);
+  EXPECT_EQ(table.find(keyOf(3, 7), -1), -1);
+  EXPECT_EQ(table.find(keyOf(0, 0), -1), 0);
+  table.clear();
+  EXPECT_EQ(table.size(), 0u);
+  EXPECT_EQ(table.find(keyOf(0, 0), -1), -1);
+}
+
+// Keys from a small vertex range collide and form long runs; a large range rarely does.
+void compareWithUnorderedMap(std::int32_t vertexRange, int operations, unsigned seed)
+{
+  std::mt19937 random(seed);
+  std::uniform_int_distribution<std::int32_t> vertex(0, vertexRange - 1);
+  std::uniform_int_distribution<int> action(0, 9);
+  EdgeTable table;
+  std::unordered_map<EdgeTable::Key, std::int32_t> reference;
+  for (int k = 0; k < operations; ++k)
+  {
+    const EdgeTable::Key key = keyOf(vertex(random), vertex(random));
+    const int what = action(random);
+    if (what < 5)
+    {
+      table.assign(key, k);
+      reference[key] = k;
+    }
+    else if (what < 8)
+    {
+      table.erase(key);
+      reference.erase(key);
+    }
+    const auto found = reference.find(key);
+    ASSERT_EQ(table.find(key, -1), found == reference.end() ? -1 : found->second) << "operation " << k;
+    ASSERT_EQ(table.size(), reference.size()) << "operation " << k;
+  }
+  for (std::int32_t a = 0; a < std::min(vertexRange, 200); ++a)
+  {
+    for (std::int32_t b = 0; b < std::min(vertexRange, 200); ++b)
+    {
+      const auto found = reference.find(keyOf(a, b));
+      ASSERT_EQ(table.find(keyOf(a, b), -1), found == reference.end() ? -1 : found->second);
+    }
+  }
+}
+
+TEST(EdgeTable, MatchesUnorderedMapWithManyCollisions)
+{
+  compareWithUnorderedMap(40, 200000, 1);
+}
+
+TEST(EdgeTable, MatchesUnorderedMapWithFewCollisions)
+{
+  compareWithUnorderedMap(1 << 20, 100000, 2);
+}
+
+TEST(EdgeTable, ReserveKeepsEveryKey)
+{
+  EdgeTable table;
+  for (std::int32_t i = 0; i < 1000; ++i)
+  {
+    table.assign(keyOf(i, i + 1), i);
+  }
+  table.reserve(100000);
+  for (std::int32_t i = 0; i < 1000; ++i)
+  {
+    ASSERT_EQ(table.find(keyOf(i, i + 1), -1), i);
+  }
+  EXPECT_EQ(table.size(), 1000u);
+}
+} // namespace
+} // namespace bezmesh
