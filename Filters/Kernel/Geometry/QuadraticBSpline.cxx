@@ -901,7 +901,17 @@ double deBoorDiameter(std::initializer_list<const QuadraticBSpline*> curves)
 
 SelfIntersection QuadraticBSpline::findSelfIntersection(double relativeResolution) const
 {
+  return this->findSelfIntersection(relativeResolution, 0, this->pieceCount() - 1);
+}
+
+SelfIntersection QuadraticBSpline::findSelfIntersection(
+  double relativeResolution, int firstPiece, int lastPiece) const
+{
   const char* where = "QuadraticBSpline::findSelfIntersection";
+  if (firstPiece > lastPiece)
+  {
+    throw InputError(std::string(where) + ": the first piece comes after the last");
+  }
   if (!std::isfinite(relativeResolution) || relativeResolution <= 0.0)
   {
     throw InputError(std::string(where) + ": relative resolution must be finite and > 0");
@@ -923,7 +933,22 @@ SelfIntersection QuadraticBSpline::findSelfIntersection(double relativeResolutio
     pieces.push_back(toQuad(this->bezierPiece(i)));
   }
 
+  // The pieces searched, ascending; all of them for the whole search.
+  std::vector<char> chosen(count, 0);
+  for (int k = firstPiece; k <= lastPiece && k - firstPiece < count; ++k)
+  {
+    const int i = this->Closed ? ((k % count) + count) % count : std::clamp(k, 0, count - 1);
+    chosen[i] = 1;
+  }
+  std::vector<int> chosenPieces;
   for (int i = 0; i < count; ++i)
+  {
+    if (chosen[i])
+    {
+      chosenPieces.push_back(i);
+    }
+  }
+  for (const int i : chosenPieces)
   {
     if (foldsBack(pieces[i]))
     {
@@ -940,23 +965,37 @@ SelfIntersection QuadraticBSpline::findSelfIntersection(double relativeResolutio
   {
     boxes.push_back(boundsOf(q));
   }
+  // Pairs (i, j), i < j, in the same order as the whole search makes them.
   std::vector<PiecePair> work;
+  auto addPair = [&](int i, int j)
+  {
+    if (j == i + 1)
+    {
+      work.push_back({ pieces[i], pieces[j], i, j, 0, true });
+    }
+    else if (this->Closed && i == 0 && j == count - 1)
+    {
+      work.push_back({ pieces[j], pieces[i], j, i, 0, true });
+    }
+    else if (boxesNear(boxes[i], boxes[j], 0.0))
+    {
+      work.push_back({ pieces[i], pieces[j], i, j, 0, false });
+    }
+  };
   for (int i = 0; i < count; ++i)
   {
-    for (int j = i + 1; j < count; ++j)
+    if (chosen[i])
     {
-      if (j == i + 1)
+      for (int j = i + 1; j < count; ++j)
       {
-        work.push_back({ pieces[i], pieces[j], i, j, 0, true });
+        addPair(i, j);
       }
-      else if (this->Closed && i == 0 && j == count - 1)
-      {
-        work.push_back({ pieces[j], pieces[i], j, i, 0, true });
-      }
-      else if (boxesNear(boxes[i], boxes[j], 0.0))
-      {
-        work.push_back({ pieces[i], pieces[j], i, j, 0, false });
-      }
+      continue;
+    }
+    for (auto j = std::upper_bound(chosenPieces.begin(), chosenPieces.end(), i);
+         j != chosenPieces.end(); ++j)
+    {
+      addPair(i, *j);
     }
   }
 

@@ -171,6 +171,13 @@ public:
   // Curves closer than relativeResolution times the control polygon's diameter may be
   // reported as meeting; farther apart, never.
   SelfIntersection findSelfIntersection(double relativeResolution = 1e-10) const;
+  // The same search over the folds of pieces firstPiece..lastPiece and the pairs with at
+  // least one of them (indices wrap around a closed curve; clamped to the curve's pieces
+  // when open): for a curve changed only there, whose other pieces were known not to meet,
+  // the answer of the whole search at a cost linear in the pieces. Throws InputError for
+  // firstPiece > lastPiece.
+  SelfIntersection findSelfIntersection(
+    double relativeResolution, int firstPiece, int lastPiece) const;
   // Found, or undecided (budget exhausted): callers treat both as not simple.
   bool isSelfIntersecting() const;
 

@@ -1077,6 +1077,51 @@ std::vector<EdgeId> CurvedMesh::boundaryEdges(int loop, int curve) const
   return edges;
 }
 
+std::vector<EdgeId> CurvedMesh::boundaryEdgesThrough(VertexId v, int loop, int curve) const
+{
+  auto onCurve = [&](EdgeId e)
+  {
+    const EdgeBoundaryTag& tag = this->Edges[e].boundary;
+    return tag.isTagged() && tag.loop == loop && tag.curve == curve;
+  };
+  // The piece of the curve with the given number that has its `end` (0 start, 1 end) at w.
+  auto pieceAt = [&](VertexId w, int piece, int end)
+  {
+    for (const EdgeId e : this->edgesAround(w))
+    {
+      if (onCurve(e) && this->Edges[e].boundary.piece == piece && this->Edges[e].vertices[end] == w)
+      {
+        return e;
+      }
+    }
+    return NoId;
+  };
+  EdgeId start = NoId;
+  for (const EdgeId e : this->edgesAround(v))
+  {
+    start = start == NoId && onCurve(e) ? e : start;
+  }
+  if (start == NoId)
+  {
+    throw InputError("CurvedMesh::boundaryEdgesThrough: no edge at vertex " + std::to_string(v) +
+      " is on curve " + std::to_string(curve) + " of loop " + std::to_string(loop));
+  }
+  // Piece numbers fall backwards and rise forwards, so both walks end, even on bad tags.
+  std::vector<EdgeId> edges;
+  for (EdgeId e = start; e != NoId;
+       e = pieceAt(this->Edges[e].vertices[0], this->Edges[e].boundary.piece - 1, 1))
+  {
+    edges.push_back(e);
+  }
+  std::reverse(edges.begin(), edges.end());
+  for (EdgeId e = pieceAt(this->Edges[start].vertices[1], this->Edges[start].boundary.piece + 1, 0);
+       e != NoId; e = pieceAt(this->Edges[e].vertices[1], this->Edges[e].boundary.piece + 1, 0))
+  {
+    edges.push_back(e);
+  }
+  return edges;
+}
+
 CurvedMesh::CurveEdges CurvedMesh::allBoundaryEdges() const
 {
   CurveEdges edges;

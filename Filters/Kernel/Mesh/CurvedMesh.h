@@ -334,6 +334,10 @@ public:
   int curveCount(int loop) const;
   // Tagged edges of one curve in curve order (ascending piece). Throws InputError if none.
   std::vector<EdgeId> boundaryEdges(int loop, int curve) const;
+  // The same found by walking along the curve from its edges at v, one vertex star per
+  // piece instead of a pass over the mesh: the whole curve whenever its tags form one
+  // chain (as check() requires). Throws InputError if no edge at v is tagged with the curve.
+  std::vector<EdgeId> boundaryEdgesThrough(VertexId v, int loop, int curve) const;
   // Rebuilt exactly from the edges: closed when the curve ends where it starts at a
   // vertex that is not a corner, open otherwise. Throws InputError if the tags do not form
   // a chain (gaps, repeated pieces) or give fewer than 3 de Boor points.

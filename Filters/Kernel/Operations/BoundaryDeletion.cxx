@@ -243,46 +243,53 @@ Eigen::AlignedBox2d controlBox(const PointList& points)
   return box;
 }
 
-// The box of a curve's de Boor points, read off its edges (ends and control points).
-Eigen::AlignedBox2d edgesBox(const CurvedMesh& mesh, const std::vector<EdgeId>& edges)
+// The pieces of the curve without the knot whose shape depends on d* (de Boor point
+// `free`): those whose middle de Boor point is free - 1, free or free + 1.
+std::pair<int, int> changedPieces(const QuadraticBSpline& curve, int free)
 {
-  Eigen::AlignedBox2d box;
-  for (const EdgeId e : edges)
+  if (curve.isClosed())
   {
-    box.extend(mesh.position(mesh.edge(e).vertices[0]));
-    box.extend(mesh.position(mesh.edge(e).vertices[1]));
-    box.extend(mesh.controlPoint(e));
+    return { free - 1, free + 1 }; // the middle point of piece k is k
+  }
+  return { std::max(0, free - 2), std::min(curve.pieceCount() - 1, free) }; // it is k + 1
+}
+
+// The box of the changed pieces: they lie in the hull of de Boor points free - 2..free + 2.
+Eigen::AlignedBox2d changedBox(const QuadraticBSpline& curve, int free)
+{
+  const int n = curve.deBoorPointCount();
+  Eigen::AlignedBox2d box;
+  for (int j = free - 2; j <= free + 2; ++j)
+  {
+    box.extend(curve.deBoorPoint(curve.isClosed() ? ((j % n) + n) % n : std::clamp(j, 0, n - 1)));
   }
   return box;
 }
 
 // The new curve meets itself or another boundary curve (undecided counts as meeting).
-bool curveCrosses(const CurvedMesh& mesh, const QuadraticBSpline& curve, int loop, int index)
+bool curveCrosses(const CurvedMesh& mesh, const QuadraticBSpline& curve, int loop, int index,
+  int free, const BoundaryCurveIndex& curves)
 {
-  const SelfIntersection self = curve.findSelfIntersection();
+  const std::pair<int, int> changed = changedPieces(curve, free);
+  const SelfIntersection self = curve.findSelfIntersection(1e-10, changed.first, changed.second);
   if (!self.status.isOk() || self.found)
   {
     return true;
   }
-  const Eigen::AlignedBox2d box = controlBox(curve.deBoorPoints());
-  const CurvedMesh::CurveEdges curves = mesh.allBoundaryEdges();
-  for (std::size_t l = 0; l < curves.size(); ++l)
+  const Eigen::AlignedBox2d box = changedBox(curve, free);
+  for (const BoundaryCurveIndex::Curve& other : curves.curves)
   {
-    for (std::size_t c = 0; c < curves[l].size(); ++c)
+    const bool sameLoop = other.loop == loop;
+    if ((sameLoop && other.curve == index) || !box.intersects(other.box))
     {
-      const int other = static_cast<int>(c);
-      const bool sameLoop = static_cast<int>(l) == loop;
-      if ((sameLoop && other == index) || curves[l][c].empty() ||
-        !box.intersects(edgesBox(mesh, curves[l][c])))
-      {
-        continue; // a curve meets no curve outside its de Boor points' box
-      }
-      const CurveIntersection meet = findCurveIntersection(
-        curve, mesh.boundaryCurve(static_cast<int>(l), other, curves[l][c]), sameLoop);
-      if (!meet.status.isOk() || meet.found)
-      {
-        return true;
-      }
+      continue; // a curve meets no curve outside its de Boor points' box
+    }
+    const std::vector<EdgeId> edges = mesh.boundaryEdgesThrough(other.vertex, other.loop, other.curve);
+    const CurveIntersection meet =
+      findCurveIntersection(curve, mesh.boundaryCurve(other.loop, other.curve, edges), sameLoop);
+    if (!meet.status.isOk() || meet.found)
+    {
+      return true;
     }
   }
   return false;
@@ -340,8 +347,36 @@ const char* boundaryRefusalName(BoundaryRefusal refusal)
   return "Unknown";
 }
 
+BoundaryCurveIndex::BoundaryCurveIndex(const CurvedMesh& mesh)
+{
+  const CurvedMesh::CurveEdges all = mesh.allBoundaryEdges();
+  for (std::size_t l = 0; l < all.size(); ++l)
+  {
+    for (std::size_t c = 0; c < all[l].size(); ++c)
+    {
+      if (all[l][c].empty())
+      {
+        continue;
+      }
+      Curve entry;
+      entry.loop = static_cast<int>(l);
+      entry.curve = static_cast<int>(c);
+      entry.vertex = mesh.edge(all[l][c].front()).vertices[0];
+      entry.box = controlBox(mesh.boundaryCurve(entry.loop, entry.curve, all[l][c]).deBoorPoints());
+      this->curves.push_back(entry);
+    }
+  }
+}
+
 BoundaryDeletionResult removeBoundaryVertex(
   CurvedMesh& mesh, VertexId v, const BoundaryDeletionOptions& options)
+{
+  BoundaryCurveIndex curves(mesh);
+  return removeBoundaryVertex(mesh, v, options, curves);
+}
+
+BoundaryDeletionResult removeBoundaryVertex(CurvedMesh& mesh, VertexId v,
+  const BoundaryDeletionOptions& options, BoundaryCurveIndex& curves)
 {
   if (v < 0 || v >= mesh.vertexIdEnd() || !mesh.isVertexAlive(v))
   {
@@ -366,8 +401,8 @@ BoundaryDeletionResult removeBoundaryVertex(
   {
     return refuse(result, BoundaryRefusal::Corner, name + " is a corner");
   }
-  const std::vector<EdgeId> edges = mesh.boundaryEdges(result.loop, result.curve);
-  const QuadraticBSpline old = mesh.boundaryCurve(result.loop, result.curve);
+  const std::vector<EdgeId> edges = mesh.boundaryEdgesThrough(v, result.loop, result.curve);
+  const QuadraticBSpline old = mesh.boundaryCurve(result.loop, result.curve, edges);
   CurveLists lists = curveLists(mesh, old, edges);
   const int m = old.pieceCount();
   if (!lists.closed && lists.vertices.front() == lists.vertices.back())
@@ -529,10 +564,18 @@ BoundaryDeletionResult removeBoundaryVertex(
         "triangle " + std::to_string(t) + " would not be certified valid after removing " + name);
     }
   }
-  if (curveCrosses(work, work.boundaryCurve(result.loop, result.curve), result.loop, result.curve))
+  if (curveCrosses(work, fresh, result.loop, result.curve, free, curves))
   {
     return refuseAndRollBack(BoundaryRefusal::Crossing,
       "the curve without " + name + " meets itself or another curve");
+  }
+  for (BoundaryCurveIndex::Curve& entry : curves.curves)
+  {
+    if (entry.loop == result.loop && entry.curve == result.curve)
+    {
+      entry.vertex = a;
+      entry.box = controlBox(fresh.deBoorPoints());
+    }
   }
 
   DelaunayOptions delaunay;

@@ -22,8 +22,8 @@
 // the curve are renumbered (for the seam vertex of a closed curve, b becomes the seam).
 // Certified Lawson flips seeded by the edges around a and b and in the hole follow.
 //
-// Refused, the mesh left exactly as it was (the work is done on a copy, moved back on
-// success, as deleteVertex does), when:
+// Refused, the mesh left exactly as it was (rolled back from a checkpoint of the records
+// the removal changes, as deleteVertex does), when:
 // - v is a corner or an end of an open curve, or on a teardrop (an open curve ending where
 //   it starts);
 // - the curve would have fewer than 3 pieces (closed) or 3 de Boor points (open), or a and
@@ -37,13 +37,20 @@
 // - the new curve meets itself or another boundary curve (exact-predicate subdivision
 //   search). Together with certified elements this makes the new mesh an embedding: with
 //   a positive Jacobian everywhere and simple, disjoint boundary curves, the number of
-//   preimages of a point equals the boundary's winding number, 0 or 1.
+//   preimages of a point equals the boundary's winding number, 0 or 1. Only the three
+//   pieces around d* change, so the search is over the pairs with one of them, and over
+//   the curves whose box meets the box of d*'s neighbourhood (the curves must not have
+//   met before, which the simulation checks after every step).
 #ifndef bezmesh_BoundaryDeletion_h
 #define bezmesh_BoundaryDeletion_h
 
 #include "Mesh/CurvedMesh.h"
 #include "Operations/VertexDeletion.h"
 #include "Status.h"
+
+#include <Eigen/Geometry>
+
+#include <vector>
 
 namespace bezmesh
 {
@@ -86,10 +93,30 @@ struct BoundaryDeletionResult : VertexDeletionResult
   VertexId b = NoId;
 };
 
+// The boundary curves of a mesh, each with the box of its de Boor points and one of its
+// vertices, for the crossing test of removeBoundaryVertex. Built in one pass over the
+// edges; the removals it is given keep it up to date, so that removing many boundary
+// vertices (coarsening) does not scan the whole mesh for each. It stays right while the
+// boundary changes only by those removals (interior deletions and flips do not change it).
+struct BoundaryCurveIndex
+{
+  struct Curve
+  {
+    int loop = -1;
+    int curve = -1;
+    VertexId vertex = NoId; // a vertex with an edge on the curve
+    Eigen::AlignedBox2d box;
+  };
+  explicit BoundaryCurveIndex(const CurvedMesh& mesh);
+  std::vector<Curve> curves;
+};
+
 // Throws InputError for a dead or out-of-range id, a vertex that is not tagged on a
-// boundary curve, or a bad maxDeviation.
+// boundary curve, or a bad maxDeviation. Without an index, one is built for the call.
 BoundaryDeletionResult removeBoundaryVertex(CurvedMesh& mesh, VertexId v,
   const BoundaryDeletionOptions& options = BoundaryDeletionOptions());
+BoundaryDeletionResult removeBoundaryVertex(CurvedMesh& mesh, VertexId v,
+  const BoundaryDeletionOptions& options, BoundaryCurveIndex& curves);
 
 } // namespace bezmesh
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -254,6 +255,13 @@ CoarseningResult coarsen(CurvedMesh& mesh, const CoarseningOptions& options)
   const std::size_t boundaryCount = doomedBoundary.size();
   doomed.insert(doomed.begin(), doomedBoundary.begin(), doomedBoundary.end());
 
+  // Built once for the pass: a boundary removal would otherwise scan the mesh for the
+  // curves its new curve might meet.
+  std::optional<BoundaryCurveIndex> curves;
+  if (boundaryCount > 0 && !options.remove)
+  {
+    curves.emplace(mesh);
+  }
   int attempts = 0;
   for (std::size_t k = 0; k < doomed.size(); ++k)
   {
@@ -274,7 +282,7 @@ CoarseningResult coarsen(CurvedMesh& mesh, const CoarseningOptions& options)
     else if (onBoundary)
     {
       const BoundaryDeletionResult removal =
-        removeBoundaryVertex(mesh, v, options.boundaryDeletion);
+        removeBoundaryVertex(mesh, v, options.boundaryDeletion, *curves);
       done = removal.done();
       result.maxDeviation = done ? std::max(result.maxDeviation, removal.relativeDeviation)
                                  : result.maxDeviation;

@@ -2,10 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <limits>
 #include <random>
+#include <utility>
 
 namespace bezmesh
 {
@@ -642,6 +644,31 @@ TEST(SelfIntersection, NearTouchIsNotAnIntersection)
   EXPECT_EQ(std::min(crossing.pieceA, crossing.pieceB), 2);
   EXPECT_EQ(std::max(crossing.pieceA, crossing.pieceB), 5);
   EXPECT_LT(crossing.location.norm(), 1e-3);
+}
+
+// The search restricted to some pieces finds a crossing exactly when one of its pieces
+// takes part (waist pieces 2 and 5 of the overlapping hourglass), around the seam too.
+TEST(SelfIntersection, SearchOverSomePiecesSeesOnlyTheirCrossings)
+{
+  const QuadraticBSpline crossing = hourglass(-1e-6);
+  for (const std::pair<int, int>& range : { std::pair<int, int>{ 2, 2 }, { 5, 5 }, { 1, 3 }, { 4, 6 },
+         { -1, 0 }, { 5, 7 } })
+  {
+    const SelfIntersection s = crossing.findSelfIntersection(1e-10, range.first, range.second);
+    ASSERT_TRUE(s.status.isOk());
+    const bool withWaist = (range.first <= 2 && 2 <= range.second) ||
+      (range.first <= 5 && 5 <= range.second) || (range.first <= -1 && -1 <= range.second);
+    EXPECT_EQ(s.found, withWaist) << range.first << ".." << range.second;
+    if (s.found)
+    {
+      EXPECT_EQ(std::min(s.pieceA, s.pieceB), 2);
+      EXPECT_EQ(std::max(s.pieceA, s.pieceB), 5);
+    }
+  }
+  EXPECT_FALSE(crossing.findSelfIntersection(1e-10, 0, 1).found);
+  EXPECT_FALSE(crossing.findSelfIntersection(1e-10, 3, 4).found);
+  EXPECT_FALSE(hourglass(1e-6).findSelfIntersection(1e-10, 0, 5).found);
+  EXPECT_THROW(crossing.findSelfIntersection(1e-10, 3, 2), InputError);
 }
 
 TEST(SelfIntersection, AdjacentPiecesThatCrossAreFound)

@@ -400,6 +400,33 @@ TEST(CurvedMesh, SplitInteriorEdgeKeepsGeometry)
   EXPECT_THROW(mesh.splitEdge(e, std::nan("")), InputError);
 }
 
+// Walking along a curve from any of its vertices finds what the pass over all edges
+// finds, in the same order (at a corner, the walk takes the curve it is asked for).
+void expectWalksFindEveryCurve(const CurvedMesh& mesh)
+{
+  const CurvedMesh::CurveEdges curves = mesh.allBoundaryEdges();
+  int walks = 0;
+  for (std::size_t l = 0; l < curves.size(); ++l)
+  {
+    for (std::size_t c = 0; c < curves[l].size(); ++c)
+    {
+      const int loop = static_cast<int>(l);
+      const int curve = static_cast<int>(c);
+      ASSERT_EQ(curves[l][c], mesh.boundaryEdges(loop, curve));
+      for (const EdgeId e : curves[l][c])
+      {
+        for (const VertexId v : mesh.edge(e).vertices)
+        {
+          ASSERT_EQ(mesh.boundaryEdgesThrough(v, loop, curve), curves[l][c])
+            << "from vertex " << v << " of loop " << loop << " curve " << curve;
+          ++walks;
+        }
+      }
+    }
+  }
+  EXPECT_GT(walks, 0);
+}
+
 TEST(CurvedMesh, AnnulusBoundaryCurvesAreExact)
 {
   const test::Annulus annulus = test::annulus();
@@ -432,6 +459,18 @@ TEST(CurvedMesh, AnnulusBoundaryCurvesAreExact)
   ASSERT_EQ(boundary.size(), 2u);
   EXPECT_EQ(boundary[1].curves[0].knots(), annulus.inner.knots());
   EXPECT_NEAR(mesh.totalArea(), annulus.outer.signedArea() - annulus.inner.signedArea(), 1e-13);
+  expectWalksFindEveryCurve(mesh);
+  VertexId interior = NoId;
+  for (const VertexId v : mesh.vertexIds())
+  {
+    interior = mesh.vertex(v).boundary.isBoundary() ? interior : v;
+  }
+  if (interior != NoId)
+  {
+    EXPECT_THROW(mesh.boundaryEdgesThrough(interior, 0, 0), InputError);
+  }
+  // A vertex of the inner loop is on no outer curve.
+  EXPECT_THROW(mesh.boundaryEdgesThrough(mesh.edge(pieces[0]).vertices[0], 0, 0), InputError);
 }
 
 TEST(CurvedMesh, BoundarySplitIsKnotInsertion)
@@ -474,6 +513,7 @@ TEST(CurvedMesh, BoundarySplitIsKnotInsertion)
     }
   }
   EXPECT_EQ(mesh.boundaryEdges(0, 0).size(), 11u);
+  expectWalksFindEveryCurve(mesh);
 }
 
 TEST(CurvedMesh, OpenCurvesWithCorners)
@@ -552,6 +592,7 @@ TEST(CurvedMesh, OpenCurvesWithCorners)
   EXPECT_TRUE(mesh.check(MeshCheckOptions{ true, true, true, false, 1e-10 }).valid);
   mesh.restoreDelaunay();
   expectValid(mesh);
+  expectWalksFindEveryCurve(mesh);
 }
 
 TEST(CurvedMesh, RandomDelaunayMatchesBruteForce)

@@ -345,6 +345,59 @@ TEST(BoundaryDeletion, RefusalsLeaveTheMeshUnchanged)
   }
 }
 
+// One BoundaryCurveIndex kept up to date through many removals (as coarsening does)
+// decides exactly as a fresh index for every call: on the thin annulus, outer and inner
+// knots removed in turn until the outer curve would cut the inner one.
+TEST(BoundaryDeletion, SharedCurveIndexDecidesAsAFreshOne)
+{
+  BoundaryLoop outer;
+  outer.curves.push_back(circleSpline(Point2::Zero(), 1.0, 16));
+  BoundaryLoop inner;
+  const QuadraticBSpline hole = circleSpline(Point2::Zero(), 0.97, 16);
+  const PointList reversed(hole.deBoorPoints().rbegin(), hole.deBoorPoints().rend());
+  inner.curves.push_back(QuadraticBSpline::uniformClosed(reversed));
+  TriangulationResult result = triangulate(Boundary{ outer, inner }, TriangulationSettings());
+  ASSERT_TRUE(result.status.isOk()) << result.status.message();
+  CurvedMesh fresh = result.mesh;
+  CurvedMesh shared = result.mesh;
+  BoundaryCurveIndex curves(shared);
+  ASSERT_EQ(curves.curves.size(), 2u);
+  BoundaryDeletionOptions options;
+  options.maxDeviation = 1.0;
+  int done = 0;
+  int refused = 0;
+  int crossings = 0;
+  for (int k = 0; k < 24; ++k)
+  {
+    const int loop = k % 3 == 2 ? 1 : 0; // two outer removals for one inner
+    if (fresh.boundaryCurve(loop, 0).pieceCount() <= 3)
+    {
+      continue;
+    }
+    const VertexId v = pieceStart(fresh, loop, 0, 1 + k % 2);
+    const BoundaryDeletionResult one = removeBoundaryVertex(fresh, v, options);
+    const BoundaryDeletionResult other = removeBoundaryVertex(shared, v, options, curves);
+    ASSERT_EQ(one.boundaryRefusal, other.boundaryRefusal) << "removal " << k;
+    expectSameRecords(fresh, shared);
+    done += one.done() ? 1 : 0;
+    refused += one.done() ? 0 : 1;
+    crossings += one.boundaryRefusal == BoundaryRefusal::Crossing ? 1 : 0;
+  }
+  std::printf("thin annulus, shared index: %d removals done, %d refused (%d crossings)\n", done,
+    refused, crossings);
+  EXPECT_GT(done, 4);
+  EXPECT_GT(refused, 0);
+  const BoundaryCurveIndex rebuilt(shared);
+  ASSERT_EQ(rebuilt.curves.size(), curves.curves.size());
+  for (std::size_t c = 0; c < curves.curves.size(); ++c)
+  {
+    // The box kept up to date is the box of the curve as the mesh now has it, bit for bit.
+    EXPECT_TRUE(rebuilt.curves[c].box.min() == curves.curves[c].box.min()) << "curve " << c;
+    EXPECT_TRUE(rebuilt.curves[c].box.max() == curves.curves[c].box.max()) << "curve " << c;
+  }
+  expectValid(shared);
+}
+
 TEST(BoundaryDeletion, BadInput)
 {
   CurvedMesh mesh = test::circleMesh(0.4, 12);
