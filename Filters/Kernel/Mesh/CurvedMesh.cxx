@@ -731,6 +731,88 @@ CurvedMesh CurvedMesh::fromTriangles(const MeshInput& input)
   return mesh;
 }
 
+CurvedMesh CurvedMesh::sideBySide(
+  const std::vector<const CurvedMesh*>& parts, const std::vector<std::vector<int>>& loops)
+{
+  const char* where = "CurvedMesh::sideBySide";
+  if (parts.size() != loops.size())
+  {
+    throw InputError(std::string(where) + ": one loop map per part");
+  }
+  CurvedMesh mesh;
+  std::size_t vertices = 0;
+  std::size_t edges = 0;
+  std::size_t triangles = 0;
+  for (const CurvedMesh* part : parts)
+  {
+    if (part->vertexCount() != part->vertexIdEnd() || part->edgeCount() != part->edgeIdEnd() ||
+      part->triangleCount() != part->triangleIdEnd())
+    {
+      throw InputError(std::string(where) + ": a part has dead records (compact it first)");
+    }
+    vertices += part->Vertices.size();
+    edges += part->Edges.size();
+    triangles += part->Triangles.size();
+  }
+  mesh.Vertices.reserve(vertices);
+  mesh.Edges.reserve(edges);
+  mesh.Triangles.reserve(triangles);
+  mesh.EdgeMap.reserve(edges);
+  for (std::size_t p = 0; p < parts.size(); ++p)
+  {
+    const CurvedMesh& part = *parts[p];
+    const auto vertexOffset = static_cast<VertexId>(mesh.Vertices.size());
+    const auto edgeOffset = static_cast<EdgeId>(mesh.Edges.size());
+    const auto triangleOffset = static_cast<TriangleId>(mesh.Triangles.size());
+    auto triangle = [triangleOffset](TriangleId t) { return t == NoId ? NoId : t + triangleOffset; };
+    auto loop = [&](int l)
+    {
+      if (l < 0 || static_cast<std::size_t>(l) >= loops[p].size())
+      {
+        throw InputError(std::string(where) + ": part " + std::to_string(p) + " has loop " +
+          std::to_string(l) + ", which its loop map does not map");
+      }
+      return loops[p][l];
+    };
+    for (MeshVertex record : part.Vertices)
+    {
+      record.triangle = triangle(record.triangle);
+      record.boundary.loop = record.boundary.isBoundary() ? loop(record.boundary.loop) : record.boundary.loop;
+      mesh.Vertices.push_back(record);
+    }
+    for (MeshEdge record : part.Edges)
+    {
+      for (int k = 0; k < 2; ++k)
+      {
+        record.vertices[k] += vertexOffset;
+        record.triangles[k] = triangle(record.triangles[k]);
+      }
+      record.boundary.loop = record.boundary.isTagged() ? loop(record.boundary.loop) : record.boundary.loop;
+      mesh.EdgeMap.assign(edgeKey(record.vertices[0], record.vertices[1]),
+        static_cast<EdgeId>(mesh.Edges.size()));
+      mesh.Edges.push_back(record);
+    }
+    for (MeshTriangle record : part.Triangles)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        record.v[k] += vertexOffset;
+        record.e[k] += edgeOffset;
+        record.n[k] = triangle(record.n[k]);
+      }
+      mesh.Triangles.push_back(record);
+    }
+  }
+  mesh.AliveVertices = static_cast<int>(mesh.Vertices.size());
+  mesh.AliveEdges = static_cast<int>(mesh.Edges.size());
+  mesh.AliveTriangles = static_cast<int>(mesh.Triangles.size());
+  if (!parts.empty())
+  {
+    mesh.ValidityOptions = parts.front()->ValidityOptions;
+  }
+  return mesh;
+}
+
 VertexId CurvedMesh::addVertex(const Point2& p)
 {
   if (!isFinite(p))

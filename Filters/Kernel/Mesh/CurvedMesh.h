@@ -268,6 +268,15 @@ public:
   // clockwise or flat logical triangle, shared control points that differ, or vertex tags
   // from which a boundary edge's piece cannot be determined.
   static CurvedMesh fromTriangles(const MeshInput& input);
+  // Meshes side by side as one, their records copied with ids offset (the vertices,
+  // edges and triangles of parts[0], then of parts[1], ...) and loop l of parts[p]
+  // becoming loop loops[p][l]; the validity options of parts[0]. For parts as
+  // fromTriangles builds them (canonicalMesh's, say) with their loops renumbered apart,
+  // this is fromTriangles of their inputs joined in order (appendMeshInput), record for
+  // record, at the cost of a copy. Throws InputError for a part with dead records, sizes
+  // that differ, or a loop that loops[p] does not map.
+  static CurvedMesh sideBySide(
+    const std::vector<const CurvedMesh*>& parts, const std::vector<std::vector<int>>& loops);
 
   // --- Counts, ids, records ------------------------------------------------------------
   int vertexCount() const { return this->AliveVertices; }

@@ -148,6 +148,8 @@ std::vector<int> partOfTriangles(const CurvedMesh& mesh, int& parts)
 
 struct ObjectPart
 {
+  MeshInput input;                  // the part as canonicalMeshInput numbers it
+  std::vector<TriangleId> triangles; // the whole mesh's triangle of each input triangle
   CurvedMesh mesh;
   NodeFields fields;
   std::vector<int> loops; // loop l of the part is loop loops[l] of the whole mesh
@@ -155,11 +157,14 @@ struct ObjectPart
   Status status;
 };
 
-// One part's share of a step, all that needs only the part: steps 1-3, the check, the
-// canonical numbering and the statistics.
-void stepPart(ObjectPart& part, const VelocityField& field, double time, double dt, int step,
-  const SimulationSettings& settings)
+void buildPart(ObjectPart& part, const CurvedMesh& whole, const NodeFields& fields);
+
+// One part's share of a step, all that needs only the part: building its mesh, steps 1-3,
+// the check, the canonical numbering and the statistics.
+void stepPart(ObjectPart& part, const CurvedMesh& whole, const NodeFields& wholeFields,
+  const VelocityField& field, double time, double dt, int step, const SimulationSettings& settings)
 {
+  buildPart(part, whole, wholeFields);
   part.status =
     moveAndMaintain(part.mesh, part.fields, field, time, dt, step, settings, part.report);
   if (part.status.isOk() && settings.checkEveryStep)
@@ -239,14 +244,11 @@ void copyTriangleEdgeValues(const CurvedMesh& fromMesh, TriangleId from, const N
   }
 }
 
-// The parts of the mesh (see Simulation.h), each with its fields.
-std::vector<ObjectPart> splitIntoParts(
-  const CurvedMesh& mesh, const NodeFields& fields, const std::vector<int>& partOf, int parts)
+// The parts of the mesh (see Simulation.h) as inputs, their meshes left to buildPart.
+std::vector<ObjectPart> splitIntoParts(const CurvedMesh& mesh, const std::vector<int>& partOf, int parts)
 {
   const MeshInput input = canonicalMeshInput(mesh);
   const std::vector<TriangleId> ids = mesh.triangleIds(); // input triangle j is ids[j]
-  std::vector<MeshInput> inputs(parts);
-  std::vector<std::vector<int>> triangles(parts); // input triangles of each part
   std::vector<ObjectPart> result(parts);
   // Vertices numbered in each part in ascending order, as canonicalMeshInput numbers them:
   // an object is then stepped the same whether it is alone in its mesh or not.
@@ -266,7 +268,7 @@ std::vector<ObjectPart> splitIntoParts(
     {
       continue;
     }
-    MeshInput& in = inputs[p];
+    MeshInput& in = result[p].input;
     local[v] = static_cast<int>(in.vertices.size());
     in.vertices.push_back(input.vertices[v]);
     in.corners.push_back(input.corners[v]);
@@ -285,68 +287,76 @@ std::vector<ObjectPart> splitIntoParts(
   }
   for (std::size_t j = 0; j < input.triangles.size(); ++j)
   {
-    const int p = partOf[j];
-    MeshInput& in = inputs[p];
+    ObjectPart& part = result[partOf[j]];
     const auto& t = input.triangles[j];
-    in.triangles.push_back({ { local[t[0]], local[t[1]], local[t[2]] } });
-    in.edgeControlPoints.push_back(input.edgeControlPoints[j]);
-    in.objectIds.push_back(input.objectIds[j]);
-    triangles[p].push_back(static_cast<int>(j));
-  }
-  for (int p = 0; p < parts; ++p)
-  {
-    ObjectPart& part = result[p];
-    part.mesh = CurvedMesh::fromTriangles(inputs[p]);
-    part.mesh.setValidityOptions(mesh.validityOptions());
-    if (fields.fieldCount() == 0)
-    {
-      continue;
-    }
-    part.fields = emptyFieldsLike(fields);
-    for (std::size_t k = 0; k < triangles[p].size(); ++k)
-    {
-      const int j = triangles[p][k];
-      const TriangleId t = static_cast<TriangleId>(k); // fromTriangles numbers in order
-      for (int i = 0; i < 3; ++i)
-      {
-        copyVertexValues(fields, mesh.triangle(ids[j]).v[i], part.fields, part.mesh.triangle(t).v[i]);
-      }
-      copyTriangleEdgeValues(mesh, ids[j], fields, part.mesh, t, part.fields);
-    }
+    part.input.triangles.push_back({ { local[t[0]], local[t[1]], local[t[2]] } });
+    part.input.edgeControlPoints.push_back(input.edgeControlPoints[j]);
+    part.input.objectIds.push_back(input.objectIds[j]);
+    part.triangles.push_back(ids[j]);
   }
   return result;
 }
 
-// The canonical parts joined again, in order, as one canonical mesh (what canonicalMesh
-// would give: part by part, the canonical input of each).
-void joinParts(std::vector<ObjectPart>& parts, const CurvedMesh& like, CurvedMesh& mesh,
-  NodeFields& fields)
+// The part's mesh from its input, with its share of the whole mesh's fields.
+void buildPart(ObjectPart& part, const CurvedMesh& whole, const NodeFields& fields)
 {
-  MeshInput joined;
-  for (std::size_t p = 0; p < parts.size(); ++p)
+  part.mesh = CurvedMesh::fromTriangles(part.input);
+  part.mesh.setValidityOptions(whole.validityOptions());
+  part.input = MeshInput();
+  if (fields.fieldCount() == 0)
   {
-    appendMeshInput(joined, canonicalMeshInput(parts[p].mesh), parts[p].loops);
+    return;
   }
-  mesh = CurvedMesh::fromTriangles(joined);
-  mesh.setValidityOptions(like.validityOptions());
+  part.fields = emptyFieldsLike(fields);
+  for (std::size_t k = 0; k < part.triangles.size(); ++k)
+  {
+    const TriangleId from = part.triangles[k];
+    const TriangleId t = static_cast<TriangleId>(k); // fromTriangles numbers in order
+    for (int i = 0; i < 3; ++i)
+    {
+      copyVertexValues(fields, whole.triangle(from).v[i], part.fields, part.mesh.triangle(t).v[i]);
+    }
+    copyTriangleEdgeValues(whole, from, fields, part.mesh, t, part.fields);
+  }
+}
+
+// The canonical parts joined again, in order, as one canonical mesh (what canonicalMesh
+// would give: part by part, the canonical input of each), by CurvedMesh::sideBySide.
+void joinParts(std::vector<ObjectPart>& parts, CurvedMesh& mesh, NodeFields& fields)
+{
+  std::vector<const CurvedMesh*> meshes;
+  std::vector<std::vector<int>> loops;
+  for (ObjectPart& part : parts)
+  {
+    if (!part.status.isOk()) // a failed part stops before its canonical numbering
+    {
+      CompactionMaps maps;
+      part.mesh = canonicalMesh(part.mesh, &maps);
+      part.fields.remap(maps);
+    }
+    meshes.push_back(&part.mesh);
+    loops.push_back(part.loops);
+  }
+  mesh = CurvedMesh::sideBySide(meshes, loops);
   fields = emptyFieldsLike(parts.empty() ? NodeFields() : parts.front().fields);
   if (fields.fieldCount() == 0)
   {
     return;
   }
-  TriangleId t = 0;
-  for (std::size_t p = 0; p < parts.size(); ++p)
+  VertexId vertexOffset = 0;
+  EdgeId edgeOffset = 0;
+  for (const ObjectPart& part : parts)
   {
-    const CurvedMesh& part = parts[p].mesh;
-    for (const TriangleId own : part.triangleIds())
+    for (VertexId v = 0; v < part.mesh.vertexIdEnd(); ++v)
     {
-      for (int i = 0; i < 3; ++i)
-      {
-        copyVertexValues(parts[p].fields, part.triangle(own).v[i], fields, mesh.triangle(t).v[i]);
-      }
-      copyTriangleEdgeValues(part, own, parts[p].fields, mesh, t, fields);
-      ++t;
+      copyVertexValues(part.fields, v, fields, vertexOffset + v);
     }
+    for (EdgeId e = 0; e < part.mesh.edgeIdEnd(); ++e)
+    {
+      copyEdgeValues(part.fields, e, fields, edgeOffset + e);
+    }
+    vertexOffset += part.mesh.vertexIdEnd();
+    edgeOffset += part.mesh.edgeIdEnd();
   }
 }
 
@@ -480,13 +490,13 @@ StepReport MeshSimulation::advanceTo(const VelocityField& field, double dt, doub
   bool advectionFailed = false;
   if (parts > 1)
   {
-    std::vector<ObjectPart> pieces = splitIntoParts(this->Mesh, this->Fields, partOf, parts);
+    std::vector<ObjectPart> pieces = splitIntoParts(this->Mesh, partOf, parts);
     std::vector<std::exception_ptr> thrown(parts);
     auto stepOne = [&](int p)
     {
       try
       {
-        stepPart(pieces[p], field, this->Time, dt, this->Step, this->Settings);
+        stepPart(pieces[p], this->Mesh, this->Fields, field, this->Time, dt, this->Step, this->Settings);
       }
       catch (...)
       {
@@ -525,7 +535,7 @@ StepReport MeshSimulation::advanceTo(const VelocityField& field, double dt, doub
     }
     if (moved.isOk() || advectionFailed)
     {
-      joinParts(pieces, this->Mesh, mesh, fields); // on failure, to name a contact below
+      joinParts(pieces, mesh, fields); // on failure, to name a contact below
       report.statistics = joinedStatistics(pieces, this->Mesh.loopCount());
     }
   }

@@ -170,6 +170,37 @@ TEST(CanonicalMesh, CanonicalStateMakesTheSameStepAsItsRebuiltCopy)
   EXPECT_TRUE(identicalRecords(a.mesh(), b.mesh(), &why)) << why;
 }
 
+// CurvedMesh::sideBySide of canonical parts is fromTriangles of their joined inputs,
+// record for record: a disc, then the two objects (closed curve, open curves, corners)
+// with their loops numbered after the disc's, after a sheared step.
+TEST(CanonicalMesh, PartsSideBySideAreTheirJoinedInputRebuilt)
+{
+  const CurvedMesh disc = canonicalMesh(CurvedMesh::fromTriangles(canonicalMeshInput(
+    meshOf(Boundary{ BoundaryLoop{ { circleSpline(Point2(0.0, 3.0), 1.0, 12) } } }, 0.3))));
+  const CurvedMesh objects = canonicalMesh(shearedStep());
+  ASSERT_EQ(objects.loopCount(), 2);
+  const std::vector<std::vector<int>> loops{ { 2 }, { 0, 1 } };
+  const CurvedMesh joined = CurvedMesh::sideBySide({ &disc, &objects }, loops);
+  MeshInput input;
+  appendMeshInput(input, canonicalMeshInput(disc), loops[0]);
+  appendMeshInput(input, canonicalMeshInput(objects), loops[1]);
+  std::string why;
+  EXPECT_TRUE(identicalRecords(joined, CurvedMesh::fromTriangles(input), &why)) << why;
+  EXPECT_TRUE(joined.isValid(true));
+  EXPECT_EQ(joined.loopCount(), 3);
+  EXPECT_EQ(joined.boundaryCurve(2, 0).deBoorPoints(), disc.boundaryCurve(0, 0).deBoorPoints());
+  for (const EdgeId e : joined.edgeIds())
+  {
+    EXPECT_EQ(joined.edgeBetween(joined.edge(e).vertices[0], joined.edge(e).vertices[1]), e);
+  }
+  EXPECT_EQ(CurvedMesh::sideBySide({}, {}).triangleCount(), 0);
+  EXPECT_THROW(CurvedMesh::sideBySide({ &disc }, {}), InputError);
+  EXPECT_THROW(CurvedMesh::sideBySide({ &disc, &objects }, { { 2 }, { 0 } }), InputError);
+  CurvedMesh holed = objects;
+  holed.removeTrianglesAround(holed.triangle(0).v[0]);
+  EXPECT_THROW(CurvedMesh::sideBySide({ &holed }, { { 0, 1 } }), InputError);
+}
+
 TEST(CanonicalMesh, DeadRecordsAndIsolatedVerticesAreDropped)
 {
   CurvedMesh mesh = twoObjects();
