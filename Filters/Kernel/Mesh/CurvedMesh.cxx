@@ -2089,6 +2089,7 @@ MeshCheckReport CurvedMesh::check(const MeshCheckOptions& options) const
         continue;
       }
       const ValidityCertificate certificate = this->certify(t);
+      report.minJacobianLowerBound = std::min(report.minJacobianLowerBound, certificate.lowerBound);
       if (certificate.validity == Validity::Invalid)
       {
         ++report.invalidTriangles;

@@ -242,6 +242,9 @@ struct MeshCheckReport
   int undecidedTriangles = 0; // not certified within the budget
   int boundaryErrors = 0;
   int nonDelaunayEdges = 0;   // failing incircle although a flip would be allowed
+  // The smallest det J lower bound of the certificates the validity check computed
+  // (infinity when it certified no triangle).
+  double minJacobianLowerBound = std::numeric_limits<double>::infinity();
   std::vector<std::string> messages; // the first failures found (at most 50)
 };
 

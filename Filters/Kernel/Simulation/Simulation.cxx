@@ -88,12 +88,14 @@ Status moveAndMaintain(CurvedMesh& mesh, NodeFields& fields, const VelocityField
   return Status::ok();
 }
 
-// Every invariant but the Delaunay one (refused flips may leave non-Delaunay edges).
-Status checkAfterStep(const CurvedMesh& mesh)
+// Every invariant but the Delaunay one (refused flips may leave non-Delaunay edges);
+// *minJacobian receives the smallest certified det J bound.
+Status checkAfterStep(const CurvedMesh& mesh, double* minJacobian)
 {
   MeshCheckOptions check;
   check.checkDelaunay = false;
   const MeshCheckReport checked = mesh.check(check);
+  *minJacobian = checked.minJacobianLowerBound;
   if (checked.valid)
   {
     return Status::ok();
@@ -167,9 +169,10 @@ void stepPart(ObjectPart& part, const CurvedMesh& whole, const NodeFields& whole
   buildPart(part, whole, wholeFields);
   part.status =
     moveAndMaintain(part.mesh, part.fields, field, time, dt, step, settings, part.report);
+  double minJacobian = 0.0;
   if (part.status.isOk() && settings.checkEveryStep)
   {
-    part.status = checkAfterStep(part.mesh);
+    part.status = checkAfterStep(part.mesh, &minJacobian);
   }
   if (!part.status.isOk())
   {
@@ -178,7 +181,8 @@ void stepPart(ObjectPart& part, const CurvedMesh& whole, const NodeFields& whole
   CompactionMaps maps;
   part.mesh = canonicalMesh(part.mesh, &maps);
   part.fields.remap(maps);
-  part.report.statistics = meshStatistics(part.mesh);
+  part.report.statistics = settings.checkEveryStep ? meshStatistics(part.mesh, minJacobian)
+                                                   : meshStatistics(part.mesh);
 }
 
 // The statistics of the joined mesh from those of its parts (loop areas back in the whole
@@ -407,16 +411,22 @@ ParallelFor threadedFor(int threads)
 
 MeshStatistics meshStatistics(const CurvedMesh& mesh)
 {
+  double minJacobian = std::numeric_limits<double>::infinity();
+  for (const TriangleId t : mesh.triangleIds())
+  {
+    minJacobian = std::min(minJacobian, mesh.certify(t).lowerBound);
+  }
+  return meshStatistics(mesh, minJacobian);
+}
+
+MeshStatistics meshStatistics(const CurvedMesh& mesh, double minJacobian)
+{
   MeshStatistics statistics;
   statistics.triangles = mesh.triangleCount();
   statistics.vertices = mesh.vertexCount();
   statistics.edges = mesh.edgeCount();
   statistics.minAngle = smallestLogicalAngle(mesh);
-  statistics.minJacobian = mesh.triangleCount() > 0 ? std::numeric_limits<double>::infinity() : 0.0;
-  for (const TriangleId t : mesh.triangleIds())
-  {
-    statistics.minJacobian = std::min(statistics.minJacobian, mesh.certify(t).lowerBound);
-  }
+  statistics.minJacobian = mesh.triangleCount() > 0 ? minJacobian : 0.0;
   statistics.area = mesh.totalArea();
   statistics.objectAreas = loopAreas(mesh);
   return statistics;
@@ -570,9 +580,10 @@ StepReport MeshSimulation::advanceTo(const VelocityField& field, double dt, doub
       return fail(collision);
     }
   }
+  double minJacobian = 0.0;
   if (this->Settings.checkEveryStep && parts <= 1) // parts were checked one by one
   {
-    const Status checked = checkAfterStep(mesh);
+    const Status checked = checkAfterStep(mesh, &minJacobian);
     if (!checked.isOk())
     {
       return fail(checked);
@@ -592,7 +603,8 @@ StepReport MeshSimulation::advanceTo(const VelocityField& field, double dt, doub
     this->Mesh = canonicalMesh(mesh, &maps);
     fields.remap(maps);
     this->Fields = std::move(fields);
-    report.statistics = meshStatistics(this->Mesh);
+    report.statistics = this->Settings.checkEveryStep ? meshStatistics(this->Mesh, minJacobian)
+                                                      : meshStatistics(this->Mesh);
   }
   this->Time = endTime;
   ++this->Step;

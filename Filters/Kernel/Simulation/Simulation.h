@@ -83,6 +83,9 @@ struct MeshStatistics
   std::vector<double> objectAreas; // area enclosed by each boundary loop (by loop index)
 };
 MeshStatistics meshStatistics(const CurvedMesh& mesh);
+// The same with minJacobian given (a check of the same triangles has certified them: the
+// certificates of the canonical mesh are those of the mesh it renumbers, bit for bit).
+MeshStatistics meshStatistics(const CurvedMesh& mesh, double minJacobian);
 
 // Ok, or Degenerate with a message naming the objects (boundary loops) that meet and
 // where: two loops that meet or touch (collision), or a loop that meets itself (pinch).

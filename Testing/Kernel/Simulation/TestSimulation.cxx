@@ -126,6 +126,8 @@ TEST(Simulation, ShearRefinesAndKeepsValidity)
       refined += step.maintenance.circumcentres + step.maintenance.boundarySplits;
       flips += step.maintenance.flips;
       EXPECT_GE(step.statistics.minAngle, 0.45 - 1e-12) << "step " << step.step;
+      // The step's figures, the certificates of its check reused, are the mesh's own.
+      EXPECT_EQ(step.statistics.minJacobian, meshStatistics(simulation.mesh()).minJacobian);
       return true;
     });
   ASSERT_TRUE(run.status.isOk()) << run.status.message();
@@ -514,7 +516,12 @@ TEST(Simulation, ObjectsSteppedInParallelAsInSeries)
   for (int s = 0; s < 5; ++s)
   {
     ASSERT_TRUE(serial.advance(shear).status.isOk());
-    ASSERT_TRUE(parallel.advance(shear).status.isOk());
+    const StepReport step = parallel.advance(shear);
+    ASSERT_TRUE(step.status.isOk());
+    const MeshStatistics joined = meshStatistics(parallel.mesh());
+    EXPECT_EQ(step.statistics.minJacobian, joined.minJacobian);
+    EXPECT_EQ(step.statistics.triangles, joined.triangles);
+    EXPECT_EQ(step.statistics.objectAreas, joined.objectAreas);
     expectSameMesh(serial.mesh(), parallel.mesh());
     expectSameMesh(parallel.mesh(), canonicalMesh(parallel.mesh()));
     expectSound(parallel.mesh());
