@@ -15,10 +15,13 @@
 //                  a size bound h chosen for the wanted count; a shear of rate 1 with
 //                  dt = 1/60, the strain per step of the cells' flow (U / a dt). The
 //                  maintenance keeps the same size bound h, as a user holding a resolution
-//                  would.
+//                  would, and coarsening spaces by the mesh's own edges (grading 0: the
+//                  default grading would thin the middle and refinement fill it again).
 // Everything else is the default SimulationSettings (maintenance, collision detection,
-// the mesh check after every step, coarsening every 20 steps: the timed steps are steps
-// 1.., so no coarsening falls in them).
+// the mesh check after every step, coarsening every 20 steps). The timed steps are steps
+// 1.., so no coarsening falls in them; one coarsening step is timed after them, from the
+// mesh they leave, and Bezmesh's cost is amortized over the period (19 plain steps and
+// one coarsening step).
 //
 // Each iteration times, separately:
 //   Bezmesh  one MeshSimulation::advance (advect, maintain, checks);
@@ -42,7 +45,10 @@
 //   loops                               objects (boundary loops)
 //   bezmesh_ms_per_step, gmsh_ms_per_remesh, and Gmsh's parts: gmsh_ms_geometry,
 //   gmsh_ms_curves, gmsh_ms_surfaces, gmsh_ms_order
-//   bezmesh_ms_per_1000_triangles, gmsh_ms_per_1000_triangles
+//   bezmesh_ms_per_1000_triangles       amortized over the coarsening period, from
+//   bezmesh_plain_step_ms_per_1000_triangles and
+//   bezmesh_coarsening_step_ms_per_1000_triangles
+//   gmsh_ms_per_1000_triangles
 //   speedup_vs_gmsh                     Gmsh's time per triangle over ours (at near-equal
 //                                       counts this is the ratio of the times; per
 //                                       triangle, the few % of count mismatch cancel)
@@ -158,6 +164,7 @@ Scenario disc(int wantedTriangles)
   scenario.flow = std::make_unique<ShearField>(1.0);
   scenario.settings.dt = 1.0 / 60.0;
   scenario.settings.maintenance.maxSize = size;
+  scenario.settings.maintenance.coarsening.grading = 0.0;
   return scenario;
 }
 
@@ -406,6 +413,9 @@ void checkGmshMeshesOurCurve(const BoundaryLoop& loop, double size)
 struct Totals
 {
   double bezmeshSeconds = 0.0;
+  double coarseningSeconds = 0.0;   // one coarsening step, after the timed ones
+  double coarseningTriangles = 0.0; // its count
+  int coarsenEvery = 0;
   RemeshTimes gmsh;
   double bezmeshTriangles = 0.0;
   double gmshTriangles = 0.0;
@@ -429,7 +439,16 @@ double deBoorPointCount(const Boundary& boundary)
 void reportCounters(benchmark::State& state, const Totals& totals, int threads)
 {
   const double n = static_cast<double>(state.iterations());
-  const double ourMsPer1000 = 1e6 * totals.bezmeshSeconds / totals.bezmeshTriangles;
+  const double plainMsPer1000 = 1e6 * totals.bezmeshSeconds / totals.bezmeshTriangles;
+  // Amortized over a coarsening period: every - 1 plain steps and one coarsening step.
+  double ourMsPer1000 = plainMsPer1000;
+  if (totals.coarsenEvery > 0 && totals.coarseningTriangles > 0.0)
+  {
+    const double coarseningMsPer1000 = 1e6 * totals.coarseningSeconds / totals.coarseningTriangles;
+    ourMsPer1000 = (plainMsPer1000 * (totals.coarsenEvery - 1) + coarseningMsPer1000) / totals.coarsenEvery;
+    state.counters["bezmesh_coarsening_step_ms_per_1000_triangles"] = coarseningMsPer1000;
+  }
+  state.counters["bezmesh_plain_step_ms_per_1000_triangles"] = plainMsPer1000;
   const double gmshMsPer1000 = 1e6 * totals.gmsh.total() / totals.gmshTriangles;
   state.counters["triangles"] = totals.bezmeshTriangles / n;
   state.counters["gmsh_triangles"] = totals.gmshTriangles / n;
@@ -489,6 +508,22 @@ void stepAgainstRemesh(benchmark::State& state, Scenario (*makeScenario)(int))
       totals.poles += deBoorPointCount(boundary);
       totals.loops += static_cast<double>(boundary.size());
       state.SetIterationTime(stepSeconds);
+    }
+    // The coarsening step the timed ones leave out (steps 1.. of 20), on the mesh they
+    // left: a simulation from it whose next step is the one that coarsens.
+    totals.coarsenEvery = scenario.settings.coarsenEvery;
+    if (totals.coarsenEvery > 0)
+    {
+      MeshSimulation coarsening(simulation.mesh(), scenario.settings, simulation.time(),
+        totals.coarsenEvery - 1);
+      const Clock::time_point start = Clock::now();
+      const StepReport step = coarsening.advance(*scenario.flow);
+      totals.coarseningSeconds = secondsSince(start);
+      if (!step.status.isOk() || !step.coarsened)
+      {
+        throw std::runtime_error("the coarsening step failed: " + step.status.message());
+      }
+      totals.coarseningTriangles = coarsening.mesh().triangleCount();
     }
   }
   catch (const std::exception& error)

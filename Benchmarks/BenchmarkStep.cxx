@@ -7,7 +7,8 @@
 // and the memory the mesh holds per triangle (live heap bytes counted by a global operator
 // new, after the mesh is built; and the peak during the steps, per triangle).
 //
-// Counters: triangles, ms_per_1000_triangles, bytes_per_triangle, peak_bytes_per_triangle,
+// Counters: triangles, ms_per_1000_triangles (amortized over a coarsening period),
+// coarsening_step_ms_per_1000_triangles, bytes_per_triangle, peak_bytes_per_triangle,
 // threads. BEZMESH_BENCH_QUICK=1 skips the 1e6 sizes.
 #include "Geometry/Shapes.h"
 #include "Mesh/CanonicalMesh.h"
@@ -155,11 +156,17 @@ CurvedMesh cellGrid(const CurvedMesh& cell, int cells)
   return CurvedMesh::fromTriangles(grid);
 }
 
-// A disc of radius 1 whose mesh has about `triangles` triangles (an equilateral-ish mesh
-// of edge h has about 2 pi / (sqrt(3) h^2) triangles in the unit disc).
+// The size bound that gives a disc of radius 1 about `triangles` triangles (an
+// equilateral-ish mesh of edge h has about 2 pi / (sqrt(3) h^2) triangles in the unit
+// disc; Delaunay refinement's edges are shorter than its bound).
+double discMaxSize(int triangles)
+{
+  return std::sqrt(2.0 * 3.14159265358979323846 / (std::sqrt(3.0) * triangles)) * 2.1;
+}
+
 CurvedMesh largeDisc(int triangles)
 {
-  const double h = std::sqrt(2.0 * 3.14159265358979323846 / (std::sqrt(3.0) * triangles)) * 2.1;
+  const double h = discMaxSize(triangles);
   const int controlPoints = std::max(12, static_cast<int>(2.0 * 3.14159265358979323846 / h / 2.0));
   return triangulated(
     Boundary{ BoundaryLoop{ { circleSpline(Point2::Zero(), 1.0, controlPoints) } } }, h);
@@ -171,11 +178,16 @@ bool quick()
   return value && std::string(value) == "1";
 }
 
-SimulationSettings stepSettings(double dt, int threads)
+// The mesh keeps its size: maintenance refines to the triangulator's bound and coarsening
+// spaces by the mesh's own edges (with the default grading, coarsening would thin a
+// uniform mesh of 1e4 triangles to a graded one of 1e3 in its first pass).
+SimulationSettings stepSettings(double dt, int threads, double maxSize)
 {
   SimulationSettings settings;
   settings.dt = dt;
   settings.parallelFor = threads > 1 ? threadedFor(threads) : ParallelFor();
+  settings.maintenance.maxSize = maxSize;
+  settings.maintenance.coarsening.grading = 0.0;
   return settings;
 }
 
@@ -193,38 +205,56 @@ void measureMemory(benchmark::State& state, MeshSimulation& simulation,
     static_cast<double>(peakBytes.load() - before + meshBytes) / triangles;
 }
 
-// Times `simulation`'s steps.
+// Times `simulation`'s steps: the cost of a step amortized over a coarsening period (one
+// coarsening step and coarsenEvery - 1 plain ones, each kind's mean time), per 1000
+// triangles, and the coarsening step's own cost.
 void timeSteps(benchmark::State& state, MeshSimulation& simulation, const VelocityField& field)
 {
   const int threads = static_cast<int>(state.range(1));
+  double plainSeconds = 0.0;
+  double coarseningSeconds = 0.0;
+  int plainSteps = 0;
+  int coarseningSteps = 0;
   long long triangleSteps = 0;
-  double seconds = 0.0;
   counting = false;
   for (auto _ : state)
   {
     const auto start = std::chrono::steady_clock::now();
     const StepReport report = simulation.advance(field);
-    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (!report.status.isOk())
     {
       state.SkipWithError(("step failed: " + report.status.message()).c_str());
       break;
     }
+    (report.coarsened ? coarseningSeconds : plainSeconds) += seconds;
+    ++(report.coarsened ? coarseningSteps : plainSteps);
     triangleSteps += simulation.mesh().triangleCount();
   }
   counting = true;
-  const double steps = static_cast<double>(state.iterations());
-  const double triangles = triangleSteps / std::max(1.0, steps);
-  state.counters["triangles"] = triangles;
+  const double steps = static_cast<double>(std::max(1, plainSteps + coarseningSteps));
+  const double thousands = triangleSteps / steps / 1e3;
+  const int every = simulation.settings().coarsenEvery;
+  const double plain = plainSeconds / std::max(1, plainSteps);
+  double amortized = plain;
+  if (coarseningSteps > 0 && every > 0)
+  {
+    const double coarsening = coarseningSeconds / coarseningSteps;
+    amortized = (plain * (every - 1) + coarsening) / every;
+    state.counters["coarsening_step_ms_per_1000_triangles"] = 1e3 * coarsening / thousands;
+  }
+  state.counters["triangles"] = thousands * 1e3;
   state.counters["threads"] = threads;
-  state.counters["ms_per_1000_triangles"] = 1e3 * seconds / std::max(1.0, steps) / (triangles / 1e3);
+  state.counters["ms_per_1000_triangles"] = 1e3 * amortized / thousands;
 }
 
 // Builds the simulation (mesh bytes counted), steps it twice untimed (the first steps of
 // a fresh triangulation are maintenance's busiest; the second measures the peak), then
-// times steps.
+// times steps. The step count starts so that the last timed step coarsens: 3 timed steps
+// at 1e6 triangles include one, as 20 do at every size.
 template <typename MakeMesh>
-void benchmarkSteps(benchmark::State& state, MakeMesh makeMesh, double rate, double dt)
+void benchmarkSteps(
+  benchmark::State& state, MakeMesh makeMesh, double maxSize, double rate, double dt)
 {
   const int target = static_cast<int>(state.range(0));
   if (quick() && target >= 1000000)
@@ -239,7 +269,13 @@ void benchmarkSteps(benchmark::State& state, MakeMesh makeMesh, double rate, dou
   try
   {
     const long long before = liveBytes.load();
-    MeshSimulation simulation(makeMesh(target), stepSettings(dt, static_cast<int>(state.range(1))));
+    const SimulationSettings settings = stepSettings(dt, static_cast<int>(state.range(1)), maxSize);
+    const int untimed = 2;
+    const int timed = static_cast<int>(state.max_iterations);
+    const int every = settings.coarsenEvery;
+    // Step k coarsens when (k + 1) % every == 0; the last timed step is untimed + timed - 1.
+    const int first = ((every - (untimed + timed) % every) % every);
+    MeshSimulation simulation(makeMesh(target), settings, 0.0, first);
     const long long meshBytes = liveBytes.load() - before;
     simulation.advance(field);
     measureMemory(state, simulation, field, meshBytes);
@@ -259,18 +295,18 @@ void BM_StepCells(benchmark::State& state)
     state,
     [](int target)
     { return cellGrid(cell, std::max(1, static_cast<int>(std::lround(target / double(cell.triangleCount()))))); },
-    StrainPerStep / dt, dt);
+    CellMaxSize, StrainPerStep / dt, dt);
 }
 
 void BM_StepDisc(benchmark::State& state)
 {
   const double dt = 0.01;
-  benchmarkSteps(state, largeDisc, StrainPerStep / dt, dt);
+  benchmarkSteps(state, largeDisc, discMaxSize(static_cast<int>(state.range(0))), StrainPerStep / dt, dt);
 }
 
 // Steps timed per size: the shear strains every object by 1% per step, so the count is
-// fixed (a steady shear would stretch a disc without end); 20 steps include one
-// coarsening (every 20 steps), so the cost is the amortized one up to 1e5 triangles.
+// fixed (a steady shear would stretch a disc without end); 3 at 1e6 triangles, where a
+// step takes seconds, the last of them a coarsening step (see benchmarkSteps).
 int timedSteps(int triangles)
 {
   return triangles >= 1000000 ? 3 : 20;
