@@ -1,6 +1,9 @@
 #include "Operations/Coarsening.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -37,6 +40,111 @@ double nearestDistance(const Point2& p, const std::vector<Point2>& points)
   }
   return std::sqrt(best);
 }
+
+// A uniform grid of square cells over a box, each cell listing the items registered on it
+// (indices into the caller's array). Coordinates outside the box fall in its border
+// cells, which keeps the cell ranges of overlapping shapes overlapping.
+class CellGrid
+{
+public:
+  // Cells of side about `side`, at most about maxCells of them.
+  CellGrid(const Eigen::AlignedBox2d& box, double side, std::size_t maxCells)
+    : Origin(box.min())
+  {
+    const Point2 extent = box.sizes().cwiseMax(1e-300);
+    const double fewest = std::sqrt(extent.x() * extent.y() / static_cast<double>(std::max<std::size_t>(1, maxCells)));
+    this->Side = std::max({ side, fewest, 1e-300 });
+    this->Columns = std::max(1, static_cast<int>(std::min(extent.x() / this->Side, 1e6)) + 1);
+    this->Rows = std::max(1, static_cast<int>(std::min(extent.y() / this->Side, 1e6)) + 1);
+    this->Cells.resize(static_cast<std::size_t>(this->Columns) * this->Rows);
+  }
+  int column(double x) const { return clampedCell((x - this->Origin.x()) / this->Side, this->Columns); }
+  int row(double y) const { return clampedCell((y - this->Origin.y()) / this->Side, this->Rows); }
+  int columns() const { return this->Columns; }
+  int rows() const { return this->Rows; }
+  double side() const { return this->Side; }
+  std::vector<int>& cell(int i, int j) { return this->Cells[static_cast<std::size_t>(j) * this->Columns + i]; }
+  const std::vector<int>& cell(int i, int j) const { return this->Cells[static_cast<std::size_t>(j) * this->Columns + i]; }
+
+private:
+  static int clampedCell(double t, int count)
+  {
+    return t < 0.0 ? 0 : (t >= count - 1 ? count - 1 : static_cast<int>(t));
+  }
+  Point2 Origin;
+  double Side = 1.0;
+  int Columns = 1;
+  int Rows = 1;
+  std::vector<std::vector<int>> Cells;
+};
+
+Eigen::AlignedBox2d boxOf(const std::vector<Point2>& points)
+{
+  Eigen::AlignedBox2d box;
+  for (const Point2& p : points)
+  {
+    box.extend(p);
+  }
+  return box;
+}
+
+// nearestDistance to a fixed set of points, by rings of grid cells around the query: the
+// same minimum of the same squared distances, without a pass over all points per query.
+class NearestPoint
+{
+public:
+  explicit NearestPoint(const std::vector<Point2>& points)
+    : Points(points)
+    , Grid(boxOf(points), 0.0, points.size())
+  {
+    for (std::size_t k = 0; k < points.size(); ++k)
+    {
+      this->Grid.cell(this->Grid.column(points[k].x()), this->Grid.row(points[k].y())).push_back(static_cast<int>(k));
+    }
+  }
+
+  double distance(const Point2& p) const
+  {
+    double best = std::numeric_limits<double>::infinity();
+    if (this->Points.empty())
+    {
+      return std::sqrt(best);
+    }
+    const int i0 = this->Grid.column(p.x());
+    const int j0 = this->Grid.row(p.y());
+    const int rings = std::max(this->Grid.columns(), this->Grid.rows());
+    for (int ring = 0; ring <= rings; ++ring)
+    {
+      // Points in this ring and beyond lie at least (ring - 1) sides away, and (ring - 2)
+      // allows for a point that rounding put in the next cell.
+      const double reach = (ring - 2) * this->Grid.side();
+      if (ring > 2 && best < reach * reach)
+      {
+        break;
+      }
+      for (int j = j0 - ring; j <= j0 + ring; ++j)
+      {
+        for (int i = i0 - ring; i <= i0 + ring; ++i)
+        {
+          const bool onRing = std::abs(i - i0) == ring || std::abs(j - j0) == ring;
+          if (!onRing || i < 0 || j < 0 || i >= this->Grid.columns() || j >= this->Grid.rows())
+          {
+            continue;
+          }
+          for (const int k : this->Grid.cell(i, j))
+          {
+            best = std::min(best, (this->Points[k] - p).squaredNorm());
+          }
+        }
+      }
+    }
+    return std::sqrt(best);
+  }
+
+private:
+  const std::vector<Point2>& Points;
+  CellGrid Grid;
+};
 
 std::vector<Point2> boundaryPositions(const CurvedMesh& mesh)
 {
@@ -108,18 +216,84 @@ void curveCandidates(const CurvedMesh& mesh, int loop, int curve,
   }
 }
 
-bool meetsAny(const Ball& ball, const std::vector<Ball>& kept)
+bool meet(const Ball& ball, const Ball& other)
 {
-  for (const Ball& other : kept)
-  {
-    const double reach = ball.radius + other.radius;
-    if ((ball.centre - other.centre).squaredNorm() < reach * reach)
-    {
-      return true;
-    }
-  }
-  return false;
+  const double reach = ball.radius + other.radius;
+  return (ball.centre - other.centre).squaredNorm() < reach * reach;
 }
+
+// The balls kept so far, each registered on the grid cells its bounding square covers
+// (one cell more on every side, for rounding): two balls that meet share a point, and so
+// a cell. Kept balls are disjoint but for the boundary ones, so they cover the domain
+// about once and the registrations are about one per cell.
+class KeptBalls
+{
+public:
+  KeptBalls(const std::vector<Ball>& balls, const Eigen::AlignedBox2d& box)
+    : Grid(box, 2.0 * medianRadius(balls), 4 * balls.size() + 16)
+  {
+  }
+
+  bool meetsAny(const Ball& ball) const
+  {
+    const std::array<int, 4> range = this->cellsOf(ball);
+    for (int j = range[2]; j <= range[3]; ++j)
+    {
+      for (int i = range[0]; i <= range[1]; ++i)
+      {
+        for (const int k : this->Grid.cell(i, j))
+        {
+          if (meet(ball, this->Kept[k]))
+          {
+            return true;
+          }
+        }
+      }
+    }
+    return false;
+  }
+
+  void add(const Ball& ball)
+  {
+    const std::array<int, 4> range = this->cellsOf(ball);
+    for (int j = range[2]; j <= range[3]; ++j)
+    {
+      for (int i = range[0]; i <= range[1]; ++i)
+      {
+        this->Grid.cell(i, j).push_back(static_cast<int>(this->Kept.size()));
+      }
+    }
+    this->Kept.push_back(ball);
+  }
+
+  std::size_t size() const { return this->Kept.size(); }
+
+private:
+  static double medianRadius(std::vector<Ball> balls)
+  {
+    if (balls.empty())
+    {
+      return 0.0;
+    }
+    std::nth_element(balls.begin(), balls.begin() + balls.size() / 2, balls.end(),
+      [](const Ball& x, const Ball& y) { return x.radius < y.radius; });
+    return balls[balls.size() / 2].radius;
+  }
+
+  // Columns first..last, rows first..last.
+  std::array<int, 4> cellsOf(const Ball& ball) const
+  {
+    const int lastColumn = this->Grid.columns() - 1;
+    const int lastRow = this->Grid.rows() - 1;
+    return { { std::max(0, this->Grid.column(ball.centre.x() - ball.radius) - 1),
+      std::min(lastColumn, this->Grid.column(ball.centre.x() + ball.radius) + 1),
+      std::max(0, this->Grid.row(ball.centre.y() - ball.radius) - 1),
+      std::min(lastRow, this->Grid.row(ball.centre.y() + ball.radius) + 1) } };
+  }
+
+  CellGrid Grid;
+  std::vector<Ball> Kept;
+};
 
 } // namespace
 
@@ -191,6 +365,7 @@ CoarseningResult coarsen(CurvedMesh& mesh, const CoarseningOptions& options)
   result.verticesBefore = mesh.vertexCount();
 
   const std::vector<Point2> boundary = boundaryPositions(mesh);
+  const NearestPoint nearestBoundary(boundary);
   const std::vector<VertexId> candidates = boundaryCandidates(mesh, options.boundaryTolerance);
   result.boundaryCandidates = static_cast<int>(candidates.size());
   std::vector<Ball> balls;
@@ -219,7 +394,7 @@ CoarseningResult coarsen(CurvedMesh& mesh, const CoarseningOptions& options)
       f = meanEdgeLength(mesh, v);
       if (!onBoundary)
       {
-        f = std::max(f, options.grading * nearestDistance(ball.centre, boundary));
+        f = std::max(f, options.grading * nearestBoundary.distance(ball.centre));
       }
     }
     ball.radius = 0.5 * options.spacingScale * f;
@@ -235,14 +410,19 @@ CoarseningResult coarsen(CurvedMesh& mesh, const CoarseningOptions& options)
       return x.radius < y.radius;
     });
 
-  std::vector<Ball> kept;
+  Eigen::AlignedBox2d box;
+  for (const Ball& ball : balls)
+  {
+    box.extend(ball.centre);
+  }
+  KeptBalls kept(balls, box);
   std::vector<VertexId> doomedBoundary;
   std::vector<VertexId> doomed;
   for (const Ball& ball : balls)
   {
-    if (ball.kind == BallKind::KeptBoundary || !meetsAny(ball, kept))
+    if (ball.kind == BallKind::KeptBoundary || !kept.meetsAny(ball))
     {
-      kept.push_back(ball);
+      kept.add(ball);
     }
     else
     {
