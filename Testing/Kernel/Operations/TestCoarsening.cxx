@@ -114,6 +114,103 @@ TEST(Coarsening, RefinedCircleBackToCoarse)
   EXPECT_NEAR(mesh.totalArea(), original.totalArea(), 1e-12); // the domain is unchanged
 }
 
+// The selection, found with grids, is the paper's greedy packing done by brute force:
+// balls of radius f / 2 (f = defaultSpacing) in the order kept boundary vertices,
+// boundary candidates, interior ones, each by radius, each kept unless it meets a kept
+// ball. A disc with a hole of about 2e4 vertices, graded and not.
+TEST(Coarsening, SelectionIsTheGreedyPackingByBruteForce)
+{
+  BoundaryLoop outer{ { circleSpline(Point2::Zero(), 1.0, 40) } };
+  const QuadraticBSpline hole = circleSpline(Point2(0.3, 0.2), 0.2, 12);
+  const PointList reversed(hole.deBoorPoints().rbegin(), hole.deBoorPoints().rend());
+  BoundaryLoop inner{ { QuadraticBSpline::uniformClosed(reversed) } };
+  TriangulationSettings settings;
+  settings.refinement.maxSize = 0.02;
+  TriangulationResult triangulated = triangulate(Boundary{ outer, inner }, settings);
+  ASSERT_TRUE(triangulated.status.isOk()) << triangulated.status.message();
+  const CurvedMesh& original = triangulated.mesh;
+  ASSERT_GT(original.vertexCount(), 15000);
+  for (const double grading : { 0.5, 0.0 })
+  {
+    CoarseningOptions options;
+    options.grading = grading;
+    const std::vector<VertexId> candidates = boundaryCandidates(original, options.boundaryTolerance);
+    struct Ball
+    {
+      VertexId v;
+      int kind;
+      double radius;
+    };
+    std::vector<Point2> boundary;
+    for (const VertexId v : original.vertexIds())
+    {
+      if (isBoundaryVertex(original, v))
+      {
+        boundary.push_back(original.position(v));
+      }
+    }
+    std::vector<Ball> balls;
+    for (const VertexId v : original.vertexIds())
+    {
+      const bool onBoundary = isBoundaryVertex(original, v);
+      const int kind = !onBoundary ? 2
+        : (std::binary_search(candidates.begin(), candidates.end(), v) ? 1 : 0);
+      // f = max(mean edge length, grading x distance to the nearest boundary vertex).
+      const std::vector<VertexId> around = original.verticesAround(v);
+      double f = 0.0;
+      for (const VertexId w : around)
+      {
+        f += (original.position(w) - original.position(v)).norm();
+      }
+      f /= static_cast<double>(around.size());
+      if (!onBoundary)
+      {
+        double nearest = std::numeric_limits<double>::infinity();
+        for (const Point2& q : boundary)
+        {
+          nearest = std::min(nearest, (q - original.position(v)).squaredNorm());
+        }
+        f = std::max(f, grading * std::sqrt(nearest));
+      }
+      balls.push_back({ v, kind, 0.5 * f });
+    }
+    std::stable_sort(balls.begin(), balls.end(), [](const Ball& x, const Ball& y)
+      { return x.kind != y.kind ? x.kind < y.kind : x.radius < y.radius; });
+    std::vector<Ball> kept;
+    std::vector<VertexId> doomed;
+    for (const Ball& ball : balls)
+    {
+      bool meets = false;
+      for (std::size_t k = 0; k < kept.size() && !meets && ball.kind != 0; ++k)
+      {
+        const double reach = ball.radius + kept[k].radius;
+        meets = (original.position(ball.v) - original.position(kept[k].v)).squaredNorm() < reach * reach;
+      }
+      if (meets)
+      {
+        doomed.push_back(ball.v);
+      }
+      else
+      {
+        kept.push_back(ball);
+      }
+    }
+    CurvedMesh mesh = original;
+    const CoarseningResult result = coarsen(mesh, options);
+    ASSERT_TRUE(result.status.isOk());
+    EXPECT_EQ(result.selected, static_cast<int>(kept.size())) << "grading " << grading;
+    EXPECT_EQ(result.removed + result.refused, static_cast<int>(doomed.size()));
+    int doomedAndAlive = 0;
+    for (const VertexId v : doomed)
+    {
+      doomedAndAlive += mesh.isVertexAlive(v) ? 1 : 0;
+    }
+    EXPECT_EQ(doomedAndAlive, result.refused); // every other doomed vertex went
+    std::printf("greedy packing, grading %.1f: %d vertices, %zu kept, %zu doomed\n", grading,
+      original.vertexCount(), kept.size(), doomed.size());
+  }
+}
+
 TEST(Coarsening, SmallSpacingKeepsEverything)
 {
   CurvedMesh mesh = test::circleMesh(0.2, 12);
