@@ -35,6 +35,19 @@ inline CurvedMesh circleMesh(double maxSize, int controlPoints)
   return meshOf(Boundary{ loop }, maxSize);
 }
 
+// The unit circle around a hole: a circle of `pieces` de Boor points (radius
+// holeRadius, centre holeCentre) run clockwise.
+inline Boundary circleWithHole(double holeRadius, int pieces, const Point2& holeCentre = Point2::Zero())
+{
+  BoundaryLoop outer;
+  outer.curves.push_back(bezmesh::circleSpline(Point2::Zero(), 1.0, pieces));
+  const QuadraticBSpline hole = bezmesh::circleSpline(holeCentre, holeRadius, pieces);
+  const PointList reversed(hole.deBoorPoints().rbegin(), hole.deBoorPoints().rend());
+  BoundaryLoop inner;
+  inner.curves.push_back(QuadraticBSpline::uniformClosed(reversed));
+  return Boundary{ outer, inner };
+}
+
 // Every invariant but the Delaunay one (a moved mesh is Delaunay only after maintenance,
 // and refused flips may leave an edge).
 inline void expectSound(const CurvedMesh& mesh)

@@ -299,13 +299,7 @@ TEST(BoundaryDeletion, RefusalsLeaveTheMeshUnchanged)
     // A thin annulus (radii 1 and 0.97): removing outer knots one after the other (no
     // deviation bound) flattens the outer curve until it would cut a triangle or the
     // inner loop; every removal before that leaves a valid mesh.
-    BoundaryLoop outer;
-    outer.curves.push_back(circleSpline(Point2::Zero(), 1.0, 8));
-    BoundaryLoop inner;
-    const QuadraticBSpline hole = circleSpline(Point2::Zero(), 0.97, 8);
-    const PointList reversed(hole.deBoorPoints().rbegin(), hole.deBoorPoints().rend());
-    inner.curves.push_back(QuadraticBSpline::uniformClosed(reversed));
-    TriangulationResult result = triangulate(Boundary{ outer, inner }, TriangulationSettings());
+    TriangulationResult result = triangulate(test::circleWithHole(0.97, 8), TriangulationSettings());
     ASSERT_TRUE(result.status.isOk()) << result.status.message();
     CurvedMesh& mesh = result.mesh;
     expectValid(mesh);
@@ -350,13 +344,7 @@ TEST(BoundaryDeletion, RefusalsLeaveTheMeshUnchanged)
 // knots removed in turn until the outer curve would cut the inner one.
 TEST(BoundaryDeletion, SharedCurveIndexDecidesAsAFreshOne)
 {
-  BoundaryLoop outer;
-  outer.curves.push_back(circleSpline(Point2::Zero(), 1.0, 16));
-  BoundaryLoop inner;
-  const QuadraticBSpline hole = circleSpline(Point2::Zero(), 0.97, 16);
-  const PointList reversed(hole.deBoorPoints().rbegin(), hole.deBoorPoints().rend());
-  inner.curves.push_back(QuadraticBSpline::uniformClosed(reversed));
-  TriangulationResult result = triangulate(Boundary{ outer, inner }, TriangulationSettings());
+  TriangulationResult result = triangulate(test::circleWithHole(0.97, 16), TriangulationSettings());
   ASSERT_TRUE(result.status.isOk()) << result.status.message();
   CurvedMesh fresh = result.mesh;
   CurvedMesh shared = result.mesh;
@@ -426,15 +414,9 @@ TEST(BoundaryDeletion, BadInput)
 // refined hole keep the mesh valid.
 TEST(BoundaryDeletion, InnerLoopOfAnAnnulus)
 {
-  BoundaryLoop outer;
-  outer.curves.push_back(circleSpline(Point2::Zero(), 1.0, 12));
-  BoundaryLoop inner;
-  const QuadraticBSpline hole = circleSpline(Point2::Zero(), 0.5, 12);
-  const PointList reversed(hole.deBoorPoints().rbegin(), hole.deBoorPoints().rend());
-  inner.curves.push_back(QuadraticBSpline::uniformClosed(reversed));
   TriangulationSettings settings;
   settings.refinement.maxSize = 0.1;
-  TriangulationResult result = triangulate(Boundary{ outer, inner }, settings);
+  TriangulationResult result = triangulate(test::circleWithHole(0.5, 12), settings);
   ASSERT_TRUE(result.status.isOk()) << result.status.message();
   CurvedMesh& mesh = result.mesh;
   expectValid(mesh);

@@ -120,13 +120,10 @@ TEST(Coarsening, RefinedCircleBackToCoarse)
 // ball. A disc with a hole of about 2e4 vertices, graded and not.
 TEST(Coarsening, SelectionIsTheGreedyPackingByBruteForce)
 {
-  BoundaryLoop outer{ { circleSpline(Point2::Zero(), 1.0, 40) } };
-  const QuadraticBSpline hole = circleSpline(Point2(0.3, 0.2), 0.2, 12);
-  const PointList reversed(hole.deBoorPoints().rbegin(), hole.deBoorPoints().rend());
-  BoundaryLoop inner{ { QuadraticBSpline::uniformClosed(reversed) } };
   TriangulationSettings settings;
   settings.refinement.maxSize = 0.02;
-  TriangulationResult triangulated = triangulate(Boundary{ outer, inner }, settings);
+  TriangulationResult triangulated =
+    triangulate(test::circleWithHole(0.2, 16, Point2(0.3, 0.2)), settings);
   ASSERT_TRUE(triangulated.status.isOk()) << triangulated.status.message();
   const CurvedMesh& original = triangulated.mesh;
   ASSERT_GT(original.vertexCount(), 15000);
