@@ -1,5 +1,6 @@
 #include "Mesh/CurvedMesh.h"
 
+#include "Mesh/IdMarks.h"
 #include "Predicates/ExactPredicates.h"
 
 #include <algorithm>
@@ -1981,10 +1982,10 @@ DelaunayResult CurvedMesh::restoreDelaunay(const DelaunayOptions& options)
       stack.push_back(e);
     }
   }
-  std::vector<char> queued(this->Edges.size(), 0);
+  IdMarks queued(this->Edges.size(), options.seeds.empty());
   for (const EdgeId e : stack)
   {
-    queued[e] = 1;
+    queued.mark(e);
   }
   const FlipPolicy other = options.policy == FlipPolicy::Straighten
     ? FlipPolicy::KeepControlPoint
@@ -1995,7 +1996,7 @@ DelaunayResult CurvedMesh::restoreDelaunay(const DelaunayOptions& options)
   {
     const EdgeId e = stack.back();
     stack.pop_back();
-    queued[e] = 0;
+    queued.unmark(e);
     if (!this->isEdgeAlive(e) || this->isLocallyDelaunay(e))
     {
       continue;
@@ -2033,13 +2034,9 @@ DelaunayResult CurvedMesh::restoreDelaunay(const DelaunayOptions& options)
         {
           continue;
         }
-        if (static_cast<std::size_t>(outer) >= queued.size())
+        if (!queued.has(outer))
         {
-          queued.resize(this->Edges.size(), 0);
-        }
-        if (!queued[outer])
-        {
-          queued[outer] = 1;
+          queued.mark(outer);
           stack.push_back(outer);
         }
       }

@@ -1,5 +1,6 @@
 #include "Operations/Maintenance.h"
 
+#include "Mesh/IdMarks.h"
 #include "Mesh/PointLocation.h"
 #include "Operations/FieldTransfer.h"
 #include "Operations/KnotSliding.h"
@@ -118,17 +119,18 @@ public:
   // Lawson flips from the seeds (every edge when empty); flipped triangles go to touched.
   void flipToDelaunay(std::vector<EdgeId> seeds, std::vector<TriangleId>* touched)
   {
-    std::vector<EdgeId> stack = seeds.empty() ? this->Mesh.edgeIds() : std::move(seeds);
-    std::vector<char> queued(this->Mesh.edgeIdEnd(), 0);
+    const bool all = seeds.empty();
+    std::vector<EdgeId> stack = all ? this->Mesh.edgeIds() : std::move(seeds);
+    IdMarks queued(this->Mesh.edgeIdEnd(), all);
     for (const EdgeId e : stack)
     {
-      queued[e] = 1;
+      queued.mark(e);
     }
     while (!stack.empty() && this->Report.status.isOk())
     {
       const EdgeId e = stack.back();
       stack.pop_back();
-      queued[e] = 0;
+      queued.unmark(e);
       if (!this->Mesh.isEdgeAlive(e) || this->Mesh.isLocallyDelaunay(e))
       {
         continue;
@@ -151,13 +153,9 @@ public:
         }
         for (const EdgeId outer : this->Mesh.triangle(t).e)
         {
-          if (outer >= static_cast<EdgeId>(queued.size()))
+          if (outer != e && !queued.has(outer))
           {
-            queued.resize(this->Mesh.edgeIdEnd(), 0);
-          }
-          if (outer != e && !queued[outer])
-          {
-            queued[outer] = 1;
+            queued.mark(outer);
             stack.push_back(outer);
           }
         }

@@ -1,5 +1,6 @@
 #include "Operations/Refinement.h"
 
+#include "Mesh/IdMarks.h"
 #include "Predicates/ExactPredicates.h"
 
 #include <algorithm>
@@ -1192,15 +1193,15 @@ bool LogicalTriangulation::isBad(int t, const RefinementSettings& settings, bool
 std::vector<int> LogicalTriangulation::cavitySegments(int t, const Point2& p) const
 {
   std::vector<int> cavity{ t };
-  std::vector<char> seen(this->Triangles.size(), 0);
-  seen[t] = 1;
+  IdMarks seen(this->Triangles.size(), false);
+  seen.mark(t);
   for (std::size_t k = 0; k < cavity.size() && cavity.size() < 10000; ++k)
   {
     const Triangle& tri = this->Triangles[cavity[k]];
     for (int i = 0; i < 3; ++i)
     {
       const int u = tri.n[i];
-      if (u < 0 || seen[u] || tri.segment[i] >= 0)
+      if (u < 0 || seen.has(u) || tri.segment[i] >= 0)
       {
         continue;
       }
@@ -1208,7 +1209,7 @@ std::vector<int> LogicalTriangulation::cavitySegments(int t, const Point2& p) co
       if (incircle(this->Vertices[other.v[0]].position, this->Vertices[other.v[1]].position,
             this->Vertices[other.v[2]].position, p) == Sign::Positive)
       {
-        seen[u] = 1;
+        seen.mark(u);
         cavity.push_back(u);
       }
     }
@@ -1219,9 +1220,9 @@ std::vector<int> LogicalTriangulation::cavitySegments(int t, const Point2& p) co
   {
     for (int u : this->Triangles[cavity[k]].n)
     {
-      if (u >= 0 && !seen[u])
+      if (u >= 0 && !seen.has(u))
       {
-        seen[u] = 1;
+        seen.mark(u);
         cavity.push_back(u);
       }
     }
