@@ -312,11 +312,13 @@ int timedSteps(int triangles)
   return triangles >= 1000000 ? 3 : 20;
 }
 
+// Size by size, 1 thread then 2: the two runs of a size follow each other, so that the
+// machine's drift (this one varies by tens of percent over minutes) spares their ratio.
 void registerSteps(const char* name, void (*function)(benchmark::State&))
 {
-  for (const int threads : { 1, 2 })
+  for (const int n : { 1000, 10000, 100000, 1000000 })
   {
-    for (const int n : { 1000, 10000, 100000, 1000000 })
+    for (const int threads : { 1, 2 })
     {
       benchmark::RegisterBenchmark(name, function)
         ->ArgNames({ "triangles", "threads" })

@@ -14,7 +14,8 @@ are printed, never asserted (the exit status does not depend on them):
                                               per other argument, e.g. Cells vs Domain)
   bytes_per_triangle                  <= 300  counter, per benchmark
   triangle_ratio_linear_over_curved   >= 5    counter, per benchmark
-  thread_speedup                      >= 1.8  ms_per_1000_triangles on 1 thread over 2
+  thread_speedup                      >= 1.8  ms_per_1000_triangles on 1 thread over 2,
+                                              for many objects (the families with "Cells")
 
 A benchmark name is "family/arg/arg...": the family is the part before the first '/'.
 An argument "threads:N" (or "smp_threads:N": any key with "thread") gives the thread count,
@@ -288,11 +289,19 @@ def cost_flatness(entries):
     return results
 
 
+# The thread target is for many objects (vtkSMPTools across objects): the grid of cells.
+# One disc is one object, stepped on one thread whatever the setting.
+MANY_OBJECTS = "Cells"
+
+
 def thread_speedup(entries):
-    """(case, ratio) of ms_per_1000_triangles on 1 thread over 2 threads, same case."""
+    """(case, ratio) of ms_per_1000_triangles on 1 thread over 2 threads, same case, for
+    the benchmarks of many objects."""
     by_threads = defaultdict(dict)
     for _, case, counters in entries:
-        if COST_COUNTER in counters and case.threads in (1, 2):
+        if MANY_OBJECTS not in case.group() or case.threads not in (1, 2):
+            continue
+        if COST_COUNTER in counters:
             by_threads[case.without_threads][case.threads] = counters[COST_COUNTER]
     return [(f"{case} (1 vs 2 threads)", costs[1] / costs[2])
             for case, costs in sorted(by_threads.items())
