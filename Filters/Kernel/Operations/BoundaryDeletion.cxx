@@ -282,7 +282,7 @@ bool curveCrosses(const CurvedMesh& mesh, const QuadraticBSpline& curve, int loo
     const bool sameLoop = other.loop == loop;
     if ((sameLoop && other.curve == index) || !box.intersects(other.box))
     {
-      continue; // a curve meets no curve outside its de Boor points' box
+      continue; // the changed pieces meet no curve outside their box
     }
     const std::vector<EdgeId> edges = mesh.boundaryEdgesThrough(other.vertex, other.loop, other.curve);
     const CurveIntersection meet =
