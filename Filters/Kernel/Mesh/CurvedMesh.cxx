@@ -765,7 +765,8 @@ CurvedMesh CurvedMesh::sideBySide(
     const auto vertexOffset = static_cast<VertexId>(mesh.Vertices.size());
     const auto edgeOffset = static_cast<EdgeId>(mesh.Edges.size());
     const auto triangleOffset = static_cast<TriangleId>(mesh.Triangles.size());
-    auto triangle = [triangleOffset](TriangleId t) { return t == NoId ? NoId : t + triangleOffset; };
+    auto triangle = [triangleOffset](TriangleId t)
+    { return t == NoId ? NoId : t + triangleOffset; };
     auto loop = [&](int l)
     {
       if (l < 0 || static_cast<std::size_t>(l) >= loops[p].size())
@@ -778,7 +779,10 @@ CurvedMesh CurvedMesh::sideBySide(
     for (MeshVertex record : part.Vertices)
     {
       record.triangle = triangle(record.triangle);
-      record.boundary.loop = record.boundary.isBoundary() ? loop(record.boundary.loop) : record.boundary.loop;
+      if (record.boundary.isBoundary())
+      {
+        record.boundary.loop = loop(record.boundary.loop);
+      }
       mesh.Vertices.push_back(record);
     }
     for (MeshEdge record : part.Edges)
@@ -788,7 +792,10 @@ CurvedMesh CurvedMesh::sideBySide(
         record.vertices[k] += vertexOffset;
         record.triangles[k] = triangle(record.triangles[k]);
       }
-      record.boundary.loop = record.boundary.isTagged() ? loop(record.boundary.loop) : record.boundary.loop;
+      if (record.boundary.isTagged())
+      {
+        record.boundary.loop = loop(record.boundary.loop);
+      }
       mesh.EdgeMap.assign(edgeKey(record.vertices[0], record.vertices[1]),
         static_cast<EdgeId>(mesh.Edges.size()));
       mesh.Edges.push_back(record);
@@ -1461,7 +1468,8 @@ void CurvedMesh::restoreRecords(const SavedRecords& saved)
     this->Edges[entry.first] = entry.second;
     if (entry.second.alive)
     {
-      this->EdgeMap.assign(edgeKey(entry.second.vertices[0], entry.second.vertices[1]), entry.first);
+      const MeshEdge& saved = entry.second;
+      this->EdgeMap.assign(edgeKey(saved.vertices[0], saved.vertices[1]), entry.first);
     }
   }
   for (const auto& entry : saved.triangles)

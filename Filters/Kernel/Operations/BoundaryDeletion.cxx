@@ -284,7 +284,8 @@ bool curveCrosses(const CurvedMesh& mesh, const QuadraticBSpline& curve, int loo
     {
       continue; // the changed pieces meet no curve outside their box
     }
-    const std::vector<EdgeId> edges = mesh.boundaryEdgesThrough(other.vertex, other.loop, other.curve);
+    const std::vector<EdgeId> edges =
+      mesh.boundaryEdgesThrough(other.vertex, other.loop, other.curve);
     const CurveIntersection meet =
       findCurveIntersection(curve, mesh.boundaryCurve(other.loop, other.curve, edges), sameLoop);
     if (!meet.status.isOk() || meet.found)

@@ -52,21 +52,26 @@ public:
     : Origin(box.min())
   {
     const Point2 extent = box.sizes().cwiseMax(1e-300);
-    const double fewest = std::sqrt(extent.x() * extent.y() / static_cast<double>(std::max<std::size_t>(1, maxCells)));
+    const double cells = static_cast<double>(std::max<std::size_t>(1, maxCells));
+    const double fewest = std::sqrt(extent.x() * extent.y() / cells);
     this->Side = std::max({ side, fewest, 1e-300 });
     this->Columns = std::max(1, static_cast<int>(std::min(extent.x() / this->Side, 1e6)) + 1);
     this->Rows = std::max(1, static_cast<int>(std::min(extent.y() / this->Side, 1e6)) + 1);
     this->Cells.resize(static_cast<std::size_t>(this->Columns) * this->Rows);
   }
-  int column(double x) const { return clampedCell((x - this->Origin.x()) / this->Side, this->Columns); }
+  int column(double x) const
+  {
+    return clampedCell((x - this->Origin.x()) / this->Side, this->Columns);
+  }
   int row(double y) const { return clampedCell((y - this->Origin.y()) / this->Side, this->Rows); }
   int columns() const { return this->Columns; }
   int rows() const { return this->Rows; }
   double side() const { return this->Side; }
-  std::vector<int>& cell(int i, int j) { return this->Cells[static_cast<std::size_t>(j) * this->Columns + i]; }
-  const std::vector<int>& cell(int i, int j) const { return this->Cells[static_cast<std::size_t>(j) * this->Columns + i]; }
+  std::vector<int>& cell(int i, int j) { return this->Cells[this->index(i, j)]; }
+  const std::vector<int>& cell(int i, int j) const { return this->Cells[this->index(i, j)]; }
 
 private:
+  std::size_t index(int i, int j) const { return static_cast<std::size_t>(j) * this->Columns + i; }
   static int clampedCell(double t, int count)
   {
     return t < 0.0 ? 0 : (t >= count - 1 ? count - 1 : static_cast<int>(t));
@@ -99,7 +104,8 @@ public:
   {
     for (std::size_t k = 0; k < points.size(); ++k)
     {
-      this->Grid.cell(this->Grid.column(points[k].x()), this->Grid.row(points[k].y())).push_back(static_cast<int>(k));
+      const Point2& p = points[k];
+      this->Grid.cell(this->Grid.column(p.x()), this->Grid.row(p.y())).push_back(static_cast<int>(k));
     }
   }
 

@@ -249,7 +249,8 @@ void copyTriangleEdgeValues(const CurvedMesh& fromMesh, TriangleId from, const N
 }
 
 // The parts of the mesh (see Simulation.h) as inputs, their meshes left to buildPart.
-std::vector<ObjectPart> splitIntoParts(const CurvedMesh& mesh, const std::vector<int>& partOf, int parts)
+std::vector<ObjectPart> splitIntoParts(
+  const CurvedMesh& mesh, const std::vector<int>& partOf, int parts)
 {
   const MeshInput input = canonicalMeshInput(mesh);
   const std::vector<TriangleId> ids = mesh.triangleIds(); // input triangle j is ids[j]
@@ -506,7 +507,8 @@ StepReport MeshSimulation::advanceTo(const VelocityField& field, double dt, doub
     {
       try
       {
-        stepPart(pieces[p], this->Mesh, this->Fields, field, this->Time, dt, this->Step, this->Settings);
+        stepPart(
+          pieces[p], this->Mesh, this->Fields, field, this->Time, dt, this->Step, this->Settings);
       }
       catch (...)
       {
