@@ -128,19 +128,13 @@ public:
       {
         break;
       }
+      // The ring's cells: its top and bottom rows whole, then the two sides between them.
       for (int j = j0 - ring; j <= j0 + ring; ++j)
       {
-        for (int i = i0 - ring; i <= i0 + ring; ++i)
+        const bool edgeRow = j == j0 - ring || j == j0 + ring;
+        for (int i = i0 - ring; i <= i0 + ring; i += edgeRow ? 1 : std::max(1, 2 * ring))
         {
-          const bool onRing = std::abs(i - i0) == ring || std::abs(j - j0) == ring;
-          if (!onRing || i < 0 || j < 0 || i >= this->Grid.columns() || j >= this->Grid.rows())
-          {
-            continue;
-          }
-          for (const int k : this->Grid.cell(i, j))
-          {
-            best = std::min(best, (this->Points[k] - p).squaredNorm());
-          }
+          this->visit(i, j, p, best);
         }
       }
     }
@@ -148,6 +142,18 @@ public:
   }
 
 private:
+  void visit(int i, int j, const Point2& p, double& best) const
+  {
+    if (i < 0 || j < 0 || i >= this->Grid.columns() || j >= this->Grid.rows())
+    {
+      return;
+    }
+    for (const int k : this->Grid.cell(i, j))
+    {
+      best = std::min(best, (this->Points[k] - p).squaredNorm());
+    }
+  }
+
   const std::vector<Point2>& Points;
   CellGrid Grid;
 };
@@ -398,7 +404,7 @@ CoarseningResult coarsen(CurvedMesh& mesh, const CoarseningOptions& options)
     else
     {
       f = meanEdgeLength(mesh, v);
-      if (!onBoundary)
+      if (!onBoundary && options.grading > 0.0) // grading 0: f is the mean, whatever the distance
       {
         f = std::max(f, options.grading * nearestBoundary.distance(ball.centre));
       }
