@@ -5,7 +5,8 @@
 //   (rows slide past each other, every cell is strained by 1% per step);
 // - Disc: one large disc in the same shear.
 // and the memory the mesh holds per triangle (live heap bytes counted by a global operator
-// new, after the mesh is built; and the peak during the steps, per triangle).
+// new, after the mesh is built; and the peak during the steps, per triangle). The meshes
+// keep their size (see stepSettings), and the timed steps include one coarsening step.
 //
 // Counters: triangles, ms_per_1000_triangles (amortized over a coarsening period),
 // coarsening_step_ms_per_1000_triangles, bytes_per_triangle, peak_bytes_per_triangle,
