@@ -669,6 +669,16 @@ TEST(SelfIntersection, SearchOverSomePiecesSeesOnlyTheirCrossings)
   EXPECT_FALSE(crossing.findSelfIntersection(1e-10, 3, 4).found);
   EXPECT_FALSE(hourglass(1e-6).findSelfIntersection(1e-10, 0, 5).found);
   EXPECT_THROW(crossing.findSelfIntersection(1e-10, 3, 2), InputError);
+  // An open curve clamps the range to its pieces: the curl's two crossing pieces are
+  // found from either one, or from a range past both ends.
+  const QuadraticBSpline curl = QuadraticBSpline::uniformOpen(
+    { { 1, 1 }, { 0, 0 }, { 4, 0 }, { -3, 1.5 } });
+  for (const std::pair<int, int>& range : { std::pair<int, int>{ 0, 0 }, { 1, 1 }, { -3, 5 } })
+  {
+    const SelfIntersection s = curl.findSelfIntersection(1e-10, range.first, range.second);
+    ASSERT_TRUE(s.status.isOk());
+    EXPECT_TRUE(s.found) << range.first << ".." << range.second;
+  }
 }
 
 TEST(SelfIntersection, AdjacentPiecesThatCrossAreFound)
