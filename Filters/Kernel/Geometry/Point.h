@@ -5,6 +5,7 @@
 #include "Status.h"
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <string>
@@ -25,6 +26,18 @@ inline double cross(const Point2& a, const Point2& b)
 inline bool isFinite(const Point2& p)
 {
   return std::isfinite(p.x()) && std::isfinite(p.y());
+}
+
+// The smallest axis-aligned box holding the points (empty for no points); a B-spline lies
+// in the box of its de Boor points.
+inline Eigen::AlignedBox2d boundingBox(const PointList& points)
+{
+  Eigen::AlignedBox2d box;
+  for (const Point2& p : points)
+  {
+    box.extend(p);
+  }
+  return box;
 }
 
 // Throws InputError naming `where` if any point has a NaN or infinite coordinate.

@@ -137,18 +137,6 @@ Point2 fitFreePoint(const QuadraticBSpline& spline, int free, const PointList& s
   return numerator / denominator;
 }
 
-double boxDiagonal(const PointList& points)
-{
-  Point2 low = points.front();
-  Point2 high = points.front();
-  for (const Point2& p : points)
-  {
-    low = low.cwiseMin(p);
-    high = high.cwiseMax(p);
-  }
-  return (high - low).norm();
-}
-
 // An edge of the star's link, as it must be after the star is replaced.
 struct SavedEdge
 {
@@ -230,17 +218,6 @@ bool certified(const CurvedMesh& mesh, TriangleId t)
   const auto corners = mesh.logicalTriangle(t);
   return orient2d(corners[0], corners[1], corners[2]) == Sign::Positive &&
     mesh.certify(t).validity == Validity::Valid;
-}
-
-// The box of some points (a B-spline lies in its de Boor points' hull).
-Eigen::AlignedBox2d controlBox(const PointList& points)
-{
-  Eigen::AlignedBox2d box;
-  for (const Point2& p : points)
-  {
-    box.extend(p);
-  }
-  return box;
 }
 
 // The pieces of the curve without the knot whose shape depends on d* (de Boor point
@@ -363,7 +340,8 @@ BoundaryCurveIndex::BoundaryCurveIndex(const CurvedMesh& mesh)
       entry.loop = static_cast<int>(l);
       entry.curve = static_cast<int>(c);
       entry.vertex = mesh.edge(all[l][c].front()).vertices[0];
-      entry.box = controlBox(mesh.boundaryCurve(entry.loop, entry.curve, all[l][c]).deBoorPoints());
+      entry.box =
+        boundingBox(mesh.boundaryCurve(entry.loop, entry.curve, all[l][c]).deBoorPoints());
       this->curves.push_back(entry);
     }
   }
@@ -451,7 +429,7 @@ BoundaryDeletionResult removeBoundaryVertex(CurvedMesh& mesh, VertexId v,
   {
     result.deviation = std::max(result.deviation, (fresh.evaluate(parameters[k]) - samples[k]).norm());
   }
-  const double size = boxDiagonal(old.deBoorPoints());
+  const double size = boundingBox(old.deBoorPoints()).diagonal().norm();
   result.relativeDeviation = size > 0.0 ? result.deviation / size : 0.0;
   result.deBoorPoint = merged.points[free];
   result.a = lists.vertices[i - 1];
@@ -465,23 +443,22 @@ BoundaryDeletionResult removeBoundaryVertex(CurvedMesh& mesh, VertexId v,
         " (relative) at " + name);
   }
 
-  CurvedMesh& work = mesh;
-  const std::vector<VertexId> link = work.verticesAround(v);
-  const std::vector<TriangleId> star = work.trianglesAround(v);
+  const std::vector<VertexId> link = mesh.verticesAround(v);
+  const std::vector<TriangleId> star = mesh.trianglesAround(v);
   result.degree = static_cast<int>(link.size());
   if (link.front() != b || link.back() != a)
   {
     return refuse(result, BoundaryRefusal::Blocked,
       "the star of " + name + " does not run between its curve neighbours");
   }
-  const EdgeId existing = work.edgeBetween(a, b);
-  if (star.size() == 1 ? work.isBoundaryEdge(existing) : existing != NoId)
+  const EdgeId existing = mesh.edgeBetween(a, b);
+  if (star.size() == 1 ? mesh.isBoundaryEdge(existing) : existing != NoId)
   {
     return refuse(result, BoundaryRefusal::Blocked,
       "the neighbours of " + name + " are already joined by an edge");
   }
   std::vector<Triple> triangles;
-  if (link.size() > 2 && !clipEars(work, link, triangles))
+  if (link.size() > 2 && !clipEars(mesh, link, triangles))
   {
     return refuse(result, BoundaryRefusal::Blocked, "the star of " + name +
       " could not be re-triangulated");
@@ -491,28 +468,28 @@ BoundaryDeletionResult removeBoundaryVertex(CurvedMesh& mesh, VertexId v,
   {
     if (!(link[j] == b && link[j + 1] == a))
     {
-      saved.push_back(saveEdge(work, link[j], link[j + 1]));
+      saved.push_back(saveEdge(mesh, link[j], link[j + 1]));
     }
   }
   // From here the mesh changes; a refusal rolls it back (a copy of the whole mesh would
   // cost what the mesh costs, for every boundary vertex coarsening tries).
-  const CurvedMesh::Checkpoint before = work.checkpointStar(v, lists.vertices, edges);
+  const CurvedMesh::Checkpoint before = mesh.checkpointStar(v, lists.vertices, edges);
   auto refuseAndRollBack = [&](BoundaryRefusal refusal, const std::string& why)
   {
-    work.rollBack(before);
+    mesh.rollBack(before);
     return refuse(result, refusal, why);
   };
-  const int objectId = work.triangle(star.front()).objectId;
-  work.removeTrianglesAround(v);
-  work.removeIsolatedVertex(v);
+  const int objectId = mesh.triangle(star.front()).objectId;
+  mesh.removeTrianglesAround(v);
+  mesh.removeIsolatedVertex(v);
   std::vector<TriangleId> created;
   for (const Triple& triple : triangles)
   {
-    created.push_back(work.addTriangle(triple[0], triple[1], triple[2], objectId));
+    created.push_back(mesh.addTriangle(triple[0], triple[1], triple[2], objectId));
   }
   for (const SavedEdge& edge : saved)
   {
-    restoreEdge(work, edge);
+    restoreEdge(mesh, edge);
   }
 
   // Retag the whole curve (pieces renumbered, the seam moved) and move a and b to their
@@ -526,46 +503,46 @@ BoundaryDeletionResult removeBoundaryVertex(CurvedMesh& mesh, VertexId v,
     tag.piece = k;
     tag.startParameter = merged.knots[k];
     tag.endParameter = merged.knots[k + 1];
-    const EdgeId e = work.edgeBetween(merged.vertices[k], merged.vertices[k + 1]);
-    work.setEdgeBoundary(e, tag, merged.vertices[k]);
-    work.setEdgeControlPoint(e, fresh.deBoorPoint(fresh.middlePointIndex(k)));
+    const EdgeId e = mesh.edgeBetween(merged.vertices[k], merged.vertices[k + 1]);
+    mesh.setEdgeBoundary(e, tag, merged.vertices[k]);
+    mesh.setEdgeControlPoint(e, fresh.deBoorPoint(fresh.middlePointIndex(k)));
   }
   if (merged.closed)
   {
-    VertexBoundaryTag seam = work.vertex(merged.vertices[0]).boundary;
+    VertexBoundaryTag seam = mesh.vertex(merged.vertices[0]).boundary;
     seam.parameter = merged.knots.front();
     seam.endingCurve = result.curve;
     seam.endingParameter = merged.knots.back();
-    work.setVertexBoundary(merged.vertices[0], seam);
+    mesh.setVertexBoundary(merged.vertices[0], seam);
   }
   const int indexA = i - 1;
   const int indexB = i;
   if (merged.closed || indexA > 0)
   {
-    work.setVertexPosition(a, fresh.knotPoint(indexA));
+    mesh.setVertexPosition(a, fresh.knotPoint(indexA));
   }
   if (merged.closed || indexB < pieces)
   {
-    work.setVertexPosition(b, fresh.knotPoint(indexB));
+    mesh.setVertexPosition(b, fresh.knotPoint(indexB));
   }
 
   std::set<TriangleId> changed(created.begin(), created.end());
   for (const VertexId w : { a, b })
   {
-    for (const TriangleId t : work.trianglesAround(w))
+    for (const TriangleId t : mesh.trianglesAround(w))
     {
       changed.insert(t);
     }
   }
   for (const TriangleId t : changed)
   {
-    if (!certified(work, t))
+    if (!certified(mesh, t))
     {
       return refuseAndRollBack(BoundaryRefusal::InvalidElement,
         "triangle " + std::to_string(t) + " would not be certified valid after removing " + name);
     }
   }
-  if (curveCrosses(work, fresh, result.loop, result.curve, free, curves))
+  if (curveCrosses(mesh, fresh, result.loop, result.curve, free, curves))
   {
     return refuseAndRollBack(BoundaryRefusal::Crossing,
       "the curve without " + name + " meets itself or another curve");
@@ -575,7 +552,7 @@ BoundaryDeletionResult removeBoundaryVertex(CurvedMesh& mesh, VertexId v,
     if (entry.loop == result.loop && entry.curve == result.curve)
     {
       entry.vertex = a;
-      entry.box = controlBox(fresh.deBoorPoints());
+      entry.box = boundingBox(fresh.deBoorPoints());
     }
   }
 
@@ -583,12 +560,12 @@ BoundaryDeletionResult removeBoundaryVertex(CurvedMesh& mesh, VertexId v,
   delaunay.policy = options.policy;
   for (const TriangleId t : changed)
   {
-    for (const EdgeId e : work.triangle(t).e)
+    for (const EdgeId e : mesh.triangle(t).e)
     {
       delaunay.seeds.push_back(e);
     }
   }
-  result.delaunayFlips = work.restoreDelaunay(delaunay).flips;
+  result.delaunayFlips = mesh.restoreDelaunay(delaunay).flips;
   result.clipped = triangles.size() > 1;
   result.triangle = created.empty() ? NoId : created.back();
   return result;

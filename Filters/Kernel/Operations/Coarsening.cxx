@@ -83,16 +83,6 @@ private:
   std::vector<std::vector<int>> Cells;
 };
 
-Eigen::AlignedBox2d boxOf(const std::vector<Point2>& points)
-{
-  Eigen::AlignedBox2d box;
-  for (const Point2& p : points)
-  {
-    box.extend(p);
-  }
-  return box;
-}
-
 // nearestDistance to a fixed set of points, by rings of grid cells around the query: the
 // same minimum of the same squared distances, without a pass over all points per query.
 class NearestPoint
@@ -100,7 +90,7 @@ class NearestPoint
 public:
   explicit NearestPoint(const std::vector<Point2>& points)
     : Points(points)
-    , Grid(boxOf(points), 0.0, points.size())
+    , Grid(boundingBox(points), 0.0, points.size())
   {
     for (std::size_t k = 0; k < points.size(); ++k)
     {
@@ -187,18 +177,6 @@ struct Ball
   BallKind kind = BallKind::Interior;
 };
 
-double boxDiagonal(const PointList& points)
-{
-  Point2 low = points.front();
-  Point2 high = points.front();
-  for (const Point2& p : points)
-  {
-    low = low.cwiseMin(p);
-    high = high.cwiseMax(p);
-  }
-  return (high - low).norm();
-}
-
 // The candidates of one curve: knots whose de Boor leg lost both ends.
 void curveCandidates(const CurvedMesh& mesh, int loop, int curve,
   const std::vector<EdgeId>& edges, double tolerance, std::vector<VertexId>& out)
@@ -212,7 +190,8 @@ void curveCandidates(const CurvedMesh& mesh, int loop, int curve,
   const PointList& points = spline.deBoorPoints();
   const int n = spline.deBoorPointCount();
   std::vector<char> kept(points.size(), 0);
-  for (const int i : douglasPeucker(points, tolerance * boxDiagonal(points), spline.isClosed()))
+  const double size = boundingBox(points).diagonal().norm();
+  for (const int i : douglasPeucker(points, tolerance * size, spline.isClosed()))
   {
     kept[i] = 1;
   }

@@ -300,19 +300,18 @@ VertexDeletionResult deleteVertex(CurvedMesh& mesh, VertexId v, const VertexDele
     mesh.rollBack(before);
     return refuse(result, refusal, code, why);
   };
-  CurvedMesh& work = mesh;
-  std::vector<VertexId> link = work.verticesAround(v);
+  std::vector<VertexId> link = mesh.verticesAround(v);
   const std::vector<VertexId> originalLink = link;
   while (link.size() > 3)
   {
     bool flipped = false;
-    for (const Ear& ear : flippableEars(work, v, link))
+    for (const Ear& ear : flippableEars(mesh, v, link))
     {
-      const EdgeId spoke = work.edgeBetween(v, link[ear.index]);
-      FlipResult flip = work.flipEdge(spoke, options.policy);
+      const EdgeId spoke = mesh.edgeBetween(v, link[ear.index]);
+      FlipResult flip = mesh.flipEdge(spoke, options.policy);
       if (!flip.done())
       {
-        flip = work.flipEdge(spoke, otherPolicy(options.policy));
+        flip = mesh.flipEdge(spoke, otherPolicy(options.policy));
       }
       if (!flip.done())
       {
@@ -328,7 +327,7 @@ VertexDeletionResult deleteVertex(CurvedMesh& mesh, VertexId v, const VertexDele
     {
       break; // degenerate star (v on a diagonal, refused curved flips): clip ears instead
     }
-    link = work.verticesAround(v);
+    link = mesh.verticesAround(v);
   }
 
   std::vector<Triple> triangles;
@@ -340,7 +339,7 @@ VertexDeletionResult deleteVertex(CurvedMesh& mesh, VertexId v, const VertexDele
   {
     result.clipped = true;
     bool allDelaunay = true;
-    if (!clipEars(work, link, triangles, allDelaunay))
+    if (!clipEars(mesh, link, triangles, allDelaunay))
     {
       return refuseAndRestore(DeletionRefusal::Blocked, StatusCode::Degenerate,
         "the link of vertex " + std::to_string(v) + " (degree " + std::to_string(link.size()) +
@@ -351,31 +350,31 @@ VertexDeletionResult deleteVertex(CurvedMesh& mesh, VertexId v, const VertexDele
   std::vector<SavedEdge> outer;
   for (std::size_t i = 0; i < link.size(); ++i)
   {
-    outer.push_back(saveEdge(work, link[i], link[(i + 1) % link.size()]));
+    outer.push_back(saveEdge(mesh, link[i], link[(i + 1) % link.size()]));
   }
   for (std::size_t i = 0; i < triangles.size(); ++i)
   {
-    if (!certifiedFill(work, triangles[i], outer))
+    if (!certifiedFill(mesh, triangles[i], outer))
     {
       return refuseAndRestore(DeletionRefusal::InvalidElement, StatusCode::Degenerate,
         "a triangle of the hole left by vertex " + std::to_string(v) +
           " is not certified valid");
     }
   }
-  const int objectId = work.triangle(work.trianglesAround(v).front()).objectId;
-  work.removeTrianglesAround(v);
-  work.removeIsolatedVertex(v);
+  const int objectId = mesh.triangle(mesh.trianglesAround(v).front()).objectId;
+  mesh.removeTrianglesAround(v);
+  mesh.removeIsolatedVertex(v);
   for (const Triple& triple : triangles)
   {
-    result.triangle = work.addTriangle(triple[0], triple[1], triple[2], objectId);
+    result.triangle = mesh.addTriangle(triple[0], triple[1], triple[2], objectId);
   }
   for (const SavedEdge& saved : outer)
   {
-    restoreEdge(work, saved);
+    restoreEdge(mesh, saved);
   }
   if (!result.delaunay)
   {
-    result.delaunayFlips = restoreHole(work, originalLink, options.policy);
+    result.delaunayFlips = restoreHole(mesh, originalLink, options.policy);
   }
   return result;
 }
