@@ -105,6 +105,22 @@ Status checkAfterStep(const CurvedMesh& mesh, double* minJacobian)
       (checked.messages.empty() ? std::string() : ": " + checked.messages.front()));
 }
 
+// The mesh renumbered as a written frame gives it back, its fields following.
+void canonicalize(CurvedMesh& mesh, NodeFields& fields)
+{
+  CompactionMaps maps;
+  mesh = canonicalMesh(mesh, &maps);
+  fields.remap(maps);
+}
+
+// The statistics of a stepped mesh: its check, when it ran, certified every triangle and
+// gave minJacobian (a canonical mesh's certificates are those of the mesh it renumbers).
+MeshStatistics stepStatistics(
+  const CurvedMesh& mesh, const SimulationSettings& settings, double minJacobian)
+{
+  return settings.checkEveryStep ? meshStatistics(mesh, minJacobian) : meshStatistics(mesh);
+}
+
 // --- Objects: the connected parts of a mesh, stepped apart -------------------------------
 
 // The connected part of every alive triangle, in ascending id order (the order of
@@ -178,11 +194,8 @@ void stepPart(ObjectPart& part, const CurvedMesh& whole, const NodeFields& whole
   {
     return;
   }
-  CompactionMaps maps;
-  part.mesh = canonicalMesh(part.mesh, &maps);
-  part.fields.remap(maps);
-  part.report.statistics = settings.checkEveryStep ? meshStatistics(part.mesh, minJacobian)
-                                                   : meshStatistics(part.mesh);
+  canonicalize(part.mesh, part.fields);
+  part.report.statistics = stepStatistics(part.mesh, settings, minJacobian);
 }
 
 // The statistics of the joined mesh from those of its parts (loop areas back in the whole
@@ -335,9 +348,7 @@ void joinParts(std::vector<ObjectPart>& parts, CurvedMesh& mesh, NodeFields& fie
   {
     if (!part.status.isOk()) // a failed part stops before its canonical numbering
     {
-      CompactionMaps maps;
-      part.mesh = canonicalMesh(part.mesh, &maps);
-      part.fields.remap(maps);
+      canonicalize(part.mesh, part.fields);
     }
     meshes.push_back(&part.mesh);
     loops.push_back(part.loops);
@@ -594,20 +605,13 @@ StepReport MeshSimulation::advanceTo(const VelocityField& field, double dt, doub
   // Canonical ids (the mesh exactly as a written frame gives it back), so that a restart
   // from a frame continues bit for bit like the uninterrupted run; joined parts already
   // are.
-  if (parts > 1)
+  if (parts <= 1)
   {
-    this->Mesh = std::move(mesh);
-    this->Fields = std::move(fields);
+    canonicalize(mesh, fields);
+    report.statistics = stepStatistics(mesh, this->Settings, minJacobian);
   }
-  else
-  {
-    CompactionMaps maps;
-    this->Mesh = canonicalMesh(mesh, &maps);
-    fields.remap(maps);
-    this->Fields = std::move(fields);
-    report.statistics = this->Settings.checkEveryStep ? meshStatistics(this->Mesh, minJacobian)
-                                                      : meshStatistics(this->Mesh);
-  }
+  this->Mesh = std::move(mesh);
+  this->Fields = std::move(fields);
   this->Time = endTime;
   ++this->Step;
   report.time = this->Time;
