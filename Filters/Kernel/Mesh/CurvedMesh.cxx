@@ -1145,6 +1145,12 @@ int CurvedMesh::curveCount(int loop) const
   return count;
 }
 
+void CurvedMesh::sortByPiece(std::vector<EdgeId>& edges) const
+{
+  std::sort(edges.begin(), edges.end(), [this](EdgeId a, EdgeId b)
+    { return this->Edges[a].boundary.piece < this->Edges[b].boundary.piece; });
+}
+
 std::vector<EdgeId> CurvedMesh::boundaryEdges(int loop, int curve) const
 {
   std::vector<EdgeId> edges;
@@ -1162,8 +1168,7 @@ std::vector<EdgeId> CurvedMesh::boundaryEdges(int loop, int curve) const
     throw InputError("CurvedMesh::boundaryEdges: no edge of loop " + std::to_string(loop) +
       " curve " + std::to_string(curve));
   }
-  std::sort(edges.begin(), edges.end(), [this](EdgeId a, EdgeId b)
-    { return this->Edges[a].boundary.piece < this->Edges[b].boundary.piece; });
+  this->sortByPiece(edges);
   return edges;
 }
 
@@ -1186,11 +1191,9 @@ std::vector<EdgeId> CurvedMesh::boundaryEdgesThrough(VertexId v, int loop, int c
     }
     return NoId;
   };
-  EdgeId start = NoId;
-  for (const EdgeId e : this->edgesAround(v))
-  {
-    start = start == NoId && onCurve(e) ? e : start;
-  }
+  const std::vector<EdgeId> around = this->edgesAround(v);
+  const auto first = std::find_if(around.begin(), around.end(), onCurve);
+  const EdgeId start = first == around.end() ? NoId : *first;
   if (start == NoId)
   {
     throw InputError("CurvedMesh::boundaryEdgesThrough: no edge at vertex " + std::to_string(v) +
@@ -1237,8 +1240,7 @@ CurvedMesh::CurveEdges CurvedMesh::allBoundaryEdges() const
   {
     for (std::vector<EdgeId>& curve : loop)
     {
-      std::sort(curve.begin(), curve.end(), [this](EdgeId a, EdgeId b)
-        { return this->Edges[a].boundary.piece < this->Edges[b].boundary.piece; });
+      this->sortByPiece(curve);
     }
   }
   return edges;
@@ -1254,7 +1256,7 @@ QuadraticBSpline CurvedMesh::boundaryCurve(
 {
   if (edges.empty())
   {
-    throw InputError("CurvedMesh::boundaryEdges: no edge of loop " + std::to_string(loop) +
+    throw InputError("CurvedMesh::boundaryCurve: no edge of loop " + std::to_string(loop) +
       " curve " + std::to_string(curve));
   }
   const std::string name = "CurvedMesh::boundaryCurve(" + std::to_string(loop) + ", " +
@@ -1452,16 +1454,21 @@ FlipResult CurvedMesh::flipEdge(EdgeId e, FlipPolicy policy)
   return result;
 }
 
+void CurvedMesh::dropEdgeKey(EdgeId e)
+{
+  const MeshEdge& now = this->Edges[e];
+  if (now.alive)
+  {
+    this->EdgeMap.erase(edgeKey(now.vertices[0], now.vertices[1]));
+  }
+}
+
 void CurvedMesh::restoreRecords(const SavedRecords& saved)
 {
   // Flips change edges' ends, so their keys go first and come back with the old ends.
   for (const auto& entry : saved.edges)
   {
-    const MeshEdge& now = this->Edges[entry.first];
-    if (now.alive)
-    {
-      this->EdgeMap.erase(edgeKey(now.vertices[0], now.vertices[1]));
-    }
+    this->dropEdgeKey(entry.first);
   }
   for (const auto& entry : saved.edges)
   {
@@ -1542,17 +1549,9 @@ void CurvedMesh::rollBack(const Checkpoint& point)
   }
   // Keys of edges the operation appended go here, those of the saved edges in
   // restoreRecords, which puts the saved ones back.
-  auto dropKey = [this](EdgeId e)
-  {
-    const MeshEdge& now = this->Edges[e];
-    if (now.alive)
-    {
-      this->EdgeMap.erase(edgeKey(now.vertices[0], now.vertices[1]));
-    }
-  };
   for (std::size_t e = point.ends[1]; e < this->Edges.size(); ++e)
   {
-    dropKey(static_cast<EdgeId>(e));
+    this->dropEdgeKey(static_cast<EdgeId>(e));
   }
   this->Vertices.resize(point.ends[0]);
   this->Edges.resize(point.ends[1]);

@@ -48,8 +48,8 @@
 #include "Geometry/BezierTriangle.h"
 #include "Geometry/BoundaryLoop.h"
 #include "Geometry/Point.h"
-#include "Mesh/EdgeTable.h"
 #include "Geometry/QuadraticBSpline.h"
+#include "Mesh/EdgeTable.h"
 #include "Predicates/TriangleValidity.h"
 #include "Status.h"
 
@@ -370,7 +370,6 @@ public:
   // flipped). Refused for constraint edges, a quad that is not strictly convex, and
   // new triangles that are not certified valid.
   FlipResult flipEdge(EdgeId e, FlipPolicy policy = FlipPolicy::KeepControlPoint);
-
   // The same decision without changing the mesh (result.edge/triangles unset).
   FlipResult canFlip(EdgeId e, FlipPolicy policy = FlipPolicy::KeepControlPoint) const;
 
@@ -487,6 +486,8 @@ private:
   void linkTriangle(TriangleId t, const std::array<VertexId, 3>& v, int objectId);
   void removeTriangleKnowing(TriangleId t, VertexId leaving);
   void restoreRecords(const SavedRecords& saved);
+  void dropEdgeKey(EdgeId e); // erases e's lookup key when e is alive
+  void sortByPiece(std::vector<EdgeId>& edges) const;
   void setEdgeSide(EdgeId e, VertexId from, TriangleId t);
   void renumberPiecesFrom(EdgeId e);
   SplitEdgeResult splitEdgeImpl(EdgeId e, double s, const Point2* exact);
