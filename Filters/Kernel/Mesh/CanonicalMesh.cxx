@@ -10,8 +10,9 @@ namespace bezmesh
 {
 namespace
 {
-// Vertex id -> index in the canonical input, NoId for dead and isolated vertices.
-std::vector<VertexId> keptVertices(const CurvedMesh& mesh)
+// The alive vertices that are corners of an alive triangle, ascending: the vertices of
+// the canonical input, in its order.
+std::vector<VertexId> usedVertices(const CurvedMesh& mesh)
 {
   std::vector<char> used(mesh.vertexIdEnd(), 0);
   for (const TriangleId t : mesh.triangleIds())
@@ -21,16 +22,15 @@ std::vector<VertexId> keptVertices(const CurvedMesh& mesh)
       used[v] = 1;
     }
   }
-  std::vector<VertexId> index(mesh.vertexIdEnd(), NoId);
-  VertexId next = 0;
+  std::vector<VertexId> vertices;
   for (VertexId v = 0; v < mesh.vertexIdEnd(); ++v)
   {
     if (used[v])
     {
-      index[v] = next++;
+      vertices.push_back(v);
     }
   }
-  return index;
+  return vertices;
 }
 
 // A grid keeps the tag of a boundary point only (BoundaryLoopId >= 0).
@@ -131,15 +131,13 @@ bool identicalRecords(const CurvedMesh& a, const CurvedMesh& b, std::string* dif
 
 MeshInput canonicalMeshInput(const CurvedMesh& mesh)
 {
-  const std::vector<VertexId> index = keptVertices(mesh);
+  const std::vector<VertexId> vertices = usedVertices(mesh);
+  std::vector<VertexId> index(mesh.vertexIdEnd(), NoId);
   MeshInput input;
-  for (VertexId v = 0; v < mesh.vertexIdEnd(); ++v)
+  for (std::size_t i = 0; i < vertices.size(); ++i)
   {
-    if (index[v] == NoId)
-    {
-      continue;
-    }
-    const MeshVertex& record = mesh.vertex(v);
+    index[vertices[i]] = static_cast<VertexId>(i);
+    const MeshVertex& record = mesh.vertex(vertices[i]);
     input.vertices.push_back(record.position);
     input.vertexBoundary.push_back(storedTag(record.boundary));
     input.corners.push_back(static_cast<char>(record.corner));
@@ -188,33 +186,16 @@ void appendMeshInput(MeshInput& joined, const MeshInput& part, const std::vector
   }
 }
 
+void canonicalMeshInto(const CurvedMesh& mesh, CurvedMesh& into, CompactionMaps* maps)
+{
+  CompactionMaps renumbering;
+  mesh.renumberInto(usedVertices(mesh), mesh.triangleIds(), into, maps ? *maps : renumbering);
+}
+
 CurvedMesh canonicalMesh(const CurvedMesh& mesh, CompactionMaps* maps)
 {
-  CurvedMesh canonical = CurvedMesh::fromTriangles(canonicalMeshInput(mesh));
-  canonical.setValidityOptions(mesh.validityOptions());
-  if (maps)
-  {
-    CompactionMaps result;
-    result.vertices = keptVertices(mesh);
-    result.edges.assign(mesh.edgeIdEnd(), NoId);
-    for (const EdgeId e : mesh.edgeIds())
-    {
-      const MeshEdge& record = mesh.edge(e);
-      const VertexId a = result.vertices[record.vertices[0]];
-      const VertexId b = result.vertices[record.vertices[1]];
-      if (a != NoId && b != NoId)
-      {
-        result.edges[e] = canonical.edgeBetween(a, b);
-      }
-    }
-    result.triangles.assign(mesh.triangleIdEnd(), NoId);
-    TriangleId next = 0;
-    for (const TriangleId t : mesh.triangleIds())
-    {
-      result.triangles[t] = next++;
-    }
-    *maps = std::move(result);
-  }
+  CurvedMesh canonical;
+  canonicalMeshInto(mesh, canonical, maps);
   return canonical;
 }
 

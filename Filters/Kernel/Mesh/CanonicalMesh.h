@@ -34,9 +34,12 @@
 namespace bezmesh
 {
 
-// See the file comment. Throws InputError only when fromTriangles would (a mesh whose
-// records are inconsistent); never for a mesh for which isValid() holds.
+// See the file comment. The records are renumbered directly (CurvedMesh::renumberInto),
+// not looked up again as fromTriangles does. Throws InputError for a mesh whose records do
+// not fit together; never for a mesh for which isValid() holds.
 CurvedMesh canonicalMesh(const CurvedMesh& mesh, CompactionMaps* maps = nullptr);
+// canonicalMesh into `into`, whose storage is reused (`into` must not be `mesh`).
+void canonicalMeshInto(const CurvedMesh& mesh, CurvedMesh& into, CompactionMaps* maps = nullptr);
 
 // The MeshInput that canonicalMesh hands to fromTriangles (vertex i of the input is the
 // i-th vertex kept, triangle j the j-th alive triangle).

@@ -499,11 +499,12 @@ using CurveKey = std::pair<int, int>;
 
 // Knots of every (loop, curve), sorted and unique, from the vertex tags.
 std::map<CurveKey, std::vector<double>> knotsFromVertexTags(
-  const std::vector<VertexBoundaryTag>& tags)
+  const std::vector<MeshVertex>& vertices)
 {
   std::map<CurveKey, std::vector<double>> knots;
-  for (const VertexBoundaryTag& tag : tags)
+  for (const MeshVertex& vertex : vertices)
   {
+    const VertexBoundaryTag& tag = vertex.boundary;
     if (!tag.isBoundary())
     {
       continue;
@@ -687,22 +688,28 @@ CurvedMesh CurvedMesh::fromTriangles(const MeshInput& input)
     mesh.linkTriangle(id, v, input.objectIds.empty() ? 0 : input.objectIds[t]);
   }
 
-  // Boundary tags of edges from the vertex tags: a piece joins consecutive knots.
-  const auto knots = knotsFromVertexTags(
-    input.vertexBoundary.empty() ? std::vector<VertexBoundaryTag>() : input.vertexBoundary);
-  for (EdgeId e = 0; e < mesh.edgeIdEnd(); ++e)
+  mesh.tagEdgesFromVertexTags(where);
+  return mesh;
+}
+
+// Boundary tags of edges from the vertex tags (a piece joins consecutive knots), and the
+// constraint flags: fromTriangles' last pass.
+void CurvedMesh::tagEdgesFromVertexTags(const char* where)
+{
+  const auto knots = knotsFromVertexTags(this->Vertices);
+  for (EdgeId e = 0; e < this->edgeIdEnd(); ++e)
   {
-    MeshEdge& record = mesh.Edges[e];
+    MeshEdge& record = this->Edges[e];
     const bool outside = record.triangles[0] == NoId || record.triangles[1] == NoId;
     record.constraint = outside;
-    if (input.vertexBoundary.empty())
+    const VertexId a = record.vertices[0];
+    const VertexId b = record.vertices[1];
+    const VertexBoundaryTag& ta = this->Vertices[a].boundary;
+    const VertexBoundaryTag& tb = this->Vertices[b].boundary;
+    if (!ta.isBoundary() || !tb.isBoundary())
     {
       continue;
     }
-    const VertexId a = record.vertices[0];
-    const VertexId b = record.vertices[1];
-    const VertexBoundaryTag& ta = input.vertexBoundary[a];
-    const VertexBoundaryTag& tb = input.vertexBoundary[b];
     EdgeBoundaryTag forward;
     EdgeBoundaryTag backward;
     const bool isForward = pieceBetween(ta, tb, knots, forward);
@@ -714,13 +721,13 @@ CurvedMesh CurvedMesh::fromTriangles(const MeshInput& input)
     }
     if (isForward)
     {
-      mesh.setEdgeBoundary(e, forward, a);
+      this->setEdgeBoundary(e, forward, a);
     }
     else if (isBackward)
     {
-      mesh.setEdgeBoundary(e, backward, b);
+      this->setEdgeBoundary(e, backward, b);
     }
-    else if (outside && ta.isBoundary() && tb.isBoundary() && ta.loop == tb.loop)
+    else if (outside && ta.loop == tb.loop)
     {
       throw InputError(std::string(where) + ": boundary edge (" + std::to_string(a) + ", " +
         std::to_string(b) + ") joins two vertices of loop " + std::to_string(ta.loop) +
@@ -729,7 +736,161 @@ CurvedMesh CurvedMesh::fromTriangles(const MeshInput& input)
         std::to_string(tb.curve) + " knot " + std::to_string(tb.parameter) + ")");
     }
   }
-  return mesh;
+}
+
+// A mesh as a default-constructed one is, the vectors keeping their storage.
+void CurvedMesh::clearKeepingStorage()
+{
+  this->Vertices.clear();
+  this->Edges.clear();
+  this->Triangles.clear();
+  this->FreeVertices.clear();
+  this->FreeEdges.clear();
+  this->FreeTriangles.clear();
+  this->FreeLowWater = {};
+  this->EdgeMap.clearFor(0);
+  this->AliveVertices = 0;
+  this->AliveEdges = 0;
+  this->AliveTriangles = 0;
+  this->ValidityOptions = SubdivisionOptions();
+}
+
+void CurvedMesh::renumberInto(const std::vector<VertexId>& vertices,
+  const std::vector<TriangleId>& triangles, CurvedMesh& into, CompactionMaps& maps) const
+{
+  if (&into == this)
+  {
+    throw std::logic_error("CurvedMesh::renumberInto: `into` is the mesh itself");
+  }
+  into.clearKeepingStorage();
+  try
+  {
+    this->renumberRecords(vertices, triangles, into, maps);
+    into.tagEdgesFromVertexTags("CurvedMesh::renumberInto");
+  }
+  catch (...)
+  {
+    into.clearKeepingStorage();
+    throw;
+  }
+  into.ValidityOptions = this->ValidityOptions;
+}
+
+// renumberInto's records before the boundary pass: what fromTriangles' vertex and
+// triangle passes make of the same input, with the edges found through the triangles'
+// own edge ids instead of looked up.
+void CurvedMesh::renumberRecords(const std::vector<VertexId>& vertices,
+  const std::vector<TriangleId>& triangles, CurvedMesh& into, CompactionMaps& maps) const
+{
+  const std::string where = "CurvedMesh::renumberInto: ";
+  maps.vertices.assign(this->Vertices.size(), NoId);
+  maps.edges.assign(this->Edges.size(), NoId);
+  maps.triangles.assign(this->Triangles.size(), NoId);
+  into.Vertices.resize(vertices.size());
+  for (std::size_t i = 0; i < vertices.size(); ++i)
+  {
+    const VertexId v = vertices[i];
+    if (!this->isVertexAlive(v) || maps.vertices[v] != NoId)
+    {
+      throw InputError(where + "vertex " + std::to_string(v) + " is dead or listed twice");
+    }
+    maps.vertices[v] = static_cast<VertexId>(i);
+    const MeshVertex& old = this->Vertices[v];
+    MeshVertex& record = into.Vertices[i];
+    record = MeshVertex();
+    record.position = old.position;
+    record.boundary = old.boundary.isBoundary() ? old.boundary : VertexBoundaryTag();
+    record.corner = old.corner;
+    record.alive = true;
+  }
+
+  into.Triangles.resize(triangles.size());
+  into.Edges.reserve(static_cast<std::size_t>(this->AliveEdges));
+  into.EdgeMap.clearFor(static_cast<std::size_t>(this->AliveEdges));
+  for (std::size_t j = 0; j < triangles.size(); ++j)
+  {
+    const TriangleId t = triangles[j];
+    if (!this->isTriangleAlive(t) || maps.triangles[t] != NoId)
+    {
+      throw InputError(where + "triangle " + std::to_string(t) + " is dead or listed twice");
+    }
+    const TriangleId id = static_cast<TriangleId>(j);
+    maps.triangles[t] = id;
+    const MeshTriangle& old = this->Triangles[t];
+    MeshTriangle& record = into.Triangles[j];
+    record = MeshTriangle();
+    record.objectId = old.objectId;
+    record.alive = true;
+    for (int i = 0; i < 3; ++i)
+    {
+      record.v[i] = maps.vertices[old.v[i]];
+      if (record.v[i] == NoId)
+      {
+        throw InputError(where + "vertex " + std::to_string(old.v[i]) + " of triangle " +
+          std::to_string(t) + " is not in the vertex list");
+      }
+    }
+    for (int i = 0; i < 3; ++i)
+    {
+      const EdgeId e = old.e[i];
+      const VertexId a = old.v[i];
+      const VertexId b = old.v[next3(i)];
+      if (!this->isEdgeAlive(e) || edgeKey(a, b) != edgeKey(this->Edges[e].vertices[0], this->Edges[e].vertices[1]))
+      {
+        throw InputError(where + "edge " + std::to_string(i) + " of triangle " +
+          std::to_string(t) + " is dead or does not join its vertices");
+      }
+      if (maps.edges[e] == NoId)
+      {
+        const std::uint64_t key = edgeKey(record.v[i], record.v[next3(i)]);
+        if (into.EdgeMap.find(key, NoId) != NoId)
+        {
+          throw InputError(where + "two edges join vertices " + std::to_string(a) + " and " +
+            std::to_string(b));
+        }
+        maps.edges[e] = static_cast<EdgeId>(into.Edges.size());
+        MeshEdge edge;
+        edge.vertices = { { record.v[i], record.v[next3(i)] } };
+        edge.controlPoint = this->Edges[e].controlPoint;
+        edge.alive = true;
+        into.Edges.push_back(edge);
+        into.EdgeMap.assign(key, maps.edges[e]);
+      }
+      record.e[i] = maps.edges[e];
+      MeshEdge& edge = into.Edges[record.e[i]];
+      TriangleId& side = edge.triangles[edge.vertices[0] == record.v[i] ? 0 : 1];
+      if (side != NoId)
+      {
+        throw InputError(where + "edge (" + std::to_string(a) + ", " + std::to_string(b) +
+          ") is used twice in the same direction");
+      }
+      side = id;
+    }
+    for (const VertexId v : record.v)
+    {
+      into.Vertices[v].triangle = id;
+    }
+  }
+
+  for (MeshTriangle& record : into.Triangles)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      const MeshEdge& edge = into.Edges[record.e[i]];
+      record.n[i] = edge.vertices[0] == record.v[i] ? edge.triangles[1] : edge.triangles[0];
+    }
+  }
+  for (std::size_t i = 0; i < vertices.size(); ++i)
+  {
+    if (into.Vertices[i].triangle == NoId)
+    {
+      throw InputError(where + "vertex " + std::to_string(vertices[i]) +
+        " is not a vertex of the triangles listed");
+    }
+  }
+  into.AliveVertices = static_cast<int>(into.Vertices.size());
+  into.AliveEdges = static_cast<int>(into.Edges.size());
+  into.AliveTriangles = static_cast<int>(into.Triangles.size());
 }
 
 CurvedMesh CurvedMesh::sideBySide(

@@ -468,6 +468,19 @@ public:
   void setObjectId(TriangleId t, int objectId);
   // Renumbers ids densely (alive records in ascending old-id order).
   CompactionMaps compact();
+  // fromTriangles of this mesh's records taken in a given order, into `into` (its storage
+  // reused, so a mesh renumbered every step touches no fresh memory). The input is
+  // `triangles` (alive ids, each once) in that order, each with its vertices in its own
+  // order, its edges' control points and its object id, over `vertices` (every vertex of
+  // those triangles, each once, and no other) in that order, with their positions, corner
+  // flags and boundary tags (a tag with loop < 0 reset to the default). The records come
+  // out as fromTriangles builds them, without its edge lookups or checks of the input;
+  // the validity options are this mesh's. maps receives the old -> new ids (NoId for the
+  // records left out). Throws InputError for orders that are not such lists and for
+  // records that do not fit together (a triangle's edge dead or not joining its vertices,
+  // an edge used twice in one direction); `into` is then left empty.
+  void renumberInto(const std::vector<VertexId>& vertices, const std::vector<TriangleId>& triangles,
+    CurvedMesh& into, CompactionMaps& maps) const;
 
   // Budget of certifyValidity for every certification the mesh makes.
   void setValidityOptions(const SubdivisionOptions& options);
@@ -484,6 +497,10 @@ private:
   void deleteEdge(EdgeId e);
   TriangleId newTriangle();
   void linkTriangle(TriangleId t, const std::array<VertexId, 3>& v, int objectId);
+  void tagEdgesFromVertexTags(const char* where);
+  void clearKeepingStorage();
+  void renumberRecords(const std::vector<VertexId>& vertices,
+    const std::vector<TriangleId>& triangles, CurvedMesh& into, CompactionMaps& maps) const;
   void removeTriangleKnowing(TriangleId t, VertexId leaving);
   void restoreRecords(const SavedRecords& saved);
   void dropEdgeKey(EdgeId e); // erases e's lookup key when e is alive

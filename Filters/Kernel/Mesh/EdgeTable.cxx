@@ -120,16 +120,27 @@ void EdgeTable::reserve(std::size_t count)
   }
 }
 
-void EdgeTable::rehash(std::size_t slotCount)
+void EdgeTable::clearFor(std::size_t count)
 {
-  std::vector<Slot> old(slotCount);
-  std::swap(old, this->Slots);
+  this->emptySlots(slotsFor(count));
+}
+
+void EdgeTable::emptySlots(std::size_t slotCount)
+{
+  this->Slots.assign(slotCount, Slot());
   this->Count = 0;
   this->Shift = 64;
   for (std::size_t slots = slotCount; slots > 1; slots /= 2)
   {
     --this->Shift;
   }
+}
+
+void EdgeTable::rehash(std::size_t slotCount)
+{
+  std::vector<Slot> old;
+  std::swap(old, this->Slots);
+  this->emptySlots(slotCount);
   for (const Slot& s : old)
   {
     if (!s.empty())

@@ -34,6 +34,9 @@ public:
   void clear();
   // Room for `count` keys without growing.
   void reserve(std::size_t count);
+  // Empties the table and makes room for `count` keys, in the storage it has when that
+  // is large enough (a table refilled every step then touches no fresh memory).
+  void clearFor(std::size_t count);
 
 private:
   // The key in two halves: 12 bytes a slot rather than an aligned 16.
@@ -52,6 +55,7 @@ private:
   std::size_t home(Key key) const;
   std::size_t next(std::size_t slot) const { return (slot + 1) & (this->Slots.size() - 1); }
   void rehash(std::size_t slotCount);
+  void emptySlots(std::size_t slotCount); // slotCount a power of 2
 
   std::vector<Slot> Slots;
   std::size_t Count = 0;

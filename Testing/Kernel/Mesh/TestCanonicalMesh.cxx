@@ -9,9 +9,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
+#include <random>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace bezmesh
 {
@@ -232,6 +237,148 @@ TEST(CanonicalMesh, DeadRecordsAndIsolatedVerticesAreDropped)
   {
     EXPECT_NE(canonical.vertex(v).triangle, NoId);
   }
+}
+
+// A mesh with dead records and free lists: the sheared step maintained finer (insertions,
+// flips) and then one triangle at the boundary removed, not compacted.
+CurvedMesh meshWithDeadRecords()
+{
+  CurvedMesh mesh = shearedStep();
+  MaintenanceSettings finer;
+  finer.maxSize = 0.3;
+  EXPECT_GT(maintainMesh(mesh, finer).circumcentres, 0);
+  for (const TriangleId t : mesh.triangleIds())
+  {
+    const MeshTriangle& record = mesh.triangle(t);
+    if (record.n[0] == NoId || record.n[1] == NoId || record.n[2] == NoId)
+    {
+      mesh.removeTriangle(t);
+      break;
+    }
+  }
+  EXPECT_LT(mesh.triangleCount(), mesh.triangleIdEnd());
+  return mesh;
+}
+
+// canonicalMesh renumbers the records directly; fromTriangles of canonicalMeshInput looks
+// every edge up again. Both must give the same records, bit for bit, and the same lookup.
+TEST(CanonicalMesh, IsFromTrianglesOfItsInput)
+{
+  for (const CurvedMesh& mesh : { twoObjects(), shearedStep(), meshWithDeadRecords() })
+  {
+    const CurvedMesh canonical = canonicalMesh(mesh);
+    std::string why;
+    EXPECT_TRUE(identicalRecords(canonical, CurvedMesh::fromTriangles(canonicalMeshInput(mesh)), &why))
+      << why;
+    for (const EdgeId e : canonical.edgeIds())
+    {
+      EXPECT_EQ(canonical.edgeBetween(canonical.edge(e).vertices[0], canonical.edge(e).vertices[1]), e);
+    }
+    // (The removed triangle opened a loop: that mesh is not valid, nor its renumbering.)
+    EXPECT_EQ(canonical.isValid(), mesh.isValid());
+  }
+}
+
+// The input renumberInto stands for, built the slow way: the canonical input with its
+// vertices and triangles permuted (vertex k of the result is vertex vertexOrder[k] of the
+// canonical input, triangle k its triangle triangleOrder[k]).
+MeshInput permutedInput(const MeshInput& input, const std::vector<VertexId>& vertexOrder,
+  const std::vector<TriangleId>& triangleOrder)
+{
+  std::vector<VertexId> position(vertexOrder.size());
+  MeshInput permuted;
+  for (std::size_t k = 0; k < vertexOrder.size(); ++k)
+  {
+    position[vertexOrder[k]] = static_cast<VertexId>(k);
+    permuted.vertices.push_back(input.vertices[vertexOrder[k]]);
+    permuted.vertexBoundary.push_back(input.vertexBoundary[vertexOrder[k]]);
+    permuted.corners.push_back(input.corners[vertexOrder[k]]);
+  }
+  for (const TriangleId t : triangleOrder)
+  {
+    std::array<VertexId, 3> v = input.triangles[t];
+    for (VertexId& corner : v)
+    {
+      corner = position[corner];
+    }
+    permuted.triangles.push_back(v);
+    permuted.edgeControlPoints.push_back(input.edgeControlPoints[t]);
+    permuted.objectIds.push_back(input.objectIds[t]);
+  }
+  return permuted;
+}
+
+std::vector<std::int32_t> shuffledIds(std::int32_t count, std::mt19937& random)
+{
+  std::vector<std::int32_t> ids(static_cast<std::size_t>(count));
+  std::iota(ids.begin(), ids.end(), 0);
+  std::shuffle(ids.begin(), ids.end(), random);
+  return ids;
+}
+
+// Any order: renumberInto is fromTriangles of the records in that order; the target's
+// old contents (a bigger mesh, another run's free lists) leave no trace.
+TEST(CanonicalMesh, RenumberIntoAnyOrderIsFromTrianglesOfThatOrder)
+{
+  std::mt19937 random(7);
+  const CurvedMesh mesh = canonicalMesh(shearedStep());
+  CurvedMesh into = meshWithDeadRecords();
+  into.setValidityOptions(SubdivisionOptions{ 5, 0.0 });
+  for (int trial = 0; trial < 3; ++trial)
+  {
+    const std::vector<VertexId> vertices = shuffledIds(mesh.vertexCount(), random);
+    const std::vector<TriangleId> triangles = shuffledIds(mesh.triangleCount(), random);
+    CompactionMaps maps;
+    mesh.renumberInto(vertices, triangles, into, maps);
+    const CurvedMesh slow =
+      CurvedMesh::fromTriangles(permutedInput(canonicalMeshInput(mesh), vertices, triangles));
+    std::string why;
+    EXPECT_TRUE(identicalRecords(into, slow, &why)) << why;
+    EXPECT_EQ(into.validityOptions().maxSubTriangles, mesh.validityOptions().maxSubTriangles);
+    EXPECT_TRUE(into.isValid(true));
+    for (std::size_t k = 0; k < vertices.size(); ++k)
+    {
+      EXPECT_EQ(maps.vertices[vertices[k]], static_cast<VertexId>(k));
+    }
+    for (const EdgeId e : mesh.edgeIds())
+    {
+      const MeshEdge& edge = mesh.edge(e);
+      EXPECT_EQ(maps.edges[e],
+        into.edgeBetween(maps.vertices[edge.vertices[0]], maps.vertices[edge.vertices[1]]));
+    }
+    // New records come from the end, as in a fresh mesh.
+    const VertexId added = into.addVertex(Point2(9.0, 9.0));
+    EXPECT_EQ(added, into.vertexIdEnd() - 1);
+  }
+}
+
+TEST(CanonicalMesh, RenumberIntoRefusesListsThatAreNotTheMesh)
+{
+  const CurvedMesh mesh = canonicalMesh(twoObjects());
+  const std::vector<VertexId> vertices = mesh.vertexIds();
+  const std::vector<TriangleId> triangles = mesh.triangleIds();
+  CurvedMesh into = mesh;
+  CompactionMaps maps;
+  auto refused = [&](std::vector<VertexId> v, std::vector<TriangleId> t)
+  {
+    EXPECT_THROW(mesh.renumberInto(v, t, into, maps), InputError);
+    EXPECT_EQ(into.triangleIdEnd(), 0); // left empty
+    EXPECT_EQ(into.vertexIdEnd(), 0);
+  };
+  std::vector<VertexId> repeated = vertices;
+  repeated[1] = repeated[0];
+  refused(repeated, triangles);
+  refused(std::vector<VertexId>(vertices.begin() + 1, vertices.end()), triangles); // one missing
+  std::vector<VertexId> extra = vertices;
+  CurvedMesh withIsolated = mesh;
+  extra.push_back(withIsolated.addVertex(Point2(9.0, 9.0)));
+  EXPECT_THROW(withIsolated.renumberInto(extra, triangles, into, maps), InputError); // unused
+  refused(vertices, { triangles[0], triangles[0] });
+  refused(vertices, { mesh.triangleIdEnd() });
+  EXPECT_THROW(mesh.renumberInto(vertices, triangles, const_cast<CurvedMesh&>(mesh), maps),
+    std::logic_error);
+  mesh.renumberInto(vertices, triangles, into, maps); // and the lists of the mesh are fine
+  EXPECT_TRUE(identicalRecords(into, mesh));
 }
 
 TEST(CanonicalMesh, ValidityOptionsAreKept)

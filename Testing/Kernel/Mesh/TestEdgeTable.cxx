@@ -109,5 +109,30 @@ TEST(EdgeTable, ReserveKeepsEveryKey)
   }
   EXPECT_EQ(table.size(), 1000u);
 }
+TEST(EdgeTable, ClearForEmptiesTheTableForReuse)
+{
+  EdgeTable table;
+  for (std::int32_t i = 0; i < 1000; ++i)
+  {
+    table.assign(keyOf(i, i + 1), i);
+  }
+  table.clearFor(10);
+  EXPECT_EQ(table.size(), 0u);
+  for (std::int32_t i = 0; i < 1000; ++i)
+  {
+    ASSERT_EQ(table.find(keyOf(i, i + 1), -1), -1);
+  }
+  // Refilled with other keys (and grown past the 10 it was cleared for), it finds them only.
+  for (std::int32_t i = 0; i < 500; ++i)
+  {
+    table.assign(keyOf(i + 1, i), -i);
+  }
+  EXPECT_EQ(table.size(), 500u);
+  for (std::int32_t i = 0; i < 500; ++i)
+  {
+    ASSERT_EQ(table.find(keyOf(i + 1, i), 1), -i);
+    ASSERT_EQ(table.find(keyOf(i, i + 1), 1), 1);
+  }
+}
 } // namespace
 } // namespace bezmesh
