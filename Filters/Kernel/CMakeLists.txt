@@ -11,6 +11,7 @@ set(bezmesh_kernel_sources
   Predicates/TriangleValidity.cxx
   Geometry/Shapes.cxx
   Geometry/BoundaryFile.cxx
+  Geometry/MortonOrder.cxx
   Mesh/EdgeTable.cxx
   Mesh/CurvedMesh.cxx
   Mesh/PointLocation.cxx

@@ -1,5 +1,6 @@
 #include "Operations/Triangulate.h"
 
+#include "Geometry/MortonOrder.h"
 #include "Geometry/Shapes.h"
 #include "Operations/Smoothing.h"
 #include "Predicates/ExactPredicates.h"
@@ -335,7 +336,35 @@ TriangulationResult failure(Status status)
   return result;
 }
 
-// The mesh of the alive triangles: interior edges straight, boundary edges the pieces.
+// The alive logical triangles along a Morton curve through their centroids: refinement
+// reuses dead slots anywhere, so the slot order scatters neighbours over the mesh's arrays.
+std::vector<int> trianglesInMortonOrder(const LogicalTriangulation& lt)
+{
+  const auto& vertices = lt.vertices();
+  const auto& triangles = lt.triangles();
+  std::vector<int> alive;
+  PointList centroids;
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+  {
+    if (triangles[t].alive)
+    {
+      const auto& v = triangles[t].v;
+      alive.push_back(static_cast<int>(t));
+      centroids.push_back(
+        (vertices[v[0]].position + vertices[v[1]].position + vertices[v[2]].position) / 3.0);
+    }
+  }
+  std::vector<int> ordered;
+  ordered.reserve(alive.size());
+  for (const std::int32_t i : mortonOrder(centroids))
+  {
+    ordered.push_back(alive[i]);
+  }
+  return ordered;
+}
+
+// The mesh of the alive triangles: interior edges straight, boundary edges the pieces;
+// triangles in Morton order, vertices in the order the triangles first reach them.
 // sourceTriangle[t] is the logical triangle of mesh triangle t (fromTriangles numbers the
 // triangles in input order).
 CurvedMesh buildMesh(const LogicalTriangulation& lt, std::vector<int>& sourceTriangle)
@@ -346,12 +375,8 @@ CurvedMesh buildMesh(const LogicalTriangulation& lt, std::vector<int>& sourceTri
   const auto& segments = lt.segments();
   std::vector<VertexId> newId(vertices.size(), NoId);
   MeshInput input;
-  for (std::size_t t = 0; t < triangles.size(); ++t)
+  for (const int t : trianglesInMortonOrder(lt))
   {
-    if (!triangles[t].alive)
-    {
-      continue;
-    }
     std::array<VertexId, 3> ids{};
     for (int i = 0; i < 3; ++i)
     {

@@ -1,6 +1,7 @@
 #include "Operations/Triangulate.h"
 
 #include "Geometry/BoundaryFile.h"
+#include "Geometry/MortonOrder.h"
 #include "Geometry/OutlineFit.h"
 #include "Geometry/Shapes.h"
 
@@ -103,6 +104,37 @@ TEST(Triangulate, MaxSizeBoundsEveryLogicalEdge)
     EXPECT_LE((r.mesh.position(edge.vertices[0]) - r.mesh.position(edge.vertices[1])).norm(), 0.1);
   }
   EXPECT_LE(r.report.maxBoundaryChord, 0.1);
+}
+
+TEST(Triangulate, TrianglesAreNumberedAlongAMortonCurve)
+{
+  // Neighbours near in memory: the triangles in Morton order of their centroids, the
+  // vertices in the order the triangles first reach them.
+  TriangulationSettings settings;
+  settings.refinement.maxSize = 0.05;
+  const TriangulationResult r = triangulate({ loopOf(fittedCircle(Point2(0, 0), 1.0, 16)) }, settings);
+  expectSound(r);
+  PointList centroids;
+  for (TriangleId t : r.mesh.triangleIds())
+  {
+    const auto p = r.mesh.logicalTriangle(t);
+    centroids.push_back((p[0] + p[1] + p[2]) / 3.0);
+  }
+  const std::vector<std::int32_t> order = mortonOrder(centroids);
+  for (std::size_t k = 0; k < order.size(); ++k)
+  {
+    ASSERT_EQ(order[k], static_cast<std::int32_t>(k));
+  }
+  VertexId reached = 0;
+  for (TriangleId t : r.mesh.triangleIds())
+  {
+    for (const VertexId v : r.mesh.triangle(t).v)
+    {
+      ASSERT_LE(v, reached);
+      reached = std::max<VertexId>(reached, v + 1);
+    }
+  }
+  EXPECT_GT(r.mesh.triangleCount(), 1000);
 }
 
 TEST(Triangulate, SizingFunctionGrades)
