@@ -13,6 +13,7 @@ set(bezmesh_kernel_sources
   Geometry/BoundaryFile.cxx
   Geometry/MortonOrder.cxx
   Mesh/EdgeTable.cxx
+  Mesh/LargePages.cxx
   Mesh/CurvedMesh.cxx
   Mesh/PointLocation.cxx
   Mesh/CanonicalMesh.cxx

@@ -119,7 +119,7 @@ namespace
 {
 // Ids of the alive records, ascending.
 template <typename Record>
-std::vector<std::int32_t> aliveIds(const std::vector<Record>& records, int aliveCount)
+std::vector<std::int32_t> aliveIds(const RecordVector<Record>& records, int aliveCount)
 {
   std::vector<std::int32_t> ids;
   ids.reserve(aliveCount);
@@ -499,7 +499,7 @@ using CurveKey = std::pair<int, int>;
 
 // Knots of every (loop, curve), sorted and unique, from the vertex tags.
 std::map<CurveKey, std::vector<double>> knotsFromVertexTags(
-  const std::vector<MeshVertex>& vertices)
+  const RecordVector<MeshVertex>& vertices)
 {
   std::map<CurveKey, std::vector<double>> knots;
   for (const MeshVertex& vertex : vertices)
@@ -1216,9 +1216,9 @@ CompactionMaps CurvedMesh::compact()
   maps.vertices.assign(this->Vertices.size(), NoId);
   maps.edges.assign(this->Edges.size(), NoId);
   maps.triangles.assign(this->Triangles.size(), NoId);
-  std::vector<MeshVertex> vertices;
-  std::vector<MeshEdge> edges;
-  std::vector<MeshTriangle> triangles;
+  RecordVector<MeshVertex> vertices;
+  RecordVector<MeshEdge> edges;
+  RecordVector<MeshTriangle> triangles;
   for (std::size_t i = 0; i < this->Vertices.size(); ++i)
   {
     if (this->Vertices[i].alive)

@@ -50,6 +50,7 @@
 #include "Geometry/Point.h"
 #include "Geometry/QuadraticBSpline.h"
 #include "Mesh/EdgeTable.h"
+#include "Mesh/LargePages.h"
 #include "Predicates/TriangleValidity.h"
 #include "Status.h"
 
@@ -517,9 +518,9 @@ private:
   Refusal certifyAll(const std::vector<QuadraticTriangle>& triangles, std::string& why) const;
   static std::uint64_t edgeKey(VertexId a, VertexId b);
 
-  std::vector<MeshVertex> Vertices;
-  std::vector<MeshEdge> Edges;
-  std::vector<MeshTriangle> Triangles;
+  RecordVector<MeshVertex> Vertices;
+  RecordVector<MeshEdge> Edges;
+  RecordVector<MeshTriangle> Triangles;
   std::vector<VertexId> FreeVertices;
   std::vector<EdgeId> FreeEdges;
   std::vector<TriangleId> FreeTriangles;

@@ -138,7 +138,7 @@ void EdgeTable::emptySlots(std::size_t slotCount)
 
 void EdgeTable::rehash(std::size_t slotCount)
 {
-  std::vector<Slot> old;
+  RecordVector<Slot> old;
   std::swap(old, this->Slots);
   this->emptySlots(slotCount);
   for (const Slot& s : old)

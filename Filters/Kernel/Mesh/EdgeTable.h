@@ -9,9 +9,10 @@
 #ifndef bezmesh_EdgeTable_h
 #define bezmesh_EdgeTable_h
 
+#include "Mesh/LargePages.h"
+
 #include <cstddef>
 #include <cstdint>
-#include <vector>
 
 namespace bezmesh
 {
@@ -57,7 +58,7 @@ private:
   void rehash(std::size_t slotCount);
   void emptySlots(std::size_t slotCount); // slotCount a power of 2
 
-  std::vector<Slot> Slots;
+  RecordVector<Slot> Slots;
   std::size_t Count = 0;
   int Shift = 64; // 64 - log2(slot count): home() keeps the hash's top bits
 };
