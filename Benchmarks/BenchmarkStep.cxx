@@ -10,7 +10,8 @@
 //
 // Counters: triangles, ms_per_1000_triangles (amortized over a coarsening period),
 // coarsening_step_ms_per_1000_triangles, bytes_per_triangle, peak_bytes_per_triangle,
-// threads. BEZMESH_BENCH_QUICK=1 skips the 1e6 sizes.
+// held_bytes_per_triangle (the simulation between steps), threads. BEZMESH_BENCH_QUICK=1
+// skips the 1e6 sizes.
 #include "Geometry/Shapes.h"
 #include "Mesh/CanonicalMesh.h"
 #include "Operations/Triangulate.h"
@@ -192,10 +193,12 @@ SimulationSettings stepSettings(double dt, int threads, double maxSize)
   return settings;
 }
 
-// The heap the mesh holds and the peak of one step, per triangle (the step untimed: the
-// bookkeeping of every allocation would slow the timed ones).
+// Per triangle: the heap the mesh holds, the peak of one step, and what the simulation
+// holds between steps (its mesh, fields and the storage it keeps for the next step), from
+// `baseline`, the live bytes before the mesh was built (the step untimed: the bookkeeping
+// of every allocation would slow the timed ones).
 void measureMemory(benchmark::State& state, MeshSimulation& simulation,
-  const VelocityField& field, long long meshBytes)
+  const VelocityField& field, long long meshBytes, long long baseline)
 {
   const double triangles = simulation.mesh().triangleCount();
   const long long before = liveBytes.load();
@@ -204,6 +207,8 @@ void measureMemory(benchmark::State& state, MeshSimulation& simulation,
   state.counters["bytes_per_triangle"] = static_cast<double>(meshBytes) / triangles;
   state.counters["peak_bytes_per_triangle"] =
     static_cast<double>(peakBytes.load() - before + meshBytes) / triangles;
+  state.counters["held_bytes_per_triangle"] =
+    static_cast<double>(liveBytes.load() - baseline) / simulation.mesh().triangleCount();
 }
 
 // Times `simulation`'s steps: the cost of a step amortized over a coarsening period (one
@@ -279,7 +284,7 @@ void benchmarkSteps(
     MeshSimulation simulation(makeMesh(target), settings, 0.0, first);
     const long long meshBytes = liveBytes.load() - before;
     simulation.advance(field);
-    measureMemory(state, simulation, field, meshBytes);
+    measureMemory(state, simulation, field, meshBytes, before);
     timeSteps(state, simulation, field);
   }
   catch (const std::exception& error)

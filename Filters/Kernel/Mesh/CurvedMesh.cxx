@@ -896,12 +896,40 @@ void CurvedMesh::renumberRecords(const std::vector<VertexId>& vertices,
 CurvedMesh CurvedMesh::sideBySide(
   const std::vector<const CurvedMesh*>& parts, const std::vector<std::vector<int>>& loops)
 {
+  CurvedMesh mesh;
+  sideBySide(parts, loops, mesh);
+  return mesh;
+}
+
+void CurvedMesh::sideBySide(const std::vector<const CurvedMesh*>& parts,
+  const std::vector<std::vector<int>>& loops, CurvedMesh& into)
+{
+  if (std::find(parts.begin(), parts.end(), &into) != parts.end())
+  {
+    throw std::logic_error("CurvedMesh::sideBySide: `into` is one of the parts");
+  }
+  into.clearKeepingStorage();
+  try
+  {
+    into.appendSideBySide(parts, loops);
+  }
+  catch (...)
+  {
+    into.clearKeepingStorage();
+    throw;
+  }
+}
+
+// sideBySide's work, into this empty mesh.
+void CurvedMesh::appendSideBySide(
+  const std::vector<const CurvedMesh*>& parts, const std::vector<std::vector<int>>& loops)
+{
   const char* where = "CurvedMesh::sideBySide";
   if (parts.size() != loops.size())
   {
     throw InputError(std::string(where) + ": one loop map per part");
   }
-  CurvedMesh mesh;
+  CurvedMesh& mesh = *this;
   std::size_t vertices = 0;
   std::size_t edges = 0;
   std::size_t triangles = 0;
@@ -919,7 +947,7 @@ CurvedMesh CurvedMesh::sideBySide(
   mesh.Vertices.reserve(vertices);
   mesh.Edges.reserve(edges);
   mesh.Triangles.reserve(triangles);
-  mesh.EdgeMap.reserve(edges);
+  mesh.EdgeMap.clearFor(edges);
   for (std::size_t p = 0; p < parts.size(); ++p)
   {
     const CurvedMesh& part = *parts[p];
@@ -979,7 +1007,6 @@ CurvedMesh CurvedMesh::sideBySide(
   {
     mesh.ValidityOptions = parts.front()->ValidityOptions;
   }
-  return mesh;
 }
 
 VertexId CurvedMesh::addVertex(const Point2& p)

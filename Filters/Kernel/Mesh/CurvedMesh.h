@@ -281,6 +281,10 @@ public:
   // that differ, or a loop that loops[p] does not map.
   static CurvedMesh sideBySide(
     const std::vector<const CurvedMesh*>& parts, const std::vector<std::vector<int>>& loops);
+  // The same into `into`, whose storage is reused (`into` must not be one of the parts);
+  // on InputError `into` is left empty.
+  static void sideBySide(const std::vector<const CurvedMesh*>& parts,
+    const std::vector<std::vector<int>>& loops, CurvedMesh& into);
 
   // --- Counts, ids, records ------------------------------------------------------------
   int vertexCount() const { return this->AliveVertices; }
@@ -500,6 +504,8 @@ private:
   void linkTriangle(TriangleId t, const std::array<VertexId, 3>& v, int objectId);
   void tagEdgesFromVertexTags(const char* where);
   void clearKeepingStorage();
+  void appendSideBySide(
+    const std::vector<const CurvedMesh*>& parts, const std::vector<std::vector<int>>& loops);
   void renumberRecords(const std::vector<VertexId>& vertices,
     const std::vector<TriangleId>& triangles, CurvedMesh& into, CompactionMaps& maps) const;
   void removeTriangleKnowing(TriangleId t, VertexId leaving);

@@ -166,8 +166,9 @@ std::vector<int> partOfTriangles(const CurvedMesh& mesh, int& parts)
 
 struct ObjectPart
 {
-  MeshInput input;                  // the part as canonicalMeshInput numbers it
+  std::vector<VertexId> vertices;    // the whole mesh's vertex of each input vertex
   std::vector<TriangleId> triangles; // the whole mesh's triangle of each input triangle
+  MeshInput input;                   // the part as canonicalMeshInput numbers it
   CurvedMesh mesh;
   NodeFields fields;
   std::vector<int> loops; // loop l of the part is loop loops[l] of the whole mesh
@@ -175,13 +176,17 @@ struct ObjectPart
   Status status;
 };
 
+void partInput(ObjectPart& part, const CurvedMesh& whole, const std::vector<VertexId>& local);
 void buildPart(ObjectPart& part, const CurvedMesh& whole, const NodeFields& fields);
 
-// One part's share of a step, all that needs only the part: building its mesh, steps 1-3,
-// the check, the canonical numbering and the statistics.
+// One part's share of a step, all that needs only the part: building its mesh (local:
+// each whole mesh vertex's number in its part), steps 1-3, the check, the canonical
+// numbering and the statistics.
 void stepPart(ObjectPart& part, const CurvedMesh& whole, const NodeFields& wholeFields,
-  const VelocityField& field, double time, double dt, int step, const SimulationSettings& settings)
+  const std::vector<VertexId>& local, const VelocityField& field, double time, double dt,
+  int step, const SimulationSettings& settings)
 {
+  partInput(part, whole, local);
   buildPart(part, whole, wholeFields);
   part.status =
     moveAndMaintain(part.mesh, part.fields, field, time, dt, step, settings, part.report);
@@ -261,58 +266,68 @@ void copyTriangleEdgeValues(const CurvedMesh& fromMesh, TriangleId from, const N
   }
 }
 
-// The parts of the mesh (see Simulation.h) as inputs, their meshes left to buildPart.
+// The parts of the mesh (see Simulation.h): the vertices and triangles of each, their
+// inputs and meshes left to buildPart (which runs part by part, in parallel). *local
+// receives each vertex's number in its part.
 std::vector<ObjectPart> splitIntoParts(
-  const CurvedMesh& mesh, const std::vector<int>& partOf, int parts)
+  const CurvedMesh& mesh, const std::vector<int>& partOf, int parts, std::vector<VertexId>& local)
 {
-  const MeshInput input = canonicalMeshInput(mesh);
-  const std::vector<TriangleId> ids = mesh.triangleIds(); // input triangle j is ids[j]
   std::vector<ObjectPart> result(parts);
-  // Vertices numbered in each part in ascending order, as canonicalMeshInput numbers them:
-  // an object is then stepped the same whether it is alone in its mesh or not.
-  std::vector<int> partOfVertex(input.vertices.size(), -1);
-  for (std::size_t j = 0; j < input.triangles.size(); ++j)
+  const std::vector<TriangleId> ids = mesh.triangleIds(); // partOf[j] is triangle ids[j]'s
+  std::vector<int> partOfVertex(mesh.vertexIdEnd(), -1);
+  for (std::size_t j = 0; j < ids.size(); ++j)
   {
-    for (const VertexId v : input.triangles[j])
+    result[partOf[j]].triangles.push_back(ids[j]);
+    for (const VertexId v : mesh.triangle(ids[j]).v)
     {
       partOfVertex[v] = partOf[j];
     }
   }
-  std::vector<int> local(input.vertices.size(), -1);
-  for (std::size_t v = 0; v < input.vertices.size(); ++v)
+  // Vertices numbered in each part in ascending order, as canonicalMeshInput numbers them:
+  // an object is then stepped the same whether it is alone in its mesh or not.
+  local.assign(mesh.vertexIdEnd(), NoId);
+  for (VertexId v = 0; v < mesh.vertexIdEnd(); ++v)
   {
     const int p = partOfVertex[v];
-    if (p < 0)
+    if (p >= 0)
     {
-      continue;
+      local[v] = static_cast<VertexId>(result[p].vertices.size());
+      result[p].vertices.push_back(v);
     }
-    MeshInput& in = result[p].input;
-    local[v] = static_cast<int>(in.vertices.size());
-    in.vertices.push_back(input.vertices[v]);
-    in.corners.push_back(input.corners[v]);
-    VertexBoundaryTag tag = input.vertexBoundary[v];
+  }
+  return result;
+}
+
+// The part's canonical input, its loops numbered in the order its vertices reach them.
+void partInput(ObjectPart& part, const CurvedMesh& whole, const std::vector<VertexId>& local)
+{
+  MeshInput& in = part.input;
+  for (const VertexId v : part.vertices)
+  {
+    const MeshVertex& record = whole.vertex(v);
+    in.vertices.push_back(record.position);
+    in.corners.push_back(static_cast<char>(record.corner));
+    VertexBoundaryTag tag = record.boundary.isBoundary() ? record.boundary : VertexBoundaryTag();
     if (tag.isBoundary())
     {
-      std::vector<int>& loops = result[p].loops;
-      const auto known = std::find(loops.begin(), loops.end(), tag.loop);
-      tag.loop = static_cast<int>(known - loops.begin());
-      if (known == loops.end())
+      const auto known = std::find(part.loops.begin(), part.loops.end(), tag.loop);
+      const int loop = static_cast<int>(known - part.loops.begin());
+      if (known == part.loops.end())
       {
-        loops.push_back(input.vertexBoundary[v].loop);
+        part.loops.push_back(tag.loop);
       }
+      tag.loop = loop;
     }
     in.vertexBoundary.push_back(tag);
   }
-  for (std::size_t j = 0; j < input.triangles.size(); ++j)
+  for (const TriangleId t : part.triangles)
   {
-    ObjectPart& part = result[partOf[j]];
-    const auto& t = input.triangles[j];
-    part.input.triangles.push_back({ { local[t[0]], local[t[1]], local[t[2]] } });
-    part.input.edgeControlPoints.push_back(input.edgeControlPoints[j]);
-    part.input.objectIds.push_back(input.objectIds[j]);
-    part.triangles.push_back(ids[j]);
+    const MeshTriangle& record = whole.triangle(t);
+    in.triangles.push_back({ { local[record.v[0]], local[record.v[1]], local[record.v[2]] } });
+    in.edgeControlPoints.push_back({ { whole.controlPoint(record.e[0]),
+      whole.controlPoint(record.e[1]), whole.controlPoint(record.e[2]) } });
+    in.objectIds.push_back(record.objectId);
   }
-  return result;
 }
 
 // The part's mesh from its input, with its share of the whole mesh's fields.
@@ -353,7 +368,7 @@ void joinParts(std::vector<ObjectPart>& parts, CurvedMesh& mesh, NodeFields& fie
     meshes.push_back(&part.mesh);
     loops.push_back(part.loops);
   }
-  mesh = CurvedMesh::sideBySide(meshes, loops);
+  CurvedMesh::sideBySide(meshes, loops, mesh);
   fields = emptyFieldsLike(parts.empty() ? NodeFields() : parts.front().fields);
   if (fields.fieldCount() == 0)
   {
@@ -504,22 +519,24 @@ StepReport MeshSimulation::advanceTo(const VelocityField& field, double dt, doub
     report.statistics = meshStatistics(this->Mesh);
     return report;
   };
-  CurvedMesh mesh;
-  NodeFields fields;
   int parts = 0;
   const std::vector<int> partOf = partOfTriangles(this->Mesh, parts);
+  CurvedMesh single; // the working copy of a one-part step
+  CurvedMesh& mesh = parts > 1 ? this->Joined : single;
+  NodeFields fields;
   Status moved;
   bool advectionFailed = false;
   if (parts > 1)
   {
-    std::vector<ObjectPart> pieces = splitIntoParts(this->Mesh, partOf, parts);
+    std::vector<VertexId> local;
+    std::vector<ObjectPart> pieces = splitIntoParts(this->Mesh, partOf, parts, local);
     std::vector<std::exception_ptr> thrown(parts);
     auto stepOne = [&](int p)
     {
       try
       {
-        stepPart(
-          pieces[p], this->Mesh, this->Fields, field, this->Time, dt, this->Step, this->Settings);
+        stepPart(pieces[p], this->Mesh, this->Fields, local, field, this->Time, dt, this->Step,
+          this->Settings);
       }
       catch (...)
       {
@@ -610,7 +627,7 @@ StepReport MeshSimulation::advanceTo(const VelocityField& field, double dt, doub
     canonicalize(mesh, fields);
     report.statistics = stepStatistics(mesh, this->Settings, minJacobian);
   }
-  this->Mesh = std::move(mesh);
+  std::swap(this->Mesh, mesh); // Joined keeps the old state's storage for the next join
   this->Fields = std::move(fields);
   this->Time = endTime;
   ++this->Step;

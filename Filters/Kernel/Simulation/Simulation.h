@@ -142,6 +142,10 @@ private:
   StepReport advanceTo(const VelocityField& field, double dt, double endTime);
 
   CurvedMesh Mesh;
+  // Where the parts of a step of several objects are joined: the state before the last
+  // step, kept between steps so that a join fills memory it already has (at 1e6
+  // triangles, fresh pages were half the join's time).
+  CurvedMesh Joined;
   NodeFields Fields;
   SimulationSettings Settings;
   double Time = 0.0;

@@ -122,6 +122,27 @@ void expectSameGeometry(const CurvedMesh& mesh, const CurvedMesh& canonical, con
   }
 }
 
+// A mesh with dead records and free lists: the sheared step maintained finer (insertions,
+// flips) and then one triangle at the boundary removed, not compacted.
+CurvedMesh meshWithDeadRecords()
+{
+  CurvedMesh mesh = shearedStep();
+  MaintenanceSettings finer;
+  finer.maxSize = 0.3;
+  EXPECT_GT(maintainMesh(mesh, finer).circumcentres, 0);
+  for (const TriangleId t : mesh.triangleIds())
+  {
+    const MeshTriangle& record = mesh.triangle(t);
+    if (record.n[0] == NoId || record.n[1] == NoId || record.n[2] == NoId)
+    {
+      mesh.removeTriangle(t);
+      break;
+    }
+  }
+  EXPECT_LT(mesh.triangleCount(), mesh.triangleIdEnd());
+  return mesh;
+}
+
 TEST(CanonicalMesh, TriangulatedMeshIsRebuiltWithTheSameGeometry)
 {
   const CurvedMesh mesh = twoObjects();
@@ -198,6 +219,12 @@ TEST(CanonicalMesh, PartsSideBySideAreTheirJoinedInputRebuilt)
   {
     EXPECT_EQ(joined.edgeBetween(joined.edge(e).vertices[0], joined.edge(e).vertices[1]), e);
   }
+  // Into a mesh with records of its own (and free lists): the same records.
+  CurvedMesh into = meshWithDeadRecords();
+  CurvedMesh::sideBySide({ &disc, &objects }, loops, into);
+  EXPECT_TRUE(identicalRecords(into, joined, &why)) << why;
+  EXPECT_TRUE(into.isValid(true));
+  EXPECT_THROW(CurvedMesh::sideBySide({ &disc, &into }, loops, into), std::logic_error);
   EXPECT_EQ(CurvedMesh::sideBySide({}, {}).triangleCount(), 0);
   EXPECT_THROW(CurvedMesh::sideBySide({ &disc }, {}), InputError);
   EXPECT_THROW(CurvedMesh::sideBySide({ &disc, &objects }, { { 2 }, { 0 } }), InputError);
@@ -237,27 +264,6 @@ TEST(CanonicalMesh, DeadRecordsAndIsolatedVerticesAreDropped)
   {
     EXPECT_NE(canonical.vertex(v).triangle, NoId);
   }
-}
-
-// A mesh with dead records and free lists: the sheared step maintained finer (insertions,
-// flips) and then one triangle at the boundary removed, not compacted.
-CurvedMesh meshWithDeadRecords()
-{
-  CurvedMesh mesh = shearedStep();
-  MaintenanceSettings finer;
-  finer.maxSize = 0.3;
-  EXPECT_GT(maintainMesh(mesh, finer).circumcentres, 0);
-  for (const TriangleId t : mesh.triangleIds())
-  {
-    const MeshTriangle& record = mesh.triangle(t);
-    if (record.n[0] == NoId || record.n[1] == NoId || record.n[2] == NoId)
-    {
-      mesh.removeTriangle(t);
-      break;
-    }
-  }
-  EXPECT_LT(mesh.triangleCount(), mesh.triangleIdEnd());
-  return mesh;
 }
 
 // canonicalMesh renumbers the records directly; fromTriangles of canonicalMeshInput looks
