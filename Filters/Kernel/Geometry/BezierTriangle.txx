@@ -55,25 +55,27 @@ void deCasteljauStep(std::vector<T>& points, int m, const Barycentric& b)
 
 // The blossom (polar form) evaluated at `count[0]` copies of a, `count[1]` copies of b and
 // `count[2]` copies of c: the control point b_{count} of the patch restricted to the
-// triangle (a, b, c).
+// triangle (a, b, c). `work` holds the de Casteljau levels (its storage reused from call
+// to call: certification subdivides thousands of patches per step).
 template <typename T>
-T blossom(std::vector<T> points, int degree, const Barycentric& a, const Barycentric& b,
-  const Barycentric& c, int countA, int countB)
+T blossom(const std::vector<T>& points, std::vector<T>& work, int degree, const Barycentric& a,
+  const Barycentric& b, const Barycentric& c, int countA, int countB)
 {
+  work.assign(points.begin(), points.end());
   int m = degree;
   for (int s = 0; s < countA; ++s, --m)
   {
-    deCasteljauStep(points, m, a);
+    deCasteljauStep(work, m, a);
   }
   for (int s = 0; s < countB; ++s, --m)
   {
-    deCasteljauStep(points, m, b);
+    deCasteljauStep(work, m, b);
   }
   for (; m > 0; --m)
   {
-    deCasteljauStep(points, m, c);
+    deCasteljauStep(work, m, c);
   }
-  return points[0];
+  return work[0];
 }
 
 } // namespace detail
@@ -207,11 +209,12 @@ BezierTriangle<T> BezierTriangle<T>::restrictedTo(
 {
   const int n = this->Degree;
   std::vector<T> sub(pointCount(n));
+  std::vector<T> work;
   for (int i = n; i >= 0; --i)
   {
     for (int j = n - i; j >= 0; --j)
     {
-      sub[index(n, i, j)] = detail::blossom(this->Points, n, a, b, c, i, j);
+      sub[index(n, i, j)] = detail::blossom(this->Points, work, n, a, b, c, i, j);
     }
   }
   return BezierTriangle(n, std::move(sub));
