@@ -1,5 +1,7 @@
 #include "Mesh/CanonicalMesh.h"
 
+#include "Geometry/MortonOrder.h"
+
 #include <cstdint>
 #include <cstring>
 #include <sstream>
@@ -190,6 +192,42 @@ void canonicalMeshInto(const CurvedMesh& mesh, CurvedMesh& into, CompactionMaps*
 {
   CompactionMaps renumbering;
   mesh.renumberInto(usedVertices(mesh), mesh.triangleIds(), into, maps ? *maps : renumbering);
+}
+
+CurvedMesh spatiallyOrderedMesh(const CurvedMesh& mesh, CompactionMaps* maps)
+{
+  const std::vector<TriangleId> alive = mesh.triangleIds();
+  PointList centroids;
+  centroids.reserve(alive.size());
+  for (const TriangleId t : alive)
+  {
+    const std::array<Point2, 3> corners = mesh.logicalTriangle(t);
+    centroids.push_back((corners[0] + corners[1] + corners[2]) / 3.0);
+  }
+  std::vector<TriangleId> triangles;
+  triangles.reserve(alive.size());
+  for (const std::int32_t k : mortonOrder(centroids))
+  {
+    triangles.push_back(alive[k]);
+  }
+  std::vector<char> reached(mesh.vertexIdEnd(), 0);
+  std::vector<VertexId> vertices;
+  vertices.reserve(static_cast<std::size_t>(mesh.vertexCount()));
+  for (const TriangleId t : triangles)
+  {
+    for (const VertexId v : mesh.triangle(t).v)
+    {
+      if (!reached[v])
+      {
+        reached[v] = 1;
+        vertices.push_back(v);
+      }
+    }
+  }
+  CurvedMesh ordered;
+  CompactionMaps renumbering;
+  mesh.renumberInto(vertices, triangles, ordered, maps ? *maps : renumbering);
+  return ordered;
 }
 
 CurvedMesh canonicalMesh(const CurvedMesh& mesh, CompactionMaps* maps)

@@ -41,6 +41,14 @@ CurvedMesh canonicalMesh(const CurvedMesh& mesh, CompactionMaps* maps = nullptr)
 // canonicalMesh into `into`, whose storage is reused (`into` must not be `mesh`).
 void canonicalMeshInto(const CurvedMesh& mesh, CurvedMesh& into, CompactionMaps* maps = nullptr);
 
+// The canonical form of the same triangles numbered along a space-filling curve: the
+// triangles in Morton order of their centroids (Geometry/MortonOrder.h), the vertices in
+// the order those triangles first reach them; fromTriangles of that input, so canonical
+// too (canonicalMesh leaves it unchanged). Local operations scatter a mesh's numbering
+// (coarsening refills holes from the free lists); this puts neighbours near in memory
+// again. maps as for canonicalMesh.
+CurvedMesh spatiallyOrderedMesh(const CurvedMesh& mesh, CompactionMaps* maps = nullptr);
+
 // The MeshInput that canonicalMesh hands to fromTriangles (vertex i of the input is the
 // i-th vertex kept, triangle j the j-th alive triangle).
 MeshInput canonicalMeshInput(const CurvedMesh& mesh);

@@ -2,6 +2,7 @@
 // it back; idempotent, geometry unchanged, maps right.
 #include "Mesh/CanonicalMesh.h"
 
+#include "Geometry/MortonOrder.h"
 #include "Geometry/Shapes.h"
 #include "Operations/Maintenance.h"
 #include "Operations/Triangulate.h"
@@ -385,6 +386,82 @@ TEST(CanonicalMesh, RenumberIntoRefusesListsThatAreNotTheMesh)
     std::logic_error);
   mesh.renumberInto(vertices, triangles, into, maps); // and the lists of the mesh are fine
   EXPECT_TRUE(identicalRecords(into, mesh));
+}
+
+// The triangles' centroids along the Z curve, in id order, is the identity order.
+void expectMortonOrdered(const CurvedMesh& mesh)
+{
+  PointList centroids;
+  for (const TriangleId t : mesh.triangleIds())
+  {
+    const std::array<Point2, 3> p = mesh.logicalTriangle(t);
+    centroids.push_back((p[0] + p[1] + p[2]) / 3.0);
+  }
+  const std::vector<std::int32_t> order = mortonOrder(centroids);
+  for (std::size_t k = 0; k < order.size(); ++k)
+  {
+    ASSERT_EQ(order[k], static_cast<std::int32_t>(k));
+  }
+}
+
+TEST(CanonicalMesh, SpatiallyOrderedMeshIsCanonicalAndAlongTheMortonCurve)
+{
+  const CurvedMesh mesh = meshWithDeadRecords();
+  CompactionMaps maps;
+  const CurvedMesh ordered = spatiallyOrderedMesh(mesh, &maps);
+  expectMortonOrdered(ordered);
+  std::string why;
+  EXPECT_TRUE(identicalRecords(ordered, canonicalMesh(ordered), &why)) << why;
+  EXPECT_EQ(ordered.triangleCount(), mesh.triangleCount());
+  for (const TriangleId t : mesh.triangleIds())
+  {
+    EXPECT_EQ(ordered.bezierTriangle(maps.triangles[t]), mesh.bezierTriangle(t));
+    EXPECT_EQ(ordered.triangle(maps.triangles[t]).objectId, mesh.triangle(t).objectId);
+  }
+  // Vertices in the order the triangles first reach them.
+  VertexId reached = 0;
+  for (const TriangleId t : ordered.triangleIds())
+  {
+    for (const VertexId v : ordered.triangle(t).v)
+    {
+      ASSERT_LE(v, reached);
+      reached = std::max<VertexId>(reached, v + 1);
+    }
+  }
+}
+
+TEST(CanonicalMesh, ACoarseningStepEndsSpatiallyOrdered)
+{
+  SimulationSettings settings;
+  settings.dt = 0.05;
+  settings.coarsenEvery = 2;
+  MeshSimulation simulation(twoObjects(), settings);
+  const ShearField shear(1.0);
+  ASSERT_TRUE(simulation.advance(shear).status.isOk());
+  const StepReport coarsening = simulation.advance(shear);
+  ASSERT_TRUE(coarsening.status.isOk()) << coarsening.status.message();
+  ASSERT_TRUE(coarsening.coarsened);
+  // Each object (a part of the joined mesh) is ordered on its own, the parts in order.
+  const CurvedMesh& mesh = simulation.mesh();
+  std::string why;
+  EXPECT_TRUE(identicalRecords(mesh, canonicalMesh(mesh), &why)) << why;
+  for (int object = 0; object < 2; ++object)
+  {
+    PointList centroids;
+    for (const TriangleId t : mesh.triangleIds())
+    {
+      if (mesh.triangle(t).objectId == object)
+      {
+        const std::array<Point2, 3> p = mesh.logicalTriangle(t);
+        centroids.push_back((p[0] + p[1] + p[2]) / 3.0);
+      }
+    }
+    const std::vector<std::int32_t> order = mortonOrder(centroids);
+    for (std::size_t k = 0; k < order.size(); ++k)
+    {
+      ASSERT_EQ(order[k], static_cast<std::int32_t>(k)) << "object " << object;
+    }
+  }
 }
 
 TEST(CanonicalMesh, ValidityOptionsAreKept)
