@@ -461,6 +461,11 @@ ValidityCertificate CurvedMesh::certify(TriangleId t) const
   return certifyValidity(this->bezierTriangle(t), this->ValidityOptions);
 }
 
+bool CurvedMesh::isCertifiedValid(TriangleId t) const
+{
+  return bezmesh::isCertifiedValid(this->bezierTriangle(t), this->ValidityOptions);
+}
+
 double CurvedMesh::area(TriangleId t) const
 {
   return signedArea(this->bezierTriangle(t));
@@ -1533,6 +1538,10 @@ Refusal CurvedMesh::certifyAll(
     {
       why = "new triangle " + std::to_string(i) + " is not counter-clockwise";
       return Refusal::InvalidElement;
+    }
+    if (bezmesh::isCertifiedValid(q, this->ValidityOptions))
+    {
+      continue; // the common case, decided without the certificate
     }
     const ValidityCertificate certificate = certifyValidity(q, this->ValidityOptions);
     if (certificate.validity == Validity::Invalid)

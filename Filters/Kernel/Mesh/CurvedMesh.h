@@ -341,6 +341,7 @@ public:
   // The edge as a quadratic Bezier curve from vertices[0] to vertices[1].
   BezierCurve edgeCurve(EdgeId e) const;
   ValidityCertificate certify(TriangleId t) const;
+  bool isCertifiedValid(TriangleId t) const; // certify(t).validity == Valid, decided faster
   double area(TriangleId t) const; // of the curved triangle (signedArea)
   double totalArea() const;
 

@@ -217,7 +217,7 @@ bool certified(const CurvedMesh& mesh, TriangleId t)
 {
   const auto corners = mesh.logicalTriangle(t);
   return orient2d(corners[0], corners[1], corners[2]) == Sign::Positive &&
-    mesh.certify(t).validity == Validity::Valid;
+    mesh.isCertifiedValid(t);
 }
 
 // The pieces of the curve without the knot whose shape depends on d* (de Boor point

@@ -614,7 +614,7 @@ bool starCertifiedValid(const ControlPointStar& star, const SubdivisionOptions& 
   requireWellFormedStar(star, "starCertifiedValid");
   for (const QuadraticTriangle& t : star.triangles)
   {
-    if (certifyValidity(t, options).validity != Validity::Valid)
+    if (!isCertifiedValid(t, options))
     {
       return false;
     }
@@ -643,7 +643,7 @@ double starCurvatureDeviation(const ControlPointStar& star)
 bool triangleNeedsSmoothing(const QuadraticTriangle& t, const SmoothingOptions& options)
 {
   requireValidOptions(options, "triangleNeedsSmoothing");
-  return certifyValidity(t, options.validity).validity != Validity::Valid ||
+  return !isCertifiedValid(t, options.validity) ||
     triggerDeviation(t) > options.curvatureThreshold;
 }
 

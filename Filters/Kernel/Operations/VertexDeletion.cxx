@@ -140,7 +140,7 @@ bool certifiedFill(const CurvedMesh& mesh, const Triple& t, const std::vector<Sa
     holeControlPoint(mesh, t[0], t[1], outer), holeControlPoint(mesh, t[1], t[2], outer),
     holeControlPoint(mesh, t[2], t[0], outer) };
   return orient2d(q[0], q[1], q[2]) == Sign::Positive &&
-    certifyValidity(q, mesh.validityOptions()).validity == Validity::Valid;
+    isCertifiedValid(q, mesh.validityOptions());
 }
 
 // Ear clipping of the simple polygon `polygon` (counter-clockwise): an ear is a strictly

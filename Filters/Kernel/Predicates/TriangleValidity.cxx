@@ -30,9 +30,18 @@ JacobianFactors jacobianFactors(const QuadraticTriangle& p)
   return f;
 }
 
+// requireFinite's check and message, without copying the points into a list (this runs
+// for every certification).
 void requireFiniteControlPoints(const QuadraticTriangle& controlPoints, const char* where)
 {
-  requireFinite(PointList(controlPoints.begin(), controlPoints.end()), where);
+  for (std::size_t i = 0; i < controlPoints.size(); ++i)
+  {
+    if (!isFinite(controlPoints[i]))
+    {
+      throw InputError(std::string(where) + ": point " + std::to_string(i) +
+        " has a NaN or infinite coordinate");
+    }
+  }
 }
 
 void requireValidOptions(const SubdivisionOptions& options, const char* where)
@@ -293,6 +302,37 @@ ExtremumBounds boundMaximum(const BezierTriangle<double>& f, const SubdivisionOp
   result.upper = -result.lower;
   result.lower = lower;
   return result;
+}
+
+bool isCertifiedValid(const QuadraticTriangle& controlPoints, const SubdivisionOptions& options)
+{
+  requireFiniteControlPoints(controlPoints, "isCertifiedValid");
+  requireValidOptions(options, "isCertifiedValid");
+  if (options.relativeTolerance == 0.0)
+  {
+    // certifyValidity's first test, on the element itself: its det J coefficients (as
+    // jacobianDeterminant computes them) above the rounding margin of depth 0, and the
+    // three corners positive.
+    const QuadraticTriangle& p = controlPoints;
+    const JacobianFactors f = jacobianFactors(p);
+    const auto C = [&f](int l, int m) { return cross(f.A[l], f.B[m]); };
+    const std::array<double, 6> coefficients = { C(0, 0), C(1, 1), C(2, 2),
+      0.5 * (C(0, 1) + C(1, 0)), 0.5 * (C(1, 2) + C(2, 1)), 0.5 * (C(0, 2) + C(2, 0)) };
+    bool finite = true;
+    for (const double c : coefficients)
+    {
+      finite = finite && std::isfinite(c);
+    }
+    if (finite &&
+      *std::min_element(coefficients.begin(), coefficients.end()) >
+        roundingMargin(jacobianErrorScale(f), 0) &&
+      orient2d(p[0], p[3], p[5]) == Sign::Positive &&
+      orient2d(p[3], p[1], p[4]) == Sign::Positive && orient2d(p[5], p[4], p[2]) == Sign::Positive)
+    {
+      return true;
+    }
+  }
+  return certifyValidity(controlPoints, options).validity == Validity::Valid;
 }
 
 ValidityCertificate certifyValidity(

@@ -104,6 +104,11 @@ struct ValidityCertificate
 // Throws InputError on NaN or infinite coordinates or bad options.
 ValidityCertificate certifyValidity(
   const QuadraticTriangle& controlPoints, const SubdivisionOptions& options = SubdivisionOptions());
+// certifyValidity(controlPoints, options).validity == Validity::Valid, for callers that need
+// only the decision: an element whose own det J coefficients prove it (the common case)
+// is decided without building the subdivision search or the certificate.
+bool isCertifiedValid(
+  const QuadraticTriangle& controlPoints, const SubdivisionOptions& options = SubdivisionOptions());
 
 // Curvature quality (section 5.2.4): q(xi) = det J(xi) / (2 A), A the signed area of the
 // curved triangle, so that a straight triangle has q == 1 everywhere. Its mean over the

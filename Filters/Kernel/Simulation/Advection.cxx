@@ -183,7 +183,7 @@ MoveOutcome moveMesh(const CurvedMesh& from, const VelocityField& field, double 
     // valid with a clockwise corner triangle when its edges bulge strongly).
     const std::array<Point2, 3> corners = to.logicalTriangle(tri);
     if (orient2d(corners[0], corners[1], corners[2]) != Sign::Positive ||
-      to.certify(tri).validity != Validity::Valid)
+      !to.isCertifiedValid(tri))
     {
       outcome.valid = false;
       break;

@@ -425,6 +425,59 @@ TEST(CertifyValidity, BudgetExhaustionBracketsTheSampledMinimum)
   EXPECT_LE(decided.lowerBound, sampled.value);
 }
 
+// The fast decision agrees with the certificate on every kind of element: random ones
+// from barely to strongly curved (valid, invalid and near the limit), the fold family
+// through its zero, the known cases, and a huge one whose det J overflows.
+TEST(CertifyValidity, IsCertifiedValidIsTheCertificatesDecision)
+{
+  std::mt19937 random(7);
+  std::vector<QuadraticTriangle> elements;
+  for (const double curvature : { 0.0, 0.05, 0.3, 0.6, 1.0, 1.5 })
+  {
+    for (int trial = 0; trial < 400; ++trial)
+    {
+      elements.push_back(randomElement(random, curvature));
+    }
+  }
+  for (double t = 0.5; t <= 1.2; t += 0.01)
+  {
+    elements.push_back(foldFamily(t));
+  }
+  elements.push_back(validWithNegativeCoefficient());
+  elements.push_back(straightTriangle(Point2(0, 0), Point2(1, 0), Point2(0, 1)));
+  elements.push_back(straightTriangle(Point2(0, 0), Point2(0, 1), Point2(1, 0)));
+  elements.push_back(straightTriangle(Point2(0, 0), Point2(1e200, 0), Point2(0, 1e200)));
+  int valid = 0;
+  int other = 0;
+  for (const QuadraticTriangle& p : elements)
+  {
+    // Budgets from none to the default; with a tolerance (the certificate then locates
+    // the minimum), the decision is certifyValidity's too.
+    for (const bezmesh::SubdivisionOptions options :
+      { bezmesh::SubdivisionOptions{ 1, 0.0 }, bezmesh::SubdivisionOptions{ 5, 0.0 },
+        bezmesh::SubdivisionOptions{ 1000, 0.0 }, bezmesh::SubdivisionOptions{ 1000, 1e-3 } })
+    {
+      bool certified = false;
+      try
+      {
+        certified = bezmesh::certifyValidity(p, options).validity == Validity::Valid;
+      }
+      catch (const InputError&) // det J overflows: the fast decision must not say Valid
+      {
+        EXPECT_THROW(bezmesh::isCertifiedValid(p, options), InputError);
+        continue;
+      }
+      ASSERT_EQ(bezmesh::isCertifiedValid(p, options), certified);
+      ++(certified ? valid : other);
+    }
+  }
+  EXPECT_GT(valid, 1000); // both answers well represented
+  EXPECT_GT(other, 1000);
+  QuadraticTriangle nan = straightTriangle(Point2(0, 0), Point2(1, 0), Point2(0, 1));
+  nan[4].x() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(bezmesh::isCertifiedValid(nan), InputError);
+}
+
 TEST(CertifyValidity, RejectsBadInput)
 {
   QuadraticTriangle p = straightTriangle(Point2(0, 0), Point2(1, 0), Point2(0, 1));
