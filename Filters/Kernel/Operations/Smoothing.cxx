@@ -623,9 +623,12 @@ bool starCertifiedValid(const ControlPointStar& star, const SubdivisionOptions& 
 }
 
 // A trigger needs the deviation to a few digits, not to 1e-9.
+// The searches of the trigger: the deviation to 1e-6 of det J's largest coefficient.
+const SubdivisionOptions TriggerSearch{ 1000, 1e-6 };
+
 double triggerDeviation(const QuadraticTriangle& t)
 {
-  const CurvatureQuality q = curvatureQuality(t, SubdivisionOptions{ 1000, 1e-6 });
+  const CurvatureQuality q = curvatureQuality(t, TriggerSearch);
   return q.status.code() == StatusCode::Degenerate ? kHuge : q.deviation;
 }
 
@@ -643,8 +646,10 @@ double starCurvatureDeviation(const ControlPointStar& star)
 bool triangleNeedsSmoothing(const QuadraticTriangle& t, const SmoothingOptions& options)
 {
   requireValidOptions(options, "triangleNeedsSmoothing");
+  // triggerDeviation(t) > curvatureThreshold, decided without locating the deviation (a
+  // degenerate element's deviation is infinite in both).
   return !isCertifiedValid(t, options.validity) ||
-    triggerDeviation(t) > options.curvatureThreshold;
+    curvatureDeviationExceeds(t, options.curvatureThreshold, TriggerSearch);
 }
 
 bool needsSmoothing(const ControlPointStar& star, const SmoothingOptions& options)

@@ -434,6 +434,56 @@ CurvatureQuality curvatureQuality(
   return result;
 }
 
+namespace
+{
+// boundMinimum's search, stopped early once decided(lower, upper) holds: its bounds then.
+template <typename Decided>
+std::pair<double, double> searchMinimumUntil(
+  const BezierTriangle<double>& f, const SubdivisionOptions& options, Decided decided)
+{
+  const double tolerance = options.relativeTolerance * largestMagnitude(f);
+  WorstFirstSearch search(f);
+  while (!decided(search.lowerBound(), search.upperBound()) &&
+    search.upperBound() - search.lowerBound() > tolerance &&
+    search.canRefine(options.maxSubTriangles))
+  {
+    search.refineWorst();
+  }
+  return { search.lowerBound(), search.upperBound() };
+}
+} // namespace
+
+bool curvatureDeviationExceeds(
+  const QuadraticTriangle& controlPoints, double threshold, const SubdivisionOptions& options)
+{
+  requireFiniteControlPoints(controlPoints, "curvatureDeviationExceeds");
+  requireValidOptions(options, "curvatureDeviationExceeds");
+  const double area = signedArea(controlPoints);
+  if (!(area > 0.0))
+  {
+    return std::numeric_limits<double>::infinity() > threshold; // curvatureQuality's deviation
+  }
+  const BezierTriangle<double> detJ = jacobianDeterminant(controlPoints);
+  requireFiniteCoefficients(detJ, "curvatureDeviationExceeds");
+  const double twiceArea = 2.0 * area;
+  // The deviation is max(1 - L / 2A, U / 2A - 1), L the minimum search's final lower bound
+  // and U the maximum's final upper bound. Lower bounds only rise and upper bounds only
+  // fall as a search refines, and L <= the minimum search's current upper bound, so the
+  // current bounds settle each half before the search ends.
+  const std::pair<double, double> lowest = searchMinimumUntil(detJ, options,
+    [&](double lower, double upper)
+    { return 1.0 - lower / twiceArea <= threshold || 1.0 - upper / twiceArea > threshold; });
+  if (1.0 - lowest.first / twiceArea > threshold)
+  {
+    return true;
+  }
+  // The maximum of det J is minus the minimum of -det J (boundMaximum's way).
+  const std::pair<double, double> highest = searchMinimumUntil(negated(detJ), options,
+    [&](double lower, double upper)
+    { return -lower / twiceArea - 1.0 <= threshold || -upper / twiceArea - 1.0 > threshold; });
+  return -highest.first / twiceArea - 1.0 > threshold;
+}
+
 double tauQuality(const Point2& a, const Point2& b, const Point2& c)
 {
   requireFinite({ a, b, c }, "tauQuality");

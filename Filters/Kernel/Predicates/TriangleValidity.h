@@ -127,6 +127,12 @@ struct CurvatureQuality
 };
 CurvatureQuality curvatureQuality(const QuadraticTriangle& controlPoints,
   const SubdivisionOptions& options = SubdivisionOptions{ 1000, 1e-9 });
+// curvatureQuality(controlPoints, options).deviation > threshold, found with the same
+// searches stopped as soon as their bounds decide it (the minimum's first: when it already
+// exceeds, the maximum is not searched). The same answer but where rounding leaves the
+// deviation within a few ulps of the threshold.
+bool curvatureDeviationExceeds(const QuadraticTriangle& controlPoints, double threshold,
+  const SubdivisionOptions& options = SubdivisionOptions{ 1000, 1e-9 });
 
 // tau = 4 sqrt(3) A / (l1^2 + l2^2 + l3^2) of the straight triangle (a, b, c) (section 6):
 // 1 for equilateral, in (0, 1] when counter-clockwise, negative when clockwise, 0 when

@@ -631,6 +631,38 @@ TEST(CurvatureQuality, BracketsTheSampledRatioOfACurvedElement)
   EXPECT_GT(q.deviation, 0.1);
 }
 
+// The early-stopped searches give curvatureQuality's answer for thresholds on both sides
+// of the deviations of random elements, straight to strongly curved, and clockwise ones.
+TEST(CurvatureQuality, DeviationExceedsIsTheQualitysAnswer)
+{
+  std::mt19937 random(11);
+  int above = 0;
+  int below = 0;
+  for (const double bend : { 0.0, 0.02, 0.1, 0.3, 0.6 })
+  {
+    for (int trial = 0; trial < 200; ++trial)
+    {
+      const QuadraticTriangle p = randomElement(random, bend);
+      for (const bezmesh::SubdivisionOptions options :
+        { bezmesh::SubdivisionOptions{ 1000, 1e-6 }, bezmesh::SubdivisionOptions{ 9, 1e-9 } })
+      {
+        const double deviation = bezmesh::curvatureQuality(p, options).deviation;
+        for (const double threshold : { 0.0, 0.01, 0.1, 0.25, 0.5, 1.0, 3.0 })
+        {
+          const bool exceeds = deviation > threshold;
+          ASSERT_EQ(bezmesh::curvatureDeviationExceeds(p, threshold, options), exceeds)
+            << "deviation " << deviation << ", threshold " << threshold;
+          ++(exceeds ? above : below);
+        }
+      }
+    }
+  }
+  EXPECT_GT(above, 1000);
+  EXPECT_GT(below, 1000);
+  const QuadraticTriangle clockwise = straightTriangle(Point2(0, 0), Point2(0, 1), Point2(1, 0));
+  EXPECT_TRUE(bezmesh::curvatureDeviationExceeds(clockwise, 1e300));
+}
+
 TEST(CurvatureQuality, NonPositiveAreaIsDegenerate)
 {
   const bezmesh::CurvatureQuality q =
