@@ -847,19 +847,13 @@ void CurvedMesh::renumberRecords(const std::vector<VertexId>& vertices,
       }
       if (maps.edges[e] == NoId)
       {
-        const std::uint64_t key = edgeKey(record.v[i], record.v[next3(i)]);
-        if (into.EdgeMap.find(key, NoId) != NoId)
-        {
-          throw InputError(where + "two edges join vertices " + std::to_string(a) + " and " +
-            std::to_string(b));
-        }
         maps.edges[e] = static_cast<EdgeId>(into.Edges.size());
         MeshEdge edge;
         edge.vertices = { { record.v[i], record.v[next3(i)] } };
         edge.controlPoint = this->Edges[e].controlPoint;
         edge.alive = true;
         into.Edges.push_back(edge);
-        into.EdgeMap.assign(key, maps.edges[e]);
+        into.EdgeMap.assign(edgeKey(record.v[i], record.v[next3(i)]), maps.edges[e]);
       }
       record.e[i] = maps.edges[e];
       MeshEdge& edge = into.Edges[record.e[i]];
@@ -892,6 +886,12 @@ void CurvedMesh::renumberRecords(const std::vector<VertexId>& vertices,
       throw InputError(where + "vertex " + std::to_string(vertices[i]) +
         " is not a vertex of the triangles listed");
     }
+  }
+  // Two edge records joining the same vertices share one key (an assign replaces): fewer
+  // keys than edges (checked once here rather than by a lookup per edge).
+  if (into.EdgeMap.size() != into.Edges.size())
+  {
+    throw InputError(where + "two edges join the same two vertices");
   }
   into.AliveVertices = static_cast<int>(into.Vertices.size());
   into.AliveEdges = static_cast<int>(into.Edges.size());
