@@ -30,8 +30,12 @@
 // State: the mesh, the fields, time() and step() are the whole state; two simulations
 // with equal state and settings make identical steps (everything is deterministic). At
 // the end of every step the mesh is made canonical (Mesh/CanonicalMesh.h: rebuilt the way
-// a written frame is read back), so a restart from a frame matches the uninterrupted run
-// bit for bit.
+// a written frame is read back; after a coarsening, numbered along a Morton curve,
+// spatiallyOrderedMesh), so a restart from a frame matches the uninterrupted run bit for
+// bit.
+//
+// Memory: between steps a simulation of one object holds its mesh; one of several objects
+// also keeps the storage of the previous state for the next join (about twice the mesh).
 #ifndef bezmesh_Simulation_h
 #define bezmesh_Simulation_h
 
