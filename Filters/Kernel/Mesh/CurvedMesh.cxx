@@ -840,7 +840,8 @@ void CurvedMesh::renumberRecords(const std::vector<VertexId>& vertices,
       const EdgeId e = old.e[i];
       const VertexId a = old.v[i];
       const VertexId b = old.v[next3(i)];
-      if (!this->isEdgeAlive(e) || edgeKey(a, b) != edgeKey(this->Edges[e].vertices[0], this->Edges[e].vertices[1]))
+      if (!this->isEdgeAlive(e) ||
+        edgeKey(a, b) != edgeKey(this->Edges[e].vertices[0], this->Edges[e].vertices[1]))
       {
         throw InputError(where + "edge " + std::to_string(i) + " of triangle " +
           std::to_string(t) + " is dead or does not join its vertices");

@@ -275,11 +275,12 @@ TEST(CanonicalMesh, IsFromTrianglesOfItsInput)
   {
     const CurvedMesh canonical = canonicalMesh(mesh);
     std::string why;
-    EXPECT_TRUE(identicalRecords(canonical, CurvedMesh::fromTriangles(canonicalMeshInput(mesh)), &why))
-      << why;
+    const CurvedMesh slow = CurvedMesh::fromTriangles(canonicalMeshInput(mesh));
+    EXPECT_TRUE(identicalRecords(canonical, slow, &why)) << why;
     for (const EdgeId e : canonical.edgeIds())
     {
-      EXPECT_EQ(canonical.edgeBetween(canonical.edge(e).vertices[0], canonical.edge(e).vertices[1]), e);
+      const MeshEdge& edge = canonical.edge(e);
+      EXPECT_EQ(canonical.edgeBetween(edge.vertices[0], edge.vertices[1]), e);
     }
     // (The removed triangle opened a loop: that mesh is not valid, nor its renumbering.)
     EXPECT_EQ(canonical.isValid(), mesh.isValid());
@@ -375,7 +376,8 @@ TEST(CanonicalMesh, RenumberIntoRefusesListsThatAreNotTheMesh)
   std::vector<VertexId> repeated = vertices;
   repeated[1] = repeated[0];
   refused(repeated, triangles);
-  refused(std::vector<VertexId>(vertices.begin() + 1, vertices.end()), triangles); // one missing
+  // One missing:
+  refused(std::vector<VertexId>(vertices.begin() + 1, vertices.end()), triangles);
   std::vector<VertexId> extra = vertices;
   CurvedMesh withIsolated = mesh;
   extra.push_back(withIsolated.addVertex(Point2(9.0, 9.0)));

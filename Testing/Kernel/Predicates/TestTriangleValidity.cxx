@@ -293,7 +293,8 @@ TEST(CertifyValidity, FoldWithPositiveCornersIsInvalidWithAWitness)
 
 TEST(CertifyValidity, ClockwiseAndDegenerateElementsAreInvalid)
 {
-  const QuadraticTriangle clockwise = straightTriangle(Point2(0, 0), Point2(0, 1), Point2(1, 0));
+  const QuadraticTriangle clockwise =
+    straightTriangle(Point2(0, 0), Point2(0, 1), Point2(1, 0));
   EXPECT_EQ(bezmesh::certifyValidity(clockwise).validity, Validity::Invalid);
 
   const QuadraticTriangle collinear = { Point2(0, 0), Point2(2, 2), Point2(1, 1), Point2(3, 3),
@@ -659,7 +660,8 @@ TEST(CurvatureQuality, DeviationExceedsIsTheQualitysAnswer)
   }
   EXPECT_GT(above, 1000);
   EXPECT_GT(below, 1000);
-  const QuadraticTriangle clockwise = straightTriangle(Point2(0, 0), Point2(0, 1), Point2(1, 0));
+  const QuadraticTriangle clockwise =
+    straightTriangle(Point2(0, 0), Point2(0, 1), Point2(1, 0));
   EXPECT_TRUE(bezmesh::curvatureDeviationExceeds(clockwise, 1e300));
 }
 
