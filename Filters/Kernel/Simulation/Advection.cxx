@@ -24,70 +24,6 @@ struct CurvePlan
   std::size_t firstSample = 0;
 };
 
-// The geometry of a moved mesh, by vertex and edge id: the mesh's topology with these
-// positions and control points. Moves are tried and certified on it, and only the one
-// kept is written into the mesh (a copy of the mesh per trial was a sixth of a
-// 1e6-triangle step, in page faults alone).
-struct MovedGeometry
-{
-  PointList positions;
-  PointList controlPoints;
-
-  void start(const CurvedMesh& mesh)
-  {
-    this->positions.assign(static_cast<std::size_t>(mesh.vertexIdEnd()), Point2::Zero());
-    this->controlPoints.assign(static_cast<std::size_t>(mesh.edgeIdEnd()), Point2::Zero());
-    for (const VertexId v : mesh.vertexIds())
-    {
-      this->positions[v] = mesh.position(v);
-    }
-    for (const EdgeId e : mesh.edgeIds())
-    {
-      this->controlPoints[e] = mesh.controlPoint(e);
-    }
-  }
-  // CurvedMesh::setVertexPosition's and setEdgeControlPoint's checks and messages.
-  void place(VertexId v, const Point2& p)
-  {
-    if (!isFinite(p))
-    {
-      throw InputError("CurvedMesh::setVertexPosition: NaN or infinite coordinate");
-    }
-    this->positions[v] = p;
-  }
-  void bend(EdgeId e, const Point2& p)
-  {
-    if (!isFinite(p))
-    {
-      throw InputError("CurvedMesh::setEdgeControlPoint: NaN or infinite coordinate");
-    }
-    this->controlPoints[e] = p;
-  }
-  // Triangle t of `mesh` with this geometry (as CurvedMesh::bezierTriangle orders it).
-  QuadraticTriangle triangle(const CurvedMesh& mesh, TriangleId t) const
-  {
-    const MeshTriangle& record = mesh.triangle(t);
-    QuadraticTriangle points;
-    for (int i = 0; i < 3; ++i)
-    {
-      points[i] = this->positions[record.v[i]];
-      points[3 + i] = this->controlPoints[record.e[i]];
-    }
-    return points;
-  }
-  void applyTo(CurvedMesh& mesh) const
-  {
-    for (const VertexId v : mesh.vertexIds())
-    {
-      mesh.setVertexPosition(v, this->positions[v]);
-    }
-    for (const EdgeId e : mesh.edgeIds())
-    {
-      mesh.setEdgeControlPoint(e, this->controlPoints[e]);
-    }
-  }
-};
-
 struct MoveOutcome
 {
   Status status;
@@ -139,9 +75,9 @@ std::vector<CurvePlan> planCurves(const CurvedMesh& mesh, int samplesPerPiece)
   return plans;
 }
 
-// The mesh moved from `from` over [t, t + h]: its geometry into `to`, certified.
+// The mesh moved from `from` over [t, t + h] into `to`, certified.
 MoveOutcome moveMesh(const CurvedMesh& from, const VelocityField& field, double t, double h,
-  const AdvectionOptions& options, MovedGeometry& to)
+  const AdvectionOptions& options, CurvedMesh& to)
 {
   MoveOutcome outcome;
   std::vector<CurvePlan> plans = planCurves(from, options.samplesPerPiece);
@@ -196,10 +132,10 @@ MoveOutcome moveMesh(const CurvedMesh& from, const VelocityField& field, double 
     return outcome;
   }
 
-  to.start(from);
+  to = from;
   for (std::size_t k = 0; k < movedVertices.size(); ++k)
   {
-    to.place(movedVertices[k], moved.positions[k]);
+    to.setVertexPosition(movedVertices[k], moved.positions[k]);
   }
   for (const CurvePlan& plan : plans)
   {
@@ -218,37 +154,36 @@ MoveOutcome moveMesh(const CurvedMesh& from, const VelocityField& field, double 
     {
       // The corners were advected as points; the clamped ends must meet them exactly.
       PointList deBoor = spline.deBoorPoints();
-      deBoor.front() = to.positions[from.edge(plan.edges.front()).vertices[0]];
-      deBoor.back() = to.positions[from.edge(plan.edges.back()).vertices[1]];
+      deBoor.front() = to.position(from.edge(plan.edges.front()).vertices[0]);
+      deBoor.back() = to.position(from.edge(plan.edges.back()).vertices[1]);
       spline = QuadraticBSpline(std::move(deBoor), spline.knots(), false);
     }
     for (std::size_t k = 0; k < plan.edges.size(); ++k)
     {
       const int piece = static_cast<int>(k);
-      to.bend(plan.edges[k], spline.deBoorPoint(spline.middlePointIndex(piece)));
+      to.setEdgeControlPoint(plan.edges[k], spline.deBoorPoint(spline.middlePointIndex(piece)));
       if (spline.isClosed() || k > 0)
       {
-        to.place(from.edge(plan.edges[k]).vertices[0], spline.knotPoint(piece));
+        to.setVertexPosition(from.edge(plan.edges[k]).vertices[0], spline.knotPoint(piece));
       }
     }
   }
   const std::size_t edgeOffset = movedVertices.size();
   for (std::size_t k = 0; k < movedEdges.size(); ++k)
   {
-    const MeshEdge& edge = from.edge(movedEdges[k]);
-    const Point2 chordMid =
-      0.5 * (to.positions[edge.vertices[0]] + to.positions[edge.vertices[1]]);
-    to.bend(movedEdges[k], 2.0 * moved.positions[edgeOffset + k] - chordMid);
+    const MeshEdge& edge = to.edge(movedEdges[k]);
+    const Point2 chordMid = 0.5 * (to.position(edge.vertices[0]) + to.position(edge.vertices[1]));
+    to.setEdgeControlPoint(movedEdges[k], 2.0 * moved.positions[edgeOffset + k] - chordMid);
   }
 
   outcome.valid = true;
-  for (const TriangleId tri : from.triangleIds())
+  for (const TriangleId tri : to.triangleIds())
   {
     // The mesh also needs its logical triangles counter-clockwise (a curved element can be
     // valid with a clockwise corner triangle when its edges bulge strongly).
-    const QuadraticTriangle q = to.triangle(from, tri);
-    if (orient2d(q[0], q[1], q[2]) != Sign::Positive ||
-      !isCertifiedValid(q, from.validityOptions()))
+    const std::array<Point2, 3> corners = to.logicalTriangle(tri);
+    if (orient2d(corners[0], corners[1], corners[2]) != Sign::Positive ||
+      !to.isCertifiedValid(tri))
     {
       outcome.valid = false;
       break;
@@ -295,8 +230,8 @@ AdvectionResult advect(CurvedMesh& mesh, const VelocityField& field, double t, d
   AdvectionResult result;
   result.timeReached = t;
   const double end = t + dt;
-  MovedGeometry candidate;
-  MovedGeometry best;
+  CurvedMesh candidate;
+  CurvedMesh best;
   auto fail = [&result](const MoveOutcome& outcome)
   {
     result.status = outcome.status;
@@ -322,7 +257,7 @@ AdvectionResult advect(CurvedMesh& mesh, const VelocityField& field, double t, d
     }
     if (outcome.valid)
     {
-      candidate.applyTo(mesh);
+      std::swap(mesh, candidate);
       result.maxBoundaryResidual = std::max(result.maxBoundaryResidual, outcome.residual);
       result.smallestFraction = std::min(result.smallestFraction, remaining / dt);
       result.timeReached = end;
@@ -381,7 +316,7 @@ AdvectionResult advect(CurvedMesh& mesh, const VelocityField& field, double t, d
           " (an element would be inverted); the last valid mesh is kept");
       return result;
     }
-    best.applyTo(mesh);
+    std::swap(mesh, best);
     result.maxBoundaryResidual = std::max(result.maxBoundaryResidual, bestResidual);
     result.smallestFraction = std::min(result.smallestFraction, step / dt);
     result.timeReached += step;
