@@ -484,9 +484,10 @@ public:
   // the validity options are this mesh's. maps receives the old -> new ids (NoId for the
   // records left out). Throws InputError for orders that are not such lists and for
   // records that do not fit together (a triangle's edge dead or not joining its vertices,
-  // an edge used twice in one direction); `into` is then left empty.
-  void renumberInto(const std::vector<VertexId>& vertices, const std::vector<TriangleId>& triangles,
-    CurvedMesh& into, CompactionMaps& maps) const;
+  // an edge used twice in one direction, two edges between the same vertices); `into` is
+  // then left empty. Throws std::logic_error when `into` is this mesh.
+  void renumberInto(const std::vector<VertexId>& vertices,
+    const std::vector<TriangleId>& triangles, CurvedMesh& into, CompactionMaps& maps) const;
 
   // Budget of certifyValidity for every certification the mesh makes.
   void setValidityOptions(const SubdivisionOptions& options);

@@ -622,8 +622,8 @@ bool starCertifiedValid(const ControlPointStar& star, const SubdivisionOptions& 
   return true;
 }
 
-// A trigger needs the deviation to a few digits, not to 1e-9.
-// The searches of the trigger: the deviation to 1e-6 of det J's largest coefficient.
+// A trigger needs the deviation to a few digits (1e-6 of det J's largest coefficient), not
+// to 1e-9.
 const SubdivisionOptions TriggerSearch{ 1000, 1e-6 };
 
 double triggerDeviation(const QuadraticTriangle& t)

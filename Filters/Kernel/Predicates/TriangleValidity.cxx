@@ -327,7 +327,8 @@ bool isCertifiedValid(const QuadraticTriangle& controlPoints, const SubdivisionO
       *std::min_element(coefficients.begin(), coefficients.end()) >
         roundingMargin(jacobianErrorScale(f), 0) &&
       orient2d(p[0], p[3], p[5]) == Sign::Positive &&
-      orient2d(p[3], p[1], p[4]) == Sign::Positive && orient2d(p[5], p[4], p[2]) == Sign::Positive)
+      orient2d(p[3], p[1], p[4]) == Sign::Positive &&
+      orient2d(p[5], p[4], p[2]) == Sign::Positive)
     {
       return true;
     }
