@@ -57,4 +57,16 @@ std::vector<std::int32_t> mortonOrder(const PointList& points)
   return order;
 }
 
+std::vector<std::int32_t> inMortonOrder(
+  const std::vector<std::int32_t>& ids, const PointList& points)
+{
+  std::vector<std::int32_t> ordered;
+  ordered.reserve(ids.size());
+  for (const std::int32_t k : mortonOrder(points))
+  {
+    ordered.push_back(ids.at(k));
+  }
+  return ordered;
+}
+
 } // namespace bezmesh

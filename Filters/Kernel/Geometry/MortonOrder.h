@@ -22,6 +22,10 @@ std::uint64_t mortonKey(const Point2& p, const Eigen::AlignedBox2d& box);
 // The indices 0..n-1 of `points` in increasing Morton key over their bounding box; equal
 // keys keep their input order, so the order is a function of the points alone.
 std::vector<std::int32_t> mortonOrder(const PointList& points);
+// `ids` reordered as mortonOrder orders `points`, points[k] being the point of ids[k]
+// (records numbered along the curve: triangles by their centroids, say).
+std::vector<std::int32_t> inMortonOrder(
+  const std::vector<std::int32_t>& ids, const PointList& points);
 
 } // namespace bezmesh
 

@@ -131,20 +131,18 @@ bool identicalRecords(const CurvedMesh& a, const CurvedMesh& b, std::string* dif
       &CurvedMesh::isTriangleAlive, &CurvedMesh::triangle, &sameTriangle, difference);
 }
 
-MeshInput canonicalMeshInput(const CurvedMesh& mesh)
+MeshInput meshInputOf(const CurvedMesh& mesh, const std::vector<VertexId>& vertices,
+  const std::vector<TriangleId>& triangles, const std::vector<VertexId>& index)
 {
-  const std::vector<VertexId> vertices = usedVertices(mesh);
-  std::vector<VertexId> index(mesh.vertexIdEnd(), NoId);
   MeshInput input;
-  for (std::size_t i = 0; i < vertices.size(); ++i)
+  for (const VertexId v : vertices)
   {
-    index[vertices[i]] = static_cast<VertexId>(i);
-    const MeshVertex& record = mesh.vertex(vertices[i]);
+    const MeshVertex& record = mesh.vertex(v);
     input.vertices.push_back(record.position);
     input.vertexBoundary.push_back(storedTag(record.boundary));
     input.corners.push_back(static_cast<char>(record.corner));
   }
-  for (const TriangleId t : mesh.triangleIds())
+  for (const TriangleId t : triangles)
   {
     const MeshTriangle& record = mesh.triangle(t);
     std::array<VertexId, 3> v;
@@ -159,6 +157,17 @@ MeshInput canonicalMeshInput(const CurvedMesh& mesh)
     input.objectIds.push_back(record.objectId);
   }
   return input;
+}
+
+MeshInput canonicalMeshInput(const CurvedMesh& mesh)
+{
+  const std::vector<VertexId> vertices = usedVertices(mesh);
+  std::vector<VertexId> index(mesh.vertexIdEnd(), NoId);
+  for (std::size_t i = 0; i < vertices.size(); ++i)
+  {
+    index[vertices[i]] = static_cast<VertexId>(i);
+  }
+  return meshInputOf(mesh, vertices, mesh.triangleIds(), index);
 }
 
 void appendMeshInput(MeshInput& joined, const MeshInput& part, const std::vector<int>& loops)
@@ -204,12 +213,7 @@ CurvedMesh spatiallyOrderedMesh(const CurvedMesh& mesh, CompactionMaps* maps)
     const std::array<Point2, 3> corners = mesh.logicalTriangle(t);
     centroids.push_back((corners[0] + corners[1] + corners[2]) / 3.0);
   }
-  std::vector<TriangleId> triangles;
-  triangles.reserve(alive.size());
-  for (const std::int32_t k : mortonOrder(centroids))
-  {
-    triangles.push_back(alive[k]);
-  }
+  const std::vector<TriangleId> triangles = inMortonOrder(alive, centroids);
   std::vector<char> reached(mesh.vertexIdEnd(), 0);
   std::vector<VertexId> vertices;
   vertices.reserve(static_cast<std::size_t>(mesh.vertexCount()));

@@ -52,6 +52,12 @@ CurvedMesh spatiallyOrderedMesh(const CurvedMesh& mesh, CompactionMaps* maps = n
 // The MeshInput that canonicalMesh hands to fromTriangles (vertex i of the input is the
 // i-th vertex kept, triangle j the j-th alive triangle).
 MeshInput canonicalMeshInput(const CurvedMesh& mesh);
+// The MeshInput of some of mesh's records, taken as canonicalMeshInput takes them (a tag
+// with loop < 0 reset): `vertices` in that order, then `triangles` in that order, their
+// corners numbered by index (index[v] is the input number of listed vertex v; the other
+// entries are not read).
+MeshInput meshInputOf(const CurvedMesh& mesh, const std::vector<VertexId>& vertices,
+  const std::vector<TriangleId>& triangles, const std::vector<VertexId>& index);
 
 // Appends `part` to `joined`: its vertices after joined's (its triangles renumbered to
 // match), boundary loop l of part becoming loop loops.at(l); positions, control points,

@@ -935,7 +935,6 @@ void CurvedMesh::appendSideBySide(
   {
     throw InputError(std::string(where) + ": one loop map per part");
   }
-  CurvedMesh& mesh = *this;
   std::size_t vertices = 0;
   std::size_t edges = 0;
   std::size_t triangles = 0;
@@ -950,16 +949,16 @@ void CurvedMesh::appendSideBySide(
     edges += part->Edges.size();
     triangles += part->Triangles.size();
   }
-  mesh.Vertices.reserve(vertices);
-  mesh.Edges.reserve(edges);
-  mesh.Triangles.reserve(triangles);
-  mesh.EdgeMap.clearFor(edges);
+  this->Vertices.reserve(vertices);
+  this->Edges.reserve(edges);
+  this->Triangles.reserve(triangles);
+  this->EdgeMap.clearFor(edges);
   for (std::size_t p = 0; p < parts.size(); ++p)
   {
     const CurvedMesh& part = *parts[p];
-    const auto vertexOffset = static_cast<VertexId>(mesh.Vertices.size());
-    const auto edgeOffset = static_cast<EdgeId>(mesh.Edges.size());
-    const auto triangleOffset = static_cast<TriangleId>(mesh.Triangles.size());
+    const auto vertexOffset = static_cast<VertexId>(this->Vertices.size());
+    const auto edgeOffset = static_cast<EdgeId>(this->Edges.size());
+    const auto triangleOffset = static_cast<TriangleId>(this->Triangles.size());
     auto triangle = [triangleOffset](TriangleId t)
     { return t == NoId ? NoId : t + triangleOffset; };
     auto loop = [&](int l)
@@ -978,7 +977,7 @@ void CurvedMesh::appendSideBySide(
       {
         record.boundary.loop = loop(record.boundary.loop);
       }
-      mesh.Vertices.push_back(record);
+      this->Vertices.push_back(record);
     }
     for (MeshEdge record : part.Edges)
     {
@@ -991,9 +990,9 @@ void CurvedMesh::appendSideBySide(
       {
         record.boundary.loop = loop(record.boundary.loop);
       }
-      mesh.EdgeMap.assign(edgeKey(record.vertices[0], record.vertices[1]),
-        static_cast<EdgeId>(mesh.Edges.size()));
-      mesh.Edges.push_back(record);
+      this->EdgeMap.assign(edgeKey(record.vertices[0], record.vertices[1]),
+        static_cast<EdgeId>(this->Edges.size()));
+      this->Edges.push_back(record);
     }
     for (MeshTriangle record : part.Triangles)
     {
@@ -1003,15 +1002,15 @@ void CurvedMesh::appendSideBySide(
         record.e[k] += edgeOffset;
         record.n[k] = triangle(record.n[k]);
       }
-      mesh.Triangles.push_back(record);
+      this->Triangles.push_back(record);
     }
   }
-  mesh.AliveVertices = static_cast<int>(mesh.Vertices.size());
-  mesh.AliveEdges = static_cast<int>(mesh.Edges.size());
-  mesh.AliveTriangles = static_cast<int>(mesh.Triangles.size());
+  this->AliveVertices = static_cast<int>(this->Vertices.size());
+  this->AliveEdges = static_cast<int>(this->Edges.size());
+  this->AliveTriangles = static_cast<int>(this->Triangles.size());
   if (!parts.empty())
   {
-    mesh.ValidityOptions = parts.front()->ValidityOptions;
+    this->ValidityOptions = parts.front()->ValidityOptions;
   }
 }
 

@@ -354,13 +354,7 @@ std::vector<int> trianglesInMortonOrder(const LogicalTriangulation& lt)
         (vertices[v[0]].position + vertices[v[1]].position + vertices[v[2]].position) / 3.0);
     }
   }
-  std::vector<int> ordered;
-  ordered.reserve(alive.size());
-  for (const std::int32_t i : mortonOrder(centroids))
-  {
-    ordered.push_back(alive[i]);
-  }
-  return ordered;
+  return inMortonOrder(alive, centroids);
 }
 
 // The mesh of the alive triangles: interior edges straight, boundary edges the pieces;

@@ -305,13 +305,9 @@ std::vector<ObjectPart> splitIntoParts(
 // The part's canonical input, its loops numbered in the order its vertices reach them.
 void partInput(ObjectPart& part, const CurvedMesh& whole, const std::vector<VertexId>& local)
 {
-  MeshInput& in = part.input;
-  for (const VertexId v : part.vertices)
+  part.input = meshInputOf(whole, part.vertices, part.triangles, local);
+  for (VertexBoundaryTag& tag : part.input.vertexBoundary)
   {
-    const MeshVertex& record = whole.vertex(v);
-    in.vertices.push_back(record.position);
-    in.corners.push_back(static_cast<char>(record.corner));
-    VertexBoundaryTag tag = record.boundary.isBoundary() ? record.boundary : VertexBoundaryTag();
     if (tag.isBoundary())
     {
       const auto known = std::find(part.loops.begin(), part.loops.end(), tag.loop);
@@ -322,15 +318,6 @@ void partInput(ObjectPart& part, const CurvedMesh& whole, const std::vector<Vert
       }
       tag.loop = loop;
     }
-    in.vertexBoundary.push_back(tag);
-  }
-  for (const TriangleId t : part.triangles)
-  {
-    const MeshTriangle& record = whole.triangle(t);
-    in.triangles.push_back({ { local[record.v[0]], local[record.v[1]], local[record.v[2]] } });
-    in.edgeControlPoints.push_back({ { whole.controlPoint(record.e[0]),
-      whole.controlPoint(record.e[1]), whole.controlPoint(record.e[2]) } });
-    in.objectIds.push_back(record.objectId);
   }
 }
 

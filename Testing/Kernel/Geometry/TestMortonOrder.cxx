@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 namespace bezmesh
@@ -34,6 +35,14 @@ TEST(MortonOrder, GridPointsInAnyOrderComeOutAlongTheZCurve)
   {
     EXPECT_EQ(cells[order[k]], ZCurve[k]) << "position " << k;
   }
+}
+
+TEST(MortonOrder, IdsFollowTheirPointsAlongTheCurve)
+{
+  const PointList points{ { 1.0, 1.0 }, { 0.0, 0.0 }, { 1.0, 0.0 }, { 0.0, 1.0 } };
+  EXPECT_EQ(inMortonOrder({ 40, 10, 30, 20 }, points),
+    (std::vector<std::int32_t>{ 10, 30, 20, 40 }));
+  EXPECT_THROW(inMortonOrder({ 1 }, points), std::out_of_range);
 }
 
 TEST(MortonOrder, EqualPointsKeepTheirInputOrder)
