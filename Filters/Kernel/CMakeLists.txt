@@ -26,6 +26,7 @@ set(bezmesh_kernel_sources
   Operations/VertexDeletion.cxx
   Operations/Coarsening.cxx
   Operations/Maintenance.cxx
+  Simulation/ThreadPool.cxx
   Simulation/Simulation.cxx
   Operations/BoundaryDeletion.cxx
   Operations/FieldTransfer.cxx

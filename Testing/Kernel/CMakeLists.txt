@@ -39,6 +39,7 @@ bezmesh_add_kernel_test(TestIntegrators Simulation/TestIntegrators.cxx)
 bezmesh_add_kernel_test(TestAdvection Simulation/TestAdvection.cxx)
 bezmesh_add_kernel_test(TestMaintenance Operations/TestMaintenance.cxx)
 bezmesh_add_kernel_test(TestSimulation Simulation/TestSimulation.cxx)
+bezmesh_add_kernel_test(TestThreadPool Simulation/TestThreadPool.cxx)
 bezmesh_add_kernel_test(TestFieldTransfer Operations/TestFieldTransfer.cxx)
 bezmesh_add_kernel_test(TestKnotSliding Operations/TestKnotSliding.cxx)
 

@@ -2,14 +2,14 @@
 
 #include "Geometry/Shapes.h"
 #include "Mesh/CanonicalMesh.h"
+#include "Simulation/ThreadPool.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <memory>
 #include <string>
-#include <thread>
 #include <utility>
 
 namespace bezmesh
@@ -404,27 +404,9 @@ ParallelFor threadedFor(int threads)
   {
     throw InputError("threadedFor: threads must be >= 1");
   }
-  return [threads](int count, const std::function<void(int)>& body)
-  {
-    std::atomic<int> next{ 0 };
-    auto work = [&]()
-    {
-      for (int i = next++; i < count; i = next++)
-      {
-        body(i);
-      }
-    };
-    std::vector<std::thread> pool;
-    for (int k = 1; k < std::min(threads, count); ++k)
-    {
-      pool.emplace_back(work);
-    }
-    work();
-    for (std::thread& thread : pool)
-    {
-      thread.join();
-    }
-  };
+  // Shared by the copies of the returned function (settings are copied by value).
+  auto pool = std::make_shared<ThreadPool>(threads);
+  return [pool](int count, const std::function<void(int)>& body) { pool->run(count, body); };
 }
 
 MeshStatistics meshStatistics(const CurvedMesh& mesh)

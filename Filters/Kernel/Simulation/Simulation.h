@@ -56,8 +56,9 @@ namespace bezmesh
 // threads, and returns when all are done. The VTK filters pass vtkSMPTools::For.
 using ParallelFor = std::function<void(int count, const std::function<void(int)>& body)>;
 
-// A ParallelFor on `threads` std::threads (1: in the calling thread), for callers
-// without VTK (benchmarks, the kernel's tests).
+// A ParallelFor on `threads` threads, the caller's and threads - 1 workers started once and
+// reused by every call (ThreadPool), for callers without VTK (benchmarks, the kernel's
+// tests). Its copies share the workers; a call made while another runs runs in its caller.
 ParallelFor threadedFor(int threads);
 
 struct SimulationSettings

@@ -1,0 +1,57 @@
+// ThreadPool: worker threads started once and reused by every run, for threadedFor.
+//
+// A simulation calls its ParallelFor once a step. Threads started and joined every step
+// each begin with an empty allocator cache, and a step's objects are small; reused
+// workers keep theirs warm (as vtkSMPTools' STDThread backend keeps its pool).
+#ifndef bezmesh_ThreadPool_h
+#define bezmesh_ThreadPool_h
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace bezmesh
+{
+
+class ThreadPool
+{
+public:
+  // threads >= 1 in all, the caller of run() being one of them.
+  explicit ThreadPool(int threads);
+  ~ThreadPool();
+  ThreadPool(const ThreadPool&) = delete;
+  ThreadPool& operator=(const ThreadPool&) = delete;
+
+  // Runs body(i) for every i in [0, count) on the workers and the calling thread, and
+  // returns when all are done. A call made while another runs (from another thread, or
+  // from inside a body) runs its items in the calling thread. The first exception a body
+  // throws is rethrown here, after the others have stopped; items not yet started are
+  // then skipped.
+  void run(int count, const std::function<void(int)>& body);
+
+private:
+  void workerLoop();
+  void takeItems();
+
+  std::vector<std::thread> Workers;
+  std::mutex Running;  // held by the run in progress
+  std::mutex Lock;     // guards the job fields below and the worker handshake
+  std::condition_variable Wake;
+  std::condition_variable Finished;
+  const std::function<void(int)>* Body = nullptr;
+  int Count = 0;
+  std::atomic<int> Next{ 0 };
+  std::uint64_t Job = 0;  // incremented to start a job
+  int Busy = 0;           // workers not yet done with the current job
+  bool Stopping = false;
+  std::exception_ptr Failure;
+};
+
+} // namespace bezmesh
+
+#endif
