@@ -8,6 +8,7 @@ namespace bezmesh
 namespace
 {
 constexpr std::size_t MinimumSlots = 16;
+constexpr int BlockBits = 4; // a block of 16 slots per vertex id
 
 // At most 70% of the slots hold a key: linear probing then reads 2.2 slots on average for
 // a key that is there.
@@ -29,10 +30,13 @@ std::size_t slotsFor(std::size_t count)
 
 std::size_t EdgeTable::home(Key key) const
 {
-  // Fibonacci hashing: the multiply spreads neighbouring vertex ids over the whole table
-  // (the high bits are the best mixed, hence the shift rather than a mask).
-  const Key mixed = (key ^ (key >> 29)) * 0x9E3779B97F4A7C15ull;
-  return static_cast<std::size_t>(mixed >> this->Shift);
+  // The low vertex's block, at a hash of the high vertex inside it (neighbouring high ids
+  // then spread over the block). Ids past the table's end wrap around, so several vertices
+  // share a block in a large mesh, and the table's average fill holds for each block.
+  const auto low = static_cast<std::size_t>(key >> 32);
+  const Key mixed = ((key & 0xFFFFFFFFull) ^ 0x5bd1e995ull) * 0x9E3779B97F4A7C15ull;
+  const auto offset = static_cast<std::size_t>(mixed >> (64 - BlockBits));
+  return ((low << BlockBits) + offset) & (this->Slots.size() - 1);
 }
 
 EdgeTable::Value EdgeTable::find(Key key, Value missing) const
@@ -109,7 +113,6 @@ void EdgeTable::clear()
 {
   this->Slots.clear();
   this->Count = 0;
-  this->Shift = 64;
 }
 
 void EdgeTable::reserve(std::size_t count)
@@ -129,11 +132,6 @@ void EdgeTable::emptySlots(std::size_t slotCount)
 {
   this->Slots.assign(slotCount, Slot());
   this->Count = 0;
-  this->Shift = 64;
-  for (std::size_t slots = slotCount; slots > 1; slots /= 2)
-  {
-    --this->Shift;
-  }
 }
 
 void EdgeTable::rehash(std::size_t slotCount)

@@ -5,7 +5,11 @@
 // at most 70% full) and backward-shift deletion, so there are no tombstones: a lookup reads
 // one or two neighbouring slots instead of chasing an std::unordered_map node, a copy of
 // the mesh is one array copy, and an edge costs 17-34 bytes instead of about 32 and a heap
-// block. The table is never iterated, so its slot order cannot change any result.
+// block. A key's home slot is near its low vertex's (16 slots per vertex id), so the
+// edges of vertices with neighbouring ids share cache lines: building a table in vertex
+// order writes it nearly in order, and walking a mesh numbered in space order (Morton,
+// canonical) reads it nearly in order. The table is never iterated, so its slot order
+// cannot change any result.
 #ifndef bezmesh_EdgeTable_h
 #define bezmesh_EdgeTable_h
 
@@ -60,7 +64,6 @@ private:
 
   RecordVector<Slot> Slots;
   std::size_t Count = 0;
-  int Shift = 64; // 64 - log2(slot count): home() keeps the hash's top bits
 };
 
 } // namespace bezmesh
