@@ -549,18 +549,94 @@ double loopSignedArea(const BoundaryLoop& loop)
   return 0.5 * twiceFan + twiceTriangles / 3.0;
 }
 
-Status checkBoundary(const Boundary& boundary, double relativeResolution)
+namespace
+{
+void requireResolution(const char* where, double relativeResolution)
 {
   if (!std::isfinite(relativeResolution) || relativeResolution <= 0.0)
   {
-    throw InputError("checkBoundary: relative resolution must be finite and > 0");
+    throw InputError(std::string(where) + ": relative resolution must be finite and > 0");
   }
+}
+
+// The pairs (l, k), l < k, of loops whose control boxes meet, in lexicographic order: a
+// sweep over the boxes sorted by their left sides, instead of testing all pairs.
+std::vector<std::pair<std::size_t, std::size_t>> loopsWithMeetingBoxes(
+  const std::vector<Eigen::AlignedBox2d>& boxes)
+{
+  std::vector<std::size_t> byLeft(boxes.size());
+  for (std::size_t l = 0; l < byLeft.size(); ++l)
+  {
+    byLeft[l] = l;
+  }
+  std::sort(byLeft.begin(), byLeft.end(), [&](std::size_t a, std::size_t b)
+    { return boxes[a].min().x() < boxes[b].min().x() || (boxes[a].min().x() == boxes[b].min().x() && a < b); });
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  for (std::size_t i = 0; i < byLeft.size(); ++i)
+  {
+    const Eigen::AlignedBox2d& box = boxes[byLeft[i]];
+    for (std::size_t j = i + 1; j < byLeft.size() && boxes[byLeft[j]].min().x() <= box.max().x(); ++j)
+    {
+      if (box.intersects(boxes[byLeft[j]]))
+      {
+        pairs.emplace_back(std::min(byLeft[i], byLeft[j]), std::max(byLeft[i], byLeft[j]));
+      }
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  return pairs;
+}
+} // namespace
+
+Status checkBoundaryLoop(const BoundaryLoop& loop, std::size_t index, double relativeResolution)
+{
+  requireResolution("checkBoundaryLoop", relativeResolution);
+  return checkLoop(loop, index, relativeResolution);
+}
+
+Status checkLoopsApart(const Boundary& boundary, double relativeResolution)
+{
+  requireResolution("checkLoopsApart", relativeResolution);
+  std::vector<Eigen::AlignedBox2d> boxes;
+  boxes.reserve(boundary.size());
+  for (const BoundaryLoop& loop : boundary)
+  {
+    boxes.push_back(controlBox(loop));
+  }
+  // Each curve lies in the convex hull of its de Boor points, so loops whose control
+  // boxes are disjoint cannot meet; touching boxes are still tested.
+  for (const auto& [l, k] : loopsWithMeetingBoxes(boxes))
+  {
+    for (std::size_t a = 0; a < boundary[l].curves.size(); ++a)
+    {
+      for (std::size_t b = 0; b < boundary[k].curves.size(); ++b)
+      {
+        const CurveIntersection meet = findCurveIntersection(
+          boundary[l].curves[a], boundary[k].curves[b], false, relativeResolution);
+        const std::string pair = loopName(l) + " and " + loopName(k);
+        if (!meet.status.isOk())
+        {
+          return intersectionStatus(meet.status, pair);
+        }
+        if (meet.found)
+        {
+          return invalid(pair + " cross or touch near " + describe(meet.location) + " (" +
+            curveName(l, a) + " piece " + std::to_string(meet.pieceA) + ", " +
+            curveName(k, b) + " piece " + std::to_string(meet.pieceB) + ")");
+        }
+      }
+    }
+  }
+  return Status::ok();
+}
+
+Status checkBoundary(const Boundary& boundary, double relativeResolution)
+{
+  requireResolution("checkBoundary", relativeResolution);
   if (boundary.empty())
   {
     return invalid("the boundary has no loops");
   }
-  std::vector<Eigen::AlignedBox2d> boxes;
-  boxes.reserve(boundary.size());
   for (std::size_t l = 0; l < boundary.size(); ++l)
   {
     const Status loop = checkLoop(boundary[l], l, relativeResolution);
@@ -568,40 +644,8 @@ Status checkBoundary(const Boundary& boundary, double relativeResolution)
     {
       return loop;
     }
-    boxes.push_back(controlBox(boundary[l]));
   }
-  // Each curve lies in the convex hull of its de Boor points, so loops whose control
-  // boxes are disjoint cannot meet; touching boxes are still tested.
-  for (std::size_t l = 0; l < boundary.size(); ++l)
-  {
-    for (std::size_t k = l + 1; k < boundary.size(); ++k)
-    {
-      if (!boxes[l].intersects(boxes[k]))
-      {
-        continue;
-      }
-      for (std::size_t a = 0; a < boundary[l].curves.size(); ++a)
-      {
-        for (std::size_t b = 0; b < boundary[k].curves.size(); ++b)
-        {
-          const CurveIntersection meet = findCurveIntersection(
-            boundary[l].curves[a], boundary[k].curves[b], false, relativeResolution);
-          const std::string pair = loopName(l) + " and " + loopName(k);
-          if (!meet.status.isOk())
-          {
-            return intersectionStatus(meet.status, pair);
-          }
-          if (meet.found)
-          {
-            return invalid(pair + " cross or touch near " + describe(meet.location) +
-              " (" + curveName(l, a) + " piece " + std::to_string(meet.pieceA) + ", " +
-              curveName(k, b) + " piece " + std::to_string(meet.pieceB) + ")");
-          }
-        }
-      }
-    }
-  }
-  return Status::ok();
+  return checkLoopsApart(boundary, relativeResolution);
 }
 
 } // namespace bezmesh

@@ -131,6 +131,14 @@ double loopSignedArea(const BoundaryLoop& loop);
 // findCurveIntersection, relative to each tested pair's control polygons.
 Status checkBoundary(const Boundary& boundary, double relativeResolution = 1e-10);
 
+// checkBoundary's two halves, for callers that hold the loops apart (a simulation checks
+// each object's loops on its own thread, then the pairs): the checks of one loop alone,
+// naming it loop `index`; and two loops that cross or touch. checkBoundary is every loop
+// in order, then the pairs, and its first failure.
+Status checkBoundaryLoop(
+  const BoundaryLoop& loop, std::size_t index, double relativeResolution = 1e-10);
+Status checkLoopsApart(const Boundary& boundary, double relativeResolution = 1e-10);
+
 } // namespace bezmesh
 
 #endif

@@ -9,6 +9,7 @@
 #include <exception>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -178,7 +179,15 @@ struct ObjectPart
   std::vector<int> loops; // loop l of the part is loop loops[l] of the whole mesh
   StepReport report;      // with the statistics of the part after its step
   Status status;
+  // With settings.detectCollisions, after a successful step: the part's loops as curves
+  // and the first failure of their own checks (by whole-mesh loop number; see
+  // checkObjectLoops).
+  Boundary boundary;
+  Status ownLoops;
+  int failingLoop = -1;
 };
+
+void checkObjectLoops(ObjectPart& part);
 
 void partInput(ObjectPart& part, const CurvedMesh& whole, const std::vector<VertexId>& local);
 void buildPart(ObjectPart& part, const CurvedMesh& whole, const NodeFields& fields);
@@ -205,6 +214,31 @@ void stepPart(ObjectPart& part, const CurvedMesh& whole, const NodeFields& whole
   }
   canonicalize(part.mesh, part.fields, part.report.coarsened);
   part.report.statistics = stepStatistics(part.mesh, settings, minJacobian);
+  if (settings.detectCollisions)
+  {
+    checkObjectLoops(part);
+  }
+}
+
+// The collision check's per-loop half on the part's own thread: a pinch shows in one
+// loop, so only the check of loops against each other needs the whole mesh.
+void checkObjectLoops(ObjectPart& part)
+{
+  part.boundary = part.mesh.boundary();
+  for (std::size_t l = 0; l < part.boundary.size(); ++l)
+  {
+    const int whole = part.loops.at(l);
+    if (part.failingLoop >= 0 && whole > part.failingLoop)
+    {
+      continue; // the first failure in the whole mesh's loop order is the one reported
+    }
+    const Status own = checkBoundaryLoop(part.boundary[l], static_cast<std::size_t>(whole));
+    if (!own.isOk())
+    {
+      part.ownLoops = own;
+      part.failingLoop = whole;
+    }
+  }
 }
 
 // The statistics of the joined mesh from those of its parts (loop areas back in the whole
@@ -382,6 +416,49 @@ void joinParts(std::vector<ObjectPart>& parts, CurvedMesh& mesh, NodeFields& fie
   }
 }
 
+Status asCollision(const Status& boundary)
+{
+  if (boundary.isOk())
+  {
+    return boundary;
+  }
+  return Status::error(StatusCode::Degenerate,
+    "objects collide or pinch (tearing and merging are not supported): " + boundary.message());
+}
+
+// detectCollisions of the joined mesh, from its parts' own checks (checkObjectLoops) and
+// the check of loops against each other: the same first failure, as the parts' loops are
+// the joined mesh's (empty() if a loop of the whole mesh is missing from every part).
+std::optional<Status> collisionsOfParts(std::vector<ObjectPart>& parts, int loops)
+{
+  const ObjectPart* first = nullptr;
+  for (const ObjectPart& part : parts)
+  {
+    if (part.failingLoop >= 0 && (!first || part.failingLoop < first->failingLoop))
+    {
+      first = &part;
+    }
+  }
+  if (first)
+  {
+    return asCollision(first->ownLoops);
+  }
+  Boundary whole(static_cast<std::size_t>(loops));
+  for (ObjectPart& part : parts)
+  {
+    for (std::size_t l = 0; l < part.boundary.size(); ++l)
+    {
+      whole.at(static_cast<std::size_t>(part.loops.at(l))) = std::move(part.boundary[l]);
+    }
+  }
+  if (whole.empty() || std::any_of(whole.begin(), whole.end(),
+                         [](const BoundaryLoop& loop) { return loop.curves.empty(); }))
+  {
+    return std::nullopt;
+  }
+  return asCollision(checkLoopsApart(whole));
+}
+
 // The advection figures of the parts as one: every part moved over the whole dt.
 void addAdvection(AdvectionResult& total, const AdvectionResult& part, bool first)
 {
@@ -434,13 +511,7 @@ MeshStatistics meshStatistics(const CurvedMesh& mesh, double minJacobian)
 
 Status detectCollisions(const CurvedMesh& mesh, double relativeResolution)
 {
-  const Status boundary = checkBoundary(mesh.boundary(), relativeResolution);
-  if (boundary.isOk())
-  {
-    return boundary;
-  }
-  return Status::error(StatusCode::Degenerate,
-    "objects collide or pinch (tearing and merging are not supported): " + boundary.message());
+  return asCollision(checkBoundary(mesh.boundary(), relativeResolution));
 }
 
 MeshSimulation::MeshSimulation(
@@ -499,6 +570,7 @@ StepReport MeshSimulation::advanceTo(const VelocityField& field, double dt, doub
   NodeFields fields;
   Status moved;
   bool advectionFailed = false;
+  std::optional<Status> partCollisions; // of a step of several parts
   if (parts > 1)
   {
     std::vector<VertexId> local;
@@ -551,6 +623,10 @@ StepReport MeshSimulation::advanceTo(const VelocityField& field, double dt, doub
       joinParts(pieces, mesh, fields); // on failure, to name a contact below
       report.statistics = joinedStatistics(pieces, this->Mesh.loopCount());
     }
+    if (moved.isOk() && this->Settings.detectCollisions)
+    {
+      partCollisions = collisionsOfParts(pieces, this->Mesh.loopCount());
+    }
   }
   else
   {
@@ -577,7 +653,7 @@ StepReport MeshSimulation::advanceTo(const VelocityField& field, double dt, doub
   }
   if (this->Settings.detectCollisions)
   {
-    const Status collision = detectCollisions(mesh);
+    const Status collision = partCollisions ? *partCollisions : detectCollisions(mesh);
     if (!collision.isOk())
     {
       return fail(collision);

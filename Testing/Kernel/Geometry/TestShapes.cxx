@@ -531,6 +531,46 @@ TEST(CheckBoundary, CatchesSelfIntersectionOverlapAndTouching)
   EXPECT_TRUE(checkBoundary({ channel, a }).isOk());
 }
 
+// Among many loops the first pair in (l, k) order that meets is named, as a test of every
+// pair would find it: the sweep over the boxes sorted by their left sides misses none
+// (pairs whose boxes only touch, one box inside another, equal left sides).
+TEST(CheckBoundary, FirstMeetingPairAmongManyLoops)
+{
+  Boundary loops;
+  for (int k = 0; k < 60; ++k)
+  {
+    // A row of unit circles 2.5 apart, listed right to left, so ids and the sweep order
+    // disagree.
+    loops.push_back(BoundaryLoop{ { circleSpline(Point2(2.5 * (59 - k), 0.0), 1.0, 12) } });
+  }
+  EXPECT_TRUE(checkLoopsApart(loops).isOk());
+  EXPECT_TRUE(checkBoundary(loops).isOk());
+  // Loop 60 overlaps loops 10 and 11 (centres 122.5 and 120); loop 61 lies inside loop 40's
+  // box and crosses it; loop 62 shares loop 5's left side and crosses it.
+  loops.push_back(BoundaryLoop{ { circleSpline(Point2(121.25, 0.0), 1.0, 12) } });
+  loops.push_back(BoundaryLoop{ { circleSpline(Point2(47.5, 0.9), 0.2, 12) } });
+  loops.push_back(BoundaryLoop{ { circleSpline(Point2(135.0, 0.5), 1.0, 12) } });
+  const Status s = checkLoopsApart(loops);
+  EXPECT_TRUE(failsWith(s, "loop 5 and loop 62 cross or touch")) << s.message();
+  EXPECT_EQ(checkBoundary(loops).message(), s.message());
+  loops[62] = BoundaryLoop{ { circleSpline(Point2(300.0, 0.0), 1.0, 12) } };
+  EXPECT_TRUE(failsWith(checkLoopsApart(loops), "loop 10 and loop 60 cross or touch"));
+  loops[60] = BoundaryLoop{ { circleSpline(Point2(-300.0, 0.0), 1.0, 12) } };
+  EXPECT_TRUE(failsWith(checkLoopsApart(loops), "loop 40 and loop 61 cross or touch"));
+}
+
+// checkBoundary's own-loop half names the loop by the index it is given.
+TEST(CheckBoundary, OneLoopAloneNamedByItsIndex)
+{
+  const QuadraticBSpline eight = QuadraticBSpline::uniformClosed(
+    { Point2(0, 0), Point2(2, 1), Point2(2, -1), Point2(0, 0.1), Point2(-2, 1), Point2(-2, -1) });
+  const Status s = checkBoundaryLoop(BoundaryLoop{ { eight } }, 7);
+  EXPECT_TRUE(failsWith(s, "loop 7 curve 0 intersects itself")) << s.message();
+  EXPECT_TRUE(checkBoundaryLoop(BoundaryLoop{ { circleSpline(Point2(0, 0), 1.0, 8) } }, 3).isOk());
+  EXPECT_THROW(checkBoundaryLoop(BoundaryLoop{ { eight } }, 0, 0.0), InputError);
+  EXPECT_THROW(checkLoopsApart({}, -1.0), InputError);
+}
+
 TEST(CheckBoundary, StructuralErrors)
 {
   EXPECT_TRUE(failsWith(checkBoundary({}), "no loops"));

@@ -239,6 +239,16 @@ TEST(Simulation, CollisionIsDetectedAndStateKept)
   // circles, on the axis at their knot points, inside: at t = 0.2 they are still apart,
   // and the next step makes them overlap.
   EXPECT_NEAR(lastTime, 0.2, 1e-12);
+  // The objects' loops are checked part by part and then against each other: the same
+  // finding as detectCollisions on the joined mesh of that step (replayed unchecked).
+  SimulationSettings unchecked = settings;
+  unchecked.detectCollisions = false;
+  MeshSimulation replay(lastGood, unchecked, lastTime, lastStep);
+  ASSERT_TRUE(replay.advance(approach).status.isOk());
+  const Status joined = detectCollisions(replay.mesh());
+  ASSERT_FALSE(joined.isOk());
+  EXPECT_NE(failed.status.message().find(joined.message()), std::string::npos)
+    << failed.status.message() << "\n" << joined.message();
   std::cout << "collision detected at step " << lastStep << " (t = " << lastTime << "): "
             << failed.status.message() << "\n";
 }
