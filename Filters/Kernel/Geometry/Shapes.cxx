@@ -569,13 +569,14 @@ std::vector<std::pair<std::size_t, std::size_t>> loopsWithMeetingBoxes(
   {
     byLeft[l] = l;
   }
+  auto left = [&](std::size_t l) { return boxes[l].min().x(); };
   std::sort(byLeft.begin(), byLeft.end(), [&](std::size_t a, std::size_t b)
-    { return boxes[a].min().x() < boxes[b].min().x() || (boxes[a].min().x() == boxes[b].min().x() && a < b); });
+    { return left(a) < left(b) || (left(a) == left(b) && a < b); });
   std::vector<std::pair<std::size_t, std::size_t>> pairs;
   for (std::size_t i = 0; i < byLeft.size(); ++i)
   {
     const Eigen::AlignedBox2d& box = boxes[byLeft[i]];
-    for (std::size_t j = i + 1; j < byLeft.size() && boxes[byLeft[j]].min().x() <= box.max().x(); ++j)
+    for (std::size_t j = i + 1; j < byLeft.size() && left(byLeft[j]) <= box.max().x(); ++j)
     {
       if (box.intersects(boxes[byLeft[j]]))
       {
