@@ -908,16 +908,15 @@ CurvedMesh CurvedMesh::sideBySide(
 }
 
 void CurvedMesh::sideBySide(const std::vector<const CurvedMesh*>& parts,
-  const std::vector<std::vector<int>>& loops, CurvedMesh& into)
+  const std::vector<std::vector<int>>& loops, CurvedMesh& into, const ParallelFor& parallelFor)
 {
   if (std::find(parts.begin(), parts.end(), &into) != parts.end())
   {
     throw std::logic_error("CurvedMesh::sideBySide: `into` is one of the parts");
   }
-  into.clearKeepingStorage();
   try
   {
-    into.appendSideBySide(parts, loops);
+    into.fillSideBySide(parts, loops, parallelFor);
   }
   catch (...)
   {
@@ -926,91 +925,120 @@ void CurvedMesh::sideBySide(const std::vector<const CurvedMesh*>& parts,
   }
 }
 
-// sideBySide's work, into this empty mesh.
-void CurvedMesh::appendSideBySide(
-  const std::vector<const CurvedMesh*>& parts, const std::vector<std::vector<int>>& loops)
+// sideBySide's work: this mesh's records resized to the parts' (the old ones are all
+// overwritten, so a mesh refilled every step constructs no records), then filled part by
+// part, in parallel.
+void CurvedMesh::fillSideBySide(const std::vector<const CurvedMesh*>& parts,
+  const std::vector<std::vector<int>>& loops, const ParallelFor& parallelFor)
 {
   const char* where = "CurvedMesh::sideBySide";
   if (parts.size() != loops.size())
   {
     throw InputError(std::string(where) + ": one loop map per part");
   }
-  std::size_t vertices = 0;
-  std::size_t edges = 0;
-  std::size_t triangles = 0;
-  for (const CurvedMesh* part : parts)
-  {
-    if (part->vertexCount() != part->vertexIdEnd() || part->edgeCount() != part->edgeIdEnd() ||
-      part->triangleCount() != part->triangleIdEnd())
-    {
-      throw InputError(std::string(where) + ": a part has dead records (compact it first)");
-    }
-    vertices += part->Vertices.size();
-    edges += part->Edges.size();
-    triangles += part->Triangles.size();
-  }
-  this->Vertices.reserve(vertices);
-  this->Edges.reserve(edges);
-  this->Triangles.reserve(triangles);
-  this->EdgeMap.clearFor(edges);
+  std::vector<std::array<std::size_t, 3>> offsets(parts.size() + 1, { 0, 0, 0 });
   for (std::size_t p = 0; p < parts.size(); ++p)
   {
     const CurvedMesh& part = *parts[p];
-    const auto vertexOffset = static_cast<VertexId>(this->Vertices.size());
-    const auto edgeOffset = static_cast<EdgeId>(this->Edges.size());
-    const auto triangleOffset = static_cast<TriangleId>(this->Triangles.size());
-    auto triangle = [triangleOffset](TriangleId t)
-    { return t == NoId ? NoId : t + triangleOffset; };
-    auto loop = [&](int l)
+    if (part.vertexCount() != part.vertexIdEnd() || part.edgeCount() != part.edgeIdEnd() ||
+      part.triangleCount() != part.triangleIdEnd())
     {
-      if (l < 0 || static_cast<std::size_t>(l) >= loops[p].size())
-      {
-        throw InputError(std::string(where) + ": part " + std::to_string(p) + " has loop " +
-          std::to_string(l) + ", which its loop map does not map");
-      }
-      return loops[p][l];
-    };
-    for (MeshVertex record : part.Vertices)
-    {
-      record.triangle = triangle(record.triangle);
-      if (record.boundary.isBoundary())
-      {
-        record.boundary.loop = loop(record.boundary.loop);
-      }
-      this->Vertices.push_back(record);
+      throw InputError(std::string(where) + ": a part has dead records (compact it first)");
     }
-    for (MeshEdge record : part.Edges)
+    offsets[p + 1] = { offsets[p][0] + part.Vertices.size(), offsets[p][1] + part.Edges.size(),
+      offsets[p][2] + part.Triangles.size() };
+  }
+  const std::array<std::size_t, 3>& total = offsets.back();
+  this->Vertices.resize(total[0]);
+  this->Edges.resize(total[1]);
+  this->Triangles.resize(total[2]);
+  this->FreeVertices.clear();
+  this->FreeEdges.clear();
+  this->FreeTriangles.clear();
+  this->FreeLowWater = {};
+  this->EdgeMap.clearFor(total[1]);
+  std::vector<std::string> errors(parts.size());
+  forEachIndex(parallelFor, static_cast<int>(parts.size()),
+    [&](int p)
     {
-      for (int k = 0; k < 2; ++k)
+      try
       {
-        record.vertices[k] += vertexOffset;
-        record.triangles[k] = triangle(record.triangles[k]);
+        this->copyPartInto(*parts[p], loops[p], offsets[p], static_cast<std::size_t>(p));
       }
-      if (record.boundary.isTagged())
+      catch (const std::exception& error)
       {
-        record.boundary.loop = loop(record.boundary.loop);
+        errors[p] = error.what(); // thrown below, the first part's first
       }
-      this->EdgeMap.assign(edgeKey(record.vertices[0], record.vertices[1]),
-        static_cast<EdgeId>(this->Edges.size()));
-      this->Edges.push_back(record);
-    }
-    for (MeshTriangle record : part.Triangles)
+    });
+  for (const std::string& error : errors)
+  {
+    if (!error.empty())
     {
-      for (int k = 0; k < 3; ++k)
-      {
-        record.v[k] += vertexOffset;
-        record.e[k] += edgeOffset;
-        record.n[k] = triangle(record.n[k]);
-      }
-      this->Triangles.push_back(record);
+      throw InputError(error);
     }
   }
-  this->AliveVertices = static_cast<int>(this->Vertices.size());
-  this->AliveEdges = static_cast<int>(this->Edges.size());
-  this->AliveTriangles = static_cast<int>(this->Triangles.size());
-  if (!parts.empty())
+  this->EdgeMap.addToSize(total[1]);
+  this->AliveVertices = static_cast<int>(total[0]);
+  this->AliveEdges = static_cast<int>(total[1]);
+  this->AliveTriangles = static_cast<int>(total[2]);
+  this->ValidityOptions = parts.empty() ? SubdivisionOptions() : parts.front()->ValidityOptions;
+}
+
+// Part p's records at `offsets` (its first vertex, edge and triangle in this mesh), its
+// edges into the edge table (safely beside the other parts' copies: each writes its own
+// records and edge keys).
+void CurvedMesh::copyPartInto(const CurvedMesh& part, const std::vector<int>& loops,
+  const std::array<std::size_t, 3>& offsets, std::size_t p)
+{
+  const auto vertexOffset = static_cast<VertexId>(offsets[0]);
+  const auto edgeOffset = static_cast<EdgeId>(offsets[1]);
+  const auto triangleOffset = static_cast<TriangleId>(offsets[2]);
+  auto triangle = [triangleOffset](TriangleId t) { return t == NoId ? NoId : t + triangleOffset; };
+  auto loop = [&](int l)
   {
-    this->ValidityOptions = parts.front()->ValidityOptions;
+    if (l < 0 || static_cast<std::size_t>(l) >= loops.size())
+    {
+      throw InputError("CurvedMesh::sideBySide: part " + std::to_string(p) + " has loop " +
+        std::to_string(l) + ", which its loop map does not map");
+    }
+    return loops[l];
+  };
+  for (std::size_t k = 0; k < part.Vertices.size(); ++k)
+  {
+    MeshVertex record = part.Vertices[k];
+    record.triangle = triangle(record.triangle);
+    if (record.boundary.isBoundary())
+    {
+      record.boundary.loop = loop(record.boundary.loop);
+    }
+    this->Vertices[offsets[0] + k] = record;
+  }
+  for (std::size_t k = 0; k < part.Edges.size(); ++k)
+  {
+    MeshEdge record = part.Edges[k];
+    for (int i = 0; i < 2; ++i)
+    {
+      record.vertices[i] += vertexOffset;
+      record.triangles[i] = triangle(record.triangles[i]);
+    }
+    if (record.boundary.isTagged())
+    {
+      record.boundary.loop = loop(record.boundary.loop);
+    }
+    this->EdgeMap.insertDistinctConcurrently(
+      edgeKey(record.vertices[0], record.vertices[1]), edgeOffset + static_cast<EdgeId>(k));
+    this->Edges[offsets[1] + k] = record;
+  }
+  for (std::size_t k = 0; k < part.Triangles.size(); ++k)
+  {
+    MeshTriangle record = part.Triangles[k];
+    for (int i = 0; i < 3; ++i)
+    {
+      record.v[i] += vertexOffset;
+      record.e[i] += edgeOffset;
+      record.n[i] = triangle(record.n[i]);
+    }
+    this->Triangles[offsets[2] + k] = record;
   }
 }
 

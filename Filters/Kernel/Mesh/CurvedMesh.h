@@ -51,6 +51,7 @@
 #include "Geometry/QuadraticBSpline.h"
 #include "Mesh/EdgeTable.h"
 #include "Mesh/LargePages.h"
+#include "Parallel.h"
 #include "Predicates/TriangleValidity.h"
 #include "Status.h"
 
@@ -281,10 +282,12 @@ public:
   // that differ, or a loop that loops[p] does not map.
   static CurvedMesh sideBySide(
     const std::vector<const CurvedMesh*>& parts, const std::vector<std::vector<int>>& loops);
-  // The same into `into`, whose storage is reused (`into` must not be one of the parts);
-  // on InputError `into` is left empty.
+  // The same into `into`, whose storage is reused (`into` must not be one of the parts),
+  // the parts copied on `parallelFor` when one is given (the result does not depend on
+  // it); on InputError `into` is left empty.
   static void sideBySide(const std::vector<const CurvedMesh*>& parts,
-    const std::vector<std::vector<int>>& loops, CurvedMesh& into);
+    const std::vector<std::vector<int>>& loops, CurvedMesh& into,
+    const ParallelFor& parallelFor = ParallelFor());
 
   // --- Counts, ids, records ------------------------------------------------------------
   int vertexCount() const { return this->AliveVertices; }
@@ -506,8 +509,10 @@ private:
   void linkTriangle(TriangleId t, const std::array<VertexId, 3>& v, int objectId);
   void tagEdgesFromVertexTags(const char* where);
   void clearKeepingStorage();
-  void appendSideBySide(
-    const std::vector<const CurvedMesh*>& parts, const std::vector<std::vector<int>>& loops);
+  void fillSideBySide(const std::vector<const CurvedMesh*>& parts,
+    const std::vector<std::vector<int>>& loops, const ParallelFor& parallelFor);
+  void copyPartInto(const CurvedMesh& part, const std::vector<int>& loops,
+    const std::array<std::size_t, 3>& offsets, std::size_t p);
   void renumberRecords(const std::vector<VertexId>& vertices,
     const std::vector<TriangleId>& triangles, CurvedMesh& into, CompactionMaps& maps) const;
   void removeTriangleKnowing(TriangleId t, VertexId leaving);

@@ -77,6 +77,28 @@ void EdgeTable::assign(Key key, Value value)
   this->Slots[slot] = slotOf(key, value);
 }
 
+void EdgeTable::insertDistinctConcurrently(Key key, Value value)
+{
+  // A slot is claimed by its low half, which no key leaves empty (vertex ids are below
+  // 2^31); the other halves are written by the claimer alone, and read after the threads
+  // are joined.
+  const auto low = static_cast<std::uint32_t>(key >> 32);
+  const std::uint32_t emptyLow = ~std::uint32_t(0);
+  for (std::size_t slot = this->home(key);; slot = this->next(slot))
+  {
+    Slot& s = this->Slots[slot];
+    std::uint32_t expected = emptyLow;
+    if (__atomic_load_n(&s.low, __ATOMIC_RELAXED) == emptyLow &&
+      __atomic_compare_exchange_n(
+        &s.low, &expected, low, false, __ATOMIC_RELAXED, __ATOMIC_RELAXED))
+    {
+      s.high = static_cast<std::uint32_t>(key);
+      s.value = value;
+      return;
+    }
+  }
+}
+
 void EdgeTable::erase(Key key)
 {
   if (this->Count == 0)

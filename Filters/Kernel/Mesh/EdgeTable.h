@@ -43,6 +43,13 @@ public:
   // is large enough (a table refilled every step then touches no fresh memory).
   void clearFor(std::size_t count);
 
+  // Filling the table from several threads at once: after clearFor(n), each call stores a
+  // key that no other call stores and that is not in the table, with at most n keys in
+  // all, safely alongside other calls of insertDistinctConcurrently (and of nothing else);
+  // then addToSize(the number stored) makes size() right.
+  void insertDistinctConcurrently(Key key, Value value);
+  void addToSize(std::size_t count) { this->Count += count; }
+
 private:
   // The key in two halves: 12 bytes a slot rather than an aligned 16.
   struct Slot

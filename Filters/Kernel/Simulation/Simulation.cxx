@@ -379,8 +379,10 @@ void buildPart(ObjectPart& part, const CurvedMesh& whole, const NodeFields& fiel
 }
 
 // The canonical parts joined again, in order, as one canonical mesh (what canonicalMesh
-// would give: part by part, the canonical input of each), by CurvedMesh::sideBySide.
-void joinParts(std::vector<ObjectPart>& parts, CurvedMesh& mesh, NodeFields& fields)
+// would give: part by part, the canonical input of each), by CurvedMesh::sideBySide on
+// parallelFor.
+void joinParts(std::vector<ObjectPart>& parts, CurvedMesh& mesh, NodeFields& fields,
+  const ParallelFor& parallelFor)
 {
   std::vector<const CurvedMesh*> meshes;
   std::vector<std::vector<int>> loops;
@@ -393,7 +395,7 @@ void joinParts(std::vector<ObjectPart>& parts, CurvedMesh& mesh, NodeFields& fie
     meshes.push_back(&part.mesh);
     loops.push_back(part.loops);
   }
-  CurvedMesh::sideBySide(meshes, loops, mesh);
+  CurvedMesh::sideBySide(meshes, loops, mesh, parallelFor);
   fields = emptyFieldsLike(parts.empty() ? NodeFields() : parts.front().fields);
   if (fields.fieldCount() == 0)
   {
@@ -588,17 +590,7 @@ StepReport MeshSimulation::advanceTo(const VelocityField& field, double dt, doub
         thrown[p] = std::current_exception(); // rethrown below, on the caller's thread
       }
     };
-    if (this->Settings.parallelFor && field.isThreadSafe())
-    {
-      this->Settings.parallelFor(parts, stepOne);
-    }
-    else
-    {
-      for (int p = 0; p < parts; ++p)
-      {
-        stepOne(p);
-      }
-    }
+    forEachIndex(field.isThreadSafe() ? this->Settings.parallelFor : ParallelFor(), parts, stepOne);
     for (const std::exception_ptr& error : thrown)
     {
       if (error)
@@ -620,7 +612,9 @@ StepReport MeshSimulation::advanceTo(const VelocityField& field, double dt, doub
     }
     if (moved.isOk() || advectionFailed)
     {
-      joinParts(pieces, mesh, fields); // on failure, to name a contact below
+      // On failure too, to name a contact below. The join reads no field: parallel even
+      // when the velocity field is not thread-safe.
+      joinParts(pieces, mesh, fields, this->Settings.parallelFor);
       report.statistics = joinedStatistics(pieces, this->Mesh.loopCount());
     }
     if (moved.isOk() && this->Settings.detectCollisions)

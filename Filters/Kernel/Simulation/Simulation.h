@@ -42,6 +42,7 @@
 #include "Mesh/CurvedMesh.h"
 #include "Operations/FieldTransfer.h"
 #include "Operations/Maintenance.h"
+#include "Parallel.h"
 #include "Simulation/Advection.h"
 #include "Simulation/VelocityField.h"
 #include "Status.h"
@@ -51,10 +52,6 @@
 
 namespace bezmesh
 {
-
-// Runs body(i) for every i in [0, count), in any order, perhaps several at once on other
-// threads, and returns when all are done. The VTK filters pass vtkSMPTools::For.
-using ParallelFor = std::function<void(int count, const std::function<void(int)>& body)>;
 
 // A ParallelFor on `threads` threads, the caller's and threads - 1 workers started once and
 // reused by every call (ThreadPool), for callers without VTK (benchmarks, the kernel's

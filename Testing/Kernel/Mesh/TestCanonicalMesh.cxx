@@ -234,6 +234,48 @@ TEST(CanonicalMesh, PartsSideBySideAreTheirJoinedInputRebuilt)
   EXPECT_THROW(CurvedMesh::sideBySide({ &holed }, { { 0, 1 } }), InputError);
 }
 
+// Parts copied on two threads give the records of the copy on one, into fresh storage,
+// into storage of a larger or a smaller mesh, and an unmapped loop still leaves `into`
+// empty.
+TEST(CanonicalMesh, PartsSideBySideOnThreadsAreTheSame)
+{
+  const CurvedMesh disc = canonicalMesh(CurvedMesh::fromTriangles(canonicalMeshInput(
+    meshOf(Boundary{ BoundaryLoop{ { circleSpline(Point2(0.0, 3.0), 1.0, 12) } } }, 0.3))));
+  const CurvedMesh objects = canonicalMesh(shearedStep());
+  std::vector<const CurvedMesh*> parts;
+  std::vector<std::vector<int>> loops;
+  int loop = 0;
+  for (int k = 0; k < 30; ++k)
+  {
+    const bool isDisc = k % 3 != 1;
+    parts.push_back(isDisc ? &disc : &objects);
+    loops.push_back(isDisc ? std::vector<int>{ loop } : std::vector<int>{ loop + 1, loop });
+    loop += isDisc ? 1 : 2;
+  }
+  const CurvedMesh serial = CurvedMesh::sideBySide(parts, loops);
+  const ParallelFor twoThreads = threadedFor(2);
+  std::string why;
+  CurvedMesh into;
+  CurvedMesh::sideBySide(parts, loops, into, twoThreads);
+  EXPECT_TRUE(identicalRecords(into, serial, &why)) << why;
+  for (const EdgeId e : into.edgeIds())
+  {
+    ASSERT_EQ(into.edgeBetween(into.edge(e).vertices[0], into.edge(e).vertices[1]), e);
+  }
+  EXPECT_TRUE(into.isValid(true));
+  const std::vector<const CurvedMesh*> fewer(parts.begin(), parts.begin() + 7);
+  const std::vector<std::vector<int>> fewerLoops(loops.begin(), loops.begin() + 7);
+  CurvedMesh::sideBySide(fewer, fewerLoops, into, twoThreads); // from a larger mesh
+  EXPECT_TRUE(identicalRecords(into, CurvedMesh::sideBySide(fewer, fewerLoops), &why)) << why;
+  CurvedMesh::sideBySide(parts, loops, into, twoThreads); // and back to a larger one
+  EXPECT_TRUE(identicalRecords(into, serial, &why)) << why;
+  std::vector<std::vector<int>> unmapped = loops;
+  unmapped[19] = {}; // part 19 is a disc: its loop 0 is not mapped
+  EXPECT_THROW(CurvedMesh::sideBySide(parts, unmapped, into, twoThreads), InputError);
+  EXPECT_EQ(into.triangleCount(), 0);
+  EXPECT_EQ(into.triangleIdEnd(), 0);
+}
+
 TEST(CanonicalMesh, DeadRecordsAndIsolatedVerticesAreDropped)
 {
   CurvedMesh mesh = twoObjects();

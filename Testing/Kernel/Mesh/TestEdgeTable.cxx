@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <random>
+#include <thread>
 #include <unordered_map>
 #include <vector>
 
@@ -47,6 +48,51 @@ TEST(EdgeTable, AssignReplacesAndEraseRemoves)
   table.clear();
   EXPECT_EQ(table.size(), 0u);
   EXPECT_EQ(table.find(keyOf(0, 0), -1), -1);
+}
+
+// Two threads fill one table at once (every edge of a 300 x 300 grid of vertices, the
+// rows of each thread interleaved, so that their keys share blocks and runs); then every
+// key is found with its value, and the table works as before.
+TEST(EdgeTable, TwoThreadsFillOneTableAtOnce)
+{
+  const std::int32_t side = 300;
+  std::vector<EdgeTable::Key> keys;
+  for (std::int32_t v = 0; v < side * side; ++v)
+  {
+    if (v % side + 1 < side)
+    {
+      keys.push_back(keyOf(v, v + 1));
+    }
+    if (v + side < side * side)
+    {
+      keys.push_back(keyOf(v, v + side));
+    }
+  }
+  EdgeTable table;
+  table.clearFor(keys.size());
+  auto fill = [&](std::size_t first)
+  {
+    for (std::size_t k = first; k < keys.size(); k += 2)
+    {
+      table.insertDistinctConcurrently(keys[k], static_cast<std::int32_t>(k));
+    }
+  };
+  std::thread other(fill, 1);
+  fill(0);
+  other.join();
+  table.addToSize(keys.size());
+  ASSERT_EQ(table.size(), keys.size());
+  for (std::size_t k = 0; k < keys.size(); ++k)
+  {
+    ASSERT_EQ(table.find(keys[k], -1), static_cast<std::int32_t>(k));
+  }
+  EXPECT_EQ(table.find(keyOf(0, 2), -1), -1);
+  table.erase(keys[0]);
+  table.assign(keyOf(0, 2), 7);
+  EXPECT_EQ(table.find(keys[0], -1), -1);
+  EXPECT_EQ(table.find(keys[1], -1), 1);
+  EXPECT_EQ(table.find(keyOf(0, 2), -1), 7);
+  EXPECT_EQ(table.size(), keys.size());
 }
 
 // Keys from a small vertex range collide and form long runs; a large range rarely does.
