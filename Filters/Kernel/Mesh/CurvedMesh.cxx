@@ -70,6 +70,20 @@ void addMessage(MeshCheckReport& report, const std::string& message)
   }
 }
 
+// `records` with `count` elements, all about to be overwritten: in its own storage when
+// that is large enough (constructing only those past its old size), else in a block of
+// exactly `count` (not the doubling of a growing resize, and without copying the old ones).
+template <typename Records>
+void resizeForOverwrite(Records& records, std::size_t count)
+{
+  if (records.capacity() < count)
+  {
+    records.clear();
+    records.reserve(count);
+  }
+  records.resize(count);
+}
+
 } // namespace
 
 const char* refusalName(Refusal refusal)
@@ -949,9 +963,9 @@ void CurvedMesh::fillSideBySide(const std::vector<const CurvedMesh*>& parts,
       offsets[p][2] + part.Triangles.size() };
   }
   const std::array<std::size_t, 3>& total = offsets.back();
-  this->Vertices.resize(total[0]);
-  this->Edges.resize(total[1]);
-  this->Triangles.resize(total[2]);
+  resizeForOverwrite(this->Vertices, total[0]);
+  resizeForOverwrite(this->Edges, total[1]);
+  resizeForOverwrite(this->Triangles, total[2]);
   this->FreeVertices.clear();
   this->FreeEdges.clear();
   this->FreeTriangles.clear();
