@@ -217,6 +217,12 @@ void requireOptions(const AdvectionOptions& options)
 AdvectionResult advect(CurvedMesh& mesh, const VelocityField& field, double t, double dt,
   const AdvectionOptions& options)
 {
+  return advect(mesh, mesh, field, t, dt, options);
+}
+
+AdvectionResult advect(const CurvedMesh& from, CurvedMesh& to, const VelocityField& field,
+  double t, double dt, const AdvectionOptions& options)
+{
   if (!std::isfinite(t))
   {
     throw InputError("advect: the time t is NaN or infinite");
@@ -232,10 +238,20 @@ AdvectionResult advect(CurvedMesh& mesh, const VelocityField& field, double t, d
   const double end = t + dt;
   CurvedMesh candidate;
   CurvedMesh best;
-  auto fail = [&result](const MoveOutcome& outcome)
+  // The mesh at result.timeReached: `from` until a sub-step is accepted, then `to`.
+  const CurvedMesh* current = &from;
+  auto keepCurrent = [&]()
+  {
+    if (current != &to)
+    {
+      to = *current;
+    }
+  };
+  auto fail = [&](const MoveOutcome& outcome)
   {
     result.status = outcome.status;
     result.fieldStatus = outcome.fieldStatus;
+    keepCurrent();
     return result;
   };
 
@@ -246,18 +262,20 @@ AdvectionResult advect(CurvedMesh& mesh, const VelocityField& field, double t, d
       result.status = Status::error(StatusCode::BudgetExhausted,
         "advect: " + std::to_string(options.maxSubSteps) + " sub-steps reached t = " +
           std::to_string(result.timeReached) + " of " + std::to_string(end));
+      keepCurrent();
       return result;
     }
     const double remaining = end - result.timeReached;
     ++result.attempts;
-    MoveOutcome outcome = moveMesh(mesh, field, result.timeReached, remaining, options, candidate);
+    MoveOutcome outcome = moveMesh(*current, field, result.timeReached, remaining, options, candidate);
     if (!outcome.status.isOk())
     {
       return fail(outcome);
     }
     if (outcome.valid)
     {
-      std::swap(mesh, candidate);
+      std::swap(to, candidate);
+      current = &to;
       result.maxBoundaryResidual = std::max(result.maxBoundaryResidual, outcome.residual);
       result.smallestFraction = std::min(result.smallestFraction, remaining / dt);
       result.timeReached = end;
@@ -273,7 +291,7 @@ AdvectionResult advect(CurvedMesh& mesh, const VelocityField& field, double t, d
     {
       const double mid = 0.5 * (lo + hi);
       ++result.attempts;
-      outcome = moveMesh(mesh, field, result.timeReached, mid * remaining, options, candidate);
+      outcome = moveMesh(*current, field, result.timeReached, mid * remaining, options, candidate);
       if (!outcome.status.isOk())
       {
         return fail(outcome);
@@ -294,7 +312,7 @@ AdvectionResult advect(CurvedMesh& mesh, const VelocityField& field, double t, d
     if (lo > 0.0 && options.subStepBackoff < 1.0)
     {
       ++result.attempts;
-      outcome = moveMesh(mesh, field, result.timeReached, options.subStepBackoff * lo * remaining,
+      outcome = moveMesh(*current, field, result.timeReached, options.subStepBackoff * lo * remaining,
         options, candidate);
       if (!outcome.status.isOk())
       {
@@ -314,18 +332,21 @@ AdvectionResult advect(CurvedMesh& mesh, const VelocityField& field, double t, d
         "advect: no valid sub-step of at least " + std::to_string(options.minFraction) +
           " dt from t = " + std::to_string(result.timeReached) +
           " (an element would be inverted); the last valid mesh is kept");
+      keepCurrent();
       return result;
     }
-    std::swap(mesh, best);
+    std::swap(to, best);
+    current = &to;
     result.maxBoundaryResidual = std::max(result.maxBoundaryResidual, bestResidual);
     result.smallestFraction = std::min(result.smallestFraction, step / dt);
     result.timeReached += step;
     ++result.subSteps;
     if (options.betweenSubSteps)
     {
-      options.betweenSubSteps(mesh, result.timeReached);
+      options.betweenSubSteps(to, result.timeReached);
     }
   }
+  keepCurrent(); // t + dt rounding to t leaves no step to take
   return result;
 }
 

@@ -95,6 +95,14 @@ struct AdvectionResult
 AdvectionResult advect(CurvedMesh& mesh, const VelocityField& field, double t, double dt,
   const AdvectionOptions& options = AdvectionOptions());
 
+// The same from `from` into `to`, which ends as `mesh` above would (on failure, the last
+// valid sub-step's mesh, `from` itself when there is none); `from` is left as it is. The
+// first sub-step reads `from` directly: a caller that must keep the mesh before the step
+// (a simulation that keeps its state when a step fails) needs no copy of it.
+// `to` may be `from`.
+AdvectionResult advect(const CurvedMesh& from, CurvedMesh& to, const VelocityField& field,
+  double t, double dt, const AdvectionOptions& options = AdvectionOptions());
+
 } // namespace bezmesh
 
 #endif

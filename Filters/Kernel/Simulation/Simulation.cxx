@@ -60,11 +60,12 @@ Status stepFailure(const Status& why, int step, double time)
     "step " + std::to_string(step) + " at t = " + std::to_string(time) + ": " + why.message());
 }
 
-// Steps 1-3 of a step on one mesh (advect, maintain, coarsen when due), filling in the
-// report's advection and maintenance. After a failed advection the mesh is the last valid
-// sub-step's.
-Status moveAndMaintain(CurvedMesh& mesh, NodeFields& fields, const VelocityField& field,
-  double time, double dt, int step, const SimulationSettings& settings, StepReport& report)
+// Steps 1-3 of a step on one mesh (advect `from` into `mesh`, which may be `from`; then
+// maintain, and coarsen when due), filling in the report's advection and maintenance.
+// After a failed advection `mesh` is the last valid sub-step's.
+Status moveAndMaintain(const CurvedMesh& from, CurvedMesh& mesh, NodeFields& fields,
+  const VelocityField& field, double time, double dt, int step,
+  const SimulationSettings& settings, StepReport& report)
 {
   NodeFields* carried = fields.fieldCount() > 0 ? &fields : nullptr;
   const MaintenanceSettings& maintenance = settings.maintenance;
@@ -74,7 +75,7 @@ Status moveAndMaintain(CurvedMesh& mesh, NodeFields& fields, const VelocityField
     options.betweenSubSteps = [&report, &maintenance, carried](CurvedMesh& moved, double)
     { report.maintenance.add(flipAndSmooth(moved, maintenance, carried)); };
   }
-  report.advection = advect(mesh, field, time, dt, options);
+  report.advection = advect(from, mesh, field, time, dt, options);
   if (!report.advection.status.isOk())
   {
     return report.advection.status;
@@ -201,8 +202,8 @@ void stepPart(ObjectPart& part, const CurvedMesh& whole, const NodeFields& whole
 {
   partInput(part, whole, local);
   buildPart(part, whole, wholeFields);
-  part.status =
-    moveAndMaintain(part.mesh, part.fields, field, time, dt, step, settings, part.report);
+  part.status = moveAndMaintain(
+    part.mesh, part.mesh, part.fields, field, time, dt, step, settings, part.report);
   double minJacobian = 0.0;
   if (part.status.isOk() && settings.checkEveryStep)
   {
@@ -567,7 +568,7 @@ StepReport MeshSimulation::advanceTo(const VelocityField& field, double dt, doub
   };
   int parts = 0;
   const std::vector<int> partOf = partOfTriangles(this->Mesh, parts);
-  CurvedMesh single; // the working copy of a one-part step
+  CurvedMesh single; // the new state of a one-part step
   CurvedMesh& mesh = parts > 1 ? this->Joined : single;
   NodeFields fields;
   Status moved;
@@ -624,9 +625,10 @@ StepReport MeshSimulation::advanceTo(const VelocityField& field, double dt, doub
   }
   else
   {
-    mesh = this->Mesh;
     fields = this->Fields;
-    moved = moveAndMaintain(mesh, fields, field, this->Time, dt, this->Step, this->Settings, report);
+    // Advected from the state itself, which the step leaves as it is (kept on failure).
+    moved = moveAndMaintain(
+      this->Mesh, mesh, fields, field, this->Time, dt, this->Step, this->Settings, report);
     advectionFailed = !report.advection.status.isOk();
   }
   if (!moved.isOk())

@@ -3,14 +3,18 @@
 #include "../Operations/OperationsTestSupport.h"
 
 #include "Geometry/Shapes.h"
+#include "Operations/Maintenance.h"
 #include "Operations/Triangulate.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <complex>
+#include <functional>
 #include <iostream>
 #include <limits>
+#include <utility>
+#include <vector>
 
 namespace bezmesh
 {
@@ -333,6 +337,63 @@ TEST(Advection, SubStepBudgetKeepsTheLastValidState)
   // The partial step taken is valid and is what the mesh holds.
   EXPECT_TRUE(allCertified(mesh));
   expectSound(mesh);
+}
+
+// advect(from, to) leaves `from` as it is and gives `to` what the in-place advect gives
+// its mesh, record for record: on success (one step, and sub-steps with maintenance
+// between them), and on each kind of failure (no valid sub-step, the sub-step budget, a
+// field failure), where `to` is the last valid state, `from` itself when there is none.
+class LambdaField : public VelocityField
+{
+public:
+  explicit LambdaField(std::function<Point2(const Point2&)> velocity)
+    : Velocity(std::move(velocity))
+  {
+  }
+  Point2 velocity(const Point2& x, double) const override { return this->Velocity(x); }
+
+private:
+  std::function<Point2(const Point2&)> Velocity;
+};
+
+TEST(Advection, FromIntoIsTheInPlaceAdvect)
+{
+  const CurvedMesh start = circleMesh();
+  struct Case
+  {
+    const char* name;
+    std::function<Point2(const Point2&)> velocity;
+    AdvectionOptions options;
+    double dt;
+  };
+  AdvectionOptions strict;
+  strict.minFraction = 1.0;
+  AdvectionOptions oneSubStep;
+  oneSubStep.maxSubSteps = 1;
+  AdvectionOptions hooked;
+  hooked.betweenSubSteps = [](CurvedMesh& m, double) { flipAndSmooth(m, MaintenanceSettings()); };
+  const DifferentialRotation rotation;
+  auto rotate = [&rotation](const Point2& x) { return rotation.velocity(x, 0.0); };
+  const std::vector<Case> cases{ { "one step", rotate, AdvectionOptions(), 0.1 },
+    { "sub-steps", rotate, hooked, 1.0 }, { "no valid sub-step", rotate, strict, 1.0 },
+    { "sub-step budget", rotate, oneSubStep, 1.0 },
+    { "field failure",
+      [](const Point2& x) { return x.x() > 0.5 ? Point2(std::nan(""), 0.0) : Point2(1.0, 0.0); },
+      AdvectionOptions(), 0.1 } };
+  for (const Case& c : cases)
+  {
+    const LambdaField field(c.velocity);
+    CurvedMesh inPlace = start;
+    const AdvectionResult expected = advect(inPlace, field, 0.0, c.dt, c.options);
+    CurvedMesh to = circleMesh(); // holding records of its own
+    to.setVertexPosition(0, to.position(0) * 0.5);
+    const AdvectionResult got = advect(start, to, field, 0.0, c.dt, c.options);
+    EXPECT_EQ(got.status.code(), expected.status.code()) << c.name;
+    EXPECT_EQ(got.subSteps, expected.subSteps) << c.name;
+    EXPECT_EQ(got.timeReached, expected.timeReached) << c.name;
+    expectSameRecords(to, inPlace);
+    expectSameRecords(start, circleMesh());
+  }
 }
 
 class NaNField : public VelocityField
