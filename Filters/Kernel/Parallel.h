@@ -13,7 +13,8 @@ namespace bezmesh
 using ParallelFor = std::function<void(int count, const std::function<void(int)>& body)>;
 
 // body(i) for i in [0, count) on parallelFor, or in order on this thread when it is empty.
-inline void forEachIndex(const ParallelFor& parallelFor, int count, const std::function<void(int)>& body)
+inline void forEachIndex(
+  const ParallelFor& parallelFor, int count, const std::function<void(int)>& body)
 {
   if (parallelFor)
   {

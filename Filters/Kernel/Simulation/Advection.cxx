@@ -267,7 +267,8 @@ AdvectionResult advect(const CurvedMesh& from, CurvedMesh& to, const VelocityFie
     }
     const double remaining = end - result.timeReached;
     ++result.attempts;
-    MoveOutcome outcome = moveMesh(*current, field, result.timeReached, remaining, options, candidate);
+    MoveOutcome outcome =
+      moveMesh(*current, field, result.timeReached, remaining, options, candidate);
     if (!outcome.status.isOk())
     {
       return fail(outcome);
@@ -312,8 +313,8 @@ AdvectionResult advect(const CurvedMesh& from, CurvedMesh& to, const VelocityFie
     if (lo > 0.0 && options.subStepBackoff < 1.0)
     {
       ++result.attempts;
-      outcome = moveMesh(*current, field, result.timeReached, options.subStepBackoff * lo * remaining,
-        options, candidate);
+      outcome = moveMesh(*current, field, result.timeReached,
+        options.subStepBackoff * lo * remaining, options, candidate);
       if (!outcome.status.isOk())
       {
         return fail(outcome);
