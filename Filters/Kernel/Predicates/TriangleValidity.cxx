@@ -3,6 +3,7 @@
 #include "Predicates/ExactPredicates.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <queue>
@@ -243,21 +244,33 @@ double angleAt(const Point2& at, const Point2& p, const Point2& q)
   return std::atan2(std::abs(cross(e1, e2)), e1.dot(e2));
 }
 
-} // namespace
-
-BezierTriangle<double> jacobianDeterminant(const QuadraticTriangle& controlPoints)
+// det J's six Bezier coefficients, in BezierTriangle<double>'s order for degree 2.
+std::array<double, 6> jacobianCoefficients(const JacobianFactors& f)
 {
-  requireFiniteControlPoints(controlPoints, "jacobianDeterminant");
-  const JacobianFactors f = jacobianFactors(controlPoints);
   const auto C = [&f](int l, int m) { return cross(f.A[l], f.B[m]); };
-  std::vector<double> d(BezierTriangle<double>::pointCount(2), 0.0);
+  std::array<double, 6> d{};
   d[BezierTriangle<double>::index(2, 2, 0)] = C(0, 0);
   d[BezierTriangle<double>::index(2, 0, 2)] = C(1, 1);
   d[BezierTriangle<double>::index(2, 0, 0)] = C(2, 2);
   d[BezierTriangle<double>::index(2, 1, 1)] = 0.5 * (C(0, 1) + C(1, 0));
   d[BezierTriangle<double>::index(2, 0, 1)] = 0.5 * (C(1, 2) + C(2, 1));
   d[BezierTriangle<double>::index(2, 1, 0)] = 0.5 * (C(0, 2) + C(2, 0));
-  return BezierTriangle<double>(2, std::move(d));
+  return d;
+}
+
+// The exact signs of det J at the three corners: those of the control net's corner
+// triangles.
+std::array<Sign, 3> cornerSigns(const QuadraticTriangle& p)
+{
+  return { orient2d(p[0], p[3], p[5]), orient2d(p[3], p[1], p[4]), orient2d(p[5], p[4], p[2]) };
+}
+} // namespace
+
+BezierTriangle<double> jacobianDeterminant(const QuadraticTriangle& controlPoints)
+{
+  requireFiniteControlPoints(controlPoints, "jacobianDeterminant");
+  const std::array<double, 6> d = jacobianCoefficients(jacobianFactors(controlPoints));
+  return BezierTriangle<double>(2, std::vector<double>(d.begin(), d.end()));
 }
 
 CoefficientBounds coefficientBounds(const BezierTriangle<double>& f)
@@ -310,25 +323,20 @@ bool isCertifiedValid(const QuadraticTriangle& controlPoints, const SubdivisionO
   requireValidOptions(options, "isCertifiedValid");
   if (options.relativeTolerance == 0.0)
   {
-    // certifyValidity's first test, on the element itself: its det J coefficients (as
-    // jacobianDeterminant computes them) above the rounding margin of depth 0, and the
-    // three corners positive.
-    const QuadraticTriangle& p = controlPoints;
-    const JacobianFactors f = jacobianFactors(p);
-    const auto C = [&f](int l, int m) { return cross(f.A[l], f.B[m]); };
-    const std::array<double, 6> coefficients = { C(0, 0), C(1, 1), C(2, 2),
-      0.5 * (C(0, 1) + C(1, 0)), 0.5 * (C(1, 2) + C(2, 1)), 0.5 * (C(0, 2) + C(2, 0)) };
+    // certifyValidity's first test, on the element itself: its det J coefficients above
+    // the rounding margin of depth 0, and the three corners positive.
+    const JacobianFactors f = jacobianFactors(controlPoints);
+    const std::array<double, 6> coefficients = jacobianCoefficients(f);
     bool finite = true;
     for (const double c : coefficients)
     {
       finite = finite && std::isfinite(c);
     }
+    const std::array<Sign, 3> corners = cornerSigns(controlPoints);
     if (finite &&
       *std::min_element(coefficients.begin(), coefficients.end()) >
         roundingMargin(jacobianErrorScale(f), 0) &&
-      orient2d(p[0], p[3], p[5]) == Sign::Positive &&
-      orient2d(p[3], p[1], p[4]) == Sign::Positive &&
-      orient2d(p[5], p[4], p[2]) == Sign::Positive)
+      std::all_of(corners.begin(), corners.end(), [](Sign s) { return s == Sign::Positive; }))
     {
       return true;
     }
@@ -348,12 +356,11 @@ ValidityCertificate certifyValidity(
 
   // The corner values have the exact sign of their control-net corner triangles, so a
   // corner where det J is zero (or negative) is found exactly, whatever the rounding.
-  const std::array<Sign, 3> cornerSigns = { orient2d(p[0], p[3], p[5]),
-    orient2d(p[3], p[1], p[4]), orient2d(p[5], p[4], p[2]) };
+  const std::array<Sign, 3> corners = cornerSigns(p);
   int badCorner = -1;
   for (int k = 0; k < 3 && badCorner < 0; ++k)
   {
-    if (cornerSigns[k] != Sign::Positive)
+    if (corners[k] != Sign::Positive)
     {
       badCorner = k;
     }
