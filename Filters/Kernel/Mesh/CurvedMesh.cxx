@@ -758,15 +758,20 @@ void CurvedMesh::tagEdgesFromVertexTags(const char* where)
 }
 
 // A mesh as a default-constructed one is, the vectors keeping their storage.
+void CurvedMesh::clearFreeLists()
+{
+  this->FreeVertices.clear();
+  this->FreeEdges.clear();
+  this->FreeTriangles.clear();
+  this->FreeLowWater = {};
+}
+
 void CurvedMesh::clearKeepingStorage()
 {
   this->Vertices.clear();
   this->Edges.clear();
   this->Triangles.clear();
-  this->FreeVertices.clear();
-  this->FreeEdges.clear();
-  this->FreeTriangles.clear();
-  this->FreeLowWater = {};
+  this->clearFreeLists();
   this->EdgeMap.clearFor(0);
   this->AliveVertices = 0;
   this->AliveEdges = 0;
@@ -966,10 +971,7 @@ void CurvedMesh::fillSideBySide(const std::vector<const CurvedMesh*>& parts,
   resizeForOverwrite(this->Vertices, total[0]);
   resizeForOverwrite(this->Edges, total[1]);
   resizeForOverwrite(this->Triangles, total[2]);
-  this->FreeVertices.clear();
-  this->FreeEdges.clear();
-  this->FreeTriangles.clear();
-  this->FreeLowWater = {};
+  this->clearFreeLists();
   this->EdgeMap.clearFor(total[1]);
   std::vector<std::string> errors(parts.size());
   forEachIndex(parallelFor, static_cast<int>(parts.size()),

@@ -508,6 +508,7 @@ private:
   TriangleId newTriangle();
   void linkTriangle(TriangleId t, const std::array<VertexId, 3>& v, int objectId);
   void tagEdgesFromVertexTags(const char* where);
+  void clearFreeLists();
   void clearKeepingStorage();
   void fillSideBySide(const std::vector<const CurvedMesh*>& parts,
     const std::vector<std::vector<int>>& loops, const ParallelFor& parallelFor);

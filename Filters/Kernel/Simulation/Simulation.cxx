@@ -431,7 +431,7 @@ Status asCollision(const Status& boundary)
 
 // detectCollisions of the joined mesh, from its parts' own checks (checkObjectLoops) and
 // the check of loops against each other: the same first failure, as the parts' loops are
-// the joined mesh's (empty() if a loop of the whole mesh is missing from every part).
+// the joined mesh's (no value if a loop of the whole mesh is missing from every part).
 std::optional<Status> collisionsOfParts(std::vector<ObjectPart>& parts, int loops)
 {
   const ObjectPart* first = nullptr;
