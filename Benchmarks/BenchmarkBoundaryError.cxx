@@ -6,11 +6,16 @@
 // (EvansFung::outlinePoint, diameter 2 R0 = 7.82 um) and the unit circle (diameter 2).
 //
 // Curved: the smallest number N of de Boor points whose B-spline meets eps (redBloodCell
-//   with controlPoints = N and its maxError, the larger of the sample-to-curve and
-//   curve-to-outline distances; circleSpline with circleMaxRadialError, the exact radial
-//   error), triangulated by `triangulate` with the defaults (min angle 0.45 rad, no size
-//   bound). The triangulator splits pieces further (turn above 0.25 rad, encroachment) by
-//   knot insertion, which leaves the curve and so the error unchanged.
+//   with controlPoints = N, equal-error knots, and its maxError, the larger of the
+//   sample-to-curve and curve-to-outline distances; circleSpline with circleMaxRadialError,
+//   the exact radial error), triangulated by `triangulate` (min angle 0.45 rad, no size
+//   bound) twice: with the default boundary turn bound (0.25 rad between a piece's chord and
+//   its end tangents) and with the loosest it accepts (pi/4). The turn bound is a shape
+//   bound on curved elements, not an accuracy bound: both meshes have the same boundary
+//   error and angle bound and every element certified valid, so the fewer triangles, at
+//   pi/4, are the count needed. The triangulator splits pieces further (turn above the
+//   bound, encroachment) by knot insertion, which leaves the curve and so the error
+//   unchanged.
 // Linear: a polygon inscribed in the true outline with as few vertices as eps allows: from
 //   the rim (phi = 0) each side is as long as it can be with the outline's distance to it
 //   at most eps (bisection on the end parameter), so sides adapt to the curvature and the
@@ -18,10 +23,12 @@
 //   the same `triangulate`, the loop being a chain of open straight curves (straightSpline,
 //   one per side, corners at the vertices). Sides the refinement splits stay straight, so
 //   the linear mesh's boundary error is the polygon's chordal error.
-// Counters: curved_triangles, linear_triangles, triangle_ratio_linear_over_curved,
-// curved_error_over_size and linear_error_over_size (achieved), curved_control_points,
-// linear_polygon_vertices, the boundary edges and smallest logical angle of each mesh. The
-// time is the two triangulations together.
+// Counters: curved_triangles (at turn pi/4), linear_triangles,
+// triangle_ratio_linear_over_curved, the same at the default turn bound
+// (curved_triangles_default_turn, triangle_ratio_at_default_turn), curved_error_over_size
+// and linear_error_over_size (achieved), curved_control_points, linear_polygon_vertices,
+// the boundary edges and smallest logical angle of each mesh. The time is the three
+// triangulations together.
 #include "Geometry/BoundaryLoop.h"
 #include "Geometry/Shapes.h"
 #include "Operations/Triangulate.h"
@@ -40,6 +47,9 @@ namespace
 {
 using namespace bezmesh;
 constexpr double Pi = 3.14159265358979323846;
+// The largest boundary turn bound the triangulator accepts (Refinement.h: the lens
+// arguments need the control triangle inside the chord's diametral disk).
+constexpr double LoosestBoundaryTurn = 0.25 * Pi;
 
 // --- The shapes -----------------------------------------------------------------------------
 
@@ -70,6 +80,8 @@ Shape redBloodCellShape()
   {
     RedBloodCellOptions options;
     options.controlPoints = controlPoints;
+    // As the polygon's sides adapt to the outline, so do the pieces.
+    options.knots = RedBloodCellKnots::EqualError;
     const RedBloodCellFit fit = redBloodCell(options);
     return CurvedFit{ fit.spline, fit.maxError };
   };
@@ -224,9 +236,12 @@ BoundaryLoop polygonLoop(const PointList& vertices)
 
 // --- The benchmark ------------------------------------------------------------------------
 
-TriangulationResult triangulateOrThrow(const BoundaryLoop& loop, const char* what)
+TriangulationResult triangulateOrThrow(
+  const BoundaryLoop& loop, const char* what, double maxBoundaryTurn = RefinementSettings().maxBoundaryTurn)
 {
-  TriangulationResult result = triangulate(Boundary{ loop });
+  TriangulationSettings settings;
+  settings.refinement.maxBoundaryTurn = maxBoundaryTurn;
+  TriangulationResult result = triangulate(Boundary{ loop }, settings);
   if (!result.status.isOk())
   {
     throw std::runtime_error(std::string(what) + " triangulation: " + result.status.message());
@@ -244,16 +259,21 @@ void trianglesForEqualError(benchmark::State& state, const Shape& shape, double 
     const BoundaryLoop curvedLoop{ { curved.spline } };
     const BoundaryLoop linearLoop = polygonLoop(polygon.vertices);
     TriangulationReport curvedMesh;
+    TriangulationReport curvedMeshAtDefaultTurn;
     TriangulationReport linearMesh;
     for (auto _ : state)
     {
-      curvedMesh = triangulateOrThrow(curvedLoop, "curved").report;
+      curvedMesh = triangulateOrThrow(curvedLoop, "curved", LoosestBoundaryTurn).report;
+      curvedMeshAtDefaultTurn = triangulateOrThrow(curvedLoop, "curved").report;
       linearMesh = triangulateOrThrow(linearLoop, "linear").report;
     }
     state.counters["curved_triangles"] = curvedMesh.triangles;
     state.counters["linear_triangles"] = linearMesh.triangles;
     state.counters["triangle_ratio_linear_over_curved"] =
       double(linearMesh.triangles) / curvedMesh.triangles;
+    state.counters["curved_triangles_default_turn"] = curvedMeshAtDefaultTurn.triangles;
+    state.counters["triangle_ratio_at_default_turn"] =
+      double(linearMesh.triangles) / curvedMeshAtDefaultTurn.triangles;
     state.counters["curved_error_over_size"] = curved.error / shape.size;
     state.counters["linear_error_over_size"] = polygon.error / shape.size;
     state.counters["curved_control_points"] = curved.controlPoints;

@@ -13,7 +13,10 @@ are printed, never asserted (the exit status does not depend on them):
                                               the smallest, per family and thread count (and
                                               per other argument, e.g. Cells vs Domain)
   bytes_per_triangle                  <= 300  counter, per benchmark
-  triangle_ratio_linear_over_curved   >= 5    counter, per benchmark
+  triangle_ratio_linear_over_curved   >= 5    counter, per benchmark (BenchmarkBoundaryError:
+                                              the curved mesh at the loosest boundary turn
+                                              bound; triangle_ratio_at_default_turn is
+                                              printed with the other counters)
   thread_speedup                      >= 1.8  ms_per_1000_triangles on 1 thread over 2,
                                               for many objects (the families with "Cells")
 

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace bezmesh
 {
@@ -96,7 +97,7 @@ std::vector<std::pair<double, Point2>> outlinePolyline(const EvansFung& shape, i
 // of at most 2 pi * 4 / 8192 = 3e-3 against a smallest radius of curvature of 1.15 at the
 // rim), then golden-section search on phi over the four intervals around it, where the
 // squared distance of a point near the outline is unimodal.
-double distanceToOutline(const EvansFung& shape,
+std::size_t nearestPolylineVertex(
   const std::vector<std::pair<double, Point2>>& polyline, const Point2& p)
 {
   std::size_t nearest = 0;
@@ -110,6 +111,14 @@ double distanceToOutline(const EvansFung& shape,
       nearest = k;
     }
   }
+  return nearest;
+}
+
+double distanceToOutline(const EvansFung& shape,
+  const std::vector<std::pair<double, Point2>>& polyline, const Point2& p)
+{
+  const std::size_t nearest = nearestPolylineVertex(polyline, p);
+  const double best = (polyline[nearest].second - p).squaredNorm();
   const double step = 2.0 * Pi / static_cast<double>(polyline.size());
   double lo = polyline[nearest].first - 2.0 * step;
   double hi = polyline[nearest].first + 2.0 * step;
@@ -139,6 +148,176 @@ double distanceToOutline(const EvansFung& shape,
     }
   }
   return std::sqrt(std::min({ best, f1, f2 }));
+}
+
+// Vertices of the polyline the distances to the true outline start from (see
+// distanceToOutline); the equal-error knots work on its cells too.
+constexpr int OutlinePolylineVertices = 8192;
+
+std::vector<double> uniformPhis(int count)
+{
+  std::vector<double> phis(count);
+  for (int k = 0; k < count; ++k)
+  {
+    phis[k] = 2.0 * Pi * k / count;
+  }
+  return phis;
+}
+
+// Largest distance from each piece to the true outline, at 16 points per piece.
+std::vector<double> pieceDistancesToOutline(const EvansFung& shape,
+  const std::vector<std::pair<double, Point2>>& polyline, const QuadraticBSpline& spline)
+{
+  std::vector<double> distances(spline.pieceCount(), 0.0);
+  for (int i = 0; i < spline.pieceCount(); ++i)
+  {
+    const BezierCurve piece = spline.bezierPiece(i);
+    for (int k = 0; k < 16; ++k)
+    {
+      const Point2 p = piece.evaluate((k + 0.5) / 16.0);
+      distances[i] = std::max(distances[i], distanceToOutline(shape, polyline, p));
+    }
+  }
+  return distances;
+}
+
+// The fit of the outline sampled at `phis`, in the cell's own frame (no placement), with
+// its maxError and the spline's piece distances to the outline.
+struct UnplacedFit
+{
+  RedBloodCellFit fit;
+  std::vector<double> pieceDistances;
+};
+
+UnplacedFit fitAtPhis(const EvansFung& shape,
+  const std::vector<std::pair<double, Point2>>& polyline, const std::vector<double>& phis,
+  const RedBloodCellOptions& options)
+{
+  PointList outline;
+  outline.reserve(phis.size());
+  for (double phi : phis)
+  {
+    outline.push_back(shape.outlinePoint(phi));
+  }
+  UnplacedFit result;
+  const OutlineFitResult fit = fitClosedOutline(outline, options.controlPoints, options.fit);
+  if (!fit.status.isOk())
+  {
+    result.fit.status = fit.status;
+    return result;
+  }
+  result.pieceDistances = pieceDistancesToOutline(shape, polyline, *fit.spline);
+  const double curveToOutline =
+    *std::max_element(result.pieceDistances.begin(), result.pieceDistances.end());
+  result.fit.spline = fit.spline;
+  result.fit.maxError = std::max(fit.maxError, curveToOutline);
+  result.fit.status = Status::ok();
+  return result;
+}
+
+RedBloodCellFit fitOutlineSamples(const EvansFung& shape,
+  const std::vector<std::pair<double, Point2>>& polyline, const std::vector<double>& phis,
+  const RedBloodCellOptions& options)
+{
+  return fitAtPhis(shape, polyline, phis, options).fit;
+}
+
+// `count` phis equally spaced in the measure density[i] * (length of polyline cell i),
+// from phi = 0 (cell i runs from polyline vertex i to the next).
+std::vector<double> phisOfEqualMeasure(const std::vector<std::pair<double, Point2>>& polyline,
+  const std::vector<double>& density, int count)
+{
+  const std::size_t cells = polyline.size();
+  std::vector<double> cumulative(cells + 1, 0.0);
+  for (std::size_t i = 0; i < cells; ++i)
+  {
+    const double length = (polyline[(i + 1) % cells].second - polyline[i].second).norm();
+    cumulative[i + 1] = cumulative[i] + density[i] * length;
+  }
+  std::vector<double> phis(count);
+  std::size_t cell = 0;
+  for (int k = 0; k < count; ++k)
+  {
+    const double target = cumulative[cells] * k / count;
+    while (cell + 1 < cells && cumulative[cell + 1] <= target)
+    {
+      ++cell;
+    }
+    const double within = (target - cumulative[cell]) / (cumulative[cell + 1] - cumulative[cell]);
+    phis[k] = 2.0 * Pi * (static_cast<double>(cell) + within) / static_cast<double>(cells);
+  }
+  return phis;
+}
+
+// Multiplies the density along each piece by (its distance / the geometric mean)^(1/3);
+// piece i covers the cells from the polyline vertex nearest its start to the one nearest
+// the next piece's start.
+void equaliseDensity(const std::vector<std::pair<double, Point2>>& polyline,
+  const QuadraticBSpline& spline, const std::vector<double>& pieceDistances,
+  std::vector<double>& density)
+{
+  const int pieces = spline.pieceCount();
+  double meanLog = 0.0;
+  for (double d : pieceDistances)
+  {
+    meanLog += std::log(std::max(d, 1e-300));
+  }
+  meanLog /= pieces;
+  std::vector<std::size_t> starts(pieces);
+  for (int i = 0; i < pieces; ++i)
+  {
+    starts[i] = nearestPolylineVertex(polyline, spline.bezierPiece(i).evaluate(0.0));
+  }
+  const std::size_t cells = polyline.size();
+  for (int i = 0; i < pieces; ++i)
+  {
+    const double factor =
+      std::exp((std::log(std::max(pieceDistances[i], 1e-300)) - meanLog) / 3.0);
+    for (std::size_t c = starts[i]; c != starts[(i + 1) % pieces]; c = (c + 1) % cells)
+    {
+      density[c] *= factor;
+    }
+  }
+}
+
+// Averages the density over the outline's mirror images (phi -> -phi, pi - phi, pi + phi;
+// cells, 4 | cell count) so that the samples keep its symmetry.
+void symmetriseDensity(std::vector<double>& density)
+{
+  const std::size_t cells = density.size();
+  std::vector<double> mean(cells);
+  for (std::size_t i = 0; i < cells; ++i)
+  {
+    const std::size_t acrossX = cells - 1 - i;
+    const std::size_t acrossY = (cells / 2 + cells - 1 - i) % cells;
+    const std::size_t acrossBoth = (i + cells / 2) % cells;
+    mean[i] = 0.25 * (density[i] + density[acrossX] + density[acrossY] + density[acrossBoth]);
+  }
+  density = std::move(mean);
+}
+
+RedBloodCellFit fitWithEqualErrorKnots(const EvansFung& shape,
+  const std::vector<std::pair<double, Point2>>& polyline, int samples,
+  const RedBloodCellOptions& options)
+{
+  std::vector<double> density(polyline.size(), 1.0);
+  RedBloodCellFit best;
+  for (int round = 0; round <= options.equalErrorRounds; ++round)
+  {
+    UnplacedFit current =
+      fitAtPhis(shape, polyline, phisOfEqualMeasure(polyline, density, samples), options);
+    if (!current.fit.status.isOk())
+    {
+      return best.spline ? best : current.fit;
+    }
+    if (!best.spline || current.fit.maxError < best.maxError)
+    {
+      best = current.fit;
+    }
+    equaliseDensity(polyline, *current.fit.spline, current.pieceDistances, density);
+    symmetriseDensity(density);
+  }
+  return best;
 }
 
 // A chain of one open curve meets itself at its corner; split it at a middle knot into two
@@ -397,38 +576,25 @@ RedBloodCellFit redBloodCell(const RedBloodCellOptions& options)
   {
     throw InputError(std::string(where) + ": samples per control point must be in [1, 1e5]");
   }
+  if (options.equalErrorRounds < 0 || options.equalErrorRounds > 1000)
+  {
+    throw InputError(std::string(where) + ": equal-error rounds must be in [0, 1000]");
+  }
   requirePlacement(options.placement, where);
 
   const int samples = options.samplesPerControlPoint * options.controlPoints;
-  PointList outline;
-  outline.reserve(samples);
-  for (int k = 0; k < samples; ++k)
+  const auto polyline = outlinePolyline(shape, OutlinePolylineVertices);
+  RedBloodCellFit result = options.knots == RedBloodCellKnots::UniformInPhi
+    ? fitOutlineSamples(shape, polyline, uniformPhis(samples), options)
+    : fitWithEqualErrorKnots(shape, polyline, samples, options);
+  if (!result.status.isOk())
   {
-    outline.push_back(shape.outlinePoint(2.0 * Pi * k / samples));
-  }
-  RedBloodCellFit result;
-  const OutlineFitResult fit = fitClosedOutline(outline, options.controlPoints, options.fit);
-  if (!fit.status.isOk())
-  {
-    result.status = Status::error(fit.status.code(), std::string(where) + ": " +
-      fit.status.message());
+    result.status = Status::error(result.status.code(), std::string(where) + ": " +
+      result.status.message());
     return result;
   }
-  const QuadraticBSpline& spline = *fit.spline;
-  const auto polyline = outlinePolyline(shape, 8192);
-  double curveToOutline = 0.0;
-  for (int i = 0; i < spline.pieceCount(); ++i)
-  {
-    const BezierCurve piece = spline.bezierPiece(i);
-    for (int k = 0; k < 16; ++k)
-    {
-      const Point2 p = piece.evaluate((k + 0.5) / 16.0);
-      curveToOutline = std::max(curveToOutline, distanceToOutline(shape, polyline, p));
-    }
-  }
-  result.maxError = options.placement.scale * std::max(fit.maxError, curveToOutline);
-  result.spline = placeLoop(BoundaryLoop{ { spline } }, options.placement).curves[0];
-  result.status = Status::ok();
+  result.maxError *= options.placement.scale;
+  result.spline = placeLoop(BoundaryLoop{ { *result.spline } }, options.placement).curves[0];
   return result;
 }
 

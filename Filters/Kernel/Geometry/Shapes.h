@@ -65,14 +65,34 @@ struct EvansFung
   Point2 outlinePoint(double phi) const;
 };
 
+// Where the fitted outline samples lie, and so (with the fit's default balanced knots,
+// which follow the samples) the knots.
+enum class RedBloodCellKnots
+{
+  // Samples uniform in phi from the rim at (R0, 0): the knots fall on samples at
+  // phi = 2 pi j / N.
+  UniformInPhi,
+  // Knots that give every piece about the same error, so that fewer control points meet
+  // an error (the cell within 1e-3 of its diameter: 18 instead of 22; within 1e-4: 34
+  // instead of 45; an even N does better than its odd neighbours). Costs
+  // equalErrorRounds + 1 fits. Samples start uniform in arc length; each of equalErrorRounds rounds then
+  // multiplies the sample density along each piece by (its error / the geometric mean of
+  // the pieces' errors)^(1/3), the rate at which a quadratic fit's error falls with its
+  // piece length, averaged over the outline's four mirror images. The fit with the
+  // smallest maxError is kept.
+  EqualError
+};
+
 struct RedBloodCellOptions
 {
   EvansFung shape;
   int controlPoints = 24;
-  // Outline points fitted, uniform in phi from the rim at (R0, 0). With a whole number
-  // per control point the balanced knots fall on samples at phi = 2 pi j / N, so for even N
-  // the fit inherits the outline's symmetry about both axes.
+  // Outline points fitted, spread as `knots` says, from the rim at (R0, 0). With a whole
+  // number per control point the balanced knots fall on samples, so for even N the fit
+  // inherits the outline's symmetry about both axes (for EqualError up to rounding).
   int samplesPerControlPoint = 96;
+  RedBloodCellKnots knots = RedBloodCellKnots::UniformInPhi;
+  int equalErrorRounds = 10; // EqualError only; in [0, 1000]
   Placement placement;  // applied after the fit
   OutlineFitOptions fit;
 };
@@ -89,7 +109,8 @@ struct RedBloodCellFit
 };
 
 // Fits the sampled outline with fitClosedOutline. Throws InputError for bad options
-// (N < 3, samplesPerControlPoint < 1, a bad placement or non-finite constants).
+// (N < 3, samplesPerControlPoint < 1, equalErrorRounds outside [0, 1000], a bad placement
+// or non-finite constants).
 RedBloodCellFit redBloodCell(const RedBloodCellOptions& options = {});
 
 // The segment a -> b as an open straight spline of `pieces` pieces: de Boor points a,

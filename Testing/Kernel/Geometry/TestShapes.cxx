@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <vector>
 
 namespace
 {
@@ -160,6 +161,45 @@ double distanceToTrueOutline(const EvansFung& e, const Point2& p)
   return best;
 }
 
+// Largest distance from each piece to the true outline, at 32 points per piece.
+std::vector<double> pieceDistancesToTrueOutline(const EvansFung& e, const QuadraticBSpline& s)
+{
+  std::vector<double> distances(s.pieceCount(), 0.0);
+  for (int i = 0; i < s.pieceCount(); ++i)
+  {
+    for (int k = 0; k < 32; ++k)
+    {
+      const Point2 p = s.bezierPiece(i).evaluate((k + 0.5) / 32);
+      distances[i] = std::max(distances[i], distanceToTrueOutline(e, p));
+    }
+  }
+  return distances;
+}
+
+double maxOf(const std::vector<double>& values)
+{
+  return *std::max_element(values.begin(), values.end());
+}
+
+// Farthest a de Boor point's mirror image, across the x or the y axis, lies from the
+// nearest de Boor point.
+double mirrorAsymmetry(const QuadraticBSpline& s)
+{
+  double worst = 0.0;
+  for (const Point2& p : s.deBoorPoints())
+  {
+    double toMirrorX = 1e300;
+    double toMirrorY = 1e300;
+    for (const Point2& q : s.deBoorPoints())
+    {
+      toMirrorX = std::min(toMirrorX, (q - Point2(p.x(), -p.y())).norm());
+      toMirrorY = std::min(toMirrorY, (q - Point2(-p.x(), p.y())).norm());
+    }
+    worst = std::max({ worst, toMirrorX, toMirrorY });
+  }
+  return worst;
+}
+
 double analyticCrossSectionArea(const EvansFung& e)
 {
   // Area = integral of T(r) over [-R0, R0]; with r = R0 sin(t) the integrand
@@ -216,15 +256,7 @@ TEST(RedBloodCell, FitOfTwentyFourPointsAgainstTheTrueOutline)
   EXPECT_EQ(s.deBoorPointCount(), 24);
 
   // Curve to outline, measured here independently: 32 points per piece.
-  double curveToOutline = 0.0;
-  for (int i = 0; i < s.pieceCount(); ++i)
-  {
-    for (int k = 0; k < 32; ++k)
-    {
-      const Point2 p = s.bezierPiece(i).evaluate((k + 0.5) / 32);
-      curveToOutline = std::max(curveToOutline, distanceToTrueOutline(e, p));
-    }
-  }
+  const double curveToOutline = maxOf(pieceDistancesToTrueOutline(e, s));
   // Outline to curve: outline points at phi not among the fitted samples.
   double outlineToCurve = 0.0;
   for (int k = 0; k < 997; ++k)
@@ -270,19 +302,7 @@ TEST(RedBloodCell, FitOfTwentyFourPointsAgainstTheTrueOutline)
   EXPECT_NEAR(maxY, -minY, 1e-12);
 
   // Symmetric about both axes: reflected de Boor points are de Boor points (rounding only).
-  for (int i = 0; i < 24; ++i)
-  {
-    const Point2 p = s.deBoorPoint(i);
-    double toMirrorX = 1e300;
-    double toMirrorY = 1e300;
-    for (const Point2& q : s.deBoorPoints())
-    {
-      toMirrorX = std::min(toMirrorX, (q - Point2(p.x(), -p.y())).norm());
-      toMirrorY = std::min(toMirrorY, (q - Point2(-p.x(), p.y())).norm());
-    }
-    EXPECT_LT(toMirrorX, 1e-12 * e.R0);
-    EXPECT_LT(toMirrorY, 1e-12 * e.R0);
-  }
+  EXPECT_LT(mirrorAsymmetry(s), 1e-12 * e.R0);
   EXPECT_TRUE(checkBoundary({ BoundaryLoop{ { s } } }).isOk());
 }
 
@@ -334,6 +354,55 @@ TEST(RedBloodCell, ErrorFallsWithNAndPlacementMapsTheFit)
   EXPECT_THROW(redBloodCell(bad), InputError);
   bad = RedBloodCellOptions();
   bad.samplesPerControlPoint = 0;
+  EXPECT_THROW(redBloodCell(bad), InputError);
+}
+
+TEST(RedBloodCell, EqualErrorKnotsMeetAnErrorWithFewerControlPoints)
+{
+  const EvansFung e;
+  const double eps = 1e-3 * 2.0 * e.R0;
+  auto fitOf = [](int controlPoints, RedBloodCellKnots knots)
+  {
+    RedBloodCellOptions options;
+    options.controlPoints = controlPoints;
+    options.knots = knots;
+    const RedBloodCellFit fit = redBloodCell(options);
+    EXPECT_TRUE(fit.status.isOk()) << fit.status.message();
+    return fit;
+  };
+  // Uniform in phi, the cell needs 22 control points for eps (measured 21: 1.04e-3 of the
+  // diameter, 22: 0.98e-3); equal-error knots need 18 (measured 0.42e-3).
+  EXPECT_GT(fitOf(21, RedBloodCellKnots::UniformInPhi).maxError, eps);
+  EXPECT_LE(fitOf(22, RedBloodCellKnots::UniformInPhi).maxError, eps);
+  const RedBloodCellFit uniform = fitOf(18, RedBloodCellKnots::UniformInPhi);
+  const RedBloodCellFit equal = fitOf(18, RedBloodCellKnots::EqualError);
+  EXPECT_GT(uniform.maxError, eps);
+  EXPECT_LE(equal.maxError, 0.5 * eps);
+  const QuadraticBSpline& s = *equal.spline;
+  EXPECT_EQ(s.deBoorPointCount(), 18);
+
+  // The reported error is what is measured here, and the pieces' errors are more even:
+  // uniform in phi the worst piece's error is 3.6 times the best's, with equal-error knots
+  // 1.7 times (measured).
+  const std::vector<double> pieces = pieceDistancesToTrueOutline(e, s);
+  const std::vector<double> uniformPieces = pieceDistancesToTrueOutline(e, *uniform.spline);
+  auto spread = [](const std::vector<double>& d)
+  { return maxOf(d) / *std::min_element(d.begin(), d.end()); };
+  std::printf("RBC N=18: max error %.3e (equal-error knots) vs %.3e (uniform in phi); piece "
+              "error spread %.1f vs %.1f\n",
+    equal.maxError, uniform.maxError, spread(pieces), spread(uniformPieces));
+  EXPECT_GE(equal.maxError, maxOf(pieces) - 1e-6);
+  EXPECT_LT(spread(pieces), 0.5 * spread(uniformPieces));
+  EXPECT_NEAR(s.signedArea(), analyticCrossSectionArea(e), 20.0 * 2.0 * equal.maxError);
+  // The density is averaged over the mirror images, so an even N keeps the symmetry.
+  EXPECT_LT(mirrorAsymmetry(s), 1e-9 * e.R0);
+  EXPECT_TRUE(checkBoundary({ BoundaryLoop{ { s } } }).isOk());
+
+  RedBloodCellOptions bad;
+  bad.knots = RedBloodCellKnots::EqualError;
+  bad.equalErrorRounds = -1;
+  EXPECT_THROW(redBloodCell(bad), InputError);
+  bad.equalErrorRounds = 1001;
   EXPECT_THROW(redBloodCell(bad), InputError);
 }
 
