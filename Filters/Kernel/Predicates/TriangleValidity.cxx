@@ -444,13 +444,38 @@ CurvatureQuality curvatureQuality(
 
 namespace
 {
-// boundMinimum's search, stopped early once decided(lower, upper) holds: its bounds then.
+// The bounds on the minimum of sign f (sign = 1 or -1, an exact negation) that
+// WorstFirstSearch starts from: the lowest coefficient, and the lowest of the values at the
+// corners and the centroid.
+std::pair<double, double> unrefinedBounds(const BezierTriangle<double>& f, double sign)
+{
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const double c : f.controlPoints())
+  {
+    lowest = std::min(lowest, sign * c);
+  }
+  const int n = f.degree();
+  const double third = 1.0 / 3.0;
+  const double attained = std::min({ sign * f.at(n, 0), sign * f.at(0, n), sign * f.at(0, 0),
+    sign * f.evaluate(Barycentric{ third, third, third }) });
+  return { lowest, attained };
+}
+
+// boundMinimum's search on sign f, stopped early once decided(lower, upper) holds: its
+// bounds then. Most elements are decided before any refinement, so the search (which
+// allocates) is built only when they are not.
 template <typename Decided>
-std::pair<double, double> searchMinimumUntil(
-  const BezierTriangle<double>& f, const SubdivisionOptions& options, Decided decided)
+std::pair<double, double> searchMinimumUntil(const BezierTriangle<double>& f, double sign,
+  const SubdivisionOptions& options, Decided decided)
 {
   const double tolerance = options.relativeTolerance * largestMagnitude(f);
-  WorstFirstSearch search(f);
+  const std::pair<double, double> unrefined = unrefinedBounds(f, sign);
+  if (decided(unrefined.first, unrefined.second) ||
+    !(unrefined.second - unrefined.first > tolerance))
+  {
+    return unrefined;
+  }
+  WorstFirstSearch search(sign > 0.0 ? f : negated(f));
   while (!decided(search.lowerBound(), search.upperBound()) &&
     search.upperBound() - search.lowerBound() > tolerance &&
     search.canRefine(options.maxSubTriangles))
@@ -478,7 +503,7 @@ bool curvatureDeviationExceeds(
   // and U the maximum's final upper bound. Lower bounds only rise and upper bounds only
   // fall as a search refines, and L <= the minimum search's current upper bound, so the
   // current bounds settle each half before the search ends.
-  const std::pair<double, double> lowest = searchMinimumUntil(detJ, options,
+  const std::pair<double, double> lowest = searchMinimumUntil(detJ, 1.0, options,
     [&](double lower, double upper)
     { return 1.0 - lower / twiceArea <= threshold || 1.0 - upper / twiceArea > threshold; });
   if (1.0 - lowest.first / twiceArea > threshold)
@@ -486,7 +511,7 @@ bool curvatureDeviationExceeds(
     return true;
   }
   // The maximum of det J is minus the minimum of -det J (boundMaximum's way).
-  const std::pair<double, double> highest = searchMinimumUntil(negated(detJ), options,
+  const std::pair<double, double> highest = searchMinimumUntil(detJ, -1.0, options,
     [&](double lower, double upper)
     { return -lower / twiceArea - 1.0 <= threshold || -upper / twiceArea - 1.0 > threshold; });
   return -highest.first / twiceArea - 1.0 > threshold;
