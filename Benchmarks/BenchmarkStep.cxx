@@ -181,8 +181,9 @@ bool quick()
 }
 
 // The mesh keeps its size: maintenance refines to the triangulator's bound and coarsening
-// spaces by the mesh's own edges (with the default grading, coarsening would thin a
-// uniform mesh of 1e4 triangles to a graded one of 1e3 in its first pass).
+// spaces by the mesh's own edges, at most half that bound (coarsenMesh's cap), so it removes
+// only where the flow has packed vertices (with the default grading, coarsening would thin
+// a uniform mesh of 1e4 triangles to a graded one of 1e3 in its first pass).
 SimulationSettings stepSettings(double dt, int threads, double maxSize)
 {
   SimulationSettings settings;

@@ -292,7 +292,8 @@ public:
    * do not meet are kept, the others deleted; Douglas-Peucker on the boundary): the ball
    * scale beta (default 1; > 0), the grading g of the default spacing f(p) = max(mean edge
    * length at p, g * distance to the nearest boundary vertex) (default 0.5; >= 0) and the
-   * most deletions attempted (default 1000000; >= 0).
+   * most deletions attempted (default 1000000; >= 0). With a MaximumSize h, f is at most
+   * h / 2, so that coarsening does not delete vertices the refinement would put back.
    */
   vtkSetMacro(CoarseningScale, double);
   vtkGetMacro(CoarseningScale, double);

@@ -368,7 +368,7 @@
       </IdTypeVectorProperty>
       <DoubleVectorProperty name="CoarseningScale" command="SetCoarseningScale" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Coarsening: the ball scale beta (&gt; 0); vertices whose balls of radius beta f(p) / 2 do not meet are kept, the others deleted. Default: 1.</Documentation>
+        <Documentation>Coarsening: the ball scale beta (&gt; 0); vertices whose balls of radius beta f(p) / 2 do not meet are kept, the others deleted. With a MaximumSize h, f is at most h / 2, so that coarsening does not delete vertices the refinement would put back. Default: 1.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="CoarseningGrading" command="SetCoarseningGrading" number_of_elements="1" default_values="0.5" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
@@ -583,7 +583,7 @@
       </IdTypeVectorProperty>
       <DoubleVectorProperty name="CoarseningScale" command="SetCoarseningScale" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Coarsening: the ball scale beta (&gt; 0); vertices whose balls of radius beta f(p) / 2 do not meet are kept, the others deleted. Default: 1.</Documentation>
+        <Documentation>Coarsening: the ball scale beta (&gt; 0); vertices whose balls of radius beta f(p) / 2 do not meet are kept, the others deleted. With a MaximumSize h, f is at most h / 2, so that coarsening does not delete vertices the refinement would put back. Default: 1.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="CoarseningGrading" command="SetCoarseningGrading" number_of_elements="1" default_values="0.5" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>

@@ -344,6 +344,10 @@ CoarseningResult coarsen(CurvedMesh& mesh, const CoarseningOptions& options)
   {
     throw InputError("coarsen: grading must be finite and >= 0");
   }
+  if (!std::isfinite(options.maxSpacing) || options.maxSpacing < 0.0)
+  {
+    throw InputError("coarsen: maxSpacing must be finite and >= 0");
+  }
   if (options.maxDeletions < 0)
   {
     throw InputError("coarsen: maxDeletions must be >= 0");
@@ -387,6 +391,10 @@ CoarseningResult coarsen(CurvedMesh& mesh, const CoarseningOptions& options)
       {
         f = std::max(f, options.grading * nearestBoundary.distance(ball.centre));
       }
+    }
+    if (options.maxSpacing > 0.0)
+    {
+      f = std::min(f, options.maxSpacing);
     }
     ball.radius = 0.5 * options.spacingScale * f;
     balls.push_back(ball);

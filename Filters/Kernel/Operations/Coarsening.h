@@ -59,6 +59,10 @@ struct CoarseningOptions
   double grading = 0.5;
   // Optional spacing function replacing the default f; must return finite values > 0.
   std::function<double(const Point2&)> spacing;
+  // When > 0, f (default or given) is at most this. A mesh refined to a size bound h
+  // coarsened with maxSpacing h / 2 loses only vertices nearer than h / 2 to a kept one,
+  // so that refinement does not put them back (coarsenMesh sets it so). Finite and >= 0.
+  double maxSpacing = 0.0;
   // Most deletions attempted (refused ones included). Must be >= 0.
   int maxDeletions = 1000000;
   VertexDeletionOptions deletion;
@@ -102,7 +106,7 @@ std::vector<VertexId> boundaryCandidates(const CurvedMesh& mesh, double toleranc
 double defaultSpacing(const CurvedMesh& mesh, VertexId v, double grading = 0.5);
 
 // Throws InputError for bad options (spacingScale <= 0 or not finite, grading < 0 or not
-// finite, maxDeletions < 0, boundaryTolerance < 0 or not finite,
+// finite, maxSpacing < 0 or not finite, maxDeletions < 0, boundaryTolerance < 0 or not finite,
 // a spacing function value that is not finite and > 0).
 CoarseningResult coarsen(CurvedMesh& mesh, const CoarseningOptions& options = CoarseningOptions());
 

@@ -838,15 +838,25 @@ MaintenanceReport flipAndSmooth(
   return maintainMesh(mesh, light, fields);
 }
 
+CoarseningOptions coarseningWithinSizeBound(const MaintenanceSettings& settings)
+{
+  CoarseningOptions options = settings.coarsening;
+  if (settings.maxSize > 0.0 && options.maxSpacing == 0.0)
+  {
+    options.maxSpacing = 0.5 * settings.maxSize;
+  }
+  return options;
+}
+
 MaintenanceReport coarsenMesh(
   CurvedMesh& mesh, const MaintenanceSettings& settings, NodeFields* fields)
 {
   validateMaintenanceSettings(settings);
   MaintenanceReport report;
   FieldTransferReport moved;
-  const CoarseningResult coarsened = fields
-    ? coarsenWithFields(mesh, *fields, settings.coarsening, &moved)
-    : coarsen(mesh, settings.coarsening);
+  const CoarseningOptions options = coarseningWithinSizeBound(settings);
+  const CoarseningResult coarsened =
+    fields ? coarsenWithFields(mesh, *fields, options, &moved) : coarsen(mesh, options);
   report.fieldNodesInterpolated = moved.nodesInterpolated + moved.nodesExtrapolated;
   report.status = coarsened.status;
   report.deletions = coarsened.removed;

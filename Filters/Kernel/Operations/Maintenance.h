@@ -36,7 +36,10 @@
 // quality bound perhaps not reached).
 //
 // coarsenMesh: function-based coarsening with Douglas-Peucker on the boundary
-// (Operations/Coarsening.h), then maintainMesh to restore the angle bound.
+// (Operations/Coarsening.h), then maintainMesh to restore the angle bound. With a size
+// bound, vertices are spaced at most maxSize / 2 apart: a mesh at its bound (edges up to
+// maxSize) loses only vertices nearer than that to a kept one, where it is denser than the
+// bound needs, and not vertices that refinement would put back in the same call.
 //
 // Fields: when `fields` is given, every operation carries the point fields through by
 // interpolation in the old curved elements (Operations/FieldTransfer.h).
@@ -107,7 +110,11 @@ MaintenanceReport maintainMesh(
 MaintenanceReport flipAndSmooth(
   CurvedMesh& mesh, const MaintenanceSettings& settings, NodeFields* fields = nullptr);
 
-// Coarsening, then maintainMesh.
+// The coarsening options coarsenMesh uses: settings.coarsening, with maxSpacing =
+// maxSize / 2 when there is a size bound and maxSpacing is not set (0).
+CoarseningOptions coarseningWithinSizeBound(const MaintenanceSettings& settings);
+
+// Coarsening (with coarseningWithinSizeBound's options), then maintainMesh.
 MaintenanceReport coarsenMesh(
   CurvedMesh& mesh, const MaintenanceSettings& settings, NodeFields* fields = nullptr);
 

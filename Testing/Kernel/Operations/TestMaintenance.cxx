@@ -267,5 +267,67 @@ TEST(Maintenance, CoarsenThenRepair)
             << " on the boundary), then " << report.circumcentres << " circumcentres\n";
 }
 
+// With a size bound, coarsenMesh spaces vertices at most maxSize / 2 apart: a disc refined
+// to its bound keeps its vertices, instead of losing many that the refinement in the same
+// call puts back (measured: none deleted, against 804 of 1326 deleted and 808 inserted).
+TEST(Maintenance, CoarseningWithinTheSizeBoundKeepsAMeshAtItsBound)
+{
+  const double maxSize = 0.08;
+  MaintenanceSettings settings;
+  settings.maxSize = maxSize;
+  settings.coarsening.grading = 0.0; // the mesh's own spacing everywhere
+  EXPECT_EQ(coarseningWithinSizeBound(settings).maxSpacing, 0.5 * maxSize);
+  MaintenanceSettings given = settings;
+  given.coarsening.maxSpacing = 0.3;
+  EXPECT_EQ(coarseningWithinSizeBound(given).maxSpacing, 0.3);
+  EXPECT_EQ(coarseningWithinSizeBound(MaintenanceSettings()).maxSpacing, 0.0);
+
+  const CurvedMesh atBound = test::circleMesh(maxSize, 16);
+  CurvedMesh capped = atBound;
+  const MaintenanceReport withCap = coarsenMesh(capped, settings);
+  // The same coarsening with no cap (a spacing cap no mean edge reaches).
+  CurvedMesh uncapped = atBound;
+  settings.coarsening.maxSpacing = 1e6;
+  const MaintenanceReport withoutCap = coarsenMesh(uncapped, settings);
+  std::cout << "coarsen at the size bound: " << atBound.vertexCount() << " vertices; capped "
+            << withCap.deletions << " deleted, " << withCap.circumcentres + withCap.boundarySplits
+            << " inserted; uncapped " << withoutCap.deletions << " deleted, "
+            << withoutCap.circumcentres + withoutCap.boundarySplits << " inserted\n";
+  ASSERT_TRUE(withCap.status.isOk()) << withCap.status.message();
+  ASSERT_TRUE(withoutCap.status.isOk()) << withoutCap.status.message();
+  expectSound(capped);
+  EXPECT_GE(smallestLogicalAngle(capped), 0.45);
+  EXPECT_LT(withCap.deletions, withoutCap.deletions / 4);
+  EXPECT_LT(withCap.circumcentres, withoutCap.circumcentres / 4);
+
+  // Every vertex coarsen removes lies nearer than maxSpacing to a vertex it keeps (a cap
+  // between the shorter and the longer edges: some vertices go, fewer than uncapped).
+  CurvedMesh coarsened = atBound;
+  CoarseningOptions options;
+  options.grading = 0.0;
+  options.maxSpacing = 0.6 * maxSize;
+  const CoarseningResult result = coarsen(coarsened, options);
+  ASSERT_TRUE(result.status.isOk());
+  EXPECT_GT(result.removed, 0);
+  EXPECT_LT(result.removed, withoutCap.deletions);
+  std::cout << "coarsen with maxSpacing = 0.6 maxSize: " << result.removed << " removed\n";
+  std::vector<Point2> kept;
+  for (const VertexId v : coarsened.vertexIds())
+  {
+    kept.push_back(coarsened.position(v));
+  }
+  for (const VertexId v : atBound.vertexIds())
+  {
+    double nearest = 1e300;
+    for (const Point2& p : kept)
+    {
+      nearest = std::min(nearest, (p - atBound.position(v)).norm());
+    }
+    EXPECT_LT(nearest, options.maxSpacing);
+  }
+  options.maxSpacing = -1.0;
+  EXPECT_THROW(coarsen(coarsened, options), InputError);
+}
+
 } // namespace
 } // namespace bezmesh
