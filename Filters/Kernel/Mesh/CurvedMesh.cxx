@@ -2333,7 +2333,8 @@ MeshCheckReport CurvedMesh::check(const MeshCheckOptions& options) const
       {
         continue;
       }
-      const ValidityCertificate certificate = this->certify(t);
+      const ValidityBound certificate =
+        certifiedLowerBound(this->bezierTriangle(t), this->ValidityOptions);
       report.minJacobianLowerBound = std::min(report.minJacobianLowerBound, certificate.lowerBound);
       if (certificate.validity == Validity::Invalid)
       {

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <queue>
 #include <string>
 #include <utility>
@@ -317,31 +318,56 @@ ExtremumBounds boundMaximum(const BezierTriangle<double>& f, const SubdivisionOp
   return result;
 }
 
+namespace
+{
+// certifyValidity's first test, on the element itself, which decides it Valid when det J's
+// coefficients exceed the rounding margin of depth 0 and the three corners are positive,
+// with the lowest coefficient as its lower bound, when no tolerance asks for more: that
+// lowest coefficient, or nothing when the test does not decide.
+std::optional<double> lowerBoundWhenValidAtDepthZero(
+  const QuadraticTriangle& controlPoints, const SubdivisionOptions& options)
+{
+  if (options.relativeTolerance != 0.0)
+  {
+    return std::nullopt;
+  }
+  const JacobianFactors f = jacobianFactors(controlPoints);
+  const std::array<double, 6> coefficients = jacobianCoefficients(f);
+  bool finite = true;
+  for (const double c : coefficients)
+  {
+    finite = finite && std::isfinite(c);
+  }
+  const double lowest = *std::min_element(coefficients.begin(), coefficients.end());
+  const std::array<Sign, 3> corners = cornerSigns(controlPoints);
+  if (finite && lowest > roundingMargin(jacobianErrorScale(f), 0) &&
+    std::all_of(corners.begin(), corners.end(), [](Sign s) { return s == Sign::Positive; }))
+  {
+    return lowest;
+  }
+  return std::nullopt;
+}
+} // namespace
+
 bool isCertifiedValid(const QuadraticTriangle& controlPoints, const SubdivisionOptions& options)
 {
   requireFiniteControlPoints(controlPoints, "isCertifiedValid");
   requireValidOptions(options, "isCertifiedValid");
-  if (options.relativeTolerance == 0.0)
+  return lowerBoundWhenValidAtDepthZero(controlPoints, options).has_value() ||
+    certifyValidity(controlPoints, options).validity == Validity::Valid;
+}
+
+ValidityBound certifiedLowerBound(
+  const QuadraticTriangle& controlPoints, const SubdivisionOptions& options)
+{
+  requireFiniteControlPoints(controlPoints, "certifiedLowerBound");
+  requireValidOptions(options, "certifiedLowerBound");
+  if (const std::optional<double> lowest = lowerBoundWhenValidAtDepthZero(controlPoints, options))
   {
-    // certifyValidity's first test, on the element itself: its det J coefficients above
-    // the rounding margin of depth 0, and the three corners positive.
-    const JacobianFactors f = jacobianFactors(controlPoints);
-    const std::array<double, 6> coefficients = jacobianCoefficients(f);
-    bool finite = true;
-    for (const double c : coefficients)
-    {
-      finite = finite && std::isfinite(c);
-    }
-    const std::array<Sign, 3> corners = cornerSigns(controlPoints);
-    if (finite &&
-      *std::min_element(coefficients.begin(), coefficients.end()) >
-        roundingMargin(jacobianErrorScale(f), 0) &&
-      std::all_of(corners.begin(), corners.end(), [](Sign s) { return s == Sign::Positive; }))
-    {
-      return true;
-    }
+    return { Validity::Valid, *lowest };
   }
-  return certifyValidity(controlPoints, options).validity == Validity::Valid;
+  const ValidityCertificate certificate = certifyValidity(controlPoints, options);
+  return { certificate.validity, certificate.lowerBound };
 }
 
 ValidityCertificate certifyValidity(

@@ -110,6 +110,16 @@ ValidityCertificate certifyValidity(
 bool isCertifiedValid(
   const QuadraticTriangle& controlPoints, const SubdivisionOptions& options = SubdivisionOptions());
 
+// certifyValidity's validity and lowerBound, without the rest of the certificate, for
+// callers that need the smallest bound over a mesh: decided like isCertifiedValid.
+struct ValidityBound
+{
+  Validity validity = Validity::Undecided;
+  double lowerBound = 0.0;
+};
+ValidityBound certifiedLowerBound(
+  const QuadraticTriangle& controlPoints, const SubdivisionOptions& options = SubdivisionOptions());
+
 // Curvature quality (section 5.2.4): q(xi) = det J(xi) / (2 A), A the signed area of the
 // curved triangle, so that a straight triangle has q == 1 everywhere. Its mean over the
 // element is exactly 1, hence min q <= 1 <= max q; the quality is the deviation from 1.

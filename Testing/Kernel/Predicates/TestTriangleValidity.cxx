@@ -428,7 +428,8 @@ TEST(CertifyValidity, BudgetExhaustionBracketsTheSampledMinimum)
 
 // The fast decision agrees with the certificate on every kind of element: random ones
 // from barely to strongly curved (valid, invalid and near the limit), the fold family
-// through its zero, the known cases, and a huge one whose det J overflows.
+// through its zero, the known cases, and a huge one whose det J overflows; and
+// certifiedLowerBound gives the certificate's validity and lower bound, bit for bit.
 TEST(CertifyValidity, IsCertifiedValidIsTheCertificatesDecision)
 {
   std::mt19937 random(7);
@@ -459,16 +460,22 @@ TEST(CertifyValidity, IsCertifiedValidIsTheCertificatesDecision)
         bezmesh::SubdivisionOptions{ 1000, 0.0 }, bezmesh::SubdivisionOptions{ 1000, 1e-3 } })
     {
       bool certified = false;
+      bezmesh::ValidityCertificate certificate;
       try
       {
-        certified = bezmesh::certifyValidity(p, options).validity == Validity::Valid;
+        certificate = bezmesh::certifyValidity(p, options);
+        certified = certificate.validity == Validity::Valid;
       }
       catch (const InputError&) // det J overflows: the fast decision must not say Valid
       {
         EXPECT_THROW(bezmesh::isCertifiedValid(p, options), InputError);
+        EXPECT_THROW(bezmesh::certifiedLowerBound(p, options), InputError);
         continue;
       }
       ASSERT_EQ(bezmesh::isCertifiedValid(p, options), certified);
+      const bezmesh::ValidityBound bound = bezmesh::certifiedLowerBound(p, options);
+      ASSERT_EQ(bound.validity, certificate.validity);
+      ASSERT_EQ(bound.lowerBound, certificate.lowerBound);
       ++(certified ? valid : other);
     }
   }
@@ -477,6 +484,7 @@ TEST(CertifyValidity, IsCertifiedValidIsTheCertificatesDecision)
   QuadraticTriangle nan = straightTriangle(Point2(0, 0), Point2(1, 0), Point2(0, 1));
   nan[4].x() = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(bezmesh::isCertifiedValid(nan), InputError);
+  EXPECT_THROW(bezmesh::certifiedLowerBound(nan), InputError);
 }
 
 TEST(CertifyValidity, RejectsBadInput)
