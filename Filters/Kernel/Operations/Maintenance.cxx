@@ -111,6 +111,7 @@ public:
     , Carrier(mesh, fields, this->Report)
     , ShortestPiece(1e-6 * extent(mesh))
     , LocationEps(defaultLocationEps(mesh))
+    , MinAngle(settings.minAngle)
   {
   }
 
@@ -255,6 +256,7 @@ private:
   std::set<VertexId> SnappedCorners;
   double ShortestPiece;
   double LocationEps;
+  AngleLowerBound MinAngle;
 
   void exhausted(const std::string& what)
   {
@@ -495,11 +497,15 @@ private:
       return;
     }
     const std::array<Point2, 3> p = this->Mesh.logicalTriangle(t);
+    const double longest =
+      std::max({ (p[1] - p[0]).norm(), (p[2] - p[1]).norm(), (p[0] - p[2]).norm() });
+    if (longest <= this->sizeBound() && this->MinAngle.clearlyHolds(p[0], p[1], p[2]))
+    {
+      return; // most triangles: neither skinny nor large, decided without atan2
+    }
     const std::array<double, 3> angles = triangleAngles(p[0], p[1], p[2]);
     const int apex =
       static_cast<int>(std::min_element(angles.begin(), angles.end()) - angles.begin());
-    const double longest =
-      std::max({ (p[1] - p[0]).norm(), (p[2] - p[1]).norm(), (p[0] - p[2]).norm() });
     const bool skinny = angles[apex] < this->Settings.minAngle;
     if (!skinny && longest <= this->sizeBound())
     {
@@ -868,11 +874,21 @@ MaintenanceReport coarsenMesh(
 double smallestLogicalAngle(const CurvedMesh& mesh)
 {
   double smallest = mesh.triangleCount() > 0 ? Pi : 0.0;
+  AngleLowerBound aboveSmallest(smallest);
   for (const TriangleId t : mesh.triangleIds())
   {
     const std::array<Point2, 3> p = mesh.logicalTriangle(t);
+    if (aboveSmallest.clearlyHolds(p[0], p[1], p[2]))
+    {
+      continue; // cannot lower the smallest angle
+    }
     const std::array<double, 3> angles = triangleAngles(p[0], p[1], p[2]);
-    smallest = std::min(smallest, *std::min_element(angles.begin(), angles.end()));
+    const double lowest = *std::min_element(angles.begin(), angles.end());
+    if (lowest < smallest)
+    {
+      smallest = lowest;
+      aboveSmallest = AngleLowerBound(smallest);
+    }
   }
   return smallest;
 }

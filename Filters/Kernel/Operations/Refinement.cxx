@@ -26,6 +26,28 @@ std::array<double, 3> triangleAngles(const Point2& a, const Point2& b, const Poi
     angleBetween(a - c, b - c) } };
 }
 
+AngleLowerBound::AngleLowerBound(double angle)
+{
+  if (angle > 0.0 && angle < 0.5 * Pi)
+  {
+    this->Slope = std::tan(angle) * (1.0 + 1e-9);
+  }
+}
+
+bool AngleLowerBound::clearlyHolds(const Point2& a, const Point2& b, const Point2& c) const
+{
+  // angleBetween is atan2(|cross|, dot): above the bound when |cross| > tan(bound) dot, and
+  // at least pi / 2 when dot <= 0 < |cross|.
+  auto clearly = [this](const Point2& u, const Point2& v)
+  {
+    const double sine = std::abs(cross(u, v));
+    const double cosine = u.dot(v);
+    return cosine <= 0.0 ? sine > 0.0 : sine > this->Slope * cosine;
+  };
+  return this->Slope > 0.0 && clearly(b - a, c - a) && clearly(c - b, a - b) &&
+    clearly(a - c, b - c);
+}
+
 Point2 circumcentre(const Point2& a, const Point2& b, const Point2& c)
 {
   const Point2 ab = b - a;

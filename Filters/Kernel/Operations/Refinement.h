@@ -55,6 +55,19 @@ namespace bezmesh
 double angleBetween(const Point2& u, const Point2& v);
 // Interior angles at a, b, c.
 std::array<double, 3> triangleAngles(const Point2& a, const Point2& b, const Point2& c);
+// A test, without atan2, that every angle triangleAngles computes is at least a bound in
+// (0, pi/2): true only when each is, by a relative margin (1e-9 on its tangent) far above
+// the rounding of atan2 and tan; false decides nothing. For loops over whole meshes, where
+// most triangles are far from the bound.
+class AngleLowerBound
+{
+public:
+  explicit AngleLowerBound(double angle);
+  bool clearlyHolds(const Point2& a, const Point2& b, const Point2& c) const;
+
+private:
+  double Slope = 0.0; // tan(angle) (1 + 1e-9); 0: the test never holds
+};
 // Circumcentre of a non-degenerate triangle (computed relative to a, for accuracy).
 Point2 circumcentre(const Point2& a, const Point2& b, const Point2& c);
 // p strictly inside the protective lens of the Bezier piece (a, d, b) (see the file

@@ -5,13 +5,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 namespace bezmesh
 {
 namespace
 {
 using LT = LogicalTriangulation;
+constexpr double Pi = 3.14159265358979323846;
 
 // Counter-clockwise triangles, symmetric neighbours, and every non-segment interior edge
 // locally Delaunay (exact incircle).
@@ -51,6 +54,58 @@ void expectConstrainedDelaunay(const LT& lt)
       }
     }
   }
+}
+
+// The quick angle test never claims a bound an angle of triangleAngles falls below, and
+// decides the triangles far from it: random triangles against bounds across (0, pi/2),
+// triangles with an angle exactly at the bound (apex on a ray), and bounds out of range.
+TEST(AngleLowerBound, HoldsOnlyWhenEveryAngleIsAtLeastTheBound)
+{
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
+  int held = 0;
+  int undecided = 0;
+  for (int trial = 0; trial < 20000; ++trial)
+  {
+    const Point2 a(coordinate(random), coordinate(random));
+    const Point2 b(coordinate(random), coordinate(random));
+    const Point2 c(coordinate(random), coordinate(random));
+    const double bound = 0.05 + 1.4 * (trial % 100) / 100.0;
+    const std::array<double, 3> angles = triangleAngles(a, b, c);
+    const double smallest = *std::min_element(angles.begin(), angles.end());
+    if (AngleLowerBound(bound).clearlyHolds(a, b, c))
+    {
+      ASSERT_GE(smallest, bound) << trial;
+      ++held;
+    }
+    else
+    {
+      ++undecided;
+      // Far above the bound the test decides.
+      EXPECT_FALSE(smallest > bound * (1.0 + 1e-6) && smallest < 0.5 * Pi - 1e-6 &&
+        orient2d(a, b, c) != Sign::Zero && smallest > 1e-3) << trial;
+    }
+  }
+  EXPECT_GT(held, 1000);
+  EXPECT_GT(undecided, 1000);
+  // An angle at the bound itself, at a, the apex of an isosceles triangle (the other two
+  // angles are (pi - bound) / 2, above it).
+  for (const double bound : { 0.1, 0.45, 1.0 })
+  {
+    const Point2 a(0.0, 0.0);
+    const Point2 b(1.0, 0.0);
+    const Point2 c(std::cos(bound), std::sin(bound));
+    EXPECT_FALSE(AngleLowerBound(bound).clearlyHolds(a, b, c));
+    EXPECT_FALSE(AngleLowerBound(bound * (1.0 + 1e-12)).clearlyHolds(a, b, c));
+    EXPECT_TRUE(AngleLowerBound(bound * (1.0 - 1e-6)).clearlyHolds(a, b, c));
+  }
+  const Point2 a(0.0, 0.0);
+  const Point2 b(1.0, 0.0);
+  const Point2 c(0.5, 0.8);
+  EXPECT_FALSE(AngleLowerBound(0.0).clearlyHolds(a, b, c));
+  EXPECT_FALSE(AngleLowerBound(0.5 * Pi).clearlyHolds(a, b, c));
+  EXPECT_FALSE(AngleLowerBound(std::nan("")).clearlyHolds(a, b, c));
+  EXPECT_FALSE(AngleLowerBound(0.3).clearlyHolds(a, b, a)); // degenerate
 }
 
 TEST(LogicalTriangulation, KnotPointsAreDelaunayAndRecoveredSegmentsAreEdges)
