@@ -48,6 +48,8 @@ public:
   // De Casteljau evaluation (closed Bernstein form for degree 2). The three coordinates
   // are used as given (homogeneous form); callers pass u + v + w = 1.
   T evaluate(const Barycentric& b) const;
+  // evaluate's closed form for degree 2, on six coefficients in controlPoints() order.
+  static T evaluateQuadratic(const T* p, const Barycentric& b);
 
   // Partial derivatives along (u - w) and (v - w), that is d/du and d/dv with w = 1 - u - v:
   // d/du = n sum (b_{i+1,j,k} - b_{i,j,k+1}) B^{n-1}_{ijk}, likewise d/dv with j + 1.

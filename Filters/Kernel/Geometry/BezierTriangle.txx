@@ -114,15 +114,20 @@ int BezierTriangle<T>::index(int degree, int i, int j)
 }
 
 template <typename T>
+T BezierTriangle<T>::evaluateQuadratic(const T* p, const Barycentric& b)
+{
+  // Closed Bernstein form: cheaper than two de Casteljau levels, and the mesh's case.
+  const T value = (b.u * b.u) * p[0] + (2.0 * b.u * b.v) * p[1] + (2.0 * b.u * b.w) * p[2] +
+    (b.v * b.v) * p[3] + (2.0 * b.v * b.w) * p[4] + (b.w * b.w) * p[5];
+  return value;
+}
+
+template <typename T>
 T BezierTriangle<T>::evaluate(const Barycentric& b) const
 {
   if (this->Degree == 2)
   {
-    // Closed Bernstein form: cheaper than three de Casteljau levels, and the mesh's case.
-    const std::vector<T>& p = this->Points;
-    const T value = (b.u * b.u) * p[0] + (2.0 * b.u * b.v) * p[1] + (2.0 * b.u * b.w) * p[2] +
-      (b.v * b.v) * p[3] + (2.0 * b.v * b.w) * p[4] + (b.w * b.w) * p[5];
-    return value;
+    return evaluateQuadratic(this->Points.data(), b);
   }
   std::vector<T> work = this->Points;
   for (int m = this->Degree; m > 0; --m)

@@ -59,9 +59,10 @@ void requireValidOptions(const SubdivisionOptions& options, const char* where)
   }
 }
 
-void requireFiniteCoefficients(const BezierTriangle<double>& f, const char* where)
+template <typename Coefficients>
+void requireFiniteCoefficients(const Coefficients& coefficients, const char* where)
 {
-  for (double c : f.controlPoints())
+  for (double c : coefficients)
   {
     if (!std::isfinite(c))
     {
@@ -70,10 +71,11 @@ void requireFiniteCoefficients(const BezierTriangle<double>& f, const char* wher
   }
 }
 
-double largestMagnitude(const BezierTriangle<double>& f)
+template <typename Coefficients>
+double largestMagnitude(const Coefficients& coefficients)
 {
   double largest = 0.0;
-  for (double c : f.controlPoints())
+  for (double c : coefficients)
   {
     largest = std::max(largest, std::abs(c));
   }
@@ -284,8 +286,8 @@ CoefficientBounds coefficientBounds(const BezierTriangle<double>& f)
 ExtremumBounds boundMinimum(const BezierTriangle<double>& f, const SubdivisionOptions& options)
 {
   requireValidOptions(options, "boundMinimum");
-  requireFiniteCoefficients(f, "boundMinimum");
-  const double tolerance = options.relativeTolerance * largestMagnitude(f);
+  requireFiniteCoefficients(f.controlPoints(), "boundMinimum");
+  const double tolerance = options.relativeTolerance * largestMagnitude(f.controlPoints());
   WorstFirstSearch search(f);
   while (search.upperBound() - search.lowerBound() > tolerance &&
     search.canRefine(options.maxSubTriangles))
@@ -310,7 +312,7 @@ ExtremumBounds boundMinimum(const BezierTriangle<double>& f, const SubdivisionOp
 ExtremumBounds boundMaximum(const BezierTriangle<double>& f, const SubdivisionOptions& options)
 {
   requireValidOptions(options, "boundMaximum");
-  requireFiniteCoefficients(f, "boundMaximum");
+  requireFiniteCoefficients(f.controlPoints(), "boundMaximum");
   ExtremumBounds result = boundMinimum(negated(f), options);
   const double lower = -result.upper;
   result.upper = -result.lower;
@@ -378,7 +380,7 @@ ValidityCertificate certifyValidity(
   const QuadraticTriangle& p = controlPoints;
   const BezierTriangle<double> detJ = jacobianDeterminant(p);
   const double errorScale = jacobianErrorScale(jacobianFactors(p));
-  const double tolerance = options.relativeTolerance * largestMagnitude(detJ);
+  const double tolerance = options.relativeTolerance * largestMagnitude(detJ.controlPoints());
 
   // The corner values have the exact sign of their control-net corner triangles, so a
   // corner where det J is zero (or negative) is found exactly, whatever the rounding.
@@ -470,20 +472,21 @@ CurvatureQuality curvatureQuality(
 
 namespace
 {
-// The bounds on the minimum of sign f (sign = 1 or -1, an exact negation) that
-// WorstFirstSearch starts from: the lowest coefficient, and the lowest of the values at the
-// corners and the centroid.
-std::pair<double, double> unrefinedBounds(const BezierTriangle<double>& f, double sign)
+// The bounds on the minimum of sign f (f quadratic, its coefficients in controlPoints()
+// order; sign = 1 or -1, an exact negation) that WorstFirstSearch starts from: the lowest
+// coefficient, and the lowest of the values at the corners and the centroid.
+std::pair<double, double> unrefinedBounds(const std::array<double, 6>& f, double sign)
 {
   double lowest = std::numeric_limits<double>::infinity();
-  for (const double c : f.controlPoints())
+  for (const double c : f)
   {
     lowest = std::min(lowest, sign * c);
   }
-  const int n = f.degree();
+  using Quadratic = BezierTriangle<double>;
   const double third = 1.0 / 3.0;
-  const double attained = std::min({ sign * f.at(n, 0), sign * f.at(0, n), sign * f.at(0, 0),
-    sign * f.evaluate(Barycentric{ third, third, third }) });
+  const double attained = std::min({ sign * f[Quadratic::index(2, 2, 0)],
+    sign * f[Quadratic::index(2, 0, 2)], sign * f[Quadratic::index(2, 0, 0)],
+    sign * Quadratic::evaluateQuadratic(f.data(), Barycentric{ third, third, third }) });
   return { lowest, attained };
 }
 
@@ -491,16 +494,17 @@ std::pair<double, double> unrefinedBounds(const BezierTriangle<double>& f, doubl
 // bounds then. Most elements are decided before any refinement, so the search (which
 // allocates) is built only when they are not.
 template <typename Decided>
-std::pair<double, double> searchMinimumUntil(const BezierTriangle<double>& f, double sign,
-  const SubdivisionOptions& options, Decided decided)
+std::pair<double, double> searchMinimumUntil(const std::array<double, 6>& coefficients,
+  double sign, const SubdivisionOptions& options, Decided decided)
 {
-  const double tolerance = options.relativeTolerance * largestMagnitude(f);
-  const std::pair<double, double> unrefined = unrefinedBounds(f, sign);
+  const double tolerance = options.relativeTolerance * largestMagnitude(coefficients);
+  const std::pair<double, double> unrefined = unrefinedBounds(coefficients, sign);
   if (decided(unrefined.first, unrefined.second) ||
     !(unrefined.second - unrefined.first > tolerance))
   {
     return unrefined;
   }
+  const BezierTriangle<double> f(2, std::vector<double>(coefficients.begin(), coefficients.end()));
   WorstFirstSearch search(sign > 0.0 ? f : negated(f));
   while (!decided(search.lowerBound(), search.upperBound()) &&
     search.upperBound() - search.lowerBound() > tolerance &&
@@ -522,7 +526,7 @@ bool curvatureDeviationExceeds(
   {
     return std::numeric_limits<double>::infinity() > threshold; // curvatureQuality's deviation
   }
-  const BezierTriangle<double> detJ = jacobianDeterminant(controlPoints);
+  const std::array<double, 6> detJ = jacobianCoefficients(jacobianFactors(controlPoints));
   requireFiniteCoefficients(detJ, "curvatureDeviationExceeds");
   const double twiceArea = 2.0 * area;
   // The deviation is max(1 - L / 2A, U / 2A - 1), L the minimum search's final lower bound
