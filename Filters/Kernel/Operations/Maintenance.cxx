@@ -39,7 +39,9 @@ std::vector<TriangleId> aliveOnly(const std::array<TriangleId, N>& ids)
 }
 
 // Carries point fields through one local operation: the triangles it replaces are captured
-// before, the nodes it creates or moves are interpolated in them after.
+// before, the nodes it creates or moves are interpolated in them after. Every operation
+// that changes the mesh hands it the triangles it changed, so it also records them for
+// the smoothing after refinement.
 class FieldCarrier
 {
 public:
@@ -58,8 +60,15 @@ public:
     }
   }
 
+  // From now on, transfer appends its triangles to *changed (none when nullptr).
+  void recordChangesInto(std::vector<TriangleId>* changed) { this->Changed = changed; }
+
   void transfer(const std::vector<TriangleId>& after)
   {
+    if (this->Changed)
+    {
+      this->Changed->insert(this->Changed->end(), after.begin(), after.end());
+    }
     if (this->Fields && this->Patch)
     {
       const FieldTransferReport moved =
@@ -74,6 +83,7 @@ private:
   NodeFields* Fields;
   MaintenanceReport& Report;
   std::optional<FieldPatch> Patch;
+  std::vector<TriangleId>* Changed = nullptr;
 };
 
 // Diagonal of the vertices' bounding box.
@@ -113,6 +123,8 @@ public:
     , LocationEps(defaultLocationEps(mesh))
     , MinAngle(settings.minAngle)
   {
+    this->NeedOptions = settings.smoothing;
+    this->NeedOptions.validity = mesh.validityOptions();
   }
 
   MaintenanceReport Report;
@@ -164,46 +176,68 @@ public:
     }
   }
 
-  // edgeNeedsSmoothing for every edge, deciding each triangle once (it is in three stars)
-  // and again only after a smoothing moved one of its control points.
+  // Smoothing of every edge whose star needs it, deciding each triangle once (it is in
+  // three stars) and again only after a smoothing moved one of its control points.
   void smoothCurvedStars()
   {
-    SmoothingOptions options = this->Settings.smoothing;
-    options.validity = this->Mesh.validityOptions();
-    enum Need : char { Unknown, No, Yes };
-    std::vector<char> need(this->Mesh.triangleIdEnd(), Unknown);
-    auto triangleNeeds = [&](TriangleId t)
-    {
-      if (need[t] == Unknown)
-      {
-        need[t] = triangleNeedsSmoothing(this->Mesh.bezierTriangle(t), options) ? Yes : No;
-      }
-      return need[t] == Yes;
-    };
+    this->Need.assign(this->Mesh.triangleIdEnd(), Unknown);
     for (const EdgeId e : this->Mesh.edgeIds())
     {
-      if (!this->Mesh.isEdgeAlive(e) || hasFixedControlPoint(e))
+      this->smoothIfNeeded(e);
+    }
+  }
+
+  // smoothCurvedStars again after refinement, visiting only the edges a whole pass could
+  // smooth, in the same (ascending) order: the edges of the triangles refinement changed
+  // (every operation hands them to the carrier) or the first pass did not find fine, then
+  // those of triangles a smoothing here changes. A triangle the first pass found fine and
+  // nothing changed since is still fine, so the result is the whole pass's.
+  void smoothStarsChangedByRefinement()
+  {
+    std::vector<char> visit(this->Mesh.edgeIdEnd(), 0);
+    auto visitEdgesOf = [&](TriangleId t, EdgeId after)
+    {
+      for (const EdgeId e : this->Mesh.triangle(t).e)
       {
-        continue;
+        visit[e] = visit[e] || e > after;
       }
-      const std::array<TriangleId, 2> star = this->Mesh.edge(e).triangles;
-      if (!triangleNeeds(star[0]) && !triangleNeeds(star[1]))
+    };
+    for (const TriangleId t : this->Changed)
+    {
+      if (static_cast<std::size_t>(t) < this->Need.size())
       {
-        continue;
+        this->Need[t] = Unknown;
       }
-      this->Carrier.capture(aliveOnly(star));
-      const SmoothingResult smoothed = smoothEdge(this->Mesh, e, this->Settings.smoothing);
-      if (smoothed.moved)
+    }
+    this->Need.resize(this->Mesh.triangleIdEnd(), Unknown);
+    for (TriangleId t = 0; t < this->Mesh.triangleIdEnd(); ++t)
+    {
+      if (this->Mesh.isTriangleAlive(t) && this->Need[t] != No)
       {
-        ++this->Report.smoothings;
-        this->Carrier.transfer(aliveOnly(star));
-        need[star[0]] = need[star[1]] = Unknown;
+        visitEdgesOf(t, NoId);
+      }
+    }
+    for (EdgeId e = 0; e < static_cast<EdgeId>(visit.size()); ++e)
+    {
+      if (visit[e] && this->smoothIfNeeded(e))
+      {
+        for (const TriangleId t : aliveOnly(this->Mesh.edge(e).triangles))
+        {
+          visitEdgesOf(t, e);
+        }
       }
     }
   }
 
   // Ruppert refinement on the logical mesh; see Maintenance.h, step 3.
   void refine()
+  {
+    this->Carrier.recordChangesInto(&this->Changed);
+    this->refineUntilDone();
+    this->Carrier.recordChangesInto(nullptr);
+  }
+
+  void refineUntilDone()
   {
     for (const EdgeId e : this->Mesh.edgeIds())
     {
@@ -246,9 +280,55 @@ public:
   }
 
 private:
+  enum Need : char
+  {
+    Unknown,
+    No,
+    Yes
+  };
+
+  bool triangleNeeds(TriangleId t)
+  {
+    if (this->Need[t] == Unknown)
+    {
+      this->Need[t] =
+        triangleNeedsSmoothing(this->Mesh.bezierTriangle(t), this->NeedOptions) ? Yes : No;
+    }
+    return this->Need[t] == Yes;
+  }
+
+  // Smooths e's control point when a triangle of its star needs it; true when it moved.
+  bool smoothIfNeeded(EdgeId e)
+  {
+    if (!this->Mesh.isEdgeAlive(e) || hasFixedControlPoint(e))
+    {
+      return false;
+    }
+    const std::array<TriangleId, 2> star = this->Mesh.edge(e).triangles;
+    if (!this->triangleNeeds(star[0]) && !this->triangleNeeds(star[1]))
+    {
+      return false;
+    }
+    this->Carrier.capture(aliveOnly(star));
+    const SmoothingResult smoothed = smoothEdge(this->Mesh, e, this->Settings.smoothing);
+    if (!smoothed.moved)
+    {
+      return false;
+    }
+    ++this->Report.smoothings;
+    this->Carrier.transfer(aliveOnly(star));
+    this->Need[star[0]] = this->Need[star[1]] = Unknown;
+    return true;
+  }
+
   CurvedMesh& Mesh;
   const MaintenanceSettings& Settings;
   FieldCarrier Carrier;
+  // Each triangle's last smoothing decision (with the mesh's validity options), and the
+  // triangles refinement changed.
+  SmoothingOptions NeedOptions;
+  std::vector<char> Need;
+  std::vector<TriangleId> Changed;
   std::deque<EdgeId> Pieces;
   std::deque<TriangleId> Triangles;
   std::set<std::array<VertexId, 3>> GivenUpTriangles;
@@ -830,7 +910,7 @@ MaintenanceReport maintainMesh(
     maintainer.refine();
     if (settings.smooth && maintainer.changedTopology())
     {
-      maintainer.smoothCurvedStars();
+      maintainer.smoothStarsChangedByRefinement();
     }
   }
   return maintainer.Report;

@@ -3,11 +3,14 @@
 #include "OperationsTestSupport.h"
 #include "Operations/FieldTransfer.h"
 #include "Operations/Refinement.h"
+#include "Operations/VertexDeletion.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <iostream>
+#include <utility>
+#include <vector>
 
 namespace bezmesh
 {
@@ -327,6 +330,49 @@ TEST(Maintenance, CoarseningWithinTheSizeBoundKeepsAMeshAtItsBound)
   }
   options.maxSpacing = -1.0;
   EXPECT_THROW(coarsen(coarsened, options), InputError);
+}
+
+// The smoothing after refinement visits only the stars refinement changed or the first
+// pass left needing it, and must smooth what a whole pass would. A swirl bends a disc's
+// mesh (interior vertices and control points turned by an angle growing towards the
+// centre); maintenance then smooths 4, 12 and 39 control points at swirls 1.2, 1.5 and 2,
+// as it does with a whole second pass (measured with one); a second pass that missed
+// refinement's triangles smoothed 11 at 1.5.
+TEST(Maintenance, SmoothingAfterRefinementIsTheWholePass)
+{
+  const std::vector<std::pair<double, long>> expected = { { 1.2, 4 }, { 1.5, 12 },
+    { 2.0, 39 } };
+  for (const auto& [swirl, smoothings] : expected)
+  {
+    CurvedMesh mesh = test::circleMesh(0.3, 12);
+    auto swirled = [swirl = swirl](const Point2& p)
+    {
+      const double angle = swirl * (1.0 - p.squaredNorm());
+      return Point2(std::cos(angle) * p.x() - std::sin(angle) * p.y(),
+        std::sin(angle) * p.x() + std::cos(angle) * p.y());
+    };
+    for (const VertexId v : mesh.vertexIds())
+    {
+      if (!isBoundaryVertex(mesh, v))
+      {
+        mesh.setVertexPosition(v, swirled(mesh.position(v)));
+      }
+    }
+    for (const EdgeId e : mesh.edgeIds())
+    {
+      if (!mesh.isBoundaryEdge(e))
+      {
+        mesh.setEdgeControlPoint(e, swirled(mesh.controlPoint(e)));
+      }
+    }
+    MaintenanceSettings settings;
+    settings.maxSize = 0.15;
+    const MaintenanceReport report = maintainMesh(mesh, settings);
+    ASSERT_TRUE(report.status.isOk()) << report.status.message();
+    EXPECT_GT(report.circumcentres, 200);
+    EXPECT_EQ(report.smoothings, smoothings) << "swirl " << swirl;
+    expectSound(mesh);
+  }
 }
 
 } // namespace
