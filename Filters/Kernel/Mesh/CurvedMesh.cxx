@@ -71,15 +71,18 @@ void addMessage(MeshCheckReport& report, const std::string& message)
 }
 
 // `records` with `count` elements, all about to be overwritten: in its own storage when
-// that is large enough (constructing only those past its old size), else in a block of
-// exactly `count` (not the doubling of a growing resize, and without copying the old ones).
+// that is large enough (constructing only those past its old size), else in a new block
+// of count and an eighth (not the doubling of a growing resize, and without copying the
+// old ones), touched whole at once. A mesh refilled every step that grows a little each
+// step (refinement) then neither moves to a new block nor faults in new pages every step.
 template <typename Records>
 void resizeForOverwrite(Records& records, std::size_t count)
 {
   if (records.capacity() < count)
   {
     records.clear();
-    records.reserve(count);
+    records.reserve(count + count / 8);
+    records.resize(records.capacity());
   }
   records.resize(count);
 }
