@@ -31,8 +31,8 @@ struct BuildError
 };
 
 bezmesh::Boundary shapeLoops(int shape, double radius, const double semiAxes[2], int controlPoints,
-  const double rectangleSize[2], const int piecesPerSide[2], const char* fileName,
-  vtkPoints* outline)
+  bool equalErrorKnots, const double rectangleSize[2], const int piecesPerSide[2],
+  const char* fileName, vtkPoints* outline)
 {
   using namespace bezmesh;
   switch (shape)
@@ -46,6 +46,8 @@ bezmesh::Boundary shapeLoops(int shape, double radius, const double semiAxes[2],
     {
       RedBloodCellOptions options;
       options.controlPoints = controlPoints;
+      options.knots =
+        equalErrorKnots ? RedBloodCellKnots::EqualError : RedBloodCellKnots::UniformInPhi;
       const RedBloodCellFit cell = redBloodCell(options);
       if (!cell.status.isOk())
       {
@@ -177,8 +179,8 @@ int vtkBSplineBoundarySource::RequestData(
       throw BuildError{ "Center, Rotation and CopyRotation must be finite" };
     }
     const bezmesh::Boundary shape = shapeLoops(this->Shape, this->Radius, this->SemiAxes,
-      this->NumberOfControlPoints, this->RectangleSize, this->PiecesPerSide, this->FileName,
-      this->OutlinePoints);
+      this->NumberOfControlPoints, this->EqualErrorKnots, this->RectangleSize,
+      this->PiecesPerSide, this->FileName, this->OutlinePoints);
     bezmesh::Placement placement;
     placement.centre = bezmesh::Point2(this->Center[0], this->Center[1]);
     placement.rotation = this->Rotation * DegreesToRadians;
@@ -258,6 +260,7 @@ void vtkBSplineBoundarySource::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Radius: " << this->Radius << "\n";
   os << indent << "SemiAxes: (" << this->SemiAxes[0] << ", " << this->SemiAxes[1] << ")\n";
   os << indent << "NumberOfControlPoints: " << this->NumberOfControlPoints << "\n";
+  os << indent << "EqualErrorKnots: " << (this->EqualErrorKnots ? "on" : "off") << "\n";
   os << indent << "RectangleSize: (" << this->RectangleSize[0] << ", " << this->RectangleSize[1]
      << ")\n";
   os << indent << "PiecesPerSide: (" << this->PiecesPerSide[0] << ", " << this->PiecesPerSide[1]

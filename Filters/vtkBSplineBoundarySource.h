@@ -16,7 +16,8 @@
  * - Ellipse: SemiAxes, NumberOfControlPoints.
  * - RedBloodCell: the Evans-Fung cross-section (R0 = 3.91, thickness T(r) =
  *   sqrt(1 - (r/R0)^2) (0.81 + 7.83 (r/R0)^2 - 4.39 (r/R0)^4), micrometres), fitted with
- *   NumberOfControlPoints (max error 6.1e-3 um for the default 24).
+ *   NumberOfControlPoints (max error 6.1e-3 um for the default 24), its knots uniform
+ *   in the outline's angle or, with EqualErrorKnots, of equal error.
  * - Rectangle: RectangleSize, PiecesPerSide (along x, along y): four open straight curves
  *   meeting at the corners.
  * - File: FileName, a boundary file (format: Data/Boundaries/README.md), any number of
@@ -110,6 +111,19 @@ public:
 
   ///@{
   /**
+   * RedBloodCell: knots that give every piece of the fit about the same error
+   * (bezmesh::RedBloodCellKnots::EqualError), so that fewer control points reach an
+   * accuracy: within 1e-3 of the diameter with 18 instead of 22, within 1e-4 with 34
+   * instead of 45. The fit takes 11 rounds instead of one. Default off: knots uniform in
+   * the outline's angle.
+   */
+  vtkSetMacro(EqualErrorKnots, bool);
+  vtkGetMacro(EqualErrorKnots, bool);
+  vtkBooleanMacro(EqualErrorKnots, bool);
+  ///@}
+
+  ///@{
+  /**
    * Rectangle width and height (default 4, 2), centred on the origin before placement,
    * and the pieces of each side along x and along y (default 4, 2; >= 1).
    */
@@ -167,6 +181,7 @@ protected:
   double Radius = 1.0;
   double SemiAxes[2] = { 2.0, 1.0 };
   int NumberOfControlPoints = 24;
+  bool EqualErrorKnots = false;
   double RectangleSize[2] = { 4.0, 2.0 };
   int PiecesPerSide[2] = { 4, 2 };
   int NumberOfCopies[2] = { 1, 1 };

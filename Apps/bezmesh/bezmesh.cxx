@@ -86,6 +86,7 @@ const std::vector<OptionSpec>& optionSpecs()
     // Boundary
     { "shape", "NAME", "cell", "boundary: circle, ellipse, cell (Evans-Fung red blood cell), rectangle, or file=PATH (a bezmesh-boundary file)" },
     { "control-points", "N", "24", "de Boor points of circle, ellipse and cell" },
+    { "cell-knots", "KIND", "uniform", "cell: knots uniform in the outline's angle, or equal-error (every piece about the same error: fewer control points for an accuracy)" },
     { "circle-radius", "R", "1", "circle radius" },
     { "semi-axes", "A,B", "2,1", "ellipse semi-axes along x and y" },
     { "box", "W,H", "4,2", "rectangle width and height" },
@@ -383,6 +384,13 @@ bezmesh::BoundaryLoop builtInLoop(const Values& values, const std::string& shape
   {
     bezmesh::RedBloodCellOptions options;
     options.controlPoints = n;
+    const std::string& knots = values.at("cell-knots");
+    if (knots != "uniform" && knots != "equal-error")
+    {
+      throw Failure("--cell-knots: unknown kind '" + knots + "' (uniform or equal-error)", 2);
+    }
+    options.knots = knots == "equal-error" ? bezmesh::RedBloodCellKnots::EqualError
+                                           : bezmesh::RedBloodCellKnots::UniformInPhi;
     const bezmesh::RedBloodCellFit fit = bezmesh::redBloodCell(options);
     if (!fit.spline)
     {

@@ -41,6 +41,13 @@
         <IntRangeDomain name="range" min="3" max="100000"/>
         <Documentation>De Boor points of Circle, Ellipse and Red Blood Cell (&gt;= 3). A circle's radial error is about R pi^4 / (16 N^4). Default: 24.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="EqualErrorKnots" command="SetEqualErrorKnots" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Red Blood Cell: knots that give every piece of the fit about the same error, so that fewer control points reach an accuracy (within 1e-3 of the diameter: 18 instead of 22; within 1e-4: 34 instead of 45). Default: off (knots uniform in the outline's angle).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Shape" value="2"/>
+        </Hints>
+      </IntVectorProperty>
       <DoubleVectorProperty name="RectangleSize" command="SetRectangleSize" number_of_elements="2" default_values="4 2">
         <Documentation>Rectangle: width and height, centred on the origin before placement. Default: 4, 2.</Documentation>
         <Hints>

@@ -209,6 +209,31 @@ int TestBSplineBoundarySource(int, char*[])
   source->SetNumberOfControlPoints(24);
   source->Update();
   ok &= check(out->GetNumberOfPoints() == 24 && out->GetNumberOfCells() == 1, "cell: 24 points");
+  // EqualErrorKnots: the kernel's equal-error fit, point for point.
+  source->SetNumberOfControlPoints(18);
+  source->EqualErrorKnotsOn();
+  source->Update();
+  {
+    bezmesh::RedBloodCellOptions options;
+    options.controlPoints = 18;
+    options.knots = bezmesh::RedBloodCellKnots::EqualError;
+    const bezmesh::QuadraticBSpline fit = *bezmesh::redBloodCell(options).spline;
+    bool same = out->GetNumberOfPoints() == 18;
+    for (int i = 0; same && i < 18; ++i)
+    {
+      double q[3];
+      out->GetPoint(i, q);
+      same = q[0] == fit.deBoorPoint(i).x() && q[1] == fit.deBoorPoint(i).y();
+    }
+    ok &= check(same, "cell: equal-error knots give the kernel's fit");
+    bezmesh::RedBloodCellOptions uniform;
+    uniform.controlPoints = 18;
+    double q[3];
+    out->GetPoint(1, q);
+    ok &= check(q[0] != bezmesh::redBloodCell(uniform).spline->deBoorPoint(1).x(),
+      "cell: equal-error knots differ from uniform ones");
+  }
+  source->EqualErrorKnotsOff();
 
   // Rectangle: 4 open curves of k + 2 points, numbered 0..3 in loop 0.
   source->SetShapeToRectangle();

@@ -18,6 +18,7 @@ expect_failure("missing boundary file" "no such file '/nonexistent/b.txt'" --sha
 expect_failure("missing dataset" "no such file '/nonexistent/flow.vtu'" ${small} --flow dataset --dataset /nonexistent/flow.vtu)
 expect_failure("bad formula" "bad formula" ${small} --flow formula --u "x +* y")
 expect_failure("unknown flow" "unknown flow 'swirl'" ${small} --flow swirl)
+expect_failure("unknown knots" "--cell-knots: unknown kind 'even'" --shape cell --cell-knots even)
 expect_failure("missing frame" "no such frame" --restart "${OUTPUT}/frame_000003.vtu")
 # A failing step (an infinite velocity after t = 0.025: the step from t = 0.02, numbered 2) keeps the frames written so far.
 expect_failure("failing step" "step 2 at t = 0.020000: .*NaN or infinite velocity" ${small} --flow formula --u "1/(t > 0.025 ? 0 : 1)" --v 0 --output "${OUTPUT}/failing")
