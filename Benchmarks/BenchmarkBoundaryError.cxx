@@ -236,8 +236,8 @@ BoundaryLoop polygonLoop(const PointList& vertices)
 
 // --- The benchmark ------------------------------------------------------------------------
 
-TriangulationResult triangulateOrThrow(
-  const BoundaryLoop& loop, const char* what, double maxBoundaryTurn = RefinementSettings().maxBoundaryTurn)
+TriangulationResult triangulateOrThrow(const BoundaryLoop& loop, const char* what,
+  double maxBoundaryTurn = RefinementSettings().maxBoundaryTurn)
 {
   TriangulationSettings settings;
   settings.refinement.maxBoundaryTurn = maxBoundaryTurn;

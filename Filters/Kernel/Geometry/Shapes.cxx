@@ -215,13 +215,6 @@ UnplacedFit fitAtPhis(const EvansFung& shape,
   return result;
 }
 
-RedBloodCellFit fitOutlineSamples(const EvansFung& shape,
-  const std::vector<std::pair<double, Point2>>& polyline, const std::vector<double>& phis,
-  const RedBloodCellOptions& options)
-{
-  return fitAtPhis(shape, polyline, phis, options).fit;
-}
-
 // `count` phis equally spaced in the measure density[i] * (length of polyline cell i),
 // from phi = 0 (cell i runs from polyline vertex i to the next).
 std::vector<double> phisOfEqualMeasure(const std::vector<std::pair<double, Point2>>& polyline,
@@ -585,7 +578,7 @@ RedBloodCellFit redBloodCell(const RedBloodCellOptions& options)
   const int samples = options.samplesPerControlPoint * options.controlPoints;
   const auto polyline = outlinePolyline(shape, OutlinePolylineVertices);
   RedBloodCellFit result = options.knots == RedBloodCellKnots::UniformInPhi
-    ? fitOutlineSamples(shape, polyline, uniformPhis(samples), options)
+    ? fitAtPhis(shape, polyline, uniformPhis(samples), options).fit
     : fitWithEqualErrorKnots(shape, polyline, samples, options);
   if (!result.status.isOk())
   {

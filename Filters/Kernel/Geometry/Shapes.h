@@ -74,12 +74,12 @@ enum class RedBloodCellKnots
   UniformInPhi,
   // Knots that give every piece about the same error, so that fewer control points meet
   // an error (the cell within 1e-3 of its diameter: 18 instead of 22; within 1e-4: 34
-  // instead of 45; an even N does better than its odd neighbours). Costs
-  // equalErrorRounds + 1 fits. Samples start uniform in arc length; each of equalErrorRounds rounds then
-  // multiplies the sample density along each piece by (its error / the geometric mean of
-  // the pieces' errors)^(1/3), the rate at which a quadratic fit's error falls with its
-  // piece length, averaged over the outline's four mirror images. The fit with the
-  // smallest maxError is kept.
+  // instead of 45; an even N does better than its odd neighbours). Samples start uniform
+  // in arc length; each of equalErrorRounds rounds then multiplies the sample density
+  // along each piece by (its error / the geometric mean of the pieces' errors)^(1/3) (a
+  // quadratic fit's error grows with the cube of its piece length), averaged over the
+  // outline's four mirror images. The fit with the smallest maxError is kept: the cost is
+  // equalErrorRounds + 1 fits.
   EqualError
 };
 

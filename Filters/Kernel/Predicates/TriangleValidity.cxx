@@ -322,10 +322,10 @@ ExtremumBounds boundMaximum(const BezierTriangle<double>& f, const SubdivisionOp
 
 namespace
 {
-// certifyValidity's first test, on the element itself, which decides it Valid when det J's
-// coefficients exceed the rounding margin of depth 0 and the three corners are positive,
-// with the lowest coefficient as its lower bound, when no tolerance asks for more: that
-// lowest coefficient, or nothing when the test does not decide.
+// certifyValidity's first test, on the element itself: when det J's coefficients all
+// exceed the rounding margin of depth 0, the three corners are positive and no tolerance
+// asks for more, the certificate is Valid with the lowest coefficient as its lower bound.
+// That coefficient, or nothing when the test does not decide.
 std::optional<double> lowerBoundWhenValidAtDepthZero(
   const QuadraticTriangle& controlPoints, const SubdivisionOptions& options)
 {

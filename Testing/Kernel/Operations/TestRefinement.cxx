@@ -58,7 +58,7 @@ void expectConstrainedDelaunay(const LT& lt)
 
 // The quick angle test never claims a bound an angle of triangleAngles falls below, and
 // decides the triangles far from it: random triangles against bounds across (0, pi/2),
-// triangles with an angle exactly at the bound (apex on a ray), and bounds out of range.
+// isosceles triangles whose apex angle is the bound, and bounds out of range.
 TEST(AngleLowerBound, HoldsOnlyWhenEveryAngleIsAtLeastTheBound)
 {
   std::mt19937 random(11);
