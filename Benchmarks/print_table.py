@@ -180,6 +180,26 @@ def context_line(program, context):
     return f"{program} ({', '.join(parts)})" if parts else program
 
 
+def shown_entries(entries):
+    """A repeated benchmark (repetitions > 1) is shown by its median aggregate, the others
+    by their one run."""
+    shown = []
+    for entry in entries:
+        repeated = entry.get("repetitions", 1) > 1
+        if entry.get("run_type", "iteration") == "aggregate":
+            if entry.get("aggregate_name") == "median":
+                shown.append(entry)
+        elif not repeated or entry.get("error_occurred"):
+            shown.append(entry)
+    return shown
+
+
+def median(values):
+    ordered = sorted(values)
+    middle = len(ordered) // 2
+    return ordered[middle] if len(ordered) % 2 else 0.5 * (ordered[middle - 1] + ordered[middle])
+
+
 def print_program(program, context, entries):
     print(context_line(program, context))
     if not entries:
@@ -192,7 +212,7 @@ def print_program(program, context, entries):
     for entry in entries:
         columns += [key for key in counters_of(entry) if key not in columns]
     rows = [["benchmark", "time"] + columns]
-    for entry in entries:
+    for entry in shown_entries(entries):
         if entry.get("error_occurred"):
             rows.append([display_name(entry["name"]), "error: " + entry.get("error_message", "")]
                         + [""] * len(columns))
@@ -252,7 +272,8 @@ class Case:
 
 def measured_entries(programs):
     """Successful per-iteration entries (no aggregates) of every program, with their cases;
-    repetitions (same name and thread count) are averaged counter by counter."""
+    repetitions (same name and thread count) are merged by their median, counter by
+    counter (a slow spell of the machine then moves it less than a mean)."""
     by_run = defaultdict(list)
     for _, entries in programs.values():
         for entry in entries:
@@ -264,8 +285,8 @@ def measured_entries(programs):
         for run in runs:
             for key, value in counters_of(run).items():
                 counters[key].append(value)
-        average = {key: sum(values) / len(values) for key, values in counters.items()}
-        merged.append((name, Case(runs[0]), average))
+        merged.append((name, Case(runs[0]),
+                       {key: median(values) for key, values in counters.items()}))
     return merged
 
 

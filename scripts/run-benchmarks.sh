@@ -81,11 +81,22 @@ export BEZMESH_BENCH_QUICK=$quick
 benchmark_args=(--benchmark_out_format=json)
 if [ -n "$filter" ]; then benchmark_args+=("--benchmark_filter=$filter"); fi
 
+# The thread target compares a size's 1- and 2-thread runs, and this machine's speed
+# drifts between them: BenchmarkStep runs each benchmark three times, the repetitions of
+# all benchmarks interleaved at random, and the table takes the median of each.
+program_args() {
+  if [ "$1" = BenchmarkStep ]; then
+    echo "--benchmark_repetitions=3 --benchmark_enable_random_interleaving=true"
+  fi
+}
+
 failed=()
 for program in "${built[@]}"; do
   executable="$build/bin/$program"
   echo "run-benchmarks: running $program"
-  if ! "$executable" "${benchmark_args[@]}" "--benchmark_out=$results/$program.json"; then
+  # shellcheck disable=SC2046 # the arguments are words
+  if ! "$executable" "${benchmark_args[@]}" $(program_args "$program") \
+    "--benchmark_out=$results/$program.json"; then
     echo "run-benchmarks: $program failed" >&2
     failed+=("$program")
   fi
