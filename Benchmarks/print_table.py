@@ -182,7 +182,8 @@ def context_line(program, context):
 
 def shown_entries(entries):
     """A repeated benchmark (repetitions > 1) is shown by its median aggregate, the others
-    by their one run."""
+    by their one run; in their order of registration (interleaved repetitions end up in
+    the file in a random order)."""
     shown = []
     for entry in entries:
         repeated = entry.get("repetitions", 1) > 1
@@ -191,7 +192,8 @@ def shown_entries(entries):
                 shown.append(entry)
         elif not repeated or entry.get("error_occurred"):
             shown.append(entry)
-    return shown
+    return sorted(shown, key=lambda e: (e.get("family_index", 0),
+                                        e.get("per_family_instance_index", 0)))
 
 
 def median(values):
