@@ -483,6 +483,11 @@ bool CurvedMesh::isCertifiedValid(TriangleId t) const
   return bezmesh::isCertifiedValid(this->bezierTriangle(t), this->ValidityOptions);
 }
 
+ValidityBound CurvedMesh::certifiedLowerBound(TriangleId t) const
+{
+  return bezmesh::certifiedLowerBound(this->bezierTriangle(t), this->ValidityOptions);
+}
+
 double CurvedMesh::area(TriangleId t) const
 {
   return signedArea(this->bezierTriangle(t));
@@ -760,7 +765,6 @@ void CurvedMesh::tagEdgesFromVertexTags(const char* where)
   }
 }
 
-// A mesh as a default-constructed one is, the vectors keeping their storage.
 void CurvedMesh::clearFreeLists()
 {
   this->FreeVertices.clear();
@@ -769,6 +773,7 @@ void CurvedMesh::clearFreeLists()
   this->FreeLowWater = {};
 }
 
+// A mesh as a default-constructed one is, the vectors keeping their storage.
 void CurvedMesh::clearKeepingStorage()
 {
   this->Vertices.clear();
@@ -2336,8 +2341,7 @@ MeshCheckReport CurvedMesh::check(const MeshCheckOptions& options) const
       {
         continue;
       }
-      const ValidityBound certificate =
-        certifiedLowerBound(this->bezierTriangle(t), this->ValidityOptions);
+      const ValidityBound certificate = this->certifiedLowerBound(t);
       report.minJacobianLowerBound = std::min(report.minJacobianLowerBound, certificate.lowerBound);
       if (certificate.validity == Validity::Invalid)
       {

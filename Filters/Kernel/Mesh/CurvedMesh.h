@@ -345,6 +345,8 @@ public:
   BezierCurve edgeCurve(EdgeId e) const;
   ValidityCertificate certify(TriangleId t) const;
   bool isCertifiedValid(TriangleId t) const; // certify(t).validity == Valid, decided faster
+  // certify(t)'s validity and lowerBound, decided as fast (certifiedLowerBound).
+  ValidityBound certifiedLowerBound(TriangleId t) const;
   double area(TriangleId t) const; // of the curved triangle (signedArea)
   double totalArea() const;
 

@@ -494,7 +494,7 @@ MeshStatistics meshStatistics(const CurvedMesh& mesh)
   double minJacobian = std::numeric_limits<double>::infinity();
   for (const TriangleId t : mesh.triangleIds())
   {
-    minJacobian = std::min(minJacobian, mesh.certify(t).lowerBound);
+    minJacobian = std::min(minJacobian, mesh.certifiedLowerBound(t).lowerBound);
   }
   return meshStatistics(mesh, minJacobian);
 }
