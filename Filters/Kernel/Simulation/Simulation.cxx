@@ -186,22 +186,19 @@ struct ObjectPart
   Boundary boundary;
   Status ownLoops;
   int failingLoop = -1;
+  // After a successful step: the part's mesh is what partInput and buildPart would build
+  // from the joined mesh (its loops are numbered in the order its vertices reach them).
+  bool keepable = false;
 };
 
 void checkObjectLoops(ObjectPart& part);
+bool loopsInVertexOrder(const CurvedMesh& mesh);
 
-void partInput(ObjectPart& part, const CurvedMesh& whole, const std::vector<VertexId>& local);
-void buildPart(ObjectPart& part, const CurvedMesh& whole, const NodeFields& fields);
-
-// One part's share of a step, all that needs only the part: building its mesh (local:
-// each whole mesh vertex's number in its part), steps 1-3, the check, the canonical
-// numbering and the statistics.
-void stepPart(ObjectPart& part, const CurvedMesh& whole, const NodeFields& wholeFields,
-  const std::vector<VertexId>& local, const VelocityField& field, double time, double dt,
-  int step, const SimulationSettings& settings)
+// One part's share of a step, all that needs only the part (its mesh built): steps 1-3,
+// the check, the canonical numbering and the statistics.
+void stepPart(ObjectPart& part, const VelocityField& field, double time, double dt, int step,
+  const SimulationSettings& settings)
 {
-  partInput(part, whole, local);
-  buildPart(part, whole, wholeFields);
   part.status = moveAndMaintain(
     part.mesh, part.mesh, part.fields, field, time, dt, step, settings, part.report);
   double minJacobian = 0.0;
@@ -219,6 +216,26 @@ void stepPart(ObjectPart& part, const CurvedMesh& whole, const NodeFields& whole
   {
     checkObjectLoops(part);
   }
+  part.keepable = loopsInVertexOrder(part.mesh);
+}
+
+// The first vertex of each loop comes in loop order, as partInput numbers them.
+bool loopsInVertexOrder(const CurvedMesh& mesh)
+{
+  int next = 0;
+  for (VertexId v = 0; v < mesh.vertexIdEnd(); ++v)
+  {
+    const VertexBoundaryTag& tag = mesh.vertex(v).boundary;
+    if (tag.isBoundary() && tag.loop >= next)
+    {
+      if (tag.loop != next)
+      {
+        return false;
+      }
+      ++next;
+    }
+  }
+  return true;
 }
 
 // The collision check's per-loop half on the part's own thread: a pinch shows in one
@@ -337,6 +354,36 @@ std::vector<ObjectPart> splitIntoParts(
   return result;
 }
 
+// Where a part's records begin in the joined mesh (sideBySide lists the parts in order).
+struct JoinedIds
+{
+  VertexId vertex = 0;
+  EdgeId edge = 0;
+  JoinedIds after(const CurvedMesh& part) const
+  {
+    return { this->vertex + part.vertexIdEnd(), this->edge + part.edgeIdEnd() };
+  }
+};
+
+// The values of the vertices and edges of `part`, from `from` at ids from `fromFirst` on
+// to `to` at ids from `toFirst` on (a part's share of the joined mesh, or back).
+void copyFieldRanges(const CurvedMesh& part, const NodeFields& from, const JoinedIds& fromFirst,
+  NodeFields& to, const JoinedIds& toFirst)
+{
+  if (from.fieldCount() == 0)
+  {
+    return;
+  }
+  for (VertexId v = 0; v < part.vertexIdEnd(); ++v)
+  {
+    copyVertexValues(from, fromFirst.vertex + v, to, toFirst.vertex + v);
+  }
+  for (EdgeId e = 0; e < part.edgeIdEnd(); ++e)
+  {
+    copyEdgeValues(from, fromFirst.edge + e, to, toFirst.edge + e);
+  }
+}
+
 // The part's canonical input, its loops numbered in the order its vertices reach them.
 void partInput(ObjectPart& part, const CurvedMesh& whole, const std::vector<VertexId>& local)
 {
@@ -402,21 +449,26 @@ void joinParts(std::vector<ObjectPart>& parts, CurvedMesh& mesh, NodeFields& fie
   {
     return;
   }
-  VertexId vertexOffset = 0;
-  EdgeId edgeOffset = 0;
+  JoinedIds first;
   for (const ObjectPart& part : parts)
   {
-    for (VertexId v = 0; v < part.mesh.vertexIdEnd(); ++v)
-    {
-      copyVertexValues(part.fields, v, fields, vertexOffset + v);
-    }
-    for (EdgeId e = 0; e < part.mesh.edgeIdEnd(); ++e)
-    {
-      copyEdgeValues(part.fields, e, fields, edgeOffset + e);
-    }
-    vertexOffset += part.mesh.vertexIdEnd();
-    edgeOffset += part.mesh.edgeIdEnd();
+    copyFieldRanges(part.mesh, part.fields, JoinedIds(), fields, first);
+    first = first.after(part.mesh);
   }
+}
+
+// A part the last step kept, ready for this one: its last step's results cleared, and
+// its share of the state's fields (the caller may have changed them since).
+void prepareKeptPart(ObjectPart& part, const NodeFields& fields, const JoinedIds& first)
+{
+  part.report = StepReport();
+  part.status = Status::ok();
+  part.boundary.clear();
+  part.ownLoops = Status::ok();
+  part.failingLoop = -1;
+  part.keepable = false;
+  part.fields = emptyFieldsLike(fields);
+  copyFieldRanges(part.mesh, fields, first, part.fields, JoinedIds());
 }
 
 Status asCollision(const Status& boundary)
@@ -460,6 +512,27 @@ std::optional<Status> collisionsOfParts(std::vector<ObjectPart>& parts, int loop
     return std::nullopt;
   }
   return asCollision(checkLoopsApart(whole));
+}
+
+// A step that could not keep its elements valid is often the squeeze of a contact: the
+// contact, named, when the last valid sub-step of a failed advection already shows it;
+// else why the step failed.
+Status failureNamingContact(const Status& moved, const CurvedMesh& lastValid,
+  const AdvectionResult& advection, const SimulationSettings& settings)
+{
+  if (advection.status.isOk() || moved.code() != StatusCode::Degenerate ||
+    !settings.detectCollisions)
+  {
+    return moved;
+  }
+  const Status contact = detectCollisions(lastValid);
+  if (contact.isOk())
+  {
+    return moved;
+  }
+  return Status::error(contact.code(),
+    contact.message() + " (at t = " + std::to_string(advection.timeReached) +
+      ", where the step could not be continued: " + moved.message() + ")");
 }
 
 // The advection figures of the parts as one: every part moved over the whole dt.
@@ -535,6 +608,43 @@ MeshSimulation::MeshSimulation(
   }
 }
 
+// The objects of a mesh of several, in the order of its parts: split from the mesh for
+// this step (with each vertex's number in its part), or kept by the last step (with
+// where each begins in the mesh).
+struct MeshSimulation::Objects
+{
+  std::vector<ObjectPart> parts;
+  std::vector<VertexId> local;
+  std::vector<JoinedIds> firstIds;
+};
+
+MeshSimulation::MeshSimulation(const MeshSimulation& other)
+  : Mesh(other.Mesh)
+  , Fields(other.Fields)
+  , Settings(other.Settings)
+  , Time(other.Time)
+  , Step(other.Step)
+{
+}
+
+MeshSimulation& MeshSimulation::operator=(const MeshSimulation& other)
+{
+  if (this != &other)
+  {
+    this->Mesh = other.Mesh;
+    this->Kept.reset();
+    this->Fields = other.Fields;
+    this->Settings = other.Settings;
+    this->Time = other.Time;
+    this->Step = other.Step;
+  }
+  return *this;
+}
+
+MeshSimulation::MeshSimulation(MeshSimulation&&) = default;
+MeshSimulation& MeshSimulation::operator=(MeshSimulation&&) = default;
+MeshSimulation::~MeshSimulation() = default;
+
 void MeshSimulation::setSettings(const SimulationSettings& settings)
 {
   validateSimulationSettings(settings);
@@ -566,118 +676,173 @@ StepReport MeshSimulation::advanceTo(const VelocityField& field, double dt, doub
     report.statistics = meshStatistics(this->Mesh);
     return report;
   };
-  int parts = 0;
-  const std::vector<int> partOf = partOfTriangles(this->Mesh, parts);
-  CurvedMesh single; // the new state of a one-part step
-  CurvedMesh& mesh = parts > 1 ? this->Joined : single;
-  NodeFields fields;
-  Status moved;
-  bool advectionFailed = false;
-  std::optional<Status> partCollisions; // of a step of several parts
-  if (parts > 1)
+  Objects objects = this->objectsForStep();
+  if (objects.parts.size() > 1)
   {
-    std::vector<VertexId> local;
-    std::vector<ObjectPart> pieces = splitIntoParts(this->Mesh, partOf, parts, local);
-    std::vector<std::exception_ptr> thrown(parts);
-    auto stepOne = [&](int p)
+    const Status stepped = this->stepObjects(objects, field, dt, report);
+    if (!stepped.isOk())
     {
-      try
-      {
-        stepPart(pieces[p], this->Mesh, this->Fields, local, field, this->Time, dt, this->Step,
-          this->Settings);
-      }
-      catch (...)
-      {
-        thrown[p] = std::current_exception(); // rethrown below, on the caller's thread
-      }
-    };
-    forEachIndex(field.isThreadSafe() ? this->Settings.parallelFor : ParallelFor(), parts, stepOne);
-    for (const std::exception_ptr& error : thrown)
-    {
-      if (error)
-      {
-        std::rethrow_exception(error);
-      }
-    }
-    for (int p = 0; p < parts; ++p)
-    {
-      addAdvection(report.advection, pieces[p].report.advection, p == 0);
-      report.maintenance.add(pieces[p].report.maintenance);
-      report.coarsened = report.coarsened || pieces[p].report.coarsened;
-      if (moved.isOk() && !pieces[p].status.isOk())
-      {
-        moved = pieces[p].status;
-        advectionFailed = !pieces[p].report.advection.status.isOk();
-        report.advection.status = pieces[p].report.advection.status;
-      }
-    }
-    if (moved.isOk() || advectionFailed)
-    {
-      // On failure too, to name a contact below. The join reads no field: parallel even
-      // when the velocity field is not thread-safe.
-      joinParts(pieces, mesh, fields, this->Settings.parallelFor);
-      report.statistics = joinedStatistics(pieces, this->Mesh.loopCount());
-    }
-    if (moved.isOk() && this->Settings.detectCollisions)
-    {
-      partCollisions = collisionsOfParts(pieces, this->Mesh.loopCount());
+      return fail(stepped);
     }
   }
   else
   {
-    fields = this->Fields;
+    CurvedMesh mesh;
+    NodeFields fields = this->Fields;
     // Advected from the state itself, which the step leaves as it is (kept on failure).
-    moved = moveAndMaintain(
+    const Status moved = moveAndMaintain(
       this->Mesh, mesh, fields, field, this->Time, dt, this->Step, this->Settings, report);
-    advectionFailed = !report.advection.status.isOk();
-  }
-  if (!moved.isOk())
-  {
-    // Elements that cannot be kept valid are often the squeeze of a contact: name the
-    // contact when the last valid sub-step already shows it.
-    if (advectionFailed && moved.code() == StatusCode::Degenerate && this->Settings.detectCollisions)
+    if (!moved.isOk())
     {
-      const Status contact = detectCollisions(mesh);
-      if (!contact.isOk())
+      return fail(failureNamingContact(moved, mesh, report.advection, this->Settings));
+    }
+    if (this->Settings.detectCollisions)
+    {
+      const Status collision = detectCollisions(mesh);
+      if (!collision.isOk())
       {
-        return fail(Status::error(contact.code(),
-          contact.message() + " (at t = " + std::to_string(report.advection.timeReached) +
-            ", where the step could not be continued: " + moved.message() + ")"));
+        return fail(collision);
       }
     }
-    return fail(moved);
-  }
-  if (this->Settings.detectCollisions)
-  {
-    const Status collision = partCollisions ? *partCollisions : detectCollisions(mesh);
-    if (!collision.isOk())
+    double minJacobian = 0.0;
+    if (this->Settings.checkEveryStep)
     {
-      return fail(collision);
+      const Status checked = checkAfterStep(mesh, &minJacobian);
+      if (!checked.isOk())
+      {
+        return fail(checked);
+      }
     }
-  }
-  double minJacobian = 0.0;
-  if (this->Settings.checkEveryStep && parts <= 1) // parts were checked one by one
-  {
-    const Status checked = checkAfterStep(mesh, &minJacobian);
-    if (!checked.isOk())
-    {
-      return fail(checked);
-    }
-  }
-  // Canonical ids (the mesh exactly as a written frame gives it back), so that a restart
-  // from a frame continues bit for bit like the uninterrupted run; joined parts already
-  // are.
-  if (parts <= 1)
-  {
+    // Canonical ids (the mesh exactly as a written frame gives it back), so that a restart
+    // from a frame continues bit for bit like the uninterrupted run.
     canonicalize(mesh, fields, report.coarsened);
     report.statistics = stepStatistics(mesh, this->Settings, minJacobian);
+    std::swap(this->Mesh, mesh);
+    this->Fields = std::move(fields);
   }
-  std::swap(this->Mesh, mesh); // Joined keeps the old state's storage for the next join
-  this->Fields = std::move(fields);
   this->Time = endTime;
   ++this->Step;
   report.time = this->Time;
   return report;
+}
+
+MeshSimulation::Objects MeshSimulation::objectsForStep()
+{
+  Objects objects;
+  if (this->Kept)
+  {
+    objects = std::move(*this->Kept); // the state is their join (see stepObjects)
+    this->Kept.reset();
+    JoinedIds first;
+    for (const ObjectPart& part : objects.parts)
+    {
+      objects.firstIds.push_back(first);
+      first = first.after(part.mesh);
+    }
+    return objects;
+  }
+  int parts = 0;
+  const std::vector<int> partOf = partOfTriangles(this->Mesh, parts);
+  if (parts > 1)
+  {
+    objects.parts = splitIntoParts(this->Mesh, partOf, parts, objects.local);
+  }
+  return objects;
+}
+
+Status MeshSimulation::stepObjects(
+  Objects& objects, const VelocityField& field, double dt, StepReport& report)
+{
+  std::vector<ObjectPart>& pieces = objects.parts;
+  const int parts = static_cast<int>(pieces.size());
+  std::vector<std::exception_ptr> thrown(parts);
+  auto stepOne = [&](int p)
+  {
+    try
+    {
+      if (objects.firstIds.empty())
+      {
+        partInput(pieces[p], this->Mesh, objects.local);
+        buildPart(pieces[p], this->Mesh, this->Fields);
+      }
+      else
+      {
+        prepareKeptPart(pieces[p], this->Fields, objects.firstIds[p]);
+      }
+      stepPart(pieces[p], field, this->Time, dt, this->Step, this->Settings);
+    }
+    catch (...)
+    {
+      thrown[p] = std::current_exception(); // rethrown below, on the caller's thread
+    }
+  };
+  forEachIndex(field.isThreadSafe() ? this->Settings.parallelFor : ParallelFor(), parts, stepOne);
+  for (const std::exception_ptr& error : thrown)
+  {
+    if (error)
+    {
+      std::rethrow_exception(error);
+    }
+  }
+  Status moved;
+  for (int p = 0; p < parts; ++p)
+  {
+    addAdvection(report.advection, pieces[p].report.advection, p == 0);
+    report.maintenance.add(pieces[p].report.maintenance);
+    report.coarsened = report.coarsened || pieces[p].report.coarsened;
+    if (moved.isOk() && !pieces[p].status.isOk())
+    {
+      moved = pieces[p].status;
+      report.advection.status = pieces[p].report.advection.status;
+    }
+  }
+  if (!moved.isOk())
+  {
+    CurvedMesh lastValid; // to name a contact
+    NodeFields ignored;
+    if (!report.advection.status.isOk())
+    {
+      joinParts(pieces, lastValid, ignored, this->Settings.parallelFor);
+    }
+    return failureNamingContact(moved, lastValid, report.advection, this->Settings);
+  }
+  const int loops = this->Mesh.loopCount();
+  std::optional<Status> collision;
+  if (this->Settings.detectCollisions)
+  {
+    collision = collisionsOfParts(pieces, loops);
+    if (collision && !collision->isOk())
+    {
+      return *collision;
+    }
+  }
+  // The step has succeeded: the join overwrites the state. It reads no velocity: parallel
+  // even when the field is not thread-safe.
+  NodeFields fields;
+  if (this->Settings.detectCollisions && !collision)
+  {
+    CurvedMesh joined; // with a loop that no part has: checked whole, as detectCollisions does
+    joinParts(pieces, joined, fields, this->Settings.parallelFor);
+    const Status found = detectCollisions(joined);
+    if (!found.isOk())
+    {
+      return found;
+    }
+    std::swap(this->Mesh, joined);
+  }
+  else
+  {
+    joinParts(pieces, this->Mesh, fields, this->Settings.parallelFor);
+  }
+  this->Fields = std::move(fields);
+  report.statistics = joinedStatistics(pieces, loops);
+  if (std::all_of(pieces.begin(), pieces.end(), [](const ObjectPart& part) { return part.keepable; }))
+  {
+    objects.local.clear();
+    objects.firstIds.clear();
+    this->Kept = std::make_unique<Objects>(std::move(objects));
+  }
+  return Status::ok();
 }
 
 MeshSimulation::RunReport MeshSimulation::runTo(const VelocityField& field, double endTime,

@@ -35,7 +35,9 @@
 // bit.
 //
 // Memory: between steps a simulation of one object holds its mesh; one of several objects
-// also keeps the storage of the previous state for the next join (about twice the mesh).
+// also keeps each object's mesh for the next step (about twice the mesh). The next step
+// starts from those instead of splitting the state again: the same meshes, bit for bit,
+// as a split gives (a copy of the simulation, which keeps none, steps identically).
 #ifndef bezmesh_Simulation_h
 #define bezmesh_Simulation_h
 
@@ -48,6 +50,7 @@
 #include "Status.h"
 
 #include <functional>
+#include <memory>
 #include <vector>
 
 namespace bezmesh
@@ -111,6 +114,13 @@ public:
   // Throws InputError for bad settings or an empty mesh.
   explicit MeshSimulation(CurvedMesh mesh, const SimulationSettings& settings = SimulationSettings(),
     double time = 0.0, int step = 0);
+  // A copy has the state and settings, not the objects kept for the next step (its first
+  // step splits the mesh again, with the same result).
+  MeshSimulation(const MeshSimulation& other);
+  MeshSimulation& operator=(const MeshSimulation& other);
+  MeshSimulation(MeshSimulation&&);
+  MeshSimulation& operator=(MeshSimulation&&);
+  ~MeshSimulation();
 
   const CurvedMesh& mesh() const { return this->Mesh; }
   const NodeFields& fields() const { return this->Fields; }
@@ -140,14 +150,21 @@ public:
     const std::function<bool(const StepReport&)>& onStep = {});
 
 private:
+  struct Objects; // the objects of a mesh of several, each a mesh of its own
+
   // One step of dt that ends at endTime (t + dt, or exactly the end of a run).
   StepReport advanceTo(const VelocityField& field, double dt, double endTime);
+  // advanceTo's steps 1-4 for a mesh of several objects; on success the state's mesh and
+  // fields are the joined objects, and the objects are kept for the next step.
+  Status stepObjects(Objects& objects, const VelocityField& field, double dt, StepReport& report);
+  // The objects for a step: those the last step kept, or the mesh split (none for a mesh
+  // of one object).
+  Objects objectsForStep();
 
+  // The state's mesh: a join of several objects writes into it once the step has
+  // succeeded (it reuses the memory; at 1e6 triangles fresh pages were half the join's time).
   CurvedMesh Mesh;
-  // Where the parts of a step of several objects are joined: the state before the last
-  // step, kept between steps so that a join fills memory it already has (at 1e6
-  // triangles, fresh pages were half the join's time).
-  CurvedMesh Joined;
+  std::unique_ptr<Objects> Kept; // the objects of the last step's join, or none
   NodeFields Fields;
   SimulationSettings Settings;
   double Time = 0.0;

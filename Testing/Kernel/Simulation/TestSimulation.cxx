@@ -543,6 +543,98 @@ TEST(Simulation, ObjectsSteppedInParallelAsInSeries)
   EXPECT_EQ(serial.mesh().loopCount(), 2);
 }
 
+// The values of field 0 at every vertex and edge.
+std::vector<double> fieldValues(const MeshSimulation& simulation)
+{
+  std::vector<double> values;
+  for (const VertexId v : simulation.mesh().vertexIds())
+  {
+    values.push_back(*simulation.fields().vertexValues(0, v));
+  }
+  for (const EdgeId e : simulation.mesh().edgeIds())
+  {
+    values.push_back(*simulation.fields().edgeValues(0, e));
+  }
+  return values;
+}
+
+// A disc beside a ring (an object of two loops) in a shear, with f = x + 2 y, coarsened
+// every 2 steps.
+MeshSimulation discAndRing()
+{
+  Boundary loops{ BoundaryLoop{ { circleSpline(Point2(0.0, -2.0), 1.0, 12) } },
+    BoundaryLoop{ { circleSpline(Point2(0.0, 2.0), 1.0, 12) } },
+    BoundaryLoop{ { circleSpline(Point2(0.0, 2.0), 0.5, 8) } } };
+  SimulationSettings settings;
+  settings.dt = 0.1;
+  settings.coarsenEvery = 2;
+  settings.parallelFor = threadedFor(2);
+  MeshSimulation simulation(meshOf(loops, 0.3), settings);
+  const int f = simulation.fields().addField("f", 1);
+  simulation.fields().setFromFunction(simulation.mesh(), f,
+    [](const Point2& x) { return std::vector<double>{ x.x() + 2.0 * x.y() }; });
+  return simulation;
+}
+
+// A step keeps its objects' meshes for the next step, which starts from them instead of
+// splitting the state: they must be what the split gives. A simulation restarted from
+// the state before every step (it splits the state) and a copy (which keeps no objects)
+// step exactly as the run does, through coarsenings, an object with a hole included.
+TEST(Simulation, KeptObjectsStepAsTheStateSplitAgain)
+{
+  MeshSimulation run = discAndRing();
+  ASSERT_EQ(run.mesh().loopCount(), 3);
+  const ShearField shear(0.5);
+  for (int s = 0; s < 6; ++s)
+  {
+    MeshSimulation restarted(run.mesh(), run.settings(), run.time(), run.step());
+    restarted.fields() = run.fields();
+    MeshSimulation copy(run);
+    const StepReport step = run.advance(shear);
+    ASSERT_TRUE(step.status.isOk()) << step.status.message();
+    ASSERT_TRUE(restarted.advance(shear).status.isOk());
+    ASSERT_TRUE(copy.advance(shear).status.isOk());
+    expectSameMesh(run.mesh(), restarted.mesh());
+    expectSameMesh(run.mesh(), copy.mesh());
+    EXPECT_EQ(fieldValues(run), fieldValues(restarted)) << "step " << s;
+    EXPECT_EQ(step.statistics.objectAreas, meshStatistics(run.mesh()).objectAreas);
+  }
+}
+
+// The state's fields are what the objects carry: values set between steps, and a field
+// added between steps, ride with the material from then on (the kept objects take them
+// from the state). A constant rides exactly up to rounding.
+TEST(Simulation, FieldsSetBetweenStepsAreCarried)
+{
+  MeshSimulation run = twoDiscs(threadedFor(2));
+  const ShearField shear(0.5);
+  ASSERT_TRUE(run.advance(shear).status.isOk());
+  run.fields().setFromFunction(run.mesh(), 0, [](const Point2&) { return std::vector<double>{ 7.0 }; });
+  const int g = run.fields().addField("g", 1);
+  run.fields().setFromFunction(run.mesh(), g, [](const Point2&) { return std::vector<double>{ -3.0 }; });
+  MeshSimulation restarted(run.mesh(), run.settings(), run.time(), run.step());
+  restarted.fields() = run.fields();
+  for (int s = 0; s < 3; ++s)
+  {
+    ASSERT_TRUE(run.advance(shear).status.isOk());
+    ASSERT_TRUE(restarted.advance(shear).status.isOk());
+  }
+  EXPECT_EQ(fieldValues(run), fieldValues(restarted));
+  ASSERT_EQ(run.fields().fieldCount(), 2);
+  double worst = 0.0;
+  for (const VertexId v : run.mesh().vertexIds())
+  {
+    worst = std::max(worst, std::abs(*run.fields().vertexValues(0, v) - 7.0));
+    worst = std::max(worst, std::abs(*run.fields().vertexValues(g, v) + 3.0));
+  }
+  for (const EdgeId e : run.mesh().edgeIds())
+  {
+    worst = std::max(worst, std::abs(*run.fields().edgeValues(0, e) - 7.0));
+    worst = std::max(worst, std::abs(*run.fields().edgeValues(g, e) + 3.0));
+  }
+  EXPECT_LT(worst, 1e-12);
+}
+
 // Two meshes as one (b's vertices after a's, b's loops and objects numbered after a's).
 CurvedMesh sideBySide(const CurvedMesh& a, const CurvedMesh& b)
 {
