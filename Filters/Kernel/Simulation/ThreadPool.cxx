@@ -11,9 +11,10 @@ ThreadPool::ThreadPool(int threads)
   {
     throw InputError("ThreadPool: threads must be >= 1");
   }
+  this->Blocks = std::vector<Block>(static_cast<std::size_t>(threads));
   for (int k = 1; k < threads; ++k)
   {
-    this->Workers.emplace_back([this] { this->workerLoop(); });
+    this->Workers.emplace_back([this, k] { this->workerLoop(k); });
   }
 }
 
@@ -44,14 +45,18 @@ void ThreadPool::run(int count, const std::function<void(int)>& body)
   {
     const std::lock_guard<std::mutex> lock(this->Lock);
     this->Body = &body;
-    this->Count = count;
-    this->Next = 0;
+    const auto threads = static_cast<long long>(this->Blocks.size());
+    for (long long k = 0; k < threads; ++k)
+    {
+      this->Blocks[k].next = static_cast<int>(k * count / threads);
+      this->Blocks[k].end = static_cast<int>((k + 1) * count / threads);
+    }
     this->Busy = static_cast<int>(this->Workers.size());
     this->Failure = nullptr;
     ++this->Job;
   }
   this->Wake.notify_all();
-  this->takeItems();
+  this->takeItems(0);
   std::unique_lock<std::mutex> lock(this->Lock);
   this->Finished.wait(lock, [this] { return this->Busy == 0; });
   this->Body = nullptr;
@@ -61,7 +66,7 @@ void ThreadPool::run(int count, const std::function<void(int)>& body)
   }
 }
 
-void ThreadPool::workerLoop()
+void ThreadPool::workerLoop(int thread)
 {
   std::uint64_t done = 0;
   for (;;)
@@ -75,7 +80,7 @@ void ThreadPool::workerLoop()
       }
       done = this->Job;
     }
-    this->takeItems();
+    this->takeItems(thread);
     const std::lock_guard<std::mutex> lock(this->Lock);
     if (--this->Busy == 0)
     {
@@ -84,23 +89,32 @@ void ThreadPool::workerLoop()
   }
 }
 
-// Items by an atomic counter, so that a thread held up by a large object takes fewer.
-void ThreadPool::takeItems()
+// The thread's own block first, then what is left of the others' (each item's index
+// taken once, by an atomic counter per block).
+void ThreadPool::takeItems(int thread)
 {
-  for (int i = this->Next++; i < this->Count; i = this->Next++)
+  const int blocks = static_cast<int>(this->Blocks.size());
+  for (int b = 0; b < blocks; ++b)
   {
-    try
+    Block& block = this->Blocks[(thread + b) % blocks];
+    for (int i = block.next++; i < block.end; i = block.next++)
     {
-      (*this->Body)(i);
-    }
-    catch (...)
-    {
-      const std::lock_guard<std::mutex> lock(this->Lock);
-      if (!this->Failure)
+      try
       {
-        this->Failure = std::current_exception();
+        (*this->Body)(i);
       }
-      this->Next = this->Count; // the others stop after their current item
+      catch (...)
+      {
+        const std::lock_guard<std::mutex> lock(this->Lock);
+        if (!this->Failure)
+        {
+          this->Failure = std::current_exception();
+        }
+        for (Block& stopped : this->Blocks)
+        {
+          stopped.next = stopped.end; // the others stop after their current item
+        }
+      }
     }
   }
 }

@@ -3,6 +3,14 @@
 // A simulation calls its ParallelFor once a step. Threads started and joined every step
 // each begin with an empty allocator cache, and a step's objects are small; reused
 // workers keep theirs warm (as vtkSMPTools' STDThread backend keeps its pool).
+//
+// Items: thread k (the caller is thread 0) owns the k-th of equal consecutive blocks of
+// the items and takes its own first; a thread whose block is done takes the items left
+// in the others'. An object kept from step to step is then stepped by the same thread
+// each step, its memory in that core's cache. Taken by whichever thread came first, the
+// objects of 1e3 cells took 12% longer on 2 threads than on 1 (two independent copies of
+// the whole step, one per core: 4%); owned blocks took 3% off the 2-thread step
+// (alternated runs: 0.88 against 0.915 ms per 1000 triangles).
 #ifndef bezmesh_ThreadPool_h
 #define bezmesh_ThreadPool_h
 
@@ -35,8 +43,8 @@ public:
   void run(int count, const std::function<void(int)>& body);
 
 private:
-  void workerLoop();
-  void takeItems();
+  void workerLoop(int thread);
+  void takeItems(int thread);
 
   std::vector<std::thread> Workers;
   std::mutex Running;  // held by the run in progress
@@ -44,8 +52,13 @@ private:
   std::condition_variable Wake;
   std::condition_variable Finished;
   const std::function<void(int)>* Body = nullptr;
-  int Count = 0;
-  std::atomic<int> Next{ 0 };
+  // The items of thread k are [Blocks[k].next, Blocks[k].end), next taken by any thread.
+  struct alignas(64) Block
+  {
+    std::atomic<int> next{ 0 };
+    int end = 0;
+  };
+  std::vector<Block> Blocks;
   std::uint64_t Job = 0;  // incremented to start a job
   int Busy = 0;           // workers not yet done with the current job
   bool Stopping = false;

@@ -1,5 +1,5 @@
 // ThreadPool: every item runs exactly once, on the caller and the workers, run after run;
-// a call made during another (nested, or from a second thread) runs in its caller; a
+// each thread starts with its own block of the items; a call made during another (nested, or from a second thread) runs in its caller; a
 // body's exception reaches the caller and leaves the pool usable.
 #include "Simulation/ThreadPool.h"
 
@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <mutex>
 #include <set>
@@ -56,6 +57,30 @@ TEST(ThreadPool, WorkersAndCallerShareTheItems)
     });
   EXPECT_EQ(threads.size(), 2u);
   EXPECT_EQ(threads.count(std::this_thread::get_id()), 1u);
+}
+
+// The caller owns the first half of the items, the worker the second: with the caller
+// held in item 0 until another item starts, the worker starts item 2, not item 1.
+TEST(ThreadPool, EachThreadStartsWithItsOwnBlock)
+{
+  ThreadPool pool(2);
+  std::atomic<int> firstOther{ -1 };
+  pool.run(4,
+    [&](int i)
+    {
+      if (i == 0)
+      {
+        const auto giveUp = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+        while (firstOther.load() < 0 && std::chrono::steady_clock::now() < giveUp)
+        {
+          std::this_thread::yield();
+        }
+        return;
+      }
+      int none = -1;
+      firstOther.compare_exchange_strong(none, i);
+    });
+  EXPECT_EQ(firstOther.load(), 2);
 }
 
 TEST(ThreadPool, NestedCallRunsInItsCaller)
