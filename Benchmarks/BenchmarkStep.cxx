@@ -12,6 +12,16 @@
 // coarsening_step_ms_per_1000_triangles, bytes_per_triangle, peak_bytes_per_triangle,
 // held_bytes_per_triangle (the simulation between steps), threads. BEZMESH_BENCH_QUICK=1
 // skips the 1e6 sizes.
+//
+// BM_TwoCopies: what this machine gives two threads for this very work, whatever our
+// code does. Our benchmark machine's two vCPUs do not run like two equal cores: at times
+// one ran the 1-thread step 1.45x slower than the other (a plain Python loop 1.5x), at
+// times both ran alike, and each one's speed drifts by tens of percent over minutes. Each
+// round steps the 1e3-triangle cells on 1 thread alone on each vCPU in turn, then two
+// copies at once, one pinned to each vCPU. two_copies_speedup (the median of the rounds):
+// the steps per second of both copies together over those of the faster vCPU alone, the
+// most that 2 threads can give over 1 here. Also alone_faster_ms, alone_slower_ms and
+// together_ms: ms per step (medians).
 #include "Geometry/Shapes.h"
 #include "Mesh/CanonicalMesh.h"
 #include "Operations/Triangulate.h"
@@ -21,15 +31,19 @@
 #include <benchmark/benchmark.h>
 
 #include <malloc.h>
+#include <sched.h>
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <exception>
 #include <iostream>
 #include <new>
 #include <stdexcept>
+#include <thread>
+#include <vector>
 
 // Live and peak heap bytes, for memory per triangle (malloc_usable_size: what the
 // allocator really holds for each block).
@@ -294,14 +308,23 @@ void benchmarkSteps(
   }
 }
 
-void BM_StepCells(benchmark::State& state)
+// One red blood cell, meshed once for every benchmark.
+const CurvedMesh& meshedCell()
 {
   static const CurvedMesh cell = oneCell();
+  return cell;
+}
+
+void BM_StepCells(benchmark::State& state)
+{
   const double dt = 0.1;
   benchmarkSteps(
     state,
     [](int target)
-    { return cellGrid(cell, std::max(1, static_cast<int>(std::lround(target / double(cell.triangleCount()))))); },
+    {
+      const CurvedMesh& cell = meshedCell();
+      return cellGrid(cell, std::max(1, static_cast<int>(std::lround(target / double(cell.triangleCount())))));
+    },
     CellMaxSize, StrainPerStep / dt, dt);
 }
 
@@ -309,6 +332,175 @@ void BM_StepDisc(benchmark::State& state)
 {
   const double dt = 0.01;
   benchmarkSteps(state, largeDisc, discMaxSize(static_cast<int>(state.range(0))), StrainPerStep / dt, dt);
+}
+
+// --- What the machine gives two threads ---------------------------------------------------
+
+// The vCPUs this process may run on (its affinity at start).
+std::vector<int> usableCpus()
+{
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  std::vector<int> cpus;
+  if (sched_getaffinity(0, sizeof(set), &set) == 0)
+  {
+    for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu)
+    {
+      if (CPU_ISSET(cpu, &set))
+      {
+        cpus.push_back(cpu);
+      }
+    }
+  }
+  return cpus;
+}
+
+// The calling thread pinned to one vCPU while this lives, then given back its former set.
+class PinnedToCpu
+{
+public:
+  explicit PinnedToCpu(int cpu)
+  {
+    CPU_ZERO(&this->Before);
+    cpu_set_t one;
+    CPU_ZERO(&one);
+    CPU_SET(cpu, &one);
+    this->Pinned = sched_getaffinity(0, sizeof(this->Before), &this->Before) == 0 &&
+      sched_setaffinity(0, sizeof(one), &one) == 0;
+    if (!this->Pinned)
+    {
+      throw std::runtime_error("cannot pin a thread to vCPU " + std::to_string(cpu));
+    }
+  }
+  ~PinnedToCpu() { sched_setaffinity(0, sizeof(this->Before), &this->Before); }
+  PinnedToCpu(const PinnedToCpu&) = delete;
+  PinnedToCpu& operator=(const PinnedToCpu&) = delete;
+
+private:
+  cpu_set_t Before;
+  bool Pinned = false;
+};
+
+double median(std::vector<double> values)
+{
+  std::sort(values.begin(), values.end());
+  const std::size_t middle = values.size() / 2;
+  return values.size() % 2 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
+}
+
+// Seconds per step of a fresh simulation of `cells` on vCPU `cpu` (1 thread), over
+// `steps` steps after one untimed, as benchmarkSteps times them. The timed steps start
+// once `copies` simulations have counted themselves `ready`.
+double timedCopy(const CurvedMesh& cells, int cpu, std::atomic<int>& ready, int copies)
+{
+  const PinnedToCpu pin(cpu);
+  const double dt = 0.1;
+  const ShearField field(StrainPerStep / dt);
+  MeshSimulation simulation(cells, stepSettings(dt, 1, CellMaxSize));
+  simulation.advance(field);
+  ++ready;
+  while (ready.load() < copies)
+  {
+  }
+  const int steps = 20;
+  const auto start = std::chrono::steady_clock::now();
+  for (int i = 0; i < steps; ++i)
+  {
+    const StepReport report = simulation.advance(field);
+    if (!report.status.isOk())
+    {
+      throw std::runtime_error("step failed: " + report.status.message());
+    }
+  }
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / steps;
+}
+
+// One round of BM_TwoCopies: seconds per step alone on vCPU a, alone on b, then of each
+// copy when both run at once.
+struct CopiesRound
+{
+  double alone[2] = { 0.0, 0.0 };
+  double together[2] = { 0.0, 0.0 };
+};
+
+CopiesRound copiesRound(const CurvedMesh& cells, int a, int b)
+{
+  CopiesRound round;
+  for (int k = 0; k < 2; ++k)
+  {
+    std::atomic<int> ready{ 0 };
+    round.alone[k] = timedCopy(cells, k == 0 ? a : b, ready, 1);
+  }
+  std::atomic<int> ready{ 0 };
+  std::exception_ptr failure;
+  std::thread other(
+    [&]
+    {
+      try
+      {
+        round.together[1] = timedCopy(cells, b, ready, 2);
+      }
+      catch (...)
+      {
+        failure = std::current_exception();
+        ready += 2; // the other copy must not wait for this one
+      }
+    });
+  try
+  {
+    round.together[0] = timedCopy(cells, a, ready, 2);
+  }
+  catch (...)
+  {
+    ready += 2;
+    other.join();
+    throw;
+  }
+  other.join();
+  if (failure)
+  {
+    std::rethrow_exception(failure);
+  }
+  return round;
+}
+
+void BM_TwoCopies(benchmark::State& state)
+{
+  const std::vector<int> cpus = usableCpus();
+  if (cpus.size() < 2)
+  {
+    state.SkipWithError("needs two vCPUs");
+    for (auto _ : state)
+    {
+    }
+    return;
+  }
+  std::vector<double> speedups, faster, slower, together;
+  counting = false; // two threads counting allocations would slow each other
+  try
+  {
+    const CurvedMesh cells = cellGrid(meshedCell(), 4);
+    for (auto _ : state)
+    {
+      const CopiesRound round = copiesRound(cells, cpus[0], cpus[1]);
+      const double fastest = std::min(round.alone[0], round.alone[1]);
+      speedups.push_back(fastest * (1.0 / round.together[0] + 1.0 / round.together[1]));
+      faster.push_back(1e3 * fastest);
+      slower.push_back(1e3 * std::max(round.alone[0], round.alone[1]));
+      together.push_back(1e3 * 0.5 * (round.together[0] + round.together[1]));
+    }
+  }
+  catch (const std::exception& error)
+  {
+    counting = true;
+    state.SkipWithError(error.what());
+    return;
+  }
+  counting = true;
+  state.counters["two_copies_speedup"] = median(speedups);
+  state.counters["alone_faster_ms"] = median(faster);
+  state.counters["alone_slower_ms"] = median(slower);
+  state.counters["together_ms"] = median(together);
 }
 
 // Steps timed per size: the shear strains every object by 1% per step, so the count is
@@ -343,6 +535,10 @@ int main(int argc, char** argv)
 {
   registerSteps("BM_StepCells", BM_StepCells);
   registerSteps("BM_StepDisc", BM_StepDisc);
+  benchmark::RegisterBenchmark("BM_TwoCopies", BM_TwoCopies)
+    ->Iterations(5)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

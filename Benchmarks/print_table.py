@@ -18,7 +18,11 @@ are printed, never asserted (the exit status does not depend on them):
                                               bound; triangle_ratio_at_default_turn is
                                               printed with the other counters)
   thread_speedup                      >= 1.8  ms_per_1000_triangles on 1 thread over 2,
-                                              for many objects (the families with "Cells")
+                                              for many objects (the families with "Cells");
+                                              beside it, what the machine gives two threads
+                                              (two_copies_speedup of BM_TwoCopies: two
+                                              independent 1-thread copies at once, one per
+                                              vCPU, over the faster vCPU alone)
 
 A benchmark name is "family/arg/arg...": the family is the part before the first '/'.
 An argument "threads:N" (or "smp_threads:N": any key with "thread") gives the thread count,
@@ -334,6 +338,15 @@ def thread_speedup(entries):
             if 1 in costs and 2 in costs and costs[2] > 0]
 
 
+MACHINE_COUNTER = "two_copies_speedup"
+
+
+def machine_two_copies(entries):
+    """BM_TwoCopies' two_copies_speedup (median of its repetitions), or None."""
+    values = [counters[MACHINE_COUNTER] for _, _, counters in entries if MACHINE_COUNTER in counters]
+    return values[0] if values else None
+
+
 TARGETS = [
     # name, how it is measured, comparison, target
     ("speedup_vs_gmsh", lambda e: counter_targets(e, "speedup_vs_gmsh"), ">=", 30.0),
@@ -349,15 +362,22 @@ def print_targets(programs):
     print("Targets (printed, not asserted)")
     entries = measured_entries(programs)
     rows = [["target", "where", "measured", "target", "result"]]
+    machine = machine_two_copies(entries)
     for name, measure, comparison, target in TARGETS:
         results = measure(entries)
         if not results:
             rows.append([name, "", "not measured", f"{comparison} {target:g}", ""])
         for where, value in results:
             met = value >= target if comparison == ">=" else value <= target
-            rows.append([name, where, format_number(value), f"{comparison} {target:g}",
-                         "met" if met else "MISSED"])
+            result = "met" if met else "MISSED"
+            if name == "thread_speedup" and machine is not None:
+                result += f" (machine: {format_number(machine)})"
+            rows.append([name, where, format_number(value), f"{comparison} {target:g}", result])
     print_rows(rows, text_columns=2)
+    if machine is not None:
+        print(f"\nmachine: two independent copies of the 1-thread step of 1e3 cells, one per vCPU, "
+              f"ran {format_number(machine)}x the faster vCPU alone (BM_TwoCopies): the most "
+              "2 threads can give over 1 on this machine, whatever the code.")
 
 
 def main(argv):
