@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <initializer_list>
 #include <string>
 #include <utility>
@@ -606,25 +607,47 @@ int QuadraticBSpline::insertKnot(double t)
 ControlPointFit QuadraticBSpline::fitControlPoints(
   const PointList& samples, const std::vector<double>& parameters) const
 {
-  const char* where = "QuadraticBSpline::fitControlPoints";
   if (samples.size() != parameters.size())
   {
-    throw InputError(std::string(where) + ": " + std::to_string(samples.size()) +
+    throw InputError("QuadraticBSpline::fitControlPoints: " + std::to_string(samples.size()) +
       " samples but " + std::to_string(parameters.size()) + " parameters");
   }
-  const int n = this->deBoorPointCount();
-  const int m = static_cast<int>(samples.size());
+  return ControlPointFitter(*this, parameters).fit(samples);
+}
+
+struct ControlPointFitter::Factorization
+{
+  Eigen::SparseMatrix<double> design;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+};
+
+namespace
+{
+bool sameBits(const std::vector<double>& a, const std::vector<double>& b)
+{
+  return a.size() == b.size() &&
+    (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+}
+} // namespace
+
+ControlPointFitter::ControlPointFitter(
+  const QuadraticBSpline& frame, const std::vector<double>& parameters)
+  : Frame(frame)
+  , Parameters(parameters)
+{
+  const char* where = "QuadraticBSpline::fitControlPoints";
+  const int n = frame.deBoorPointCount();
+  const int m = static_cast<int>(parameters.size());
   if (m < n)
   {
     throw InputError(std::string(where) + ": needs at least " + std::to_string(n) +
       " samples (one per de Boor point), got " + std::to_string(m));
   }
-  requireFinite(samples, where);
+  const std::vector<double>& knots = frame.knots();
   for (int k = 0; k < m; ++k)
   {
     requireFiniteValue(parameters[k], where, ("parameter " + std::to_string(k)).c_str());
-    if (!this->Closed &&
-      !(this->Knots.front() <= parameters[k] && parameters[k] <= this->Knots.back()))
+    if (!frame.isClosed() && !(knots.front() <= parameters[k] && parameters[k] <= knots.back()))
     {
       throw InputError(std::string(where) + ": parameter " + std::to_string(k) + " (" +
         std::to_string(parameters[k]) + ") is outside the open spline's range");
@@ -633,48 +656,77 @@ ControlPointFit QuadraticBSpline::fitControlPoints(
 
   std::vector<Eigen::Triplet<double>> entries;
   entries.reserve(3 * m);
-  Eigen::MatrixX2d rhs(m, 2);
   for (int k = 0; k < m; ++k)
   {
-    const BSplineBasis b = this->basis(parameters[k]);
+    const BSplineBasis b = frame.basis(parameters[k]);
     for (int j = 0; j < 3; ++j)
     {
       entries.emplace_back(k, b.indices[j], b.weights[j]);
     }
-    rhs.row(k) = samples[k].transpose();
   }
-  Eigen::SparseMatrix<double> design(m, n);
-  design.setFromTriplets(entries.begin(), entries.end()); // sums duplicates (n = 3 wraps)
-  design.makeCompressed();
+  auto normal = std::make_shared<Factorization>();
+  normal->design.resize(m, n);
+  normal->design.setFromTriplets(entries.begin(), entries.end()); // sums duplicates (n = 3 wraps)
+  normal->design.makeCompressed();
 
   // Normal equations: the B-spline design matrix is banded (cyclically for a closed loop)
   // and well conditioned for samples spread over every knot interval, so a sparse
   // Cholesky factorisation is accurate and an order of magnitude faster than sparse QR.
   // A knot interval without enough samples shows as a (near) zero pivot.
-  const Eigen::SparseMatrix<double> normal = design.transpose() * design;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(normal);
-  const double largest = normal.coeffs().cwiseAbs().maxCoeff();
-  const bool singular = ldlt.info() != Eigen::Success ||
-    ldlt.vectorD().minCoeff() <= 1e-12 * largest;
-  if (singular)
+  const Eigen::SparseMatrix<double> product = normal->design.transpose() * normal->design;
+  normal->ldlt.compute(product);
+  const double largest = product.coeffs().cwiseAbs().maxCoeff();
+  if (normal->ldlt.info() != Eigen::Success || normal->ldlt.vectorD().minCoeff() <= 1e-12 * largest)
   {
-    return ControlPointFit{ *this, 0.0, 0.0,
-      Status::error(StatusCode::Degenerate,
-        std::string(where) + ": the samples do not determine all " + std::to_string(n) +
-          " de Boor points (a singular fit); some knot interval has too few samples") };
+    this->Singular = Status::error(StatusCode::Degenerate,
+      std::string(where) + ": the samples do not determine all " + std::to_string(n) +
+        " de Boor points (a singular fit); some knot interval has too few samples");
+    return;
   }
-  const Eigen::MatrixX2d solution = ldlt.solve(Eigen::MatrixX2d(design.transpose() * rhs));
+  this->Normal = std::move(normal);
+}
+
+bool ControlPointFitter::fits(
+  const QuadraticBSpline& frame, const std::vector<double>& parameters) const
+{
+  return frame.isClosed() == this->Frame.isClosed() &&
+    sameBits(frame.knots(), this->Frame.knots()) && sameBits(parameters, this->Parameters);
+}
+
+ControlPointFit ControlPointFitter::fit(const PointList& samples) const
+{
+  const char* where = "QuadraticBSpline::fitControlPoints";
+  const int m = static_cast<int>(this->Parameters.size());
+  if (static_cast<int>(samples.size()) != m)
+  {
+    throw InputError(std::string(where) + ": " + std::to_string(samples.size()) +
+      " samples but " + std::to_string(m) + " parameters");
+  }
+  requireFinite(samples, where);
+  if (!this->Normal)
+  {
+    return ControlPointFit{ this->Frame, 0.0, 0.0, this->Singular };
+  }
+  Eigen::MatrixX2d rhs(m, 2);
+  for (int k = 0; k < m; ++k)
+  {
+    rhs.row(k) = samples[k].transpose();
+  }
+  const Eigen::MatrixX2d solution =
+    this->Normal->ldlt.solve(Eigen::MatrixX2d(this->Normal->design.transpose() * rhs));
+  const int n = this->Frame.deBoorPointCount();
   PointList fitted(n);
   for (int j = 0; j < n; ++j)
   {
     fitted[j] = solution.row(j).transpose();
   }
-  ControlPointFit result{ QuadraticBSpline(std::move(fitted), this->Knots, this->Closed), 0.0,
-    0.0, Status::ok() };
+  ControlPointFit result{ QuadraticBSpline(std::move(fitted), this->Frame.knots(),
+                            this->Frame.isClosed()),
+    0.0, 0.0, Status::ok() };
   double sum2 = 0.0;
   for (int k = 0; k < m; ++k)
   {
-    const double r = (result.spline.evaluate(parameters[k]) - samples[k]).norm();
+    const double r = (result.spline.evaluate(this->Parameters[k]) - samples[k]).norm();
     result.maxResidual = std::max(result.maxResidual, r);
     sum2 += r * r;
   }

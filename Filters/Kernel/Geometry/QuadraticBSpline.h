@@ -34,6 +34,7 @@
 #include "Status.h"
 
 #include <array>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -139,11 +140,12 @@ public:
   int insertKnot(double t);
 
   // Least squares fit of new de Boor points to samples at given parameters, knots and
-  // closedness kept (the refit of an advected boundary). Sparse QR (Eigen::SparseQR with
-  // COLAMD): each row has three non-zeros, QR does not square the condition number as the
-  // normal equations would, and its rank tells when some basis function has too few
-  // samples (Status Degenerate, the spline returned unchanged). Throws InputError on
-  // mismatched sizes, non-finite values, or parameters outside an open spline's range.
+  // closedness kept (the refit of an advected boundary): the normal equations of the
+  // banded design matrix (three non-zeros a row), by sparse Cholesky (LDLT). A basis
+  // function with too few samples shows as a (near) zero pivot: Status Degenerate, the
+  // spline returned unchanged. Throws InputError on mismatched sizes, non-finite values,
+  // or parameters outside an open spline's range. ControlPointFitter keeps the
+  // factorisation for more samples at the same parameters.
   ControlPointFit fitControlPoints(
     const PointList& samples, const std::vector<double>& parameters) const;
 
@@ -206,6 +208,33 @@ struct ControlPointFit
   double maxResidual = 0.0;  // max |C(t_k) - p_k| over the samples
   double rmsResidual = 0.0;
   bezmesh::Status status;
+};
+
+// fitControlPoints at fixed parameters, for any samples: the design matrix and the
+// factorised normal equations depend only on the knots, the closedness and the
+// parameters, so they are built once. Advection refits every boundary curve at every
+// sub-step, mostly with the knots and parameters of the last refit (CurveFitters keeps a
+// fitter per curve): the factorisation was half of the refit's time.
+class ControlPointFitter
+{
+public:
+  // Throws InputError for fewer parameters than de Boor points, non-finite ones, or ones
+  // outside an open spline's range.
+  ControlPointFitter(const QuadraticBSpline& frame, const std::vector<double>& parameters);
+  // Whether this is the fitter of frame's knots and closedness at these parameters (bit
+  // for bit).
+  bool fits(const QuadraticBSpline& frame, const std::vector<double>& parameters) const;
+  // frame.fitControlPoints(samples, parameters), bit for bit (a singular fit returns the
+  // frame the fitter was built from). Throws InputError for a sample count other than
+  // the parameters' or a non-finite sample.
+  ControlPointFit fit(const PointList& samples) const;
+
+private:
+  struct Factorization;
+  QuadraticBSpline Frame;
+  std::vector<double> Parameters;
+  std::shared_ptr<const Factorization> Normal; // shared by copies; null when singular
+  Status Singular;
 };
 
 // Whether two splines meet or touch, by the subdivision search of findSelfIntersection

@@ -77,7 +77,7 @@ std::vector<CurvePlan> planCurves(const CurvedMesh& mesh, int samplesPerPiece)
 
 // The mesh moved from `from` over [t, t + h] into `to`, certified.
 MoveOutcome moveMesh(const CurvedMesh& from, const VelocityField& field, double t, double h,
-  const AdvectionOptions& options, CurvedMesh& to)
+  const AdvectionOptions& options, CurveFitters& fitters, CurvedMesh& to)
 {
   MoveOutcome outcome;
   std::vector<CurvePlan> plans = planCurves(from, options.samplesPerPiece);
@@ -137,11 +137,13 @@ MoveOutcome moveMesh(const CurvedMesh& from, const VelocityField& field, double 
   {
     to.setVertexPosition(movedVertices[k], moved.positions[k]);
   }
-  for (const CurvePlan& plan : plans)
+  for (std::size_t c = 0; c < plans.size(); ++c)
   {
+    const CurvePlan& plan = plans[c];
     const PointList samples(moved.positions.begin() + plan.firstSample,
       moved.positions.begin() + plan.firstSample + plan.parameters.size());
-    const ControlPointFit fit = plan.spline.fitControlPoints(samples, plan.parameters);
+    const ControlPointFit fit =
+      fitters.fitterFor(c, plan.spline, plan.parameters).fit(samples);
     if (!fit.status.isOk())
     {
       outcome.status = Status::error(StatusCode::Degenerate,
@@ -220,8 +222,30 @@ AdvectionResult advect(CurvedMesh& mesh, const VelocityField& field, double t, d
   return advect(mesh, mesh, field, t, dt, options);
 }
 
+const ControlPointFitter& CurveFitters::fitterFor(
+  std::size_t index, const QuadraticBSpline& spline, const std::vector<double>& parameters)
+{
+  if (index >= this->Fitters.size())
+  {
+    this->Fitters.resize(index + 1);
+  }
+  std::optional<ControlPointFitter>& fitter = this->Fitters[index];
+  if (!fitter || !fitter->fits(spline, parameters))
+  {
+    fitter.emplace(spline, parameters);
+  }
+  return *fitter;
+}
+
 AdvectionResult advect(const CurvedMesh& from, CurvedMesh& to, const VelocityField& field,
   double t, double dt, const AdvectionOptions& options)
+{
+  CurveFitters fitters;
+  return advect(from, to, field, t, dt, options, fitters);
+}
+
+AdvectionResult advect(const CurvedMesh& from, CurvedMesh& to, const VelocityField& field,
+  double t, double dt, const AdvectionOptions& options, CurveFitters& fitters)
 {
   if (!std::isfinite(t))
   {
@@ -268,7 +292,7 @@ AdvectionResult advect(const CurvedMesh& from, CurvedMesh& to, const VelocityFie
     const double remaining = end - result.timeReached;
     ++result.attempts;
     MoveOutcome outcome =
-      moveMesh(*current, field, result.timeReached, remaining, options, candidate);
+      moveMesh(*current, field, result.timeReached, remaining, options, fitters, candidate);
     if (!outcome.status.isOk())
     {
       return fail(outcome);
@@ -292,7 +316,8 @@ AdvectionResult advect(const CurvedMesh& from, CurvedMesh& to, const VelocityFie
     {
       const double mid = 0.5 * (lo + hi);
       ++result.attempts;
-      outcome = moveMesh(*current, field, result.timeReached, mid * remaining, options, candidate);
+      outcome = moveMesh(
+        *current, field, result.timeReached, mid * remaining, options, fitters, candidate);
       if (!outcome.status.isOk())
       {
         return fail(outcome);
@@ -314,7 +339,7 @@ AdvectionResult advect(const CurvedMesh& from, CurvedMesh& to, const VelocityFie
     {
       ++result.attempts;
       outcome = moveMesh(*current, field, result.timeReached,
-        options.subStepBackoff * lo * remaining, options, candidate);
+        options.subStepBackoff * lo * remaining, options, fitters, candidate);
       if (!outcome.status.isOk())
       {
         return fail(outcome);

@@ -12,6 +12,9 @@
 //     parameters per piece (local s = k / samplesPerPiece), the samples are advected, and
 //     the de Boor points are refitted by least squares with the SAME knots
 //     (QuadraticBSpline::fitControlPoints), so the curve stays one C1 quadratic B-spline.
+//     The knots and parameters rarely change from one refit to the next: CurveFitters
+//     keeps each curve's factorisation (within a call, and between the calls of a caller
+//     that passes its own).
 //     The boundary vertices become the refitted curve's knot points (NOT their own advected
 //     positions: those lie off the fitted curve by the fit residual), and the boundary
 //     edges' control points its de Boor points. Open curves end at corners: the corner is
@@ -47,6 +50,8 @@
 #include "Status.h"
 
 #include <functional>
+#include <optional>
+#include <vector>
 
 namespace bezmesh
 {
@@ -102,6 +107,27 @@ AdvectionResult advect(CurvedMesh& mesh, const VelocityField& field, double t, d
 // `to` may be `from`.
 AdvectionResult advect(const CurvedMesh& from, CurvedMesh& to, const VelocityField& field,
   double t, double dt, const AdvectionOptions& options = AdvectionOptions());
+
+// The refit factorisations of a moving mesh's boundary curves (ControlPointFitter), kept
+// from one advection of the mesh to the next: a curve refitted at the knots and sample
+// parameters of its last refit reuses its factorisation, with the same result bit for
+// bit. Any mesh may be advected with any CurveFitters (a curve whose knots changed gets a
+// new fitter); one object is used by one thread at a time.
+class CurveFitters
+{
+public:
+  // The fitter of the index-th curve (in advection's order: loop by loop, curve by curve)
+  // for its spline and sample parameters.
+  const ControlPointFitter& fitterFor(
+    std::size_t index, const QuadraticBSpline& spline, const std::vector<double>& parameters);
+
+private:
+  std::vector<std::optional<ControlPointFitter>> Fitters;
+};
+
+// advect(from, to, ...) with the caller's fitters, kept between its steps.
+AdvectionResult advect(const CurvedMesh& from, CurvedMesh& to, const VelocityField& field,
+  double t, double dt, const AdvectionOptions& options, CurveFitters& fitters);
 
 } // namespace bezmesh
 

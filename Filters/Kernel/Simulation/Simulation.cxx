@@ -60,11 +60,11 @@ Status stepFailure(const Status& why, int step, double time)
     "step " + std::to_string(step) + " at t = " + std::to_string(time) + ": " + why.message());
 }
 
-// Steps 1-3 of a step on one mesh (advect `from` into `mesh`, which may be `from`; then
-// maintain, and coarsen when due), filling in the report's advection and maintenance.
-// After a failed advection `mesh` is the last valid sub-step's.
+// Steps 1-3 of a step on one mesh (advect `from` into `mesh`, which may be `from`, with
+// the fitters of its curves; then maintain, and coarsen when due), filling in the report's
+// advection and maintenance. After a failed advection `mesh` is the last valid sub-step's.
 Status moveAndMaintain(const CurvedMesh& from, CurvedMesh& mesh, NodeFields& fields,
-  const VelocityField& field, double time, double dt, int step,
+  CurveFitters& fitters, const VelocityField& field, double time, double dt, int step,
   const SimulationSettings& settings, StepReport& report)
 {
   NodeFields* carried = fields.fieldCount() > 0 ? &fields : nullptr;
@@ -75,7 +75,7 @@ Status moveAndMaintain(const CurvedMesh& from, CurvedMesh& mesh, NodeFields& fie
     options.betweenSubSteps = [&report, &maintenance, carried](CurvedMesh& moved, double)
     { report.maintenance.add(flipAndSmooth(moved, maintenance, carried)); };
   }
-  report.advection = advect(from, mesh, field, time, dt, options);
+  report.advection = advect(from, mesh, field, time, dt, options, fitters);
   if (!report.advection.status.isOk())
   {
     return report.advection.status;
@@ -177,6 +177,7 @@ struct ObjectPart
   MeshInput input;                   // the part as canonicalMeshInput numbers it
   CurvedMesh mesh;
   NodeFields fields;
+  CurveFitters fitters;   // kept with the part from step to step
   std::vector<int> loops; // loop l of the part is loop loops[l] of the whole mesh
   StepReport report;      // with the statistics of the part after its step
   Status status;
@@ -199,8 +200,8 @@ bool loopsInVertexOrder(const CurvedMesh& mesh);
 void stepPart(ObjectPart& part, const VelocityField& field, double time, double dt, int step,
   const SimulationSettings& settings)
 {
-  part.status = moveAndMaintain(
-    part.mesh, part.mesh, part.fields, field, time, dt, step, settings, part.report);
+  part.status = moveAndMaintain(part.mesh, part.mesh, part.fields, part.fitters, field, time,
+    dt, step, settings, part.report);
   double minJacobian = 0.0;
   if (part.status.isOk() && settings.checkEveryStep)
   {
@@ -633,6 +634,7 @@ MeshSimulation& MeshSimulation::operator=(const MeshSimulation& other)
   {
     this->Mesh = other.Mesh;
     this->Kept.reset();
+    this->Fitters = CurveFitters();
     this->Fields = other.Fields;
     this->Settings = other.Settings;
     this->Time = other.Time;
@@ -690,8 +692,8 @@ StepReport MeshSimulation::advanceTo(const VelocityField& field, double dt, doub
     CurvedMesh mesh;
     NodeFields fields = this->Fields;
     // Advected from the state itself, which the step leaves as it is (kept on failure).
-    const Status moved = moveAndMaintain(
-      this->Mesh, mesh, fields, field, this->Time, dt, this->Step, this->Settings, report);
+    const Status moved = moveAndMaintain(this->Mesh, mesh, fields, this->Fitters, field,
+      this->Time, dt, this->Step, this->Settings, report);
     if (!moved.isOk())
     {
       return fail(failureNamingContact(moved, mesh, report.advection, this->Settings));

@@ -165,6 +165,7 @@ private:
   // succeeded (it reuses the memory; at 1e6 triangles fresh pages were half the join's time).
   CurvedMesh Mesh;
   std::unique_ptr<Objects> Kept; // the objects of the last step's join, or none
+  CurveFitters Fitters;          // of the mesh's curves, for a mesh of one object
   NodeFields Fields;
   SimulationSettings Settings;
   double Time = 0.0;

@@ -436,6 +436,65 @@ TEST(QuadraticBSpline, FitReportsUndeterminedPointsAndRejectsBadInput)
   EXPECT_THROW(open.fitControlPoints(openSamples, outside), InputError);
 }
 
+// One fitter serves every set of samples at its parameters, exactly as fitControlPoints:
+// its factorisation depends on the knots, the closedness and the parameters only.
+TEST(QuadraticBSpline, FitterGivesFitControlPointsBitForBit)
+{
+  for (const QuadraticBSpline& frame : { closedSample(), openSample() })
+  {
+    const std::vector<double> t = samplesPerInterval(frame, 4);
+    const ControlPointFitter fitter(frame, t);
+    EXPECT_TRUE(fitter.fits(frame, t));
+    for (int round = 0; round < 3; ++round)
+    {
+      PointList samples;
+      for (double u : t)
+      {
+        samples.push_back(Point2(std::cos(u + round), std::sin(2.0 * u) * (1 + round)));
+      }
+      // Other de Boor points, the same knots: the fit does not depend on them.
+      const QuadraticBSpline other(PointList(frame.deBoorPointCount(), Point2(round, 1.0)),
+        frame.knots(), frame.isClosed());
+      const ControlPointFit direct = other.fitControlPoints(samples, t);
+      const ControlPointFit reused = fitter.fit(samples);
+      ASSERT_TRUE(reused.status.isOk());
+      EXPECT_EQ(reused.spline.deBoorPoints(), direct.spline.deBoorPoints());
+      EXPECT_EQ(reused.spline.knots(), direct.spline.knots());
+      EXPECT_EQ(reused.maxResidual, direct.maxResidual);
+      EXPECT_EQ(reused.rmsResidual, direct.rmsResidual);
+      EXPECT_TRUE(fitter.fits(other, t));
+    }
+    EXPECT_THROW(fitter.fit(PointList(t.size() - 1, Point2(0, 0))), InputError);
+  }
+}
+
+// A fitter is for its knots, closedness and parameters only.
+TEST(QuadraticBSpline, FitterFitsOnlyItsKnotsAndParameters)
+{
+  const QuadraticBSpline frame = closedSample();
+  const std::vector<double> t = samplesPerInterval(frame, 4);
+  const ControlPointFitter fitter(frame, t);
+  QuadraticBSpline refined = frame;
+  refined.insertKnot(0.5 * (frame.knots()[0] + frame.knots()[1]));
+  EXPECT_FALSE(fitter.fits(refined, t));
+  std::vector<double> moved = t;
+  moved[3] = std::nextafter(moved[3], 10.0);
+  EXPECT_FALSE(fitter.fits(frame, moved));
+  EXPECT_FALSE(fitter.fits(frame, std::vector<double>(t.begin(), t.end() - 1)));
+  PointList openPoints;
+  for (std::size_t i = 0; i <= frame.knots().size(); ++i)
+  {
+    openPoints.push_back(Point2(static_cast<double>(i), 0.5 * static_cast<double>(i * i)));
+  }
+  const QuadraticBSpline open(openPoints, frame.knots(), false); // the same knots, open
+  EXPECT_FALSE(fitter.fits(open, t));
+  // Singular parameters: the fit reports it, with the frame's de Boor points.
+  const std::vector<double> crowded(8, 0.1);
+  const ControlPointFitter singular(frame, crowded);
+  EXPECT_EQ(singular.fit(PointList(8, Point2(1, 2))).status.code(), StatusCode::Degenerate);
+  EXPECT_EQ(singular.fit(PointList(8, Point2(1, 2))).spline.deBoorPoints(), frame.deBoorPoints());
+}
+
 // ---------------------------------------------------------------------------------------
 double distanceToLine(const Point2& p, const Point2& a, const Point2& b)
 {

@@ -396,6 +396,35 @@ TEST(Advection, FromIntoIsTheInPlaceAdvect)
   }
 }
 
+// Fitters kept from step to step (CurveFitters) give what fresh ones give, bit for bit,
+// also after refinement has inserted boundary knots between the steps (those curves get
+// new fitters), and after a loop has gone (fewer curves than fitters).
+TEST(Advection, KeptFittersGiveTheFreshFittersResult)
+{
+  const ShearField shear(1.0);
+  MaintenanceSettings refine;
+  refine.maxSize = 0.2;
+  CurvedMesh kept = circleMesh();
+  CurvedMesh fresh = kept;
+  CurveFitters fitters;
+  long splits = 0;
+  for (int s = 0; s < 4; ++s)
+  {
+    const double t = 0.1 * s;
+    ASSERT_TRUE(advect(kept, kept, shear, t, 0.1, AdvectionOptions(), fitters).status.isOk());
+    ASSERT_TRUE(advect(fresh, shear, t, 0.1).status.isOk());
+    expectSameRecords(kept, fresh);
+    splits += maintainMesh(kept, refine).boundarySplits;
+    maintainMesh(fresh, refine);
+  }
+  EXPECT_GT(splits, 0);
+  CurvedMesh other = circleMesh(0.5); // a mesh of its own, with the same fitters
+  CurvedMesh otherFresh = other;
+  ASSERT_TRUE(advect(other, other, shear, 0.0, 0.1, AdvectionOptions(), fitters).status.isOk());
+  ASSERT_TRUE(advect(otherFresh, shear, 0.0, 0.1).status.isOk());
+  expectSameRecords(other, otherFresh);
+}
+
 class NaNField : public VelocityField
 {
 public:
