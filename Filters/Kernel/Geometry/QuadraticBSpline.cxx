@@ -723,10 +723,12 @@ ControlPointFit ControlPointFitter::fit(const PointList& samples) const
   ControlPointFit result{ QuadraticBSpline(std::move(fitted), this->Frame.knots(),
                             this->Frame.isClosed()),
     0.0, 0.0, Status::ok() };
+  // C(t_k) by the basis of the design matrix (evaluate would find every piece again).
+  const Eigen::MatrixX2d onCurve = this->Normal->design * solution;
   double sum2 = 0.0;
   for (int k = 0; k < m; ++k)
   {
-    const double r = (result.spline.evaluate(this->Parameters[k]) - samples[k]).norm();
+    const double r = (onCurve.row(k) - rhs.row(k)).norm();
     result.maxResidual = std::max(result.maxResidual, r);
     sum2 += r * r;
   }

@@ -391,10 +391,12 @@ TEST(QuadraticBSpline, FitResidualIsOrthogonalToTheBasis)
   ASSERT_TRUE(fit.status.isOk());
   EXPECT_GT(fit.maxResidual, 1e-3); // genuinely approximate
   std::vector<Point2> normal(frame.deBoorPointCount(), Point2::Zero());
+  double largest = 0.0;
   for (std::size_t k = 0; k < t.size(); ++k)
   {
     const BSplineBasis b = fit.spline.basis(t[k]);
     const Point2 r = fit.spline.evaluate(t[k]) - samples[k];
+    largest = std::max(largest, r.norm());
     for (int j = 0; j < 3; ++j)
     {
       normal[b.indices[j]] += b.weights[j] * r;
@@ -404,6 +406,8 @@ TEST(QuadraticBSpline, FitResidualIsOrthogonalToTheBasis)
   {
     EXPECT_LT(g.norm(), 1e-13);
   }
+  // The reported residual is the largest |C(t_k) - p_k| (up to rounding).
+  EXPECT_NEAR(fit.maxResidual, largest, 1e-14);
 }
 
 TEST(QuadraticBSpline, FitReportsUndeterminedPointsAndRejectsBadInput)
