@@ -10,8 +10,8 @@
 //
 // Counters: triangles, ms_per_1000_triangles (amortized over a coarsening period),
 // coarsening_step_ms_per_1000_triangles, bytes_per_triangle, peak_bytes_per_triangle,
-// held_bytes_per_triangle (the simulation between steps), threads. BEZMESH_BENCH_QUICK=1
-// skips the 1e6 sizes.
+// held_bytes_per_triangle (the simulation between steps), threads, vcpu (where the
+// calling thread ran, see benchmarkSteps). BEZMESH_BENCH_QUICK=1 skips the 1e6 sizes.
 //
 // BM_TwoCopies: what this machine gives two threads for this very work, whatever our
 // code does. Our benchmark machine's two vCPUs do not run like two equal cores: at times
@@ -40,7 +40,9 @@
 #include <cstdlib>
 #include <exception>
 #include <iostream>
+#include <limits>
 #include <new>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -269,69 +271,11 @@ void timeSteps(benchmark::State& state, MeshSimulation& simulation, const Veloci
   state.counters["ms_per_1000_triangles"] = 1e3 * amortized / thousands;
 }
 
-// Builds the simulation (mesh bytes counted), steps it twice untimed (the first steps of
-// a fresh triangulation are maintenance's busiest; the second measures the peak), then
-// times steps. The step count starts so that the last timed step coarsens: 3 timed steps
-// at 1e6 triangles include one, as 20 do at every size.
-template <typename MakeMesh>
-void benchmarkSteps(
-  benchmark::State& state, MakeMesh makeMesh, double maxSize, double rate, double dt)
-{
-  const int target = static_cast<int>(state.range(0));
-  if (quick() && target >= 1000000)
-  {
-    state.SkipWithError("skipped (BEZMESH_BENCH_QUICK=1)");
-    for (auto _ : state)
-    {
-    }
-    return;
-  }
-  const ShearField field(rate);
-  try
-  {
-    const long long before = liveBytes.load();
-    const SimulationSettings settings = stepSettings(dt, static_cast<int>(state.range(1)), maxSize);
-    const int untimed = 2;
-    const int timed = static_cast<int>(state.max_iterations);
-    const int every = settings.coarsenEvery;
-    // Step k coarsens when (k + 1) % every == 0; the last timed step is untimed + timed - 1.
-    const int first = ((every - (untimed + timed) % every) % every);
-    MeshSimulation simulation(makeMesh(target), settings, 0.0, first);
-    const long long meshBytes = liveBytes.load() - before;
-    simulation.advance(field);
-    measureMemory(state, simulation, field, meshBytes, before);
-    timeSteps(state, simulation, field);
-  }
-  catch (const std::exception& error)
-  {
-    state.SkipWithError(error.what());
-  }
-}
-
 // One red blood cell, meshed once for every benchmark.
 const CurvedMesh& meshedCell()
 {
   static const CurvedMesh cell = oneCell();
   return cell;
-}
-
-void BM_StepCells(benchmark::State& state)
-{
-  const double dt = 0.1;
-  benchmarkSteps(
-    state,
-    [](int target)
-    {
-      const CurvedMesh& cell = meshedCell();
-      return cellGrid(cell, std::max(1, static_cast<int>(std::lround(target / double(cell.triangleCount())))));
-    },
-    CellMaxSize, StrainPerStep / dt, dt);
-}
-
-void BM_StepDisc(benchmark::State& state)
-{
-  const double dt = 0.01;
-  benchmarkSteps(state, largeDisc, discMaxSize(static_cast<int>(state.range(0))), StrainPerStep / dt, dt);
 }
 
 // --- What the machine gives two threads ---------------------------------------------------
@@ -391,7 +335,8 @@ double median(std::vector<double> values)
 // Seconds per step of a fresh simulation of `cells` on vCPU `cpu` (1 thread), over
 // `steps` steps after one untimed, as benchmarkSteps times them. The timed steps start
 // once `copies` simulations have counted themselves `ready`.
-double timedCopy(const CurvedMesh& cells, int cpu, std::atomic<int>& ready, int copies)
+double timedCopy(
+  const CurvedMesh& cells, int cpu, std::atomic<int>& ready, int copies, int steps = 20)
 {
   const PinnedToCpu pin(cpu);
   const double dt = 0.1;
@@ -402,7 +347,6 @@ double timedCopy(const CurvedMesh& cells, int cpu, std::atomic<int>& ready, int 
   while (ready.load() < copies)
   {
   }
-  const int steps = 20;
   const auto start = std::chrono::steady_clock::now();
   for (int i = 0; i < steps; ++i)
   {
@@ -462,6 +406,98 @@ CopiesRound copiesRound(const CurvedMesh& cells, int a, int b)
     std::rethrow_exception(failure);
   }
   return round;
+}
+
+// The vCPU on which the 1e3-triangle cells step fastest alone now (10 steps on each), or
+// -1 with fewer than two vCPUs.
+int fastestCpuNow()
+{
+  const std::vector<int> cpus = usableCpus();
+  if (cpus.size() < 2)
+  {
+    return -1;
+  }
+  static const CurvedMesh cells = cellGrid(meshedCell(), 4);
+  int fastest = -1;
+  double best = std::numeric_limits<double>::infinity();
+  for (const int cpu : cpus)
+  {
+    std::atomic<int> ready{ 0 };
+    const double seconds = timedCopy(cells, cpu, ready, 1, 10);
+    if (seconds < best)
+    {
+      best = seconds;
+      fastest = cpu;
+    }
+  }
+  return fastest;
+}
+
+// Builds the simulation (mesh bytes counted), steps it twice untimed (the first steps of
+// a fresh triangulation are maintenance's busiest; the second measures the peak), then
+// times steps. The step count starts so that the last timed step coarsens: 3 timed steps
+// at 1e6 triangles include one, as 20 do at every size. The calling thread is pinned to
+// the vCPU that is fastest now (counter vcpu), the workers of 2 threads left free: on our
+// machine a run would otherwise take the speed of whichever vCPU it landed on.
+template <typename MakeMesh>
+void benchmarkSteps(
+  benchmark::State& state, MakeMesh makeMesh, double maxSize, double rate, double dt)
+{
+  const int target = static_cast<int>(state.range(0));
+  if (quick() && target >= 1000000)
+  {
+    state.SkipWithError("skipped (BEZMESH_BENCH_QUICK=1)");
+    for (auto _ : state)
+    {
+    }
+    return;
+  }
+  const ShearField field(rate);
+  try
+  {
+    const int cpu = fastestCpuNow();
+    const long long before = liveBytes.load();
+    const SimulationSettings settings = stepSettings(dt, static_cast<int>(state.range(1)), maxSize);
+    std::optional<PinnedToCpu> pin; // after the workers have started, so they stay free
+    if (cpu >= 0)
+    {
+      pin.emplace(cpu);
+      state.counters["vcpu"] = cpu;
+    }
+    const int untimed = 2;
+    const int timed = static_cast<int>(state.max_iterations);
+    const int every = settings.coarsenEvery;
+    // Step k coarsens when (k + 1) % every == 0; the last timed step is untimed + timed - 1.
+    const int first = ((every - (untimed + timed) % every) % every);
+    MeshSimulation simulation(makeMesh(target), settings, 0.0, first);
+    const long long meshBytes = liveBytes.load() - before;
+    simulation.advance(field);
+    measureMemory(state, simulation, field, meshBytes, before);
+    timeSteps(state, simulation, field);
+  }
+  catch (const std::exception& error)
+  {
+    state.SkipWithError(error.what());
+  }
+}
+
+void BM_StepCells(benchmark::State& state)
+{
+  const double dt = 0.1;
+  benchmarkSteps(
+    state,
+    [](int target)
+    {
+      const CurvedMesh& cell = meshedCell();
+      return cellGrid(cell, std::max(1, static_cast<int>(std::lround(target / double(cell.triangleCount())))));
+    },
+    CellMaxSize, StrainPerStep / dt, dt);
+}
+
+void BM_StepDisc(benchmark::State& state)
+{
+  const double dt = 0.01;
+  benchmarkSteps(state, largeDisc, discMaxSize(static_cast<int>(state.range(0))), StrainPerStep / dt, dt);
 }
 
 void BM_TwoCopies(benchmark::State& state)

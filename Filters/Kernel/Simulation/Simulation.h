@@ -37,7 +37,9 @@
 // Memory: between steps a simulation of one object holds its mesh; one of several objects
 // also keeps each object's mesh for the next step (about twice the mesh). The next step
 // starts from those instead of splitting the state again: the same meshes, bit for bit,
-// as a split gives (a copy of the simulation, which keeps none, steps identically).
+// as a split gives (a copy of the simulation, which keeps none, steps identically). The
+// join of a successful step writes into the state's own storage, so an exception thrown
+// there (out of memory) leaves the simulation with an empty mesh.
 #ifndef bezmesh_Simulation_h
 #define bezmesh_Simulation_h
 
@@ -156,13 +158,14 @@ private:
   StepReport advanceTo(const VelocityField& field, double dt, double endTime);
   // advanceTo's steps 1-4 for a mesh of several objects; on success the state's mesh and
   // fields are the joined objects, and the objects are kept for the next step.
-  Status stepObjects(Objects& objects, const VelocityField& field, double dt, StepReport& report);
+  Status stepObjects(
+    Objects& objects, const VelocityField& field, double dt, StepReport& report);
   // The objects for a step: those the last step kept, or the mesh split (none for a mesh
   // of one object).
   Objects objectsForStep();
 
   // The state's mesh: a join of several objects writes into it once the step has
-  // succeeded (it reuses the memory; at 1e6 triangles fresh pages were half the join's time).
+  // succeeded (reusing its memory: at 1e6 triangles fresh pages were half the join's time).
   CurvedMesh Mesh;
   std::unique_ptr<Objects> Kept; // the objects of the last step's join, or none
   CurveFitters Fitters;          // of the mesh's curves, for a mesh of one object
