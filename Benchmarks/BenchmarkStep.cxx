@@ -299,21 +299,34 @@ std::vector<int> usableCpus()
   return cpus;
 }
 
-// The calling thread pinned to one vCPU while this lives, then given back its former set.
+// The calling thread pinned to vCPU `cpu` (or, with allBut, to every usable vCPU but
+// that one) while this lives, then given back its former set. Threads started meanwhile
+// keep the pinned set.
 class PinnedToCpu
 {
 public:
-  explicit PinnedToCpu(int cpu)
+  explicit PinnedToCpu(int cpu, bool allBut = false)
   {
     CPU_ZERO(&this->Before);
-    cpu_set_t one;
-    CPU_ZERO(&one);
-    CPU_SET(cpu, &one);
-    this->Pinned = sched_getaffinity(0, sizeof(this->Before), &this->Before) == 0 &&
-      sched_setaffinity(0, sizeof(one), &one) == 0;
-    if (!this->Pinned)
+    if (sched_getaffinity(0, sizeof(this->Before), &this->Before) != 0)
     {
-      throw std::runtime_error("cannot pin a thread to vCPU " + std::to_string(cpu));
+      throw std::runtime_error("cannot read this thread's vCPUs");
+    }
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    if (allBut)
+    {
+      set = this->Before;
+      CPU_CLR(cpu, &set);
+    }
+    else
+    {
+      CPU_SET(cpu, &set);
+    }
+    if (CPU_COUNT(&set) == 0 || sched_setaffinity(0, sizeof(set), &set) != 0)
+    {
+      throw std::runtime_error("cannot pin a thread to vCPU " + std::string(allBut ? "all but " : "") +
+        std::to_string(cpu));
     }
   }
   ~PinnedToCpu() { sched_setaffinity(0, sizeof(this->Before), &this->Before); }
@@ -322,7 +335,6 @@ public:
 
 private:
   cpu_set_t Before;
-  bool Pinned = false;
 };
 
 double median(std::vector<double> values)
@@ -437,8 +449,10 @@ int fastestCpuNow()
 // a fresh triangulation are maintenance's busiest; the second measures the peak), then
 // times steps. The step count starts so that the last timed step coarsens: 3 timed steps
 // at 1e6 triangles include one, as 20 do at every size. The calling thread is pinned to
-// the vCPU that is fastest now (counter vcpu), the workers of 2 threads left free: on our
-// machine a run would otherwise take the speed of whichever vCPU it landed on.
+// the vCPU that is fastest now (counter vcpu), the workers of 2 threads to the others: on
+// our machine a run would otherwise take the speed of whichever vCPU it landed on, and a
+// worker left free was woken onto the caller's vCPU, which then started its share 0.1 ms
+// late.
 template <typename MakeMesh>
 void benchmarkSteps(
   benchmark::State& state, MakeMesh makeMesh, double maxSize, double rate, double dt)
@@ -457,10 +471,15 @@ void benchmarkSteps(
   {
     const int cpu = fastestCpuNow();
     const long long before = liveBytes.load();
-    const SimulationSettings settings = stepSettings(dt, static_cast<int>(state.range(1)), maxSize);
-    std::optional<PinnedToCpu> pin; // after the workers have started, so they stay free
+    std::optional<PinnedToCpu> pin;
     if (cpu >= 0)
     {
+      pin.emplace(cpu, true); // the workers start on the other vCPUs
+    }
+    const SimulationSettings settings = stepSettings(dt, static_cast<int>(state.range(1)), maxSize);
+    if (cpu >= 0)
+    {
+      pin.reset();
       pin.emplace(cpu);
       state.counters["vcpu"] = cpu;
     }
