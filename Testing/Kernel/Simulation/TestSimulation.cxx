@@ -499,21 +499,28 @@ namespace bezmesh
 {
 namespace
 {
-// Two discs that never meet in a shear (rows y = -2 and y = 2), with the material field
-// f = x + 2 y, coarsened every 2 steps: the mesh falls apart into two parts.
-MeshSimulation twoDiscs(const ParallelFor& parallelFor)
+// The loops meshed, in a shear simulation coarsened every 2 steps, with the material
+// field f = x + 2 y.
+MeshSimulation shearedObjects(const Boundary& loops, const ParallelFor& parallelFor)
 {
-  Boundary discs{ BoundaryLoop{ { circleSpline(Point2(0.0, -2.0), 1.0, 12) } },
-    BoundaryLoop{ { circleSpline(Point2(0.0, 2.0), 1.0, 12) } } };
   SimulationSettings settings;
   settings.dt = 0.1;
   settings.coarsenEvery = 2;
   settings.parallelFor = parallelFor;
-  MeshSimulation simulation(meshOf(discs, 0.3), settings);
+  MeshSimulation simulation(meshOf(loops, 0.3), settings);
   const int f = simulation.fields().addField("f", 1);
   simulation.fields().setFromFunction(simulation.mesh(), f,
     [](const Point2& x) { return std::vector<double>{ x.x() + 2.0 * x.y() }; });
   return simulation;
+}
+
+// Two discs that never meet in a shear (rows y = -2 and y = 2): the mesh falls apart into
+// two parts.
+MeshSimulation twoDiscs(const ParallelFor& parallelFor)
+{
+  return shearedObjects(Boundary{ BoundaryLoop{ { circleSpline(Point2(0.0, -2.0), 1.0, 12) } },
+                          BoundaryLoop{ { circleSpline(Point2(0.0, 2.0), 1.0, 12) } } },
+    parallelFor);
 }
 
 // Objects are stepped apart, each on a mesh of its own: on two threads, bit for bit as on
@@ -558,22 +565,13 @@ std::vector<double> fieldValues(const MeshSimulation& simulation)
   return values;
 }
 
-// A disc beside a ring (an object of two loops) in a shear, with f = x + 2 y, coarsened
-// every 2 steps.
+// A disc beside a ring (an object of two loops), as shearedObjects, on 2 threads.
 MeshSimulation discAndRing()
 {
-  Boundary loops{ BoundaryLoop{ { circleSpline(Point2(0.0, -2.0), 1.0, 12) } },
-    BoundaryLoop{ { circleSpline(Point2(0.0, 2.0), 1.0, 12) } },
-    BoundaryLoop{ { circleSpline(Point2(0.0, 2.0), 0.5, 8) } } };
-  SimulationSettings settings;
-  settings.dt = 0.1;
-  settings.coarsenEvery = 2;
-  settings.parallelFor = threadedFor(2);
-  MeshSimulation simulation(meshOf(loops, 0.3), settings);
-  const int f = simulation.fields().addField("f", 1);
-  simulation.fields().setFromFunction(simulation.mesh(), f,
-    [](const Point2& x) { return std::vector<double>{ x.x() + 2.0 * x.y() }; });
-  return simulation;
+  return shearedObjects(Boundary{ BoundaryLoop{ { circleSpline(Point2(0.0, -2.0), 1.0, 12) } },
+                          BoundaryLoop{ { circleSpline(Point2(0.0, 2.0), 1.0, 12) } },
+                          BoundaryLoop{ { circleSpline(Point2(0.0, 2.0), 0.5, 8) } } },
+    threadedFor(2));
 }
 
 // A step keeps its objects' meshes for the next step, which starts from them instead of
