@@ -92,8 +92,17 @@ MoveOutcome moveMesh(const CurvedMesh& from, const VelocityField& field, double 
     }
   }
 
+  // Sized once: grown by doubling, the batch of a 1e6-triangle mesh (tens of MB) moved and
+  // faulted in fresh pages some twenty times a sub-step.
+  std::size_t samples = 0;
+  for (const CurvePlan& plan : plans)
+  {
+    samples += plan.parameters.size();
+  }
   PointList points;
+  points.reserve(static_cast<std::size_t>(from.vertexCount() + from.edgeCount()) + samples);
   std::vector<VertexId> movedVertices;
+  movedVertices.reserve(from.vertexCount());
   for (const VertexId v : from.vertexIds())
   {
     if (!onCurve[v])
@@ -103,6 +112,7 @@ MoveOutcome moveMesh(const CurvedMesh& from, const VelocityField& field, double 
     }
   }
   std::vector<EdgeId> movedEdges;
+  movedEdges.reserve(from.edgeCount());
   for (const EdgeId e : from.edgeIds())
   {
     const MeshEdge& edge = from.edge(e);
