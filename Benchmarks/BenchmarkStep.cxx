@@ -278,6 +278,13 @@ const CurvedMesh& meshedCell()
   return cell;
 }
 
+// The grid of four cells (about 1e3 triangles) that fastestCpuNow and BM_TwoCopies step.
+const CurvedMesh& fourCells()
+{
+  static const CurvedMesh cells = cellGrid(meshedCell(), 4);
+  return cells;
+}
+
 // --- What the machine gives two threads ---------------------------------------------------
 
 // The vCPUs this process may run on (its affinity at start).
@@ -429,7 +436,7 @@ int fastestCpuNow()
   {
     return -1;
   }
-  static const CurvedMesh cells = cellGrid(meshedCell(), 4);
+  const CurvedMesh& cells = fourCells();
   int fastest = -1;
   double best = std::numeric_limits<double>::infinity();
   for (const int cpu : cpus)
@@ -479,8 +486,7 @@ void benchmarkSteps(
     const SimulationSettings settings = stepSettings(dt, static_cast<int>(state.range(1)), maxSize);
     if (cpu >= 0)
     {
-      pin.reset();
-      pin.emplace(cpu);
+      pin.emplace(cpu); // the caller alone on its vCPU
       state.counters["vcpu"] = cpu;
     }
     const int untimed = 2;
@@ -534,7 +540,7 @@ void BM_TwoCopies(benchmark::State& state)
   counting = false; // two threads counting allocations would slow each other
   try
   {
-    const CurvedMesh cells = cellGrid(meshedCell(), 4);
+    const CurvedMesh& cells = fourCells();
     for (auto _ : state)
     {
       const CopiesRound round = copiesRound(cells, cpus[0], cpus[1]);

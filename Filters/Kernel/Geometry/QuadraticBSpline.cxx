@@ -607,12 +607,7 @@ int QuadraticBSpline::insertKnot(double t)
 ControlPointFit QuadraticBSpline::fitControlPoints(
   const PointList& samples, const std::vector<double>& parameters) const
 {
-  if (samples.size() != parameters.size())
-  {
-    throw InputError("QuadraticBSpline::fitControlPoints: " + std::to_string(samples.size()) +
-      " samples but " + std::to_string(parameters.size()) + " parameters");
-  }
-  return ControlPointFitter(*this, parameters).fit(samples);
+  return ControlPointFitter(*this, parameters).fit(samples); // fit checks the sample count
 }
 
 struct ControlPointFitter::Factorization
@@ -623,6 +618,8 @@ struct ControlPointFitter::Factorization
 
 namespace
 {
+const char* const FitWhere = "QuadraticBSpline::fitControlPoints";
+
 bool sameBits(const std::vector<double>& a, const std::vector<double>& b)
 {
   return a.size() == b.size() &&
@@ -635,7 +632,7 @@ ControlPointFitter::ControlPointFitter(
   : Frame(frame)
   , Parameters(parameters)
 {
-  const char* where = "QuadraticBSpline::fitControlPoints";
+  const char* where = FitWhere;
   const int n = frame.deBoorPointCount();
   const int m = static_cast<int>(parameters.size());
   if (m < n)
@@ -695,7 +692,7 @@ bool ControlPointFitter::fits(
 
 ControlPointFit ControlPointFitter::fit(const PointList& samples) const
 {
-  const char* where = "QuadraticBSpline::fitControlPoints";
+  const char* where = FitWhere;
   const int m = static_cast<int>(this->Parameters.size());
   if (static_cast<int>(samples.size()) != m)
   {
