@@ -2,8 +2,50 @@
 
 #include "Status.h"
 
+#include <chrono>
+
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
+
 namespace bezmesh
 {
+namespace
+{
+// Long enough to cover the gaps within a step and between steps (see the header),
+// short enough that an idle pool gives its vCPUs back at once.
+constexpr std::chrono::microseconds SpinBeforeSleeping(300);
+
+void relaxCpu()
+{
+#if defined(__x86_64__) || defined(__i386__)
+  _mm_pause();
+#else
+  std::this_thread::yield();
+#endif
+}
+} // namespace
+
+template <typename Ready>
+bool ThreadPool::spinUntil(const Ready& ready)
+{
+  const auto until = std::chrono::steady_clock::now() + SpinBeforeSleeping;
+  for (;;)
+  {
+    for (int k = 0; k < 64; ++k) // reading the clock costs more than a pause
+    {
+      if (ready())
+      {
+        return true;
+      }
+      relaxCpu();
+    }
+    if (std::chrono::steady_clock::now() >= until)
+    {
+      return ready();
+    }
+  }
+}
 
 ThreadPool::ThreadPool(int threads)
 {
@@ -57,8 +99,10 @@ void ThreadPool::run(int count, const std::function<void(int)>& body)
   }
   this->Wake.notify_all();
   this->takeItems(0);
+  const auto allDone = [this] { return this->Busy.load() == 0; };
+  spinUntil(allDone);
   std::unique_lock<std::mutex> lock(this->Lock);
-  this->Finished.wait(lock, [this] { return this->Busy == 0; });
+  this->Finished.wait(lock, allDone);
   this->Body = nullptr;
   if (this->Failure)
   {
@@ -71,19 +115,22 @@ void ThreadPool::workerLoop(int thread)
   std::uint64_t done = 0;
   for (;;)
   {
+    const auto woken = [&] { return this->Stopping.load() || this->Job.load() != done; };
+    if (!spinUntil(woken))
     {
       std::unique_lock<std::mutex> lock(this->Lock);
-      this->Wake.wait(lock, [&] { return this->Stopping || this->Job != done; });
-      if (this->Stopping)
-      {
-        return;
-      }
-      done = this->Job;
+      this->Wake.wait(lock, woken);
     }
+    if (this->Stopping)
+    {
+      return;
+    }
+    done = this->Job;
     this->takeItems(thread);
-    const std::lock_guard<std::mutex> lock(this->Lock);
     if (--this->Busy == 0)
     {
+      // Under the lock: the caller, between its check of Busy and its sleep, holds it.
+      const std::lock_guard<std::mutex> lock(this->Lock);
       this->Finished.notify_one();
     }
   }

@@ -11,6 +11,12 @@
 // objects of 1e3 cells took 12% longer on 2 threads than on 1 (two independent copies of
 // the whole step, one per core: 4%); owned blocks took 3% off the 2-thread step
 // (alternated runs: 0.88 against 0.915 ms per 1000 triangles).
+//
+// Waiting: a worker done with a job, and a caller waiting for the workers, spin for a
+// while (SpinBeforeSleeping) before they sleep. On our benchmark machine (a VM) a thread
+// woken from a condition variable after 0.5-2 ms asleep started 40-110 us later; a step
+// runs two jobs (its objects, then their join) with some microseconds between, and its
+// next step's objects follow the join as closely.
 #ifndef bezmesh_ThreadPool_h
 #define bezmesh_ThreadPool_h
 
@@ -45,6 +51,9 @@ public:
 private:
   void workerLoop(int thread);
   void takeItems(int thread);
+  // Spins until ready() or SpinBeforeSleeping has passed; whether ready() became true.
+  template <typename Ready>
+  static bool spinUntil(const Ready& ready);
 
   std::vector<std::thread> Workers;
   std::mutex Running;  // held by the run in progress
@@ -59,9 +68,10 @@ private:
     int end = 0;
   };
   std::vector<Block> Blocks;
-  std::uint64_t Job = 0;  // incremented to start a job
-  int Busy = 0;           // workers not yet done with the current job
-  bool Stopping = false;
+  // Written under Lock; read without it while spinning.
+  std::atomic<std::uint64_t> Job{ 0 }; // incremented to start a job
+  std::atomic<int> Busy{ 0 };          // workers not yet done with the current job
+  std::atomic<bool> Stopping{ false };
   std::exception_ptr Failure;
 };
 

@@ -1,6 +1,7 @@
 // ThreadPool: every item runs exactly once, on the caller and the workers, run after run;
 // each thread starts with its own block of the items; a call made during another (nested, or from a second thread) runs in its caller; a
-// body's exception reaches the caller and leaves the pool usable.
+// body's exception reaches the caller and leaves the pool usable; threads asleep between
+// runs are woken.
 #include "Simulation/ThreadPool.h"
 
 #include "Simulation/Simulation.h"
@@ -57,6 +58,38 @@ TEST(ThreadPool, WorkersAndCallerShareTheItems)
     });
   EXPECT_EQ(threads.size(), 2u);
   EXPECT_EQ(threads.count(std::this_thread::get_id()), 1u);
+}
+
+// Workers and callers spin for a while before they sleep (ThreadPool.h): here every run
+// starts after the worker has gone to sleep, and the caller waits longer than it spins for
+// the worker's item, so both sleep and are woken, run after run.
+TEST(ThreadPool, ThreadsThatSleptBetweenRunsAreWoken)
+{
+  ThreadPool pool(2);
+  for (int run = 0; run < 5; ++run)
+  {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    std::atomic<int> started{ 0 };
+    std::atomic<int> onWorker{ 0 };
+    const std::thread::id caller = std::this_thread::get_id();
+    pool.run(2,
+      [&](int)
+      {
+        ++started;
+        const auto giveUp = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+        while (started.load() < 2 && std::chrono::steady_clock::now() < giveUp)
+        {
+          std::this_thread::yield();
+        }
+        if (std::this_thread::get_id() != caller)
+        {
+          std::this_thread::sleep_for(std::chrono::milliseconds(5));
+          ++onWorker;
+        }
+      });
+    ASSERT_EQ(started.load(), 2) << "run " << run;
+    ASSERT_EQ(onWorker.load(), 1) << "run " << run;
+  }
 }
 
 // The caller owns the first half of the items, the worker the second: with the caller
