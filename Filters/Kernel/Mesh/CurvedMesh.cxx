@@ -87,6 +87,18 @@ void resizeForOverwrite(Records& records, std::size_t count)
   records.resize(count);
 }
 
+// Room for `count` records and 1/8 more: a mesh refilled every step and then refined a
+// little (a step's maintenance) keeps its arrays instead of doubling them.
+template <typename Records>
+void reserveWithRoom(Records& records, std::size_t count)
+{
+  if (records.capacity() < count)
+  {
+    records.clear();
+    records.reserve(count + count / 8);
+  }
+}
+
 } // namespace
 
 const char* refusalName(Refusal refusal)
@@ -773,6 +785,18 @@ void CurvedMesh::clearFreeLists()
   this->FreeLowWater = {};
 }
 
+void CurvedMesh::copyFrom(const CurvedMesh& other)
+{
+  if (&other == this)
+  {
+    return;
+  }
+  reserveWithRoom(this->Vertices, other.Vertices.size());
+  reserveWithRoom(this->Edges, other.Edges.size());
+  reserveWithRoom(this->Triangles, other.Triangles.size());
+  *this = other; // a vector's copy assignment keeps its storage when that is large enough
+}
+
 // A mesh as a default-constructed one is, the vectors keeping their storage.
 void CurvedMesh::clearKeepingStorage()
 {
@@ -818,6 +842,7 @@ void CurvedMesh::renumberRecords(const std::vector<VertexId>& vertices,
   maps.vertices.assign(this->Vertices.size(), NoId);
   maps.edges.assign(this->Edges.size(), NoId);
   maps.triangles.assign(this->Triangles.size(), NoId);
+  reserveWithRoom(into.Vertices, vertices.size());
   into.Vertices.resize(vertices.size());
   for (std::size_t i = 0; i < vertices.size(); ++i)
   {
@@ -836,8 +861,9 @@ void CurvedMesh::renumberRecords(const std::vector<VertexId>& vertices,
     record.alive = true;
   }
 
+  reserveWithRoom(into.Triangles, triangles.size());
   into.Triangles.resize(triangles.size());
-  into.Edges.reserve(static_cast<std::size_t>(this->AliveEdges));
+  reserveWithRoom(into.Edges, static_cast<std::size_t>(this->AliveEdges));
   into.EdgeMap.clearFor(static_cast<std::size_t>(this->AliveEdges));
   for (std::size_t j = 0; j < triangles.size(); ++j)
   {

@@ -289,6 +289,11 @@ public:
     const std::vector<std::vector<int>>& loops, CurvedMesh& into,
     const ParallelFor& parallelFor = ParallelFor());
 
+  // *this = other, in this mesh's storage when it is large enough; an array too small is
+  // first given room for 1/8 more records than other's, so that a copy refined a little
+  // keeps its arrays (a simulation overwrites the memory of its last step's meshes).
+  void copyFrom(const CurvedMesh& other);
+
   // --- Counts, ids, records ------------------------------------------------------------
   int vertexCount() const { return this->AliveVertices; }
   int edgeCount() const { return this->AliveEdges; }

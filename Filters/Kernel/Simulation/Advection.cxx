@@ -142,7 +142,7 @@ MoveOutcome moveMesh(const CurvedMesh& from, const VelocityField& field, double 
     return outcome;
   }
 
-  to = from;
+  to.copyFrom(from);
   for (std::size_t k = 0; k < movedVertices.size(); ++k)
   {
     to.setVertexPosition(movedVertices[k], moved.positions[k]);
@@ -301,15 +301,22 @@ AdvectionResult advect(const CurvedMesh& from, CurvedMesh& to, const VelocityFie
     }
     const double remaining = end - result.timeReached;
     ++result.attempts;
+    // Straight into `to` while it is not the mesh moved from: a caller's `to` that holds
+    // an earlier step's storage is then overwritten in place (at 1e6 triangles, copying
+    // the mesh into fresh memory faulted in some 250 MB a step).
+    CurvedMesh& target = current != &to ? to : candidate;
     MoveOutcome outcome =
-      moveMesh(*current, field, result.timeReached, remaining, options, fitters, candidate);
+      moveMesh(*current, field, result.timeReached, remaining, options, fitters, target);
     if (!outcome.status.isOk())
     {
       return fail(outcome);
     }
     if (outcome.valid)
     {
-      std::swap(to, candidate);
+      if (&target != &to)
+      {
+        std::swap(to, candidate);
+      }
       current = &to;
       result.maxBoundaryResidual = std::max(result.maxBoundaryResidual, outcome.residual);
       result.smallestFraction = std::min(result.smallestFraction, remaining / dt);

@@ -112,10 +112,25 @@ Status checkAfterStep(const CurvedMesh& mesh, double* minJacobian)
 // neighbouring triangles were within 256 ids of each other before the first coarsening,
 // 27% after it and 5% after the second), the triangles are renumbered along a Morton
 // curve: the canonical form of the spatially ordered mesh, so a frame still gives it back.
-void canonicalize(CurvedMesh& mesh, NodeFields& fields, bool coarsened = false)
+// With `storage`, the canonical mesh is built in its memory, and the mesh's own is left in
+// it (its records stale).
+void canonicalize(CurvedMesh& mesh, NodeFields& fields, bool coarsened = false,
+  CurvedMesh* storage = nullptr)
 {
   CompactionMaps maps;
-  mesh = coarsened ? spatiallyOrderedMesh(mesh, &maps) : canonicalMesh(mesh, &maps);
+  if (coarsened)
+  {
+    mesh = spatiallyOrderedMesh(mesh, &maps);
+  }
+  else if (storage)
+  {
+    canonicalMeshInto(mesh, *storage, &maps);
+    std::swap(mesh, *storage);
+  }
+  else
+  {
+    mesh = canonicalMesh(mesh, &maps);
+  }
   fields.remap(maps);
 }
 
@@ -689,7 +704,7 @@ StepReport MeshSimulation::advanceTo(const VelocityField& field, double dt, doub
   }
   else
   {
-    CurvedMesh mesh;
+    CurvedMesh& mesh = this->Moved; // an earlier step's memory, overwritten
     NodeFields fields = this->Fields;
     // Advected from the state itself, which the step leaves as it is (kept on failure).
     const Status moved = moveAndMaintain(this->Mesh, mesh, fields, this->Fitters, field,
@@ -717,9 +732,9 @@ StepReport MeshSimulation::advanceTo(const VelocityField& field, double dt, doub
     }
     // Canonical ids (the mesh exactly as a written frame gives it back), so that a restart
     // from a frame continues bit for bit like the uninterrupted run.
-    canonicalize(mesh, fields, report.coarsened);
+    canonicalize(mesh, fields, report.coarsened, &this->Renumbered);
     report.statistics = stepStatistics(mesh, this->Settings, minJacobian);
-    std::swap(this->Mesh, mesh);
+    std::swap(this->Mesh, mesh); // the state's old memory is the next step's
     this->Fields = std::move(fields);
   }
   this->Time = endTime;

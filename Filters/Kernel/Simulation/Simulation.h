@@ -169,6 +169,11 @@ private:
   CurvedMesh Mesh;
   std::unique_ptr<Objects> Kept; // the objects of the last step's join, or none
   CurveFitters Fitters;          // of the mesh's curves, for a mesh of one object
+  // For a mesh of one object: the memory of the last step's meshes (stale records), which
+  // the next step overwrites (the moved mesh, and its canonical renumbering) instead of
+  // faulting in fresh pages (at 1e6 triangles, 8% of a step).
+  CurvedMesh Moved;
+  CurvedMesh Renumbered;
   NodeFields Fields;
   SimulationSettings Settings;
   double Time = 0.0;

@@ -276,6 +276,38 @@ TEST(CanonicalMesh, PartsSideBySideOnThreadsAreTheSame)
   EXPECT_EQ(into.triangleIdEnd(), 0);
 }
 
+// copyFrom gives a copy, whatever the storage held before (nothing, a larger mesh, a
+// smaller one): the same records, and the same free lists and edge lookups, which the same
+// maintenance of both then shows.
+TEST(CanonicalMesh, CopyFromIsACopyInAnyStorage)
+{
+  CurvedMesh coarsened = shearedStep();
+  MaintenanceSettings settings;
+  ASSERT_GT(coarsenMesh(coarsened, settings).deletions, 0); // dead records, free ids
+  settings.maxSize = 0.15;
+  CurvedMesh expected = coarsened;
+  const MaintenanceReport refined = maintainMesh(expected, settings);
+  ASSERT_GT(refined.circumcentres + refined.boundarySplits, 0);
+  const CurvedMesh larger = meshOf(Boundary{ BoundaryLoop{ { circleSpline(Point2::Zero(), 3.0, 24) } } }, 0.1);
+  const CurvedMesh smaller = meshOf(Boundary{ BoundaryLoop{ { circleSpline(Point2::Zero(), 1.0, 12) } } }, 0.8);
+  ASSERT_GT(larger.edgeIdEnd(), coarsened.edgeIdEnd());
+  ASSERT_LT(smaller.edgeIdEnd(), coarsened.edgeIdEnd());
+  for (const CurvedMesh* before : { static_cast<const CurvedMesh*>(nullptr), &larger, &smaller })
+  {
+    CurvedMesh copy = before ? *before : CurvedMesh();
+    copy.copyFrom(coarsened);
+    std::string why;
+    EXPECT_TRUE(identicalRecords(copy, coarsened, &why)) << why;
+    for (const EdgeId e : copy.edgeIds())
+    {
+      ASSERT_EQ(copy.edgeBetween(copy.edge(e).vertices[0], copy.edge(e).vertices[1]), e);
+    }
+    const MaintenanceReport again = maintainMesh(copy, settings);
+    EXPECT_EQ(again.circumcentres, refined.circumcentres);
+    EXPECT_TRUE(identicalRecords(copy, expected, &why)) << why;
+  }
+}
+
 TEST(CanonicalMesh, DeadRecordsAndIsolatedVerticesAreDropped)
 {
   CurvedMesh mesh = twoObjects();

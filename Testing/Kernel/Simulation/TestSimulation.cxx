@@ -492,6 +492,35 @@ TEST(Simulation, RestartFromStateContinuesIdentically)
   expectSameMesh(whole.mesh(), restarted.mesh());
 }
 
+// A simulation of one object overwrites the memory of its earlier steps' meshes (stale
+// records of a mesh larger or smaller than the next one, after refinement or coarsening):
+// every step must be what a fresh simulation of the same state makes of it, a failed one
+// included.
+TEST(Simulation, StepInReusedMemoryIsTheStepOfAFreshSimulation)
+{
+  SimulationSettings settings;
+  settings.dt = 0.1;
+  settings.coarsenEvery = 3;
+  MeshSimulation run(discMesh(Point2::Zero(), 1.0, 0.3), settings);
+  const ShearField shear(1.5);
+  for (int s = 0; s < 8; ++s)
+  {
+    MeshSimulation fresh(run.mesh(), settings, run.time(), run.step());
+    const StepReport step = run.advance(shear);
+    ASSERT_TRUE(step.status.isOk()) << step.status.message();
+    ASSERT_TRUE(fresh.advance(shear).status.isOk());
+    expectSameMesh(run.mesh(), fresh.mesh());
+  }
+  const CurvedMesh before = run.mesh();
+  const NaNField nan;
+  ASSERT_FALSE(run.advance(nan, 10.0).status.isOk());
+  expectSameMesh(run.mesh(), before);
+  MeshSimulation fresh(run.mesh(), settings, run.time(), run.step());
+  ASSERT_TRUE(run.advance(shear).status.isOk());
+  ASSERT_TRUE(fresh.advance(shear).status.isOk());
+  expectSameMesh(run.mesh(), fresh.mesh());
+}
+
 } // namespace
 } // namespace bezmesh
 
