@@ -213,7 +213,7 @@ struct ControlPointFit
 // fitControlPoints at fixed parameters, for any samples: the design matrix and the
 // factorised normal equations depend only on the knots, the closedness and the
 // parameters, so they are built once. Advection refits every boundary curve at every
-// sub-step, mostly with the knots and parameters of the last refit (CurveFitters keeps a
+// sub-step, mostly with the knots and parameters of the last refit (AdvectionCache keeps a
 // fitter per curve): the factorisation was half of the refit's time.
 class ControlPointFitter
 {

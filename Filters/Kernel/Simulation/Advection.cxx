@@ -32,14 +32,15 @@ struct MoveOutcome
   double residual = 0.0;
 };
 
+// The points moved, in the memory of `storage`.
 BatchAdvance advancePoints(const VelocityField& field, const PointList& points, double t,
-  double h, const AdvectionOptions& options)
+  double h, const AdvectionOptions& options, PointList& storage)
 {
   if (options.integrator == AdvectionIntegrator::Adaptive)
   {
-    return integrateAdaptive(field, points, t, h, options.adaptive);
+    return integrateAdaptive(field, points, t, h, options.adaptive, std::move(storage));
   }
-  return rk4Step(field, points, t, h);
+  return rk4Step(field, points, t, h, std::move(storage));
 }
 
 std::vector<CurvePlan> planCurves(const CurvedMesh& mesh, int samplesPerPiece)
@@ -77,7 +78,7 @@ std::vector<CurvePlan> planCurves(const CurvedMesh& mesh, int samplesPerPiece)
 
 // The mesh moved from `from` over [t, t + h] into `to`, certified.
 MoveOutcome moveMesh(const CurvedMesh& from, const VelocityField& field, double t, double h,
-  const AdvectionOptions& options, CurveFitters& fitters, CurvedMesh& to)
+  const AdvectionOptions& options, AdvectionCache& cache, CurvedMesh& to)
 {
   MoveOutcome outcome;
   std::vector<CurvePlan> plans = planCurves(from, options.samplesPerPiece);
@@ -99,7 +100,8 @@ MoveOutcome moveMesh(const CurvedMesh& from, const VelocityField& field, double 
   {
     samples += plan.parameters.size();
   }
-  PointList points;
+  PointList& points = cache.points();
+  points.clear();
   points.reserve(static_cast<std::size_t>(from.vertexCount() + from.edgeCount()) + samples);
   std::vector<VertexId> movedVertices;
   movedVertices.reserve(from.vertexCount());
@@ -134,7 +136,14 @@ MoveOutcome moveMesh(const CurvedMesh& from, const VelocityField& field, double 
     }
   }
 
-  const BatchAdvance moved = advancePoints(field, points, t, h, options);
+  BatchAdvance moved = advancePoints(field, points, t, h, options, cache.positions());
+  // Its memory back to the cache once the positions are used (on every return).
+  struct GiveBack
+  {
+    PointList& from;
+    PointList& to;
+    ~GiveBack() { this->to = std::move(this->from); }
+  } giveBack{ moved.positions, cache.positions() };
   if (!moved.status.isOk())
   {
     outcome.status = moved.status;
@@ -153,7 +162,7 @@ MoveOutcome moveMesh(const CurvedMesh& from, const VelocityField& field, double 
     const PointList samples(moved.positions.begin() + plan.firstSample,
       moved.positions.begin() + plan.firstSample + plan.parameters.size());
     const ControlPointFit fit =
-      fitters.fitterFor(c, plan.spline, plan.parameters).fit(samples);
+      cache.fitterFor(c, plan.spline, plan.parameters).fit(samples);
     if (!fit.status.isOk())
     {
       outcome.status = Status::error(StatusCode::Degenerate,
@@ -232,7 +241,13 @@ AdvectionResult advect(CurvedMesh& mesh, const VelocityField& field, double t, d
   return advect(mesh, mesh, field, t, dt, options);
 }
 
-const ControlPointFitter& CurveFitters::fitterFor(
+void AdvectionCache::releasePoints()
+{
+  PointList().swap(this->Points);
+  PointList().swap(this->Positions);
+}
+
+const ControlPointFitter& AdvectionCache::fitterFor(
   std::size_t index, const QuadraticBSpline& spline, const std::vector<double>& parameters)
 {
   if (index >= this->Fitters.size())
@@ -250,12 +265,12 @@ const ControlPointFitter& CurveFitters::fitterFor(
 AdvectionResult advect(const CurvedMesh& from, CurvedMesh& to, const VelocityField& field,
   double t, double dt, const AdvectionOptions& options)
 {
-  CurveFitters fitters;
-  return advect(from, to, field, t, dt, options, fitters);
+  AdvectionCache cache;
+  return advect(from, to, field, t, dt, options, cache);
 }
 
 AdvectionResult advect(const CurvedMesh& from, CurvedMesh& to, const VelocityField& field,
-  double t, double dt, const AdvectionOptions& options, CurveFitters& fitters)
+  double t, double dt, const AdvectionOptions& options, AdvectionCache& cache)
 {
   if (!std::isfinite(t))
   {
@@ -306,7 +321,7 @@ AdvectionResult advect(const CurvedMesh& from, CurvedMesh& to, const VelocityFie
     // the mesh into fresh memory faulted in some 250 MB a step).
     CurvedMesh& target = current != &to ? to : candidate;
     MoveOutcome outcome =
-      moveMesh(*current, field, result.timeReached, remaining, options, fitters, target);
+      moveMesh(*current, field, result.timeReached, remaining, options, cache, target);
     if (!outcome.status.isOk())
     {
       return fail(outcome);
@@ -334,7 +349,7 @@ AdvectionResult advect(const CurvedMesh& from, CurvedMesh& to, const VelocityFie
       const double mid = 0.5 * (lo + hi);
       ++result.attempts;
       outcome = moveMesh(
-        *current, field, result.timeReached, mid * remaining, options, fitters, candidate);
+        *current, field, result.timeReached, mid * remaining, options, cache, candidate);
       if (!outcome.status.isOk())
       {
         return fail(outcome);
@@ -356,7 +371,7 @@ AdvectionResult advect(const CurvedMesh& from, CurvedMesh& to, const VelocityFie
     {
       ++result.attempts;
       outcome = moveMesh(*current, field, result.timeReached,
-        options.subStepBackoff * lo * remaining, options, fitters, candidate);
+        options.subStepBackoff * lo * remaining, options, cache, candidate);
       if (!outcome.status.isOk())
       {
         return fail(outcome);

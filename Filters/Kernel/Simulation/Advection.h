@@ -12,7 +12,7 @@
 //     parameters per piece (local s = k / samplesPerPiece), the samples are advected, and
 //     the de Boor points are refitted by least squares with the SAME knots
 //     (QuadraticBSpline::fitControlPoints), so the curve stays one C1 quadratic B-spline.
-//     The knots and parameters rarely change from one refit to the next: CurveFitters
+//     The knots and parameters rarely change from one refit to the next: AdvectionCache
 //     keeps each curve's factorisation (within a call, and between the calls of a caller
 //     that passes its own).
 //     The boundary vertices become the refitted curve's knot points (NOT their own advected
@@ -108,26 +108,36 @@ AdvectionResult advect(CurvedMesh& mesh, const VelocityField& field, double t, d
 AdvectionResult advect(const CurvedMesh& from, CurvedMesh& to, const VelocityField& field,
   double t, double dt, const AdvectionOptions& options = AdvectionOptions());
 
-// The refit factorisations of a moving mesh's boundary curves (ControlPointFitter), kept
-// from one advection of the mesh to the next: a curve refitted at the knots and sample
-// parameters of its last refit reuses its factorisation, with the same result bit for
-// bit. Any mesh may be advected with any CurveFitters (a curve whose knots changed gets a
-// new fitter); one object is used by one thread at a time.
-class CurveFitters
+// What advect keeps from one advection of a moving mesh to the next:
+// - the refit factorisations of its boundary curves (ControlPointFitter): a curve refitted
+//   at the knots and sample parameters of its last refit reuses its factorisation, with
+//   the same result bit for bit;
+// - the memory of its batch of points (at 1e6 triangles, tens of MB that fresh pages
+//   made 7.7% of a step).
+// Any mesh may be advected with any cache (a curve whose knots changed gets a new
+// fitter); one object is used by one thread at a time.
+class AdvectionCache
 {
 public:
   // The fitter of the index-th curve (in advection's order: loop by loop, curve by curve)
   // for its spline and sample parameters.
   const ControlPointFitter& fitterFor(
     std::size_t index, const QuadraticBSpline& spline, const std::vector<double>& parameters);
+  // The points of a sub-step, and their advected positions (contents stale between uses).
+  PointList& points() { return this->Points; }
+  PointList& positions() { return this->Positions; }
+  // Gives that memory back (the fitters stay).
+  void releasePoints();
 
 private:
   std::vector<std::optional<ControlPointFitter>> Fitters;
+  PointList Points;
+  PointList Positions;
 };
 
-// advect(from, to, ...) with the caller's fitters, kept between its steps.
+// advect(from, to, ...) with the caller's cache, kept between its steps.
 AdvectionResult advect(const CurvedMesh& from, CurvedMesh& to, const VelocityField& field,
-  double t, double dt, const AdvectionOptions& options, CurveFitters& fitters);
+  double t, double dt, const AdvectionOptions& options, AdvectionCache& cache);
 
 } // namespace bezmesh
 

@@ -262,9 +262,10 @@ PointAdvance adaptiveChecked(
 }
 
 template <typename Advance>
-BatchAdvance advanceBatch(const PointList& x, Advance advance)
+BatchAdvance advanceBatch(const PointList& x, Advance advance, PointList storage)
 {
   BatchAdvance batch;
+  batch.positions = std::move(storage);
   batch.positions.resize(x.size());
   for (std::size_t i = 0; i < x.size(); ++i)
   {
@@ -296,9 +297,16 @@ PointAdvance rk4Step(const VelocityField& field, const Point2& x, double t, doub
 
 BatchAdvance rk4Step(const VelocityField& field, const PointList& x, double t, double dt)
 {
+  return rk4Step(field, x, t, dt, PointList());
+}
+
+BatchAdvance rk4Step(
+  const VelocityField& field, const PointList& x, double t, double dt, PointList storage)
+{
   requireTimeStep(t, dt, "rk4Step");
   requireFinite(x, "rk4Step");
-  return advanceBatch(x, [&](const Point2& p) { return rk4Checked(field, p, t, dt); });
+  return advanceBatch(
+    x, [&](const Point2& p) { return rk4Checked(field, p, t, dt); }, std::move(storage));
 }
 
 PointAdvance integrateAdaptive(
@@ -313,11 +321,18 @@ PointAdvance integrateAdaptive(
 BatchAdvance integrateAdaptive(const VelocityField& field, const PointList& x, double t,
   double dt, const AdaptiveOptions& options)
 {
+  return integrateAdaptive(field, x, t, dt, options, PointList());
+}
+
+BatchAdvance integrateAdaptive(const VelocityField& field, const PointList& x, double t,
+  double dt, const AdaptiveOptions& options, PointList storage)
+{
   requireTimeStep(t, dt, "integrateAdaptive");
   requireFinite(x, "integrateAdaptive");
   requireOptions(options);
   return advanceBatch(
-    x, [&](const Point2& p) { return adaptiveChecked(field, p, t, dt, options); });
+    x, [&](const Point2& p) { return adaptiveChecked(field, p, t, dt, options); },
+    std::move(storage));
 }
 
 } // namespace bezmesh

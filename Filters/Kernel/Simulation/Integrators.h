@@ -45,6 +45,10 @@ struct BatchAdvance
 // A failed stage sample fails the step. Global error O(dt^4).
 PointAdvance rk4Step(const VelocityField& field, const Point2& x, double t, double dt);
 BatchAdvance rk4Step(const VelocityField& field, const PointList& x, double t, double dt);
+// The same, the positions written into the memory of `storage` (its contents are
+// overwritten): a caller that advects a batch every step passes its last positions back.
+BatchAdvance rk4Step(
+  const VelocityField& field, const PointList& x, double t, double dt, PointList storage);
 
 struct AdaptiveOptions
 {
@@ -72,6 +76,9 @@ PointAdvance integrateAdaptive(const VelocityField& field, const Point2& x, doub
 // Each point independently (its own steps); fails at the first point that fails.
 BatchAdvance integrateAdaptive(const VelocityField& field, const PointList& x, double t,
   double dt, const AdaptiveOptions& options = AdaptiveOptions());
+// The same in the memory of `storage`, as rk4Step's.
+BatchAdvance integrateAdaptive(const VelocityField& field, const PointList& x, double t,
+  double dt, const AdaptiveOptions& options, PointList storage);
 
 } // namespace bezmesh
 

@@ -61,10 +61,10 @@ Status stepFailure(const Status& why, int step, double time)
 }
 
 // Steps 1-3 of a step on one mesh (advect `from` into `mesh`, which may be `from`, with
-// the fitters of its curves; then maintain, and coarsen when due), filling in the report's
+// its advection cache; then maintain, and coarsen when due), filling in the report's
 // advection and maintenance. After a failed advection `mesh` is the last valid sub-step's.
 Status moveAndMaintain(const CurvedMesh& from, CurvedMesh& mesh, NodeFields& fields,
-  CurveFitters& fitters, const VelocityField& field, double time, double dt, int step,
+  AdvectionCache& cache, const VelocityField& field, double time, double dt, int step,
   const SimulationSettings& settings, StepReport& report)
 {
   NodeFields* carried = fields.fieldCount() > 0 ? &fields : nullptr;
@@ -75,7 +75,7 @@ Status moveAndMaintain(const CurvedMesh& from, CurvedMesh& mesh, NodeFields& fie
     options.betweenSubSteps = [&report, &maintenance, carried](CurvedMesh& moved, double)
     { report.maintenance.add(flipAndSmooth(moved, maintenance, carried)); };
   }
-  report.advection = advect(from, mesh, field, time, dt, options, fitters);
+  report.advection = advect(from, mesh, field, time, dt, options, cache);
   if (!report.advection.status.isOk())
   {
     return report.advection.status;
@@ -192,7 +192,7 @@ struct ObjectPart
   MeshInput input;                   // the part as canonicalMeshInput numbers it
   CurvedMesh mesh;
   NodeFields fields;
-  CurveFitters fitters;   // kept with the part from step to step
+  AdvectionCache cache;   // kept with the part from step to step
   std::vector<int> loops; // loop l of the part is loop loops[l] of the whole mesh
   StepReport report;      // with the statistics of the part after its step
   Status status;
@@ -215,8 +215,11 @@ bool loopsInVertexOrder(const CurvedMesh& mesh);
 void stepPart(ObjectPart& part, const VelocityField& field, double time, double dt, int step,
   const SimulationSettings& settings)
 {
-  part.status = moveAndMaintain(part.mesh, part.mesh, part.fields, part.fitters, field, time,
+  part.status = moveAndMaintain(part.mesh, part.mesh, part.fields, part.cache, field, time,
     dt, step, settings, part.report);
+  // An object's batch is small, and malloc recycles it as cheaply: kept, the batches of
+  // 1e5 triangles of cells cost 185 bytes per triangle and no time.
+  part.cache.releasePoints();
   double minJacobian = 0.0;
   if (part.status.isOk() && settings.checkEveryStep)
   {
@@ -649,7 +652,7 @@ MeshSimulation& MeshSimulation::operator=(const MeshSimulation& other)
   {
     this->Mesh = other.Mesh;
     this->Kept.reset();
-    this->Fitters = CurveFitters();
+    this->Cache = AdvectionCache();
     this->Fields = other.Fields;
     this->Settings = other.Settings;
     this->Time = other.Time;
@@ -707,7 +710,7 @@ StepReport MeshSimulation::advanceTo(const VelocityField& field, double dt, doub
     CurvedMesh& mesh = this->Moved; // an earlier step's memory, overwritten
     NodeFields fields = this->Fields;
     // Advected from the state itself, which the step leaves as it is (kept on failure).
-    const Status moved = moveAndMaintain(this->Mesh, mesh, fields, this->Fitters, field,
+    const Status moved = moveAndMaintain(this->Mesh, mesh, fields, this->Cache, field,
       this->Time, dt, this->Step, this->Settings, report);
     if (!moved.isOk())
     {

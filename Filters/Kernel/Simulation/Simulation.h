@@ -170,7 +170,7 @@ private:
   // succeeded (reusing its memory: at 1e6 triangles fresh pages were half the join's time).
   CurvedMesh Mesh;
   std::unique_ptr<Objects> Kept; // the objects of the last step's join, or none
-  CurveFitters Fitters;          // of the mesh's curves, for a mesh of one object
+  AdvectionCache Cache;          // of the mesh's advection, for a mesh of one object
   // For a mesh of one object: the memory of the last step's meshes (stale records), which
   // the next step overwrites (the moved mesh, and its canonical renumbering) instead of
   // faulting in fresh pages (at 1e6 triangles, 8% of a step).

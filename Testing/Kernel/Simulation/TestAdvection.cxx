@@ -396,7 +396,7 @@ TEST(Advection, FromIntoIsTheInPlaceAdvect)
   }
 }
 
-// Fitters kept from step to step (CurveFitters) give what fresh ones give, bit for bit,
+// Fitters kept from step to step (AdvectionCache) give what fresh ones give, bit for bit,
 // also after refinement has inserted boundary knots between the steps (those curves get
 // new fitters), and after a loop has gone (fewer curves than fitters).
 TEST(Advection, KeptFittersGiveTheFreshFittersResult)
@@ -406,7 +406,7 @@ TEST(Advection, KeptFittersGiveTheFreshFittersResult)
   refine.maxSize = 0.2;
   CurvedMesh kept = circleMesh();
   CurvedMesh fresh = kept;
-  CurveFitters fitters;
+  AdvectionCache fitters;
   long splits = 0;
   for (int s = 0; s < 4; ++s)
   {

@@ -207,6 +207,26 @@ TEST(Integrators, AdaptiveBudgetIsReported)
   EXPECT_EQ(b.positions[1], start);
 }
 
+// A batch advanced in the memory of a buffer that held other points (more, or fewer) is
+// the batch advanced in fresh memory; so is a failure's (positions: the input).
+TEST(Integrators, BatchInAReusedBufferIsTheBatch)
+{
+  const ReversedVortexField vortex;
+  const PointList points = { Point2(0.5, 0.75), Point2(0.2, 0.3), Point2(0.9, 0.1) };
+  const PointList more(7, Point2(-1.0, 4.0));
+  const PointList fewer(1, Point2(3.0, 3.0));
+  for (const PointList& held : { more, fewer })
+  {
+    EXPECT_EQ(rk4Step(vortex, points, 1.0, 0.1, held).positions,
+      rk4Step(vortex, points, 1.0, 0.1).positions);
+    EXPECT_EQ(integrateAdaptive(vortex, points, 1.0, 0.1, AdaptiveOptions(), held).positions,
+      integrateAdaptive(vortex, points, 1.0, 0.1).positions);
+  }
+  const NaNBeyondField field;
+  const PointList failing = { Point2(0.0, 0.0), Point2(2.0, 1.0) };
+  EXPECT_EQ(rk4Step(field, failing, 0.0, 0.1, more).positions, failing);
+}
+
 TEST(Integrators, NonFiniteVelocityIsReported)
 {
   const NaNBeyondField field;
