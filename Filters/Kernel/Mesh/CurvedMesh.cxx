@@ -791,10 +791,18 @@ void CurvedMesh::copyFrom(const CurvedMesh& other)
   {
     return;
   }
-  reserveWithRoom(this->Vertices, other.Vertices.size());
-  reserveWithRoom(this->Edges, other.Edges.size());
-  reserveWithRoom(this->Triangles, other.Triangles.size());
-  *this = other; // a vector's copy assignment keeps its storage when that is large enough
+  try
+  {
+    reserveWithRoom(this->Vertices, other.Vertices.size());
+    reserveWithRoom(this->Edges, other.Edges.size());
+    reserveWithRoom(this->Triangles, other.Triangles.size());
+    *this = other; // a vector's copy assignment keeps its storage when that is large enough
+  }
+  catch (...)
+  {
+    this->clearKeepingStorage(); // not half a copy
+    throw;
+  }
 }
 
 // A mesh as a default-constructed one is, the vectors keeping their storage.

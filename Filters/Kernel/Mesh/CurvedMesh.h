@@ -291,7 +291,8 @@ public:
 
   // *this = other, in this mesh's storage when it is large enough; an array too small is
   // first given room for 1/8 more records than other's, so that a copy refined a little
-  // keeps its arrays (a simulation overwrites the memory of its last step's meshes).
+  // keeps its arrays (a simulation overwrites the memory of its last step's meshes). An
+  // exception (out of memory) leaves this mesh empty.
   void copyFrom(const CurvedMesh& other);
 
   // --- Counts, ids, records ------------------------------------------------------------

@@ -140,9 +140,9 @@ MoveOutcome moveMesh(const CurvedMesh& from, const VelocityField& field, double 
   // Its memory back to the cache once the positions are used (on every return).
   struct GiveBack
   {
-    PointList& from;
-    PointList& to;
-    ~GiveBack() { this->to = std::move(this->from); }
+    PointList& positions;
+    PointList& into;
+    ~GiveBack() { this->into = std::move(this->positions); }
   } giveBack{ moved.positions, cache.positions() };
   if (!moved.status.isOk())
   {
