@@ -470,13 +470,20 @@ TEST(Simulation, DeterministicWithCoarseningOnSchedule)
   expectSameMesh(first.mesh(), second.mesh());
 }
 
+// The unit disc (size bound 0.3) in a simulation of step dt, coarsened every `every` steps.
+MeshSimulation discSimulation(double dt, int every)
+{
+  SimulationSettings settings;
+  settings.dt = dt;
+  settings.coarsenEvery = every;
+  return MeshSimulation(discMesh(Point2::Zero(), 1.0, 0.3), settings);
+}
+
 // Restarting from a copy of the state (what a written frame holds) continues identically.
 TEST(Simulation, RestartFromStateContinuesIdentically)
 {
-  SimulationSettings settings;
-  settings.dt = 0.05;
-  settings.coarsenEvery = 4;
-  MeshSimulation whole(discMesh(Point2::Zero(), 1.0, 0.3), settings);
+  MeshSimulation whole = discSimulation(0.05, 4);
+  const SimulationSettings& settings = whole.settings();
   const ShearField shear(1.0);
   for (int i = 0; i < 6; ++i)
   {
@@ -498,10 +505,8 @@ TEST(Simulation, RestartFromStateContinuesIdentically)
 // included.
 TEST(Simulation, StepInReusedMemoryIsTheStepOfAFreshSimulation)
 {
-  SimulationSettings settings;
-  settings.dt = 0.1;
-  settings.coarsenEvery = 3;
-  MeshSimulation run(discMesh(Point2::Zero(), 1.0, 0.3), settings);
+  MeshSimulation run = discSimulation(0.1, 3);
+  const SimulationSettings& settings = run.settings();
   const ShearField shear(1.5);
   for (int s = 0; s < 8; ++s)
   {
