@@ -35,9 +35,9 @@
 // bit.
 //
 // Memory: between steps a simulation of one object holds its mesh and the memory of the
-// last step's two working meshes, which the next step overwrites (about three times the
-// mesh, its peak during a step); one of several objects keeps each object's mesh for the
-// next step (about twice the mesh). The next step
+// last step's two working meshes and batch of advected points, which the next step
+// overwrites (3.5-4 times the mesh, its peak during a step); one of several objects keeps
+// each object's mesh for the next step (about 2.7 times the mesh). The next step
 // starts from those instead of splitting the state again: the same meshes, bit for bit,
 // as a split gives (a copy of the simulation, which keeps none, steps identically). The
 // join of a successful step writes into the state's own storage, so an exception thrown
