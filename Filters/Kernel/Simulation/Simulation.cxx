@@ -122,14 +122,12 @@ void canonicalize(CurvedMesh& mesh, NodeFields& fields, bool coarsened = false,
   {
     mesh = spatiallyOrderedMesh(mesh, &maps);
   }
-  else if (storage)
-  {
-    canonicalMeshInto(mesh, *storage, &maps);
-    std::swap(mesh, *storage);
-  }
   else
   {
-    mesh = canonicalMesh(mesh, &maps);
+    CurvedMesh fresh;
+    CurvedMesh& into = storage ? *storage : fresh;
+    canonicalMeshInto(mesh, into, &maps);
+    std::swap(mesh, into);
   }
   fields.remap(maps);
 }

@@ -24,10 +24,10 @@ void relaxCpu()
   std::this_thread::yield();
 #endif
 }
-} // namespace
 
+// Spins until ready() or SpinBeforeSleeping has passed; whether ready() became true.
 template <typename Ready>
-bool ThreadPool::spinUntil(const Ready& ready)
+bool spinUntil(const Ready& ready)
 {
   const auto until = std::chrono::steady_clock::now() + SpinBeforeSleeping;
   for (;;)
@@ -46,6 +46,7 @@ bool ThreadPool::spinUntil(const Ready& ready)
     }
   }
 }
+} // namespace
 
 ThreadPool::ThreadPool(int threads)
 {

@@ -51,9 +51,6 @@ public:
 private:
   void workerLoop(int thread);
   void takeItems(int thread);
-  // Spins until ready() or SpinBeforeSleeping has passed; whether ready() became true.
-  template <typename Ready>
-  static bool spinUntil(const Ready& ready);
 
   std::vector<std::thread> Workers;
   std::mutex Running;  // held by the run in progress
@@ -68,7 +65,8 @@ private:
     int end = 0;
   };
   std::vector<Block> Blocks;
-  // Written under Lock; read without it while spinning.
+  // Job and Stopping are written under Lock, Busy is set under it and counted down by the
+  // workers without it; all three are read without it while spinning.
   std::atomic<std::uint64_t> Job{ 0 }; // incremented to start a job
   std::atomic<int> Busy{ 0 };          // workers not yet done with the current job
   std::atomic<bool> Stopping{ false };

@@ -406,21 +406,21 @@ TEST(Advection, KeptFittersGiveTheFreshFittersResult)
   refine.maxSize = 0.2;
   CurvedMesh kept = circleMesh();
   CurvedMesh fresh = kept;
-  AdvectionCache fitters;
+  AdvectionCache cache;
   long splits = 0;
   for (int s = 0; s < 4; ++s)
   {
     const double t = 0.1 * s;
-    ASSERT_TRUE(advect(kept, kept, shear, t, 0.1, AdvectionOptions(), fitters).status.isOk());
+    ASSERT_TRUE(advect(kept, kept, shear, t, 0.1, AdvectionOptions(), cache).status.isOk());
     ASSERT_TRUE(advect(fresh, shear, t, 0.1).status.isOk());
     expectSameRecords(kept, fresh);
     splits += maintainMesh(kept, refine).boundarySplits;
     maintainMesh(fresh, refine);
   }
   EXPECT_GT(splits, 0);
-  CurvedMesh other = circleMesh(0.5); // a mesh of its own, with the same fitters
+  CurvedMesh other = circleMesh(0.5); // a mesh of its own, with the same cache
   CurvedMesh otherFresh = other;
-  ASSERT_TRUE(advect(other, other, shear, 0.0, 0.1, AdvectionOptions(), fitters).status.isOk());
+  ASSERT_TRUE(advect(other, other, shear, 0.0, 0.1, AdvectionOptions(), cache).status.isOk());
   ASSERT_TRUE(advect(otherFresh, shear, 0.0, 0.1).status.isOk());
   expectSameRecords(other, otherFresh);
 }
