@@ -10,7 +10,8 @@
 //
 // Counters: triangles, ms_per_1000_triangles (amortized over a coarsening period),
 // coarsening_step_ms_per_1000_triangles, bytes_per_triangle, peak_bytes_per_triangle,
-// held_bytes_per_triangle (the simulation between steps), threads, vcpu (where the
+// held_bytes_per_triangle (the simulation between steps), released_bytes_per_triangle
+// (the same after MeshSimulation::releaseStepMemory), threads, vcpu (where the
 // calling thread ran, see benchmarkSteps). BEZMESH_BENCH_QUICK=1 skips the 1e6 sizes.
 //
 // BM_TwoCopies: what this machine gives two threads for this very work, whatever our
@@ -210,10 +211,11 @@ SimulationSettings stepSettings(double dt, int threads, double maxSize)
   return settings;
 }
 
-// Per triangle: the heap the mesh holds, the peak of one step, and what the simulation
-// holds between steps (its mesh, fields and the storage it keeps for the next step), from
-// `baseline`, the live bytes before the mesh was built (the step untimed: the bookkeeping
-// of every allocation would slow the timed ones).
+// Per triangle: the heap the mesh holds, the peak of one step, what the simulation holds
+// between steps (its mesh, fields and the storage it keeps for the next step) and what it
+// holds once that storage is released (releaseStepMemory), from `baseline`, the live
+// bytes before the mesh was built. Two untimed steps (the bookkeeping of every allocation
+// would slow timed ones): the first measured, the second to take the storage back.
 void measureMemory(benchmark::State& state, MeshSimulation& simulation,
   const VelocityField& field, long long meshBytes, long long baseline)
 {
@@ -221,11 +223,15 @@ void measureMemory(benchmark::State& state, MeshSimulation& simulation,
   const long long before = liveBytes.load();
   peakBytes = before;
   simulation.advance(field);
+  const double stepped = simulation.mesh().triangleCount();
   state.counters["bytes_per_triangle"] = static_cast<double>(meshBytes) / triangles;
   state.counters["peak_bytes_per_triangle"] =
     static_cast<double>(peakBytes.load() - before + meshBytes) / triangles;
-  state.counters["held_bytes_per_triangle"] =
-    static_cast<double>(liveBytes.load() - baseline) / simulation.mesh().triangleCount();
+  state.counters["held_bytes_per_triangle"] = static_cast<double>(liveBytes.load() - baseline) / stepped;
+  simulation.releaseStepMemory();
+  state.counters["released_bytes_per_triangle"] =
+    static_cast<double>(liveBytes.load() - baseline) / stepped;
+  simulation.advance(field);
 }
 
 // Times `simulation`'s steps: the cost of a step amortized over a coarsening period (one
@@ -452,8 +458,9 @@ int fastestCpuNow()
   return fastest;
 }
 
-// Builds the simulation (mesh bytes counted), steps it twice untimed (the first steps of
-// a fresh triangulation are maintenance's busiest; the second measures the peak), then
+// Builds the simulation (mesh bytes counted), steps it three times untimed (the first
+// steps of a fresh triangulation are maintenance's busiest; the second measures the peak
+// and the held memory, the third follows the memory's release), then
 // times steps. The step count starts so that the last timed step coarsens: 3 timed steps
 // at 1e6 triangles include one, as 20 do at every size. The calling thread is pinned to
 // the vCPU that is fastest now (counter vcpu), the workers of 2 threads to the others: on
@@ -489,7 +496,7 @@ void benchmarkSteps(
       pin.emplace(cpu); // the caller alone on its vCPU
       state.counters["vcpu"] = cpu;
     }
-    const int untimed = 2;
+    const int untimed = 3;
     const int timed = static_cast<int>(state.max_iterations);
     const int every = settings.coarsenEvery;
     // Step k coarsens when (k + 1) % every == 0; the last timed step is untimed + timed - 1.

@@ -649,8 +649,7 @@ MeshSimulation& MeshSimulation::operator=(const MeshSimulation& other)
   if (this != &other)
   {
     this->Mesh = other.Mesh;
-    this->Kept.reset();
-    this->Cache = AdvectionCache();
+    this->releaseStepMemory();
     this->Fields = other.Fields;
     this->Settings = other.Settings;
     this->Time = other.Time;
@@ -861,6 +860,14 @@ Status MeshSimulation::stepObjects(
     this->Kept = std::make_unique<Objects>(std::move(objects));
   }
   return Status::ok();
+}
+
+void MeshSimulation::releaseStepMemory()
+{
+  this->Kept.reset();
+  this->Cache = AdvectionCache();
+  this->Moved = CurvedMesh();
+  this->Renumbered = CurvedMesh();
 }
 
 MeshSimulation::RunReport MeshSimulation::runTo(const VelocityField& field, double endTime,

@@ -39,7 +39,8 @@
 // overwrites (3.5-4 times the mesh, its peak during a step); one of several objects keeps
 // each object's mesh for the next step (about 2.7 times the mesh). The next step
 // starts from those instead of splitting the state again: the same meshes, bit for bit,
-// as a split gives (a copy of the simulation, which keeps none, steps identically). The
+// as a split gives (a copy of the simulation, which keeps none, steps identically), and
+// releaseStepMemory() gives that memory back between steps. The
 // join of a successful step writes into the state's own storage, so an exception thrown
 // there (out of memory) leaves the simulation with an empty mesh.
 #ifndef bezmesh_Simulation_h
@@ -152,6 +153,14 @@ public:
   };
   RunReport runTo(const VelocityField& field, double endTime,
     const std::function<bool(const StepReport&)>& onStep = {});
+
+  // Frees what the simulation keeps for its next step (see the file comment): the last
+  // step's working meshes, the objects of a mesh of several and the refits of their
+  // curves, and the batch of advected points. The state stays, and the next step is the
+  // same, bit for bit; it costs what a copy's first step costs (a mesh of several is split
+  // again, the curves' fits factorised again). For a simulation left idle, or one of many
+  // held at once.
+  void releaseStepMemory();
 
 private:
   struct Objects; // the objects of a mesh of several, each a mesh of its own

@@ -599,6 +599,32 @@ std::vector<double> fieldValues(const MeshSimulation& simulation)
   return values;
 }
 
+// Released between steps (one object, then two), the memory kept for the next step is
+// rebuilt by it: each step is the same as that of a twin that kept its memory, through
+// coarsenings (every 2 steps) and with the field carried.
+TEST(Simulation, StepAfterReleasedMemoryIsTheSameStep)
+{
+  const Boundary oneDisc{ BoundaryLoop{ { circleSpline(Point2::Zero(), 1.0, 12) } } };
+  for (const bool several : { false, true })
+  {
+    SCOPED_TRACE(several ? "two discs" : "one disc");
+    MeshSimulation released = several ? twoDiscs(threadedFor(2)) : shearedObjects(oneDisc, ParallelFor());
+    MeshSimulation kept = released;
+    const ShearField shear(1.0);
+    for (int s = 0; s < 6; ++s)
+    {
+      ASSERT_TRUE(kept.advance(shear).status.isOk());
+      if (s % 2 == 1)
+      {
+        released.releaseStepMemory();
+      }
+      ASSERT_TRUE(released.advance(shear).status.isOk());
+      expectSameMesh(released.mesh(), kept.mesh());
+      EXPECT_EQ(fieldValues(released), fieldValues(kept));
+    }
+  }
+}
+
 // A disc beside a ring (an object of two loops), as shearedObjects, on 2 threads.
 MeshSimulation discAndRing()
 {
