@@ -15,14 +15,15 @@
 // calling thread ran, see benchmarkSteps). BEZMESH_BENCH_QUICK=1 skips the 1e6 sizes.
 //
 // BM_TwoCopies: what this machine gives two threads for this very work, whatever our
-// code does. Our benchmark machine's two vCPUs do not run like two equal cores: at times
-// one ran the 1-thread step 1.45x slower than the other (a plain Python loop 1.5x), at
-// times both ran alike, and each one's speed drifts by tens of percent over minutes. Each
-// round steps the 1e3-triangle cells on 1 thread alone on each vCPU in turn, then two
+// code does, at 1e3, 1e5 and 1e6 triangles of cells (in the caches, in the last-level
+// cache, beyond it). Our benchmark machine's two vCPUs do not run like two equal cores:
+// at times one ran the 1-thread step 1.45x slower than the other (a plain Python loop
+// 1.5x), at times both ran alike, and each one's speed drifts by tens of percent over
+// minutes. Each round steps the cells on 1 thread alone on each vCPU in turn, then two
 // copies at once, one pinned to each vCPU. two_copies_speedup (the median of the rounds):
 // the steps per second of both copies together over those of the faster vCPU alone, the
 // most that 2 threads can give over 1 here. Also alone_faster_ms, alone_slower_ms and
-// together_ms: ms per step (medians).
+// together_ms: ms per step (medians). BEZMESH_BENCH_QUICK=1 skips 1e6.
 #include "Geometry/Shapes.h"
 #include "Mesh/CanonicalMesh.h"
 #include "Operations/Triangulate.h"
@@ -284,10 +285,17 @@ const CurvedMesh& meshedCell()
   return cell;
 }
 
-// The grid of four cells (about 1e3 triangles) that fastestCpuNow and BM_TwoCopies step.
+// A grid of cells of about `target` triangles in all (at least one cell).
+CurvedMesh cellsOf(int target)
+{
+  const CurvedMesh& cell = meshedCell();
+  return cellGrid(cell, std::max(1, static_cast<int>(std::lround(target / double(cell.triangleCount())))));
+}
+
+// The grid of four cells (about 1e3 triangles) that fastestCpuNow steps.
 const CurvedMesh& fourCells()
 {
-  static const CurvedMesh cells = cellGrid(meshedCell(), 4);
+  static const CurvedMesh cells = cellsOf(1000);
   return cells;
 }
 
@@ -359,9 +367,9 @@ double median(std::vector<double> values)
 
 // Seconds per step of a fresh simulation of `cells` on vCPU `cpu` (1 thread), over
 // `steps` steps after one untimed, as benchmarkSteps times them. The timed steps start
-// once `copies` simulations have counted themselves `ready`.
-double timedCopy(
-  const CurvedMesh& cells, int cpu, std::atomic<int>& ready, int copies, int steps = 20)
+// once `copies` simulations have counted themselves `ready`, and each copy steps on until
+// all have counted themselves done (`ready` again).
+double timedCopy(const CurvedMesh& cells, int cpu, std::atomic<int>& ready, int copies, int steps)
 {
   const PinnedToCpu pin(cpu);
   const double dt = 0.1;
@@ -381,7 +389,14 @@ double timedCopy(
       throw std::runtime_error("step failed: " + report.status.message());
     }
   }
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / steps;
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // On, untimed, until every copy is done: the last timed steps of the slower copy must
+  // not run alone.
+  ++ready;
+  while (ready.load() < 2 * copies && simulation.advance(field).status.isOk())
+  {
+  }
+  return seconds / steps;
 }
 
 // One round of BM_TwoCopies: seconds per step alone on vCPU a, alone on b, then of each
@@ -392,13 +407,13 @@ struct CopiesRound
   double together[2] = { 0.0, 0.0 };
 };
 
-CopiesRound copiesRound(const CurvedMesh& cells, int a, int b)
+CopiesRound copiesRound(const CurvedMesh& cells, int a, int b, int steps)
 {
   CopiesRound round;
   for (int k = 0; k < 2; ++k)
   {
     std::atomic<int> ready{ 0 };
-    round.alone[k] = timedCopy(cells, k == 0 ? a : b, ready, 1);
+    round.alone[k] = timedCopy(cells, k == 0 ? a : b, ready, 1, steps);
   }
   std::atomic<int> ready{ 0 };
   std::exception_ptr failure;
@@ -407,7 +422,7 @@ CopiesRound copiesRound(const CurvedMesh& cells, int a, int b)
     {
       try
       {
-        round.together[1] = timedCopy(cells, b, ready, 2);
+        round.together[1] = timedCopy(cells, b, ready, 2, steps);
       }
       catch (...)
       {
@@ -417,7 +432,7 @@ CopiesRound copiesRound(const CurvedMesh& cells, int a, int b)
     });
   try
   {
-    round.together[0] = timedCopy(cells, a, ready, 2);
+    round.together[0] = timedCopy(cells, a, ready, 2, steps);
   }
   catch (...)
   {
@@ -516,14 +531,7 @@ void benchmarkSteps(
 void BM_StepCells(benchmark::State& state)
 {
   const double dt = 0.1;
-  benchmarkSteps(
-    state,
-    [](int target)
-    {
-      const CurvedMesh& cell = meshedCell();
-      return cellGrid(cell, std::max(1, static_cast<int>(std::lround(target / double(cell.triangleCount())))));
-    },
-    CellMaxSize, StrainPerStep / dt, dt);
+  benchmarkSteps(state, cellsOf, CellMaxSize, StrainPerStep / dt, dt);
 }
 
 void BM_StepDisc(benchmark::State& state)
@@ -543,14 +551,24 @@ void BM_TwoCopies(benchmark::State& state)
     }
     return;
   }
+  const int target = static_cast<int>(state.range(0));
+  if (quick() && target >= 1000000)
+  {
+    state.SkipWithError("skipped (BEZMESH_BENCH_QUICK=1)");
+    for (auto _ : state)
+    {
+    }
+    return;
+  }
   std::vector<double> speedups, faster, slower, together;
   counting = false; // two threads counting allocations would slow each other
   try
   {
-    const CurvedMesh& cells = fourCells();
+    const CurvedMesh cells = cellsOf(target);
+    const int steps = target >= 1000000 ? 2 : target >= 100000 ? 5 : 20;
     for (auto _ : state)
     {
-      const CopiesRound round = copiesRound(cells, cpus[0], cpus[1]);
+      const CopiesRound round = copiesRound(cells, cpus[0], cpus[1], steps);
       const double fastest = std::min(round.alone[0], round.alone[1]);
       speedups.push_back(fastest * (1.0 / round.together[0] + 1.0 / round.together[1]));
       faster.push_back(1e3 * fastest);
@@ -579,34 +597,53 @@ int timedSteps(int triangles)
   return triangles >= 1000000 ? 3 : 20;
 }
 
-// Size by size, 1 thread then 2: the two runs of a size follow each other, so that the
-// machine's drift (this one varies by tens of percent over minutes) spares their ratio.
-void registerSteps(const char* name, void (*function)(benchmark::State&))
+const int StepSizes[] = { 1000, 10000, 100000, 1000000 };
+
+// One size, 1 thread then 2: run directly, the two runs of a size follow each other, so
+// that the machine's drift (this one varies by tens of percent over minutes) spares their
+// ratio (scripts/run-benchmarks.sh interleaves three repetitions of all at random instead).
+void registerSteps(const char* name, void (*function)(benchmark::State&), int n)
 {
-  for (const int n : { 1000, 10000, 100000, 1000000 })
+  for (const int threads : { 1, 2 })
   {
-    for (const int threads : { 1, 2 })
-    {
-      benchmark::RegisterBenchmark(name, function)
-        ->ArgNames({ "triangles", "threads" })
-        ->Args({ n, threads })
-        ->Iterations(timedSteps(n))
-        ->Unit(benchmark::kMillisecond)
-        ->UseRealTime();
-    }
+    benchmark::RegisterBenchmark(name, function)
+      ->ArgNames({ "triangles", "threads" })
+      ->Args({ n, threads })
+      ->Iterations(timedSteps(n))
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
   }
+}
+
+// What the machine gives two copies of the cells' step of size n, right after that step's
+// runs. Rounds: 5 at 1e3, 3 at 1e5, 1 at 1e6 (18 s; scripts/run-benchmarks.sh repeats
+// every benchmark three times and takes the medians).
+void registerTwoCopies(int n)
+{
+  benchmark::RegisterBenchmark("BM_TwoCopies", BM_TwoCopies)
+    ->ArgNames({ "triangles" })
+    ->Arg(n)
+    ->Iterations(n >= 1000000 ? 1 : n >= 100000 ? 3 : 5)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 }
 
 } // namespace
 
 int main(int argc, char** argv)
 {
-  registerSteps("BM_StepCells", BM_StepCells);
-  registerSteps("BM_StepDisc", BM_StepDisc);
-  benchmark::RegisterBenchmark("BM_TwoCopies", BM_TwoCopies)
-    ->Iterations(5)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+  for (const int n : StepSizes)
+  {
+    registerSteps("BM_StepCells", BM_StepCells, n);
+    if (n != 10000)
+    {
+      registerTwoCopies(n);
+    }
+  }
+  for (const int n : StepSizes)
+  {
+    registerSteps("BM_StepDisc", BM_StepDisc, n);
+  }
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

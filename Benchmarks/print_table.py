@@ -20,9 +20,10 @@ are printed, never asserted (the exit status does not depend on them):
   thread_speedup                      >= 1.8  ms_per_1000_triangles on 1 thread over 2,
                                               for many objects (the families with "Cells");
                                               beside it, what the machine gives two threads
-                                              (two_copies_speedup of BM_TwoCopies: two
-                                              independent 1-thread copies at once, one per
-                                              vCPU, over the faster vCPU alone)
+                                              at the same size (two_copies_speedup of
+                                              BM_TwoCopies: two independent 1-thread copies
+                                              at once, one per vCPU, over the faster vCPU
+                                              alone)
 
 A benchmark name is "family/arg/arg...": the family is the part before the first '/'.
 An argument "threads:N" (or "smp_threads:N": any key with "thread") gives the thread count,
@@ -324,27 +325,35 @@ def cost_flatness(entries):
 MANY_OBJECTS = "Cells"
 
 
+MACHINE_COUNTER = "two_copies_speedup"
+
+
+def machine_two_copies(entries):
+    """BM_TwoCopies' two_copies_speedup (median of its repetitions) by size."""
+    return {case.size: counters[MACHINE_COUNTER]
+            for _, case, counters in entries if MACHINE_COUNTER in counters}
+
+
 def thread_speedup(entries):
-    """(case, ratio) of ms_per_1000_triangles on 1 thread over 2 threads, same case, for
-    the benchmarks of many objects."""
+    """(case, ratio, note) of ms_per_1000_triangles on 1 thread over 2 threads, same case,
+    for the benchmarks of many objects; the note gives what the machine gave two copies at
+    the same size, when measured."""
+    machine = machine_two_copies(entries)
     by_threads = defaultdict(dict)
+    sizes = {}
     for _, case, counters in entries:
         if MANY_OBJECTS not in case.group() or case.threads not in (1, 2):
             continue
         if COST_COUNTER in counters:
             by_threads[case.without_threads][case.threads] = counters[COST_COUNTER]
-    return [(f"{case} (1 vs 2 threads)", costs[1] / costs[2])
-            for case, costs in sorted(by_threads.items())
-            if 1 in costs and 2 in costs and costs[2] > 0]
-
-
-MACHINE_COUNTER = "two_copies_speedup"
-
-
-def machine_two_copies(entries):
-    """BM_TwoCopies' two_copies_speedup (median of its repetitions), or None."""
-    values = [counters[MACHINE_COUNTER] for _, _, counters in entries if MACHINE_COUNTER in counters]
-    return values[0] if values else None
+            sizes[case.without_threads] = case.size
+    results = []
+    for case, costs in sorted(by_threads.items()):
+        if 1 in costs and 2 in costs and costs[2] > 0:
+            two_copies = machine.get(sizes[case])
+            note = f" (machine: {format_number(two_copies)})" if two_copies is not None else ""
+            results.append((f"{case} (1 vs 2 threads)", costs[1] / costs[2], note))
+    return results
 
 
 TARGETS = [
@@ -362,22 +371,19 @@ def print_targets(programs):
     print("Targets (printed, not asserted)")
     entries = measured_entries(programs)
     rows = [["target", "where", "measured", "target", "result"]]
-    machine = machine_two_copies(entries)
     for name, measure, comparison, target in TARGETS:
         results = measure(entries)
         if not results:
             rows.append([name, "", "not measured", f"{comparison} {target:g}", ""])
-        for where, value in results:
+        for where, value, *note in results:
             met = value >= target if comparison == ">=" else value <= target
-            result = "met" if met else "MISSED"
-            if name == "thread_speedup" and machine is not None:
-                result += f" (machine: {format_number(machine)})"
+            result = ("met" if met else "MISSED") + "".join(note)
             rows.append([name, where, format_number(value), f"{comparison} {target:g}", result])
     print_rows(rows, text_columns=2)
-    if machine is not None:
-        print(f"\nmachine: two independent copies of the 1-thread step of 1e3 cells, one per vCPU, "
-              f"ran {format_number(machine)}x the faster vCPU alone (BM_TwoCopies): the most "
-              "2 threads can give over 1 on this machine, whatever the code.")
+    if machine_two_copies(entries):
+        print("\nmachine: two independent copies of the 1-thread step of the cells of that size, one "
+              "per vCPU, against the faster vCPU alone (BM_TwoCopies): the most 2 threads can "
+              "give over 1 on this machine, whatever the code.")
 
 
 def main(argv):
