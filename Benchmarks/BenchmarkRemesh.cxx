@@ -54,7 +54,8 @@
 //                                       triangle, the few % of count mismatch cancel)
 //   gmsh_threads, bezmesh_threads       threads each side used (Bezmesh: its objects in
 //                                       parallel through threadedFor; one disc is one object)
-// BEZMESH_BENCH_QUICK=1 in the environment skips the 1e5-triangle cases.
+// BEZMESH_BENCH_QUICK=1 in the environment skips the 1e5-triangle cases; BEZMESH_BENCH_LARGE=1
+// adds 1e6 (TIME_LARGE: Gmsh takes minutes per remesh there).
 #include "Geometry/Shapes.h"
 #include "Operations/Triangulate.h"
 #include "Simulation/Simulation.h"
@@ -546,11 +547,11 @@ int iterationsFor(int triangles)
   return triangles >= 100000 ? 1 : triangles >= 10000 ? 3 : 10;
 }
 
-void registerCase(const char* name, Scenario (*makeScenario)(int), bool quick)
+void registerCase(const char* name, Scenario (*makeScenario)(int), bool quick, bool large)
 {
-  for (const int triangles : { 1000, 10000, 100000 })
+  for (const int triangles : { 1000, 10000, 100000, 1000000 })
   {
-    if (quick && triangles > 10000)
+    if ((quick && triangles > 10000) || (!large && triangles > 100000))
     {
       continue;
     }
@@ -566,10 +567,10 @@ void registerCase(const char* name, Scenario (*makeScenario)(int), bool quick)
   }
 }
 
-bool quickRun()
+bool setInEnvironment(const char* name)
 {
-  const char* quick = std::getenv("BEZMESH_BENCH_QUICK");
-  return quick && std::string(quick) == "1";
+  const char* value = std::getenv(name);
+  return value && std::string(value) == "1";
 }
 } // namespace
 
@@ -577,9 +578,10 @@ int main(int argc, char** argv)
 {
   gmsh::initialize();
   configureGmsh();
-  const bool quick = quickRun();
-  registerCase("StepVsGmshRemesh/RedBloodCells", redBloodCells, quick);
-  registerCase("StepVsGmshRemesh/Disc", disc, quick);
+  const bool quick = setInEnvironment("BEZMESH_BENCH_QUICK");
+  const bool large = setInEnvironment("BEZMESH_BENCH_LARGE");
+  registerCase("StepVsGmshRemesh/RedBloodCells", redBloodCells, quick, large);
+  registerCase("StepVsGmshRemesh/Disc", disc, quick, large);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv))
   {

@@ -350,9 +350,12 @@ def thread_speedup(entries):
     results = []
     for case, costs in sorted(by_threads.items()):
         if 1 in costs and 2 in costs and costs[2] > 0:
+            ratio = costs[1] / costs[2]
             two_copies = machine.get(sizes[case])
-            note = f" (machine: {format_number(two_copies)})" if two_copies is not None else ""
-            results.append((f"{case} (1 vs 2 threads)", costs[1] / costs[2], note))
+            note = ""
+            if two_copies:
+                note = f" (machine: {format_number(two_copies)}, {100 * ratio / two_copies:.0f}% of it)"
+            results.append((f"{case} (1 vs 2 threads)", ratio, note))
     return results
 
 

@@ -3,9 +3,11 @@
 # then prints one table (issue 6): times, counters and the targets met or missed. Safe to
 # rerun: installs only what is missing, rebuilds incrementally, and overwrites the results.
 #
-#   bash scripts/run-benchmarks.sh [--quick] [--filter REGEX]
+#   bash scripts/run-benchmarks.sh [--quick | --large] [--filter REGEX]
 #
 #   --quick          sets BEZMESH_BENCH_QUICK=1: programs skip their largest sizes
+#   --large          sets BEZMESH_BENCH_LARGE=1: BenchmarkRemesh adds 1e6 triangles
+#                    (Gmsh remeshes for minutes there: the run takes TIME_LARGE longer)
 #   --filter REGEX   runs only the benchmarks matching REGEX (--benchmark_filter)
 #   --help           prints this help
 #
@@ -19,14 +21,16 @@ results="$build/results"
 programs=(BenchmarkKernel BenchmarkStep BenchmarkRemesh BenchmarkBoundaryError)
 
 usage() {
-  sed -n '2,13p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+  sed -n '2,15p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
 }
 
 quick=0
+large=0
 filter=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --quick) quick=1 ;;
+    --large) large=1 ;;
     --filter)
       if [ $# -lt 2 ]; then echo "run-benchmarks: --filter needs a REGEX" >&2; exit 2; fi
       filter=$2; shift ;;
@@ -77,7 +81,11 @@ for program in "${programs[@]}"; do
   rm -f "$results/$program.json"
 done
 
+if [ "$quick" = 1 ] && [ "$large" = 1 ]; then
+  echo "run-benchmarks: --quick and --large exclude each other" >&2; exit 2
+fi
 export BEZMESH_BENCH_QUICK=$quick
+export BEZMESH_BENCH_LARGE=$large
 benchmark_args=(--benchmark_out_format=json)
 if [ -n "$filter" ]; then benchmark_args+=("--benchmark_filter=$filter"); fi
 

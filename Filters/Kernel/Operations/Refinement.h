@@ -92,8 +92,12 @@ struct RefinementSettings
   double maxBoundaryTurn = 0.25;
   // Budgets: vertices inserted (circumcentres and segment splits together) and refinement
   // iterations. Hitting one ends the loop with BudgetExhausted; the mesh stays consistent.
+  // An iteration visits one queued triangle or segment: every triangle of the starting
+  // triangulation, and the about 8 that each insertion changes, so iterations get 10 per
+  // insertion (equal budgets stopped a grid of 25000 cells, 1e6 triangles and 275000
+  // insertions, at its first 1e6 visits).
   long maxInsertions = 1000000;
-  long maxIterations = 1000000;
+  long maxIterations = 10000000;
 };
 
 // Above about 34 degrees Ruppert-type refinement is not known to terminate.

@@ -197,6 +197,25 @@ TEST(Triangulate, GridOfCirclesGetsObjectIds)
   }
 }
 
+// The default budgets are enough for a mesh of a million triangles: 25000 red blood cells
+// (about 40 triangles each) need 275000 insertions, and their first triangulation alone
+// gives more than a million triangles to visit (the iteration budget used to equal the
+// insertion budget, and this grid failed with "the budget ran out twice").
+TEST(Triangulate, MillionTrianglesOfCellsWithinTheDefaultBudgets)
+{
+  const RedBloodCellFit fit = redBloodCell();
+  ASSERT_TRUE(fit.status.isOk()) << fit.status.message();
+  CopyLayout layout;
+  layout.columns = 200;
+  layout.rows = 125;
+  layout.spacing = Point2(10.0, 5.5);
+  const TriangulationResult r = triangulate(copyLoop(BoundaryLoop{ { *fit.spline } }, layout));
+  ASSERT_TRUE(r.status.isOk()) << r.status.message();
+  EXPECT_FALSE(r.report.budgetHit);
+  EXPECT_GT(r.report.triangles, 990000);
+  EXPECT_GT(r.report.minJacobianLower, 0.0);
+}
+
 TEST(Triangulate, NestedLoopsUnderBothRules)
 {
   // Three concentric circles: parity meshes the outer ring and the core, AllEnclosed also
