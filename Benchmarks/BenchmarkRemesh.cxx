@@ -55,7 +55,7 @@
 //   gmsh_threads, bezmesh_threads       threads each side used (Bezmesh: its objects in
 //                                       parallel through threadedFor; one disc is one object)
 // BEZMESH_BENCH_QUICK=1 in the environment skips the 1e5-triangle cases; BEZMESH_BENCH_LARGE=1
-// adds 1e6 (TIME_LARGE: Gmsh takes minutes per remesh there).
+// adds 1e6 (Gmsh took 323 s to remesh the 1e6 cells on 1 thread, the case 8 min in all).
 #include "Geometry/Shapes.h"
 #include "Operations/Triangulate.h"
 #include "Simulation/Simulation.h"

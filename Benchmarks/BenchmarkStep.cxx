@@ -4,8 +4,8 @@
 // - Cells: a grid of Evans-Fung red blood cells (about 250 triangles each) in a shear flow
 //   (rows slide past each other, every cell is strained by 1% per step);
 // - Disc: one large disc in the same shear.
-// and the memory the mesh holds per triangle (live heap bytes counted by a global operator
-// new, after the mesh is built; and the peak during the steps, per triangle). The meshes
+// and the memory the mesh holds per triangle (live heap bytes counted by CountedHeap's
+// operator new, after the mesh is built; and the peak during the steps, per triangle). The meshes
 // keep their size (see stepSettings), and the timed steps include one coarsening step.
 //
 // Counters: triangles, ms_per_1000_triangles (amortized over a coarsening period),
@@ -24,6 +24,7 @@
 // the steps per second of both copies together over those of the faster vCPU alone, the
 // most that 2 threads can give over 1 here. Also alone_faster_ms, alone_slower_ms and
 // together_ms: ms per step (medians). BEZMESH_BENCH_QUICK=1 skips 1e6.
+#include "CountedHeap.h"
 #include "Geometry/Shapes.h"
 #include "Mesh/CanonicalMesh.h"
 #include "Operations/Triangulate.h"
@@ -32,7 +33,6 @@
 
 #include <benchmark/benchmark.h>
 
-#include <malloc.h>
 #include <sched.h>
 
 #include <algorithm>
@@ -43,74 +43,10 @@
 #include <exception>
 #include <iostream>
 #include <limits>
-#include <new>
 #include <optional>
 #include <stdexcept>
 #include <thread>
 #include <vector>
-
-// Live and peak heap bytes, for memory per triangle (malloc_usable_size: what the
-// allocator really holds for each block).
-namespace
-{
-std::atomic<long long> liveBytes{ 0 };
-std::atomic<long long> peakBytes{ 0 };
-// Off while steps are timed: two threads updating one counter would slow both.
-std::atomic<bool> counting{ true };
-
-void* countedAllocation(std::size_t size)
-{
-  void* p = std::malloc(size == 0 ? 1 : size);
-  if (!p)
-  {
-    throw std::bad_alloc();
-  }
-  if (!counting.load(std::memory_order_relaxed))
-  {
-    return p;
-  }
-  const long long live = liveBytes += static_cast<long long>(malloc_usable_size(p));
-  long long peak = peakBytes.load();
-  while (live > peak && !peakBytes.compare_exchange_weak(peak, live))
-  {
-  }
-  return p;
-}
-
-void countedRelease(void* p) noexcept
-{
-  if (p && counting.load(std::memory_order_relaxed))
-  {
-    liveBytes -= static_cast<long long>(malloc_usable_size(p));
-  }
-  std::free(p);
-}
-} // namespace
-
-void* operator new(std::size_t size)
-{
-  return countedAllocation(size);
-}
-void* operator new[](std::size_t size)
-{
-  return countedAllocation(size);
-}
-void operator delete(void* p) noexcept
-{
-  countedRelease(p);
-}
-void operator delete[](void* p) noexcept
-{
-  countedRelease(p);
-}
-void operator delete(void* p, std::size_t) noexcept
-{
-  countedRelease(p);
-}
-void operator delete[](void* p, std::size_t) noexcept
-{
-  countedRelease(p);
-}
 
 namespace
 {
@@ -221,17 +157,17 @@ void measureMemory(benchmark::State& state, MeshSimulation& simulation,
   const VelocityField& field, long long meshBytes, long long baseline)
 {
   const double triangles = simulation.mesh().triangleCount();
-  const long long before = liveBytes.load();
-  peakBytes = before;
+  const long long before = heap::liveBytes();
+  heap::resetPeak();
   simulation.advance(field);
   const double stepped = simulation.mesh().triangleCount();
   state.counters["bytes_per_triangle"] = static_cast<double>(meshBytes) / triangles;
   state.counters["peak_bytes_per_triangle"] =
-    static_cast<double>(peakBytes.load() - before + meshBytes) / triangles;
-  state.counters["held_bytes_per_triangle"] = static_cast<double>(liveBytes.load() - baseline) / stepped;
+    static_cast<double>(heap::peakBytes() - before + meshBytes) / triangles;
+  state.counters["held_bytes_per_triangle"] = static_cast<double>(heap::liveBytes() - baseline) / stepped;
   simulation.releaseStepMemory();
   state.counters["released_bytes_per_triangle"] =
-    static_cast<double>(liveBytes.load() - baseline) / stepped;
+    static_cast<double>(heap::liveBytes() - baseline) / stepped;
   simulation.advance(field);
 }
 
@@ -246,7 +182,7 @@ void timeSteps(benchmark::State& state, MeshSimulation& simulation, const Veloci
   int plainSteps = 0;
   int coarseningSteps = 0;
   long long triangleSteps = 0;
-  counting = false;
+  heap::setCounting(false);
   for (auto _ : state)
   {
     const auto start = std::chrono::steady_clock::now();
@@ -261,7 +197,7 @@ void timeSteps(benchmark::State& state, MeshSimulation& simulation, const Veloci
     ++(report.coarsened ? coarseningSteps : plainSteps);
     triangleSteps += simulation.mesh().triangleCount();
   }
-  counting = true;
+  heap::setCounting(true);
   const double steps = static_cast<double>(std::max(1, plainSteps + coarseningSteps));
   const double thousands = triangleSteps / steps / 1e3;
   const int every = simulation.settings().coarsenEvery;
@@ -499,7 +435,7 @@ void benchmarkSteps(
   try
   {
     const int cpu = fastestCpuNow();
-    const long long before = liveBytes.load();
+    const long long before = heap::liveBytes();
     std::optional<PinnedToCpu> pin;
     if (cpu >= 0)
     {
@@ -517,7 +453,7 @@ void benchmarkSteps(
     // Step k coarsens when (k + 1) % every == 0; the last timed step is untimed + timed - 1.
     const int first = ((every - (untimed + timed) % every) % every);
     MeshSimulation simulation(makeMesh(target), settings, 0.0, first);
-    const long long meshBytes = liveBytes.load() - before;
+    const long long meshBytes = heap::liveBytes() - before;
     simulation.advance(field);
     measureMemory(state, simulation, field, meshBytes, before);
     timeSteps(state, simulation, field);
@@ -561,7 +497,7 @@ void BM_TwoCopies(benchmark::State& state)
     return;
   }
   std::vector<double> speedups, faster, slower, together;
-  counting = false; // two threads counting allocations would slow each other
+  heap::setCounting(false); // two threads counting allocations would slow each other
   try
   {
     const CurvedMesh cells = cellsOf(target);
@@ -578,11 +514,11 @@ void BM_TwoCopies(benchmark::State& state)
   }
   catch (const std::exception& error)
   {
-    counting = true;
+    heap::setCounting(true);
     state.SkipWithError(error.what());
     return;
   }
-  counting = true;
+  heap::setCounting(true);
   state.counters["two_copies_speedup"] = median(speedups);
   state.counters["alone_faster_ms"] = median(faster);
   state.counters["alone_slower_ms"] = median(slower);

@@ -23,7 +23,9 @@ function(bezmesh_add_benchmark name)
 endfunction()
 
 # Programs (one per figure that matters):
-bezmesh_add_benchmark(BenchmarkStep BenchmarkStep.cxx)
+# BenchmarkStep counts its allocations with the tests' CountedHeap (memory per triangle).
+bezmesh_add_benchmark(BenchmarkStep BenchmarkStep.cxx "${PROJECT_SOURCE_DIR}/Testing/Kernel/CountedHeap.cxx")
+target_include_directories(BenchmarkStep PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Kernel")
 bezmesh_add_benchmark(BenchmarkBoundaryError BenchmarkBoundaryError.cxx)
 if(BEZMESH_HAVE_GMSH)
   # Remeshing from scratch with Gmsh at order 2 against a Bezmesh step, side by side.

@@ -1,68 +1,13 @@
-// What MeshSimulation holds between steps, counted by a global operator new (live heap
-// bytes, as the allocator holds them): a binary of its own, so that the other tests
+// What MeshSimulation holds between steps, counted by CountedHeap's operator new (live
+// heap bytes, as the allocator holds them): a binary of its own, so that the other tests
 // allocate as usual.
 #include "Simulation/Simulation.h"
 
+#include "../CountedHeap.h"
 #include "../Operations/OperationsTestSupport.h"
 #include "Geometry/Shapes.h"
 
 #include <gtest/gtest.h>
-
-#include <malloc.h>
-
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
-namespace
-{
-std::atomic<long long> liveBytes{ 0 };
-
-void* countedAllocation(std::size_t size)
-{
-  void* p = std::malloc(size == 0 ? 1 : size);
-  if (!p)
-  {
-    throw std::bad_alloc();
-  }
-  liveBytes += static_cast<long long>(malloc_usable_size(p));
-  return p;
-}
-
-void countedRelease(void* p) noexcept
-{
-  if (p)
-  {
-    liveBytes -= static_cast<long long>(malloc_usable_size(p));
-    std::free(p);
-  }
-}
-} // namespace
-
-void* operator new(std::size_t size)
-{
-  return countedAllocation(size);
-}
-void* operator new[](std::size_t size)
-{
-  return countedAllocation(size);
-}
-void operator delete(void* p) noexcept
-{
-  countedRelease(p);
-}
-void operator delete[](void* p) noexcept
-{
-  countedRelease(p);
-}
-void operator delete(void* p, std::size_t) noexcept
-{
-  countedRelease(p);
-}
-void operator delete[](void* p, std::size_t) noexcept
-{
-  countedRelease(p);
-}
 
 namespace bezmesh
 {
@@ -71,9 +16,9 @@ namespace
 // The live bytes of a copy of the mesh.
 long long bytesOf(const CurvedMesh& mesh)
 {
-  const long long before = liveBytes.load();
+  const long long before = heap::liveBytes();
   const CurvedMesh copy = mesh;
-  return liveBytes.load() - before;
+  return heap::liveBytes() - before;
 }
 
 SimulationSettings shearSettings(const ParallelFor& parallelFor)
@@ -97,15 +42,15 @@ TEST(SimulationMemory, ReleaseGivesBackTheWorkingMeshesOfOneObject)
     ASSERT_TRUE(simulation.advance(shear).status.isOk());
   }
   const long long mesh = bytesOf(simulation.mesh());
-  ASSERT_GT(mesh, 100000); // about 2500 triangles
-  const long long held = liveBytes.load();
+  ASSERT_GT(mesh, 1000000); // thousands of triangles
+  const long long held = heap::liveBytes();
   simulation.releaseStepMemory();
-  const long long released = held - liveBytes.load();
+  const long long released = held - heap::liveBytes();
   EXPECT_GT(released, 2 * mesh);
   simulation.releaseStepMemory(); // nothing left to release
-  EXPECT_EQ(liveBytes.load(), held - released);
+  EXPECT_EQ(heap::liveBytes(), held - released);
   ASSERT_TRUE(simulation.advance(shear).status.isOk());
-  EXPECT_GT(liveBytes.load() - (held - released), 2 * mesh);
+  EXPECT_GT(heap::liveBytes() - (held - released), 2 * mesh);
 }
 
 // Of several objects, a simulation keeps each object's mesh (and its curves' refits):
@@ -124,9 +69,9 @@ TEST(SimulationMemory, ReleaseGivesBackTheKeptObjects)
     ASSERT_TRUE(simulation.advance(shear).status.isOk());
   }
   const long long mesh = bytesOf(simulation.mesh());
-  const long long held = liveBytes.load();
+  const long long held = heap::liveBytes();
   simulation.releaseStepMemory();
-  EXPECT_GT(held - liveBytes.load(), mesh);
+  EXPECT_GT(held - heap::liveBytes(), mesh);
 }
 
 } // namespace
