@@ -171,14 +171,33 @@ Scenario disc(int wantedTriangles)
 
 // --- Gmsh ---------------------------------------------------------------------------------
 
-// Gmsh's settings for every remesh: quiet, and curves meshed with a looser integration of
-// the size field (Mesh.LcIntegrationPrecision 1e-5 instead of 1e-9: the same curve nodes
-// to the eye and the same counts, but 20x faster, 0.7 instead of 15 ms per cell outline;
-// the faster setting keeps the comparison from being inflated by Gmsh's default).
+// Gmsh's settings for every remesh: quiet (its messages logged, for gmshTrouble), and
+// curves meshed with a looser integration of the size field (Mesh.LcIntegrationPrecision
+// 1e-5 instead of 1e-9: the same curve nodes to the eye and the same counts, but 20x
+// faster, 0.7 instead of 15 ms per cell outline; the faster setting keeps the comparison
+// from being inflated by Gmsh's default).
 void configureGmsh()
 {
   gmsh::option::setNumber("General.Terminal", 0);
   gmsh::option::setNumber("Mesh.LcIntegrationPrecision", 1e-5);
+  gmsh::logger::start();
+}
+
+// Gmsh's last warning or error since the last call, or "no message" (the log is emptied).
+std::string gmshTrouble()
+{
+  std::vector<std::string> log;
+  gmsh::logger::get(log);
+  gmsh::logger::stop();
+  gmsh::logger::start();
+  for (auto line = log.rbegin(); line != log.rend(); ++line)
+  {
+    if (line->rfind("Warning", 0) == 0 || line->rfind("Error", 0) == 0)
+    {
+      return *line;
+    }
+  }
+  return "no message";
 }
 
 void useGmshThreads(int threads)
@@ -335,21 +354,35 @@ double sizeForCount(double size, long count, double wanted)
 // The uniform size at which Gmsh gives `wanted` triangles over the whole boundary (within
 // 3% on the calibration sample): start from equilateral triangles of that count, fix the
 // constant of the 1 / size^2 law on a trial at a sixteenth of the count (cheap), then
-// correct at full size until the count is within 3%.
+// correct at full size until the count is within 3%. Throws, with every trial, when six
+// corrections leave it more than 10% off (a ratio at unequal counts would mean nothing).
 double calibrateGmshSize(const Boundary& boundary, long wanted)
 {
   const Boundary sample = calibrationSample(boundary, 16);
   const double target = wanted * enclosedArea(sample) / enclosedArea(boundary);
   const double equilateral = std::sqrt(4.0 / std::sqrt(3.0) * enclosedArea(sample) / target);
-  double size = sizeForCount(4.0 * equilateral, gmshCountAtSize(sample, 4.0 * equilateral), target);
-  for (int round = 0; round < 6; ++round)
+  std::string trials;
+  auto countAt = [&](double size)
   {
     const long count = gmshCountAtSize(sample, size);
-    if (std::abs(count / target - 1.0) < 0.03)
+    trials += " " + std::to_string(count) + " at size " + std::to_string(size) + ";";
+    return count;
+  };
+  double size = sizeForCount(4.0 * equilateral, countAt(4.0 * equilateral), target);
+  double error = 1.0;
+  for (int round = 0; round < 6 && error >= 0.03; ++round)
+  {
+    const long count = countAt(size);
+    error = std::abs(count / target - 1.0);
+    if (error >= 0.03)
     {
-      break;
+      size = sizeForCount(size, count, target);
     }
-    size = sizeForCount(size, count, target);
+  }
+  if (error > 0.1)
+  {
+    throw std::runtime_error("Gmsh's triangle count did not come within 10% of " +
+      std::to_string(static_cast<long>(target)) + " (trials:" + trials + ")");
   }
   return size;
 }
@@ -468,6 +501,18 @@ void reportCounters(benchmark::State& state, const Totals& totals, int threads)
   state.counters["bezmesh_threads"] = threads; // objects in parallel (one disc: no gain)
 }
 
+// Throws unless Gmsh's remesh, at the calibrated size, has about our count (within 15%):
+// a remesh of a few thousand triangles where we have a million is Gmsh failing on the
+// surface, not a fast remesh.
+void requireComparableCounts(long gmshTriangles, long ours)
+{
+  if (std::abs(static_cast<double>(gmshTriangles) / ours - 1.0) > 0.15)
+  {
+    throw std::runtime_error("Gmsh's remesh gave " + std::to_string(gmshTriangles) +
+      " triangles where Bezmesh has " + std::to_string(ours) + " (Gmsh: " + gmshTrouble() + ")");
+  }
+}
+
 void stepAgainstRemesh(benchmark::State& state, Scenario (*makeScenario)(int))
 {
   const int wanted = static_cast<int>(state.range(0));
@@ -501,8 +546,10 @@ void stepAgainstRemesh(benchmark::State& state, Scenario (*makeScenario)(int))
       const Boundary boundary = simulation.mesh().boundary();
 
       const RemeshTimes remesh = remeshFromScratch(boundary);
-      totals.gmshTriangles += gmshQuadraticTriangles();
+      const long gmshTriangles = gmshQuadraticTriangles();
       gmsh::clear();
+      requireComparableCounts(gmshTriangles, simulation.mesh().triangleCount());
+      totals.gmshTriangles += gmshTriangles;
       totals.bezmeshTriangles += simulation.mesh().triangleCount();
       totals.bezmeshSeconds += stepSeconds;
       totals.gmsh.add(remesh);
