@@ -7,7 +7,7 @@
 #
 #   --quick          sets BEZMESH_BENCH_QUICK=1: programs skip their largest sizes
 #   --large          sets BEZMESH_BENCH_LARGE=1: BenchmarkRemesh adds 1e6 triangles
-#                    (Gmsh remeshes for minutes there: 1e6 cells on 1 thread took 8 min)
+#                    (Gmsh remeshes for minutes there: about 25 minutes more in all)
 #   --filter REGEX   runs only the benchmarks matching REGEX (--benchmark_filter)
 #   --help           prints this help
 #
@@ -40,6 +40,10 @@ while [ $# -gt 0 ]; do
   esac
   shift
 done
+
+if [ "$quick" = 1 ] && [ "$large" = 1 ]; then
+  echo "run-benchmarks: --quick and --large exclude each other" >&2; exit 2
+fi
 
 # Gmsh is a dependency of the benchmarks alone (the remesh-from-scratch comparison), so
 # it is installed here rather than by install-deps.sh, the same idempotent way.
@@ -81,9 +85,6 @@ for program in "${programs[@]}"; do
   rm -f "$results/$program.json"
 done
 
-if [ "$quick" = 1 ] && [ "$large" = 1 ]; then
-  echo "run-benchmarks: --quick and --large exclude each other" >&2; exit 2
-fi
 export BEZMESH_BENCH_QUICK=$quick
 export BEZMESH_BENCH_LARGE=$large
 benchmark_args=(--benchmark_out_format=json)
