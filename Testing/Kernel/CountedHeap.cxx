@@ -67,9 +67,26 @@ void setCounting(bool on)
 } // namespace heap
 } // namespace bezmesh
 
+// Every form that allocates with malloc: the nothrow ones too (std::stable_sort's buffer
+// is one), or a sanitizer's own would allocate blocks that countedRelease frees.
 void* operator new(std::size_t size)
 {
   return countedAllocation(size);
+}
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept
+{
+  try
+  {
+    return countedAllocation(size);
+  }
+  catch (const std::bad_alloc&)
+  {
+    return nullptr;
+  }
+}
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept
+{
+  return operator new(size, std::nothrow);
 }
 void* operator new[](std::size_t size)
 {
@@ -88,6 +105,14 @@ void operator delete(void* p, std::size_t) noexcept
   countedRelease(p);
 }
 void operator delete[](void* p, std::size_t) noexcept
+{
+  countedRelease(p);
+}
+void operator delete(void* p, const std::nothrow_t&) noexcept
+{
+  countedRelease(p);
+}
+void operator delete[](void* p, const std::nothrow_t&) noexcept
 {
   countedRelease(p);
 }
