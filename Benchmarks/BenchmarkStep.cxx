@@ -5,8 +5,9 @@
 //   (rows slide past each other, every cell is strained by 1% per step);
 // - Disc: one large disc in the same shear.
 // and the memory the mesh holds per triangle (live heap bytes counted by CountedHeap's
-// operator new, after the mesh is built; and the peak during the steps, per triangle). The meshes
-// keep their size (see stepSettings), and the timed steps include one coarsening step.
+// operator new, after the mesh is built; and the peak during the steps, per triangle). The
+// meshes keep their size (see stepSettings), and the timed steps include one coarsening
+// step.
 //
 // Counters: triangles, ms_per_1000_triangles (amortized over a coarsening period),
 // coarsening_step_ms_per_1000_triangles, bytes_per_triangle, peak_bytes_per_triangle,
@@ -132,6 +133,27 @@ bool quick()
 {
   const char* value = std::getenv("BEZMESH_BENCH_QUICK");
   return value && std::string(value) == "1";
+}
+
+// Ends the benchmark as skipped, with why (its loop run empty, as the library wants).
+void skip(benchmark::State& state, const char* why)
+{
+  state.SkipWithError(why);
+  for (auto _ : state)
+  {
+  }
+}
+
+// Whether the benchmark of `triangles` is skipped by BEZMESH_BENCH_QUICK=1 (the 1e6 sizes);
+// if so, it is ended as skipped.
+bool skippedWhenQuick(benchmark::State& state, int triangles)
+{
+  if (!quick() || triangles < 1000000)
+  {
+    return false;
+  }
+  skip(state, "skipped (BEZMESH_BENCH_QUICK=1)");
+  return true;
 }
 
 // The mesh keeps its size: maintenance refines to the triangulator's bound and coarsening
@@ -423,12 +445,8 @@ void benchmarkSteps(
   benchmark::State& state, MakeMesh makeMesh, double maxSize, double rate, double dt)
 {
   const int target = static_cast<int>(state.range(0));
-  if (quick() && target >= 1000000)
+  if (skippedWhenQuick(state, target))
   {
-    state.SkipWithError("skipped (BEZMESH_BENCH_QUICK=1)");
-    for (auto _ : state)
-    {
-    }
     return;
   }
   const ShearField field(rate);
@@ -481,19 +499,12 @@ void BM_TwoCopies(benchmark::State& state)
   const std::vector<int> cpus = usableCpus();
   if (cpus.size() < 2)
   {
-    state.SkipWithError("needs two vCPUs");
-    for (auto _ : state)
-    {
-    }
+    skip(state, "needs two vCPUs");
     return;
   }
   const int target = static_cast<int>(state.range(0));
-  if (quick() && target >= 1000000)
+  if (skippedWhenQuick(state, target))
   {
-    state.SkipWithError("skipped (BEZMESH_BENCH_QUICK=1)");
-    for (auto _ : state)
-    {
-    }
     return;
   }
   std::vector<double> speedups, faster, slower, together;
