@@ -15,16 +15,23 @@
 // (the same after MeshSimulation::releaseStepMemory), threads, vcpu (where the
 // calling thread ran, see benchmarkSteps). BEZMESH_BENCH_QUICK=1 skips the 1e6 sizes.
 //
-// BM_TwoCopies: what this machine gives two threads for this very work, whatever our
-// code does, at 1e3, 1e5 and 1e6 triangles of cells (in the caches, in the last-level
-// cache, beyond it). Our benchmark machine's two vCPUs do not run like two equal cores:
-// at times one ran the 1-thread step 1.45x slower than the other (a plain Python loop
-// 1.5x), at times both ran alike, and each one's speed drifts by tens of percent over
-// minutes. Each round steps the cells on 1 thread alone on each vCPU in turn, then two
-// copies at once, one pinned to each vCPU. two_copies_speedup (the median of the rounds):
-// the steps per second of both copies together over those of the faster vCPU alone, the
-// most that 2 threads can give over 1 here. Also alone_faster_ms, alone_slower_ms and
-// together_ms: ms per step (medians). BEZMESH_BENCH_QUICK=1 skips 1e6.
+// BM_ThreadSpeedup: the thread target (2 threads over 1, many objects) and what this
+// machine gives two threads for this very work, whatever our code does, measured in the
+// same rounds, at 1e3 to 1e6 triangles of cells (in the caches, in the last-level cache,
+// beyond it). Our benchmark machine's two vCPUs do not run like two equal cores: at times
+// one ran the 1-thread step 1.45x slower than the other (a plain Python loop 1.5x), at
+// times both ran alike, and each one's speed drifts by tens of percent over minutes, even
+// between the repetitions of one benchmark. Each round steps the cells on 1 thread alone on
+// each vCPU in turn, then two copies at once, one pinned to each vCPU, then one simulation
+// on 2 threads (the caller on the vCPU that was faster alone, the worker on the other),
+// every one a fresh simulation making the same steps. Counters (medians of the rounds):
+// - two_threads_speedup: the steps per second of the 2-thread simulation over those of the
+//   faster vCPU alone: the thread target, from runs seconds apart;
+// - two_copies_speedup: the steps per second of both copies together over those of the
+//   faster vCPU alone, the most that 2 threads can give over 1 here;
+// - share_of_machine: two_threads_speedup over two_copies_speedup, round by round;
+// - alone_faster_ms, alone_slower_ms, together_ms, two_threads_ms: ms per step.
+// BEZMESH_BENCH_QUICK=1 skips 1e6.
 #include "CountedHeap.h"
 #include "Geometry/Shapes.h"
 #include "Mesh/CanonicalMesh.h"
@@ -323,16 +330,24 @@ double median(std::vector<double> values)
   return values.size() % 2 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
 }
 
-// Seconds per step of a fresh simulation of `cells` on vCPU `cpu` (1 thread), over
-// `steps` steps after one untimed, as benchmarkSteps times them. The timed steps start
-// once `copies` simulations have counted themselves `ready`, and each copy steps on until
-// all have counted themselves done (`ready` again).
-double timedCopy(const CurvedMesh& cells, int cpu, std::atomic<int>& ready, int copies, int steps)
+// Seconds per step of a fresh simulation of `cells` on `threads` threads, the caller on
+// vCPU `cpu` and the workers on the others, over `steps` steps after one untimed, as
+// benchmarkSteps times them. The timed steps start once `copies` simulations have counted
+// themselves `ready`, and each copy steps on until all have counted themselves done
+// (`ready` again).
+double timedCopy(const CurvedMesh& cells, int cpu, std::atomic<int>& ready, int copies, int steps,
+  int threads = 1)
 {
-  const PinnedToCpu pin(cpu);
+  std::optional<PinnedToCpu> pin;
+  if (threads > 1)
+  {
+    pin.emplace(cpu, true); // the workers start on the other vCPUs
+  }
   const double dt = 0.1;
+  const SimulationSettings settings = stepSettings(dt, threads, CellMaxSize);
+  pin.emplace(cpu);
   const ShearField field(StrainPerStep / dt);
-  MeshSimulation simulation(cells, stepSettings(dt, 1, CellMaxSize));
+  MeshSimulation simulation(cells, settings);
   simulation.advance(field);
   ++ready;
   while (ready.load() < copies)
@@ -357,15 +372,23 @@ double timedCopy(const CurvedMesh& cells, int cpu, std::atomic<int>& ready, int 
   return seconds / steps;
 }
 
-// One round of BM_TwoCopies: seconds per step alone on vCPU a, alone on b, then of each
-// copy when both run at once.
+// One round of BM_ThreadSpeedup: seconds per step alone on vCPU a, alone on b, of each
+// copy when both run at once, then on 2 threads.
 struct CopiesRound
 {
   double alone[2] = { 0.0, 0.0 };
   double together[2] = { 0.0, 0.0 };
+  double twoThreads = 0.0;
+  double fastestAlone() const { return std::min(this->alone[0], this->alone[1]); }
+  double twoCopiesSpeedup() const
+  {
+    return this->fastestAlone() * (1.0 / this->together[0] + 1.0 / this->together[1]);
+  }
+  double twoThreadsSpeedup() const { return this->fastestAlone() / this->twoThreads; }
 };
 
-CopiesRound copiesRound(const CurvedMesh& cells, int a, int b, int steps)
+// The alone and together times of a round.
+CopiesRound twoCopiesRound(const CurvedMesh& cells, int a, int b, int steps)
 {
   CopiesRound round;
   for (int k = 0; k < 2; ++k)
@@ -403,6 +426,15 @@ CopiesRound copiesRound(const CurvedMesh& cells, int a, int b, int steps)
   {
     std::rethrow_exception(failure);
   }
+  return round;
+}
+
+// A whole round: the copies, then 2 threads with the caller on the vCPU faster alone.
+CopiesRound copiesRound(const CurvedMesh& cells, int a, int b, int steps)
+{
+  CopiesRound round = twoCopiesRound(cells, a, b, steps);
+  std::atomic<int> ready{ 0 };
+  round.twoThreads = timedCopy(cells, round.alone[0] <= round.alone[1] ? a : b, ready, 1, steps, 2);
   return round;
 }
 
@@ -494,7 +526,7 @@ void BM_StepDisc(benchmark::State& state)
   benchmarkSteps(state, largeDisc, discMaxSize(static_cast<int>(state.range(0))), StrainPerStep / dt, dt);
 }
 
-void BM_TwoCopies(benchmark::State& state)
+void BM_ThreadSpeedup(benchmark::State& state)
 {
   const std::vector<int> cpus = usableCpus();
   if (cpus.size() < 2)
@@ -507,7 +539,7 @@ void BM_TwoCopies(benchmark::State& state)
   {
     return;
   }
-  std::vector<double> speedups, faster, slower, together;
+  std::vector<double> threads, copies, shares, faster, slower, together, twoThreads;
   heap::setCounting(false); // two threads counting allocations would slow each other
   try
   {
@@ -516,11 +548,13 @@ void BM_TwoCopies(benchmark::State& state)
     for (auto _ : state)
     {
       const CopiesRound round = copiesRound(cells, cpus[0], cpus[1], steps);
-      const double fastest = std::min(round.alone[0], round.alone[1]);
-      speedups.push_back(fastest * (1.0 / round.together[0] + 1.0 / round.together[1]));
-      faster.push_back(1e3 * fastest);
+      threads.push_back(round.twoThreadsSpeedup());
+      copies.push_back(round.twoCopiesSpeedup());
+      shares.push_back(round.twoThreadsSpeedup() / round.twoCopiesSpeedup());
+      faster.push_back(1e3 * round.fastestAlone());
       slower.push_back(1e3 * std::max(round.alone[0], round.alone[1]));
       together.push_back(1e3 * 0.5 * (round.together[0] + round.together[1]));
+      twoThreads.push_back(1e3 * round.twoThreads);
     }
   }
   catch (const std::exception& error)
@@ -530,10 +564,13 @@ void BM_TwoCopies(benchmark::State& state)
     return;
   }
   heap::setCounting(true);
-  state.counters["two_copies_speedup"] = median(speedups);
+  state.counters["two_threads_speedup"] = median(threads);
+  state.counters["two_copies_speedup"] = median(copies);
+  state.counters["share_of_machine"] = median(shares);
   state.counters["alone_faster_ms"] = median(faster);
   state.counters["alone_slower_ms"] = median(slower);
   state.counters["together_ms"] = median(together);
+  state.counters["two_threads_ms"] = median(twoThreads);
 }
 
 // Steps timed per size: the shear strains every object by 1% per step, so the count is
@@ -546,9 +583,9 @@ int timedSteps(int triangles)
 
 const int StepSizes[] = { 1000, 10000, 100000, 1000000 };
 
-// One size, 1 thread then 2: run directly, the two runs of a size follow each other, so
-// that the machine's drift (this one varies by tens of percent over minutes) spares their
-// ratio (scripts/run-benchmarks.sh interleaves three repetitions of all at random instead).
+// One size, 1 thread then 2 (scripts/run-benchmarks.sh interleaves three repetitions of
+// all at random, so that a spell of the machine does not land on one size alone; the thread
+// target comes from BM_ThreadSpeedup, whose runs are seconds apart).
 void registerSteps(const char* name, void (*function)(benchmark::State&), int n)
 {
   for (const int threads : { 1, 2 })
@@ -562,12 +599,12 @@ void registerSteps(const char* name, void (*function)(benchmark::State&), int n)
   }
 }
 
-// What the machine gives two copies of the cells' step of size n, right after that step's
-// runs. Rounds: 5 at 1e3, 3 at 1e5, 1 at 1e6 (18 s; scripts/run-benchmarks.sh repeats
-// every benchmark three times and takes the medians).
-void registerTwoCopies(int n)
+// The thread target and the machine's two copies for the cells of size n, right after
+// that size's step runs. Rounds: 5 at 1e3 and 1e4, 3 at 1e5, 1 at 1e6 (about 25 s;
+// scripts/run-benchmarks.sh repeats every benchmark three times and takes the medians).
+void registerThreadSpeedup(int n)
 {
-  benchmark::RegisterBenchmark("BM_TwoCopies", BM_TwoCopies)
+  benchmark::RegisterBenchmark("BM_ThreadSpeedup", BM_ThreadSpeedup)
     ->ArgNames({ "triangles" })
     ->Arg(n)
     ->Iterations(n >= 1000000 ? 1 : n >= 100000 ? 3 : 5)
@@ -582,10 +619,7 @@ int main(int argc, char** argv)
   for (const int n : StepSizes)
   {
     registerSteps("BM_StepCells", BM_StepCells, n);
-    if (n != 10000)
-    {
-      registerTwoCopies(n);
-    }
+    registerThreadSpeedup(n);
   }
   for (const int n : StepSizes)
   {

@@ -17,13 +17,13 @@ are printed, never asserted (the exit status does not depend on them):
                                               the curved mesh at the loosest boundary turn
                                               bound; triangle_ratio_at_default_turn is
                                               printed with the other counters)
-  thread_speedup                      >= 1.8  ms_per_1000_triangles on 1 thread over 2,
-                                              for many objects (the families with "Cells");
-                                              beside it, what the machine gives two threads
-                                              at the same size (two_copies_speedup of
-                                              BM_TwoCopies: two independent 1-thread copies
-                                              at once, one per vCPU, over the faster vCPU
-                                              alone)
+  thread_speedup                      >= 1.8  two_threads_speedup of BM_ThreadSpeedup, for
+                                              many objects (the grid of cells): 2 threads
+                                              over the faster vCPU alone, in the same
+                                              rounds as what the machine gives two threads
+                                              (two_copies_speedup: two independent 1-thread
+                                              copies at once, one per vCPU), printed beside
+                                              it with the share (share_of_machine)
 
 A benchmark name is "family/arg/arg...": the family is the part before the first '/'.
 An argument "threads:N" (or "smp_threads:N": any key with "thread") gives the thread count,
@@ -320,42 +320,27 @@ def cost_flatness(entries):
     return results
 
 
-# The thread target is for many objects (vtkSMPTools across objects): the grid of cells.
-# One disc is one object, stepped on one thread whatever the setting.
-MANY_OBJECTS = "Cells"
-
-
+# The thread target is for many objects (vtkSMPTools across objects): BM_ThreadSpeedup
+# steps the grid of cells. The 1- and 2-thread runs of BM_StepCells are minutes apart in
+# the interleaved repetitions, and the machine drifts between them (1.31 to 1.86 in one
+# run): their ratio is not the target's measure.
+THREAD_COUNTER = "two_threads_speedup"
 MACHINE_COUNTER = "two_copies_speedup"
-
-
-def machine_two_copies(entries):
-    """BM_TwoCopies' two_copies_speedup (median of its repetitions) by size."""
-    return {case.size: counters[MACHINE_COUNTER]
-            for _, case, counters in entries if MACHINE_COUNTER in counters}
+SHARE_COUNTER = "share_of_machine"
 
 
 def thread_speedup(entries):
-    """(case, ratio, note) of ms_per_1000_triangles on 1 thread over 2 threads, same case,
-    for the benchmarks of many objects; the note gives what the machine gave two copies at
-    the same size, when measured."""
-    machine = machine_two_copies(entries)
-    by_threads = defaultdict(dict)
-    sizes = {}
-    for _, case, counters in entries:
-        if MANY_OBJECTS not in case.group() or case.threads not in (1, 2):
-            continue
-        if COST_COUNTER in counters:
-            by_threads[case.without_threads][case.threads] = counters[COST_COUNTER]
-            sizes[case.without_threads] = case.size
+    """(case, ratio, note) of BM_ThreadSpeedup's two_threads_speedup by size; the note
+    gives what the machine gave two copies in the same rounds, and the share."""
     results = []
-    for case, costs in sorted(by_threads.items()):
-        if 1 in costs and 2 in costs and costs[2] > 0:
-            ratio = costs[1] / costs[2]
-            two_copies = machine.get(sizes[case])
-            note = ""
-            if two_copies:
-                note = f" (machine: {format_number(two_copies)}, {100 * ratio / two_copies:.0f}% of it)"
-            results.append((f"{case} (1 vs 2 threads)", ratio, note))
+    for name, case, counters in sorted(entries, key=lambda e: (e[1].family, e[1].size or 0)):
+        if THREAD_COUNTER not in counters:
+            continue
+        note = ""
+        if MACHINE_COUNTER in counters and SHARE_COUNTER in counters:
+            note = (f" (machine: {format_number(counters[MACHINE_COUNTER])}, "
+                    f"{100 * counters[SHARE_COUNTER]:.0f}% of it)")
+        results.append((display_name(name), counters[THREAD_COUNTER], note))
     return results
 
 
@@ -383,9 +368,10 @@ def print_targets(programs):
             result = ("met" if met else "MISSED") + "".join(note)
             rows.append([name, where, format_number(value), f"{comparison} {target:g}", result])
     print_rows(rows, text_columns=2)
-    if machine_two_copies(entries):
-        print("\nmachine: two independent copies of the 1-thread step of the cells of that size, one "
-              "per vCPU, against the faster vCPU alone (BM_TwoCopies): the most 2 threads can "
+    if any(MACHINE_COUNTER in counters for _, _, counters in entries):
+        print("\nthread_speedup: one simulation of the cells on 2 threads against the faster "
+              "vCPU alone; machine: two independent copies of the 1-thread step, one per vCPU, "
+              "against the same, in the same rounds (BM_ThreadSpeedup): the most 2 threads can "
               "give over 1 on this machine, whatever the code.")
 
 

@@ -90,9 +90,9 @@ export BEZMESH_BENCH_LARGE=$large
 benchmark_args=(--benchmark_out_format=json)
 if [ -n "$filter" ]; then benchmark_args+=("--benchmark_filter=$filter"); fi
 
-# The thread target compares a size's 1- and 2-thread runs, and this machine's speed
-# drifts between them: BenchmarkStep runs each benchmark three times, the repetitions of
-# all benchmarks interleaved at random, and the table takes the median of each.
+# This machine's speed drifts by tens of percent over minutes: BenchmarkStep runs each
+# benchmark three times, the repetitions of all benchmarks interleaved at random, and the
+# table takes the median of each.
 program_args() {
   if [ "$1" = BenchmarkStep ]; then
     echo "--benchmark_repetitions=3 --benchmark_enable_random_interleaving=true"
