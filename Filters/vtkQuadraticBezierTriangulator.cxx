@@ -13,6 +13,7 @@
 #include "vtkUnstructuredGrid.h"
 
 #include <exception>
+#include <limits>
 #include <string>
 
 vtkStandardNewMacro(vtkQuadraticBezierTriangulator);
@@ -51,6 +52,11 @@ int vtkQuadraticBezierTriangulator::RequestData(
   settings.refinement.maxSize = this->MaximumSize;
   settings.refinement.maxBoundaryTurn = this->MaximumBoundaryTurn;
   settings.refinement.maxInsertions = static_cast<long>(this->MaximumInsertions);
+  constexpr long perInsertion = bezmesh::RefinementSettings::IterationsPerInsertion;
+  settings.refinement.maxIterations =
+    settings.refinement.maxInsertions > std::numeric_limits<long>::max() / perInsertion
+    ? std::numeric_limits<long>::max()
+    : perInsertion * settings.refinement.maxInsertions;
   settings.regionRule = this->RegionRule == ALL_ENCLOSED ? bezmesh::RegionRule::AllEnclosed
                                                          : bezmesh::RegionRule::NestingParity;
   bezmesh::TriangulationResult result;
@@ -74,7 +80,8 @@ int vtkQuadraticBezierTriangulator::RequestData(
   if (budgetHit)
   {
     vtkWarningMacro("A refinement budget ran out (" << result.status.message()
-                                                    << "); the mesh is valid but coarser.");
+                                                    << "); the mesh is valid but coarser: "
+                                                       "raise MaximumInsertions.");
   }
   this->AchievedMinimumAngle = result.report.minAngle;
   this->CertifiedMinimumJacobian = result.report.minJacobianLower;

@@ -73,8 +73,9 @@ public:
 
   ///@{
   /**
-   * Most vertices refinement may insert. Default 1000000. When reached, the output is a
-   * valid mesh that may not meet MinimumAngle or MaximumSize everywhere (with a warning).
+   * Most vertices refinement may insert (and 10 visits of a queued triangle each). Default
+   * 1000000. When reached, the output is a valid mesh that may not meet MinimumAngle or
+   * MaximumSize everywhere (with a warning).
    */
   vtkSetClampMacro(MaximumInsertions, vtkIdType, 0, VTK_ID_MAX);
   vtkGetMacro(MaximumInsertions, vtkIdType);

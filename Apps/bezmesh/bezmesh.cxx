@@ -47,6 +47,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -102,6 +103,7 @@ const std::vector<OptionSpec>& optionSpecs()
     { "max-size", "H", "0", "longest logical edge (0: no size bound), triangulation and maintenance" },
     { "min-angle", "RAD", "0.45", "smallest logical angle wanted, radians (at most 0.6)" },
     { "max-boundary-turn", "RAD", "0.25", "largest turn of a boundary piece, radians" },
+    { "triangulation-insertions", "N", "1000000", "budget: vertices the first triangulation may insert (and 10 visits of a triangle each)" },
     // Flow
     { "flow", "NAME", "rotation", "uniform, rotation, shear, cylinder, channel, vortex, formula or dataset" },
     { "velocity", "U,V", "1,0", "uniform: the velocity" },
@@ -477,10 +479,27 @@ bezmesh::CurvedMesh triangulateBoundary(const Values& values, const bezmesh::Bou
   settings.refinement.minAngle = number(values, "min-angle");
   settings.refinement.maxSize = number(values, "max-size");
   settings.refinement.maxBoundaryTurn = number(values, "max-boundary-turn");
+  const long insertions = integer(values, "triangulation-insertions");
+  constexpr long perInsertion = bezmesh::RefinementSettings::IterationsPerInsertion;
+  if (insertions < 1 || insertions > std::numeric_limits<long>::max() / perInsertion)
+  {
+    throw Failure("--triangulation-insertions must be >= 1", 2);
+  }
+  settings.refinement.maxInsertions = insertions;
+  settings.refinement.maxIterations = perInsertion * insertions;
   bezmesh::TriangulationResult result = bezmesh::triangulate(boundary, settings);
+  const bool budgetHit = result.status.code() == bezmesh::StatusCode::BudgetExhausted;
+  const std::string remedy = budgetHit ? " (raise --triangulation-insertions)" : "";
   if (result.mesh.triangleCount() == 0)
   {
-    throw Failure("triangulation failed: " + result.status.message());
+    throw Failure("triangulation failed: " + result.status.message() + remedy);
+  }
+  if (budgetHit)
+  {
+    // A valid mesh, coarser than asked: the simulation can run on it, the user must know.
+    std::cerr << "bezmesh: warning: " << result.status.message()
+              << "; the first mesh may not meet --min-angle and --max-size everywhere" << remedy
+              << "\n";
   }
   return std::move(result.mesh);
 }

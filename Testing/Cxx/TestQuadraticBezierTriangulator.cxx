@@ -168,6 +168,33 @@ bool checkBadInput()
   ok &= check(fromOverlap->GetOutput()->GetNumberOfCells() == 0, "overlapping loops: empty output");
   return ok;
 }
+
+// A budget too small for the size bound: a valid, coarser mesh, and a warning that says
+// which property to raise.
+bool checkBudgetWarning()
+{
+  vtkNew<vtkBSplineBoundarySource> circle;
+  circle->SetShapeToCircle();
+  vtkNew<vtkQuadraticBezierTriangulator> small;
+  small->SetInputConnection(circle->GetOutputPort());
+  small->SetMaximumSize(0.1);
+  small->SetMaximumInsertions(40);
+  vtkNew<vtkTest::ErrorObserver> warnings;
+  small->AddObserver(vtkCommand::WarningEvent, warnings);
+  small->Update();
+  bool ok = check(warnings->GetWarning(), "a budget of 40 insertions warns");
+  ok &= check(warnings->GetWarningMessage().find("raise MaximumInsertions") != std::string::npos,
+    "the warning says what to raise: " + warnings->GetWarningMessage());
+  vtkNew<vtkQuadraticBezierTriangulator> full;
+  full->SetInputConnection(circle->GetOutputPort());
+  full->SetMaximumSize(0.1);
+  full->Update();
+  const vtkIdType cells = small->GetOutput()->GetNumberOfCells();
+  ok &= check(cells > 0 && cells < full->GetOutput()->GetNumberOfCells(),
+    "a coarser mesh than the default budget's: " + std::to_string(cells) + " cells");
+  ok &= check(small->GetCertifiedMinimumJacobian() > 0, "the coarser mesh is certified valid");
+  return ok;
+}
 }
 
 int TestQuadraticBezierTriangulator(int, char*[])
@@ -177,5 +204,6 @@ int TestQuadraticBezierTriangulator(int, char*[])
   ok &= checkAnnulus(dataDir);
   ok &= checkGridOfCells();
   ok &= checkBadInput();
+  ok &= checkBudgetWarning();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -18,6 +18,8 @@ expect_failure("missing boundary file" "no such file '/nonexistent/b.txt'" --sha
 expect_failure("missing dataset" "no such file '/nonexistent/flow.vtu'" ${small} --flow dataset --dataset /nonexistent/flow.vtu)
 expect_failure("bad formula" "bad formula" ${small} --flow formula --u "x +* y")
 expect_failure("unknown flow" "unknown flow 'swirl'" ${small} --flow swirl)
+expect_failure("triangulation budget too small" "boundary recovery ran out of its insertion budget \\(10\\) \\(raise --triangulation-insertions\\)" ${small} --max-size 0.1 --triangulation-insertions 10)
+expect_failure("no triangulation budget" "--triangulation-insertions must be >= 1" ${small} --triangulation-insertions 0)
 expect_failure("unknown knots" "--cell-knots: unknown kind 'even'" --shape cell --cell-knots even)
 expect_failure("missing frame" "no such frame" --restart "${OUTPUT}/frame_000003.vtu")
 # A failing step (an infinite velocity after t = 0.025: the step from t = 0.02, numbered 2) keeps the frames written so far.
