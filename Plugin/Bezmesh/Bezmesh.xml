@@ -116,7 +116,7 @@
         <Documentation>Which regions are meshed: Nesting Parity (regions inside an odd number of loops; holes stay empty) or All Enclosed (every region inside some loop: a channel and the cells in it). Default: Nesting Parity.</Documentation>
       </IntVectorProperty>
       <IdTypeVectorProperty name="MaximumInsertions" command="SetMaximumInsertions" number_of_elements="1" default_values="1000000" panel_visibility="advanced">
-        <Documentation>Most vertices refinement may insert. When reached, the output is a valid mesh that may not meet MinimumAngle or MaximumSize everywhere (with a warning). Default: 1000000.</Documentation>
+        <Documentation>Most vertices refinement may insert (and 10 visits of a queued triangle each). When reached, the output is a valid mesh that may not meet MinimumAngle or MaximumSize everywhere (with a warning). Default: 1000000.</Documentation>
       </IdTypeVectorProperty>
       <IntVectorProperty name="ComputeQuality" command="SetComputeQuality" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
