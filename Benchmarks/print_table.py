@@ -23,7 +23,8 @@ are printed, never asserted (the exit status does not depend on them):
                                               rounds as what the machine gives two threads
                                               (two_copies_speedup: two independent 1-thread
                                               copies at once, one per vCPU), printed beside
-                                              it with the share (share_of_machine)
+                                              it with the share (share_of_machine) and
+                                              how far apart the vCPUs ran alone
 
 A benchmark name is "family/arg/arg...": the family is the part before the first '/'.
 An argument "threads:N" (or "smp_threads:N": any key with "thread") gives the thread count,
@@ -327,6 +328,8 @@ def cost_flatness(entries):
 THREAD_COUNTER = "two_threads_speedup"
 MACHINE_COUNTER = "two_copies_speedup"
 SHARE_COUNTER = "share_of_machine"
+FASTER_COUNTER = "alone_faster_ms"  # one step alone on each vCPU: how unequal they ran
+SLOWER_COUNTER = "alone_slower_ms"
 
 
 def thread_speedup(entries):
@@ -339,7 +342,10 @@ def thread_speedup(entries):
         note = ""
         if MACHINE_COUNTER in counters and SHARE_COUNTER in counters:
             note = (f" (machine: {format_number(counters[MACHINE_COUNTER])}, "
-                    f"{100 * counters[SHARE_COUNTER]:.0f}% of it)")
+                    f"{100 * counters[SHARE_COUNTER]:.0f}% of it")
+            if counters.get(FASTER_COUNTER, 0) > 0 and SLOWER_COUNTER in counters:
+                note += f"; vCPUs {counters[SLOWER_COUNTER] / counters[FASTER_COUNTER]:.2f}x apart"
+            note += ")"
         results.append((display_name(name), counters[THREAD_COUNTER], note))
     return results
 
