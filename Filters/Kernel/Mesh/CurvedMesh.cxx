@@ -1014,7 +1014,7 @@ void CurvedMesh::fillSideBySide(const std::vector<const CurvedMesh*>& parts,
   resizeForOverwrite(this->Edges, total[1]);
   resizeForOverwrite(this->Triangles, total[2]);
   this->clearFreeLists();
-  this->EdgeMap.clearFor(total[1]);
+  this->EdgeMap.clearFor(total[1], total[0]); // the parts fill apart (EdgeTable.h)
   std::vector<std::string> errors(parts.size());
   forEachIndex(parallelFor, static_cast<int>(parts.size()),
     [&](int p)

@@ -1,5 +1,6 @@
 #include "Mesh/EdgeTable.h"
 
+#include <algorithm>
 #include <utility>
 
 namespace bezmesh
@@ -9,6 +10,7 @@ namespace
 {
 constexpr std::size_t MinimumSlots = 16;
 constexpr int BlockBits = 4; // a block of 16 slots per vertex id
+constexpr int ScaleBits = 16; // the fixed point of the slots per id under a vertex bound
 
 // At most 70% of the slots hold a key: linear probing then reads 2.2 slots on average for
 // a key that is there.
@@ -36,7 +38,11 @@ std::size_t EdgeTable::home(Key key) const
   const auto low = static_cast<std::size_t>(key >> 32);
   const Key mixed = ((key & 0xFFFFFFFFull) ^ 0x5bd1e995ull) * 0x9E3779B97F4A7C15ull;
   const auto offset = static_cast<std::size_t>(mixed >> (64 - BlockBits));
-  return ((low << BlockBits) + offset) & (this->Slots.size() - 1);
+  // With a bound, low * Scale < Slots.size() * 2^16: no wrap (below 2^48, no overflow).
+  const std::size_t block = this->VertexBound != 0
+    ? static_cast<std::size_t>((static_cast<std::uint64_t>(low) * this->Scale) >> ScaleBits)
+    : low << BlockBits;
+  return (block + offset) & (this->Slots.size() - 1);
 }
 
 EdgeTable::Value EdgeTable::find(Key key, Value missing) const
@@ -61,6 +67,11 @@ EdgeTable::Value EdgeTable::find(Key key, Value missing) const
 
 void EdgeTable::assign(Key key, Value value)
 {
+  if (this->VertexBound != 0 && (key >> 32) >= this->VertexBound)
+  {
+    this->VertexBound = 0; // past the bound: the usual homes, for every key
+    this->rehash(this->Slots.size());
+  }
   if (overloaded(this->Count + 1, this->Slots.size()))
   {
     this->rehash(slotsFor(this->Count + 1));
@@ -135,6 +146,7 @@ void EdgeTable::clear()
 {
   this->Slots.clear();
   this->Count = 0;
+  this->VertexBound = 0;
 }
 
 void EdgeTable::reserve(std::size_t count)
@@ -145,8 +157,9 @@ void EdgeTable::reserve(std::size_t count)
   }
 }
 
-void EdgeTable::clearFor(std::size_t count)
+void EdgeTable::clearFor(std::size_t count, std::size_t vertexBound)
 {
+  this->VertexBound = vertexBound;
   this->emptySlots(slotsFor(count));
 }
 
@@ -154,6 +167,11 @@ void EdgeTable::emptySlots(std::size_t slotCount)
 {
   this->Slots.assign(slotCount, Slot());
   this->Count = 0;
+  if (this->VertexBound != 0)
+  {
+    this->Scale = std::max<std::uint64_t>(
+      1, (static_cast<std::uint64_t>(slotCount) << ScaleBits) / this->VertexBound);
+  }
 }
 
 void EdgeTable::rehash(std::size_t slotCount)

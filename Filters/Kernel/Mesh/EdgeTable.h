@@ -10,6 +10,13 @@
 // order writes it nearly in order, and walking a mesh numbered in space order (Morton,
 // canonical) reads it nearly in order. The table is never iterated, so its slot order
 // cannot change any result.
+//
+// Sixteen slots per vertex id are more than a table has (4.3-8.6), so the homes wrap
+// around the array, and two threads filling the keys of two ranges of vertices (the parts
+// of CurvedMesh::sideBySide) write the same cache lines: at 1e3 triangles of four cells,
+// the two threads together copied for 57-61 us against 36-39 us for one. A table cleared
+// with a bound on its low vertex ids spreads them over the whole array instead (slots /
+// bound per id, no wrap): the threads then write apart (32 us).
 #ifndef bezmesh_EdgeTable_h
 #define bezmesh_EdgeTable_h
 
@@ -40,13 +47,16 @@ public:
   // Room for `count` keys without growing.
   void reserve(std::size_t count);
   // Empties the table and makes room for `count` keys, in the storage it has when that
-  // is large enough (a table refilled every step then touches no fresh memory).
-  void clearFor(std::size_t count);
+  // is large enough (a table refilled every step then touches no fresh memory). With
+  // vertexBound > 0, the homes are spread for low vertex ids below it (see above) until a
+  // key at or above it is assigned, which rehashes the table into the usual homes.
+  void clearFor(std::size_t count, std::size_t vertexBound = 0);
 
-  // Filling the table from several threads at once: after clearFor(n), each call stores a
-  // key that no other call stores and that is not in the table, with at most n keys in
-  // all, safely alongside other calls of insertDistinctConcurrently (and of nothing else);
-  // then addToSize(the number stored) makes size() right.
+  // Filling the table from several threads at once: after clearFor(n, bound), each call
+  // stores a key that no other call stores and that is not in the table, with at most n
+  // keys in all (and their low vertex below the bound, if one was given), safely alongside
+  // other calls of insertDistinctConcurrently (and of nothing else); then addToSize(the
+  // number stored) makes size() right.
   void insertDistinctConcurrently(Key key, Value value);
   void addToSize(std::size_t count) { this->Count += count; }
 
@@ -71,6 +81,10 @@ private:
 
   RecordVector<Slot> Slots;
   std::size_t Count = 0;
+  // Low vertex ids are below VertexBound (0: no bound, the usual homes); Scale is then
+  // Slots.size() / VertexBound slots per id, in 16-bit fixed point.
+  std::size_t VertexBound = 0;
+  std::uint64_t Scale = 0;
 };
 
 } // namespace bezmesh

@@ -95,6 +95,88 @@ TEST(EdgeTable, TwoThreadsFillOneTableAtOnce)
   EXPECT_EQ(table.size(), keys.size());
 }
 
+// A table cleared with a vertex bound, filled by two threads each taking a contiguous half
+// of the vertices (as sideBySide's parts do): every key is found; then a key past the bound
+// sends it back to the usual homes, and every key is still found, the new one too.
+TEST(EdgeTable, BoundedTableFilledByTwoThreadsThenPastItsBound)
+{
+  const std::int32_t side = 300;
+  std::vector<EdgeTable::Key> keys;
+  for (std::int32_t v = 0; v < side * side; ++v)
+  {
+    if (v % side + 1 < side)
+    {
+      keys.push_back(keyOf(v, v + 1));
+    }
+    if (v + side < side * side)
+    {
+      keys.push_back(keyOf(v, v + side));
+    }
+  }
+  EdgeTable table;
+  table.clearFor(keys.size(), static_cast<std::size_t>(side) * side);
+  const std::size_t half = keys.size() / 2;
+  auto fill = [&](std::size_t first, std::size_t end)
+  {
+    for (std::size_t k = first; k < end; ++k)
+    {
+      table.insertDistinctConcurrently(keys[k], static_cast<std::int32_t>(k));
+    }
+  };
+  std::thread other(fill, half, keys.size());
+  fill(0, half);
+  other.join();
+  table.addToSize(keys.size());
+  for (std::size_t k = 0; k < keys.size(); ++k)
+  {
+    ASSERT_EQ(table.find(keys[k], -1), static_cast<std::int32_t>(k));
+  }
+  EXPECT_EQ(table.find(keyOf(side * side, 0), -1), -1);
+  table.assign(keyOf(side * side, side * side + 1), -5);
+  EXPECT_EQ(table.find(keyOf(side * side, side * side + 1), -1), -5);
+  for (std::size_t k = 0; k < keys.size(); ++k)
+  {
+    ASSERT_EQ(table.find(keys[k], -1), static_cast<std::int32_t>(k));
+  }
+  EXPECT_EQ(table.size(), keys.size() + 1);
+}
+
+// Random inserts, reassignments and erases on a bounded table (growing it several times),
+// first below the bound, then past it: the same answers as std::unordered_map throughout.
+TEST(EdgeTable, BoundedTableMatchesUnorderedMapBelowAndPastItsBound)
+{
+  std::mt19937 random(3);
+  const std::int32_t bound = 5000;
+  std::uniform_int_distribution<int> action(0, 9);
+  EdgeTable table;
+  table.clearFor(10, bound);
+  std::unordered_map<EdgeTable::Key, std::int32_t> reference;
+  for (int k = 0; k < 200000; ++k)
+  {
+    const std::int32_t range = k < 100000 ? bound : 2 * bound;
+    std::uniform_int_distribution<std::int32_t> vertex(0, range - 1);
+    const EdgeTable::Key key = keyOf(vertex(random), vertex(random));
+    const int what = action(random);
+    if (what < 6)
+    {
+      table.assign(key, k);
+      reference[key] = k;
+    }
+    else if (what < 8)
+    {
+      table.erase(key);
+      reference.erase(key);
+    }
+    const auto found = reference.find(key);
+    ASSERT_EQ(table.find(key, -1), found == reference.end() ? -1 : found->second) << "operation " << k;
+    ASSERT_EQ(table.size(), reference.size()) << "operation " << k;
+  }
+  for (const auto& entry : reference)
+  {
+    ASSERT_EQ(table.find(entry.first, -1), entry.second);
+  }
+}
+
 // Keys from a small vertex range collide and form long runs; a large range rarely does.
 void compareWithUnorderedMap(std::int32_t vertexRange, int operations, unsigned seed)
 {
