@@ -16,7 +16,8 @@
 // of CurvedMesh::sideBySide) write the same cache lines: at 1e3 triangles of four cells,
 // the two threads together copied for 57-61 us against 36-39 us for one. A table cleared
 // with a bound on its low vertex ids spreads them over the whole array instead (slots /
-// bound per id, no wrap): the threads then write apart (32 us).
+// bound per id, no wrap), and the threads write apart: at 1e5 cells the copy took 4.5-4.7
+// ms a step on 2 threads instead of 5.8-6.4, and 6.2-6.7 on 1 instead of 7.5-8.6.
 #ifndef bezmesh_EdgeTable_h
 #define bezmesh_EdgeTable_h
 
