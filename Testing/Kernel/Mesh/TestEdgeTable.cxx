@@ -22,6 +22,24 @@ EdgeTable::Key keyOf(std::int32_t a, std::int32_t b)
     static_cast<std::uint32_t>(b);
 }
 
+// The edges of a side x side grid of vertices, in vertex order.
+std::vector<EdgeTable::Key> gridEdgeKeys(std::int32_t side)
+{
+  std::vector<EdgeTable::Key> keys;
+  for (std::int32_t v = 0; v < side * side; ++v)
+  {
+    if (v % side + 1 < side)
+    {
+      keys.push_back(keyOf(v, v + 1));
+    }
+    if (v + side < side * side)
+    {
+      keys.push_back(keyOf(v, v + side));
+    }
+  }
+  return keys;
+}
+
 TEST(EdgeTable, EmptyTableFindsNothing)
 {
   EdgeTable table;
@@ -56,18 +74,7 @@ TEST(EdgeTable, AssignReplacesAndEraseRemoves)
 TEST(EdgeTable, TwoThreadsFillOneTableAtOnce)
 {
   const std::int32_t side = 300;
-  std::vector<EdgeTable::Key> keys;
-  for (std::int32_t v = 0; v < side * side; ++v)
-  {
-    if (v % side + 1 < side)
-    {
-      keys.push_back(keyOf(v, v + 1));
-    }
-    if (v + side < side * side)
-    {
-      keys.push_back(keyOf(v, v + side));
-    }
-  }
+  const std::vector<EdgeTable::Key> keys = gridEdgeKeys(side);
   EdgeTable table;
   table.clearFor(keys.size());
   auto fill = [&](std::size_t first)
@@ -101,18 +108,7 @@ TEST(EdgeTable, TwoThreadsFillOneTableAtOnce)
 TEST(EdgeTable, BoundedTableFilledByTwoThreadsThenPastItsBound)
 {
   const std::int32_t side = 300;
-  std::vector<EdgeTable::Key> keys;
-  for (std::int32_t v = 0; v < side * side; ++v)
-  {
-    if (v % side + 1 < side)
-    {
-      keys.push_back(keyOf(v, v + 1));
-    }
-    if (v + side < side * side)
-    {
-      keys.push_back(keyOf(v, v + side));
-    }
-  }
+  const std::vector<EdgeTable::Key> keys = gridEdgeKeys(side);
   EdgeTable table;
   table.clearFor(keys.size(), static_cast<std::size_t>(side) * side);
   const std::size_t half = keys.size() / 2;
@@ -141,40 +137,25 @@ TEST(EdgeTable, BoundedTableFilledByTwoThreadsThenPastItsBound)
   EXPECT_EQ(table.size(), keys.size() + 1);
 }
 
-// Random inserts, reassignments and erases on a bounded table (growing it several times),
-// first below the bound, then past it: the same answers as std::unordered_map throughout.
-TEST(EdgeTable, BoundedTableMatchesUnorderedMapBelowAndPastItsBound)
+using Reference = std::unordered_map<EdgeTable::Key, std::int32_t>;
+
+// One random operation (what: 0-4 assign, 5-7 erase, 8-9 only look) on the key, in the
+// table and in the reference, then the same answer from both.
+void applyAndCompare(EdgeTable& table, Reference& reference, EdgeTable::Key key, int what, int k)
 {
-  std::mt19937 random(3);
-  const std::int32_t bound = 5000;
-  std::uniform_int_distribution<int> action(0, 9);
-  EdgeTable table;
-  table.clearFor(10, bound);
-  std::unordered_map<EdgeTable::Key, std::int32_t> reference;
-  for (int k = 0; k < 200000; ++k)
+  if (what < 5)
   {
-    const std::int32_t range = k < 100000 ? bound : 2 * bound;
-    std::uniform_int_distribution<std::int32_t> vertex(0, range - 1);
-    const EdgeTable::Key key = keyOf(vertex(random), vertex(random));
-    const int what = action(random);
-    if (what < 6)
-    {
-      table.assign(key, k);
-      reference[key] = k;
-    }
-    else if (what < 8)
-    {
-      table.erase(key);
-      reference.erase(key);
-    }
-    const auto found = reference.find(key);
-    ASSERT_EQ(table.find(key, -1), found == reference.end() ? -1 : found->second) << "operation " << k;
-    ASSERT_EQ(table.size(), reference.size()) << "operation " << k;
+    table.assign(key, k);
+    reference[key] = k;
   }
-  for (const auto& entry : reference)
+  else if (what < 8)
   {
-    ASSERT_EQ(table.find(entry.first, -1), entry.second);
+    table.erase(key);
+    reference.erase(key);
   }
+  const auto found = reference.find(key);
+  ASSERT_EQ(table.find(key, -1), found == reference.end() ? -1 : found->second) << "operation " << k;
+  ASSERT_EQ(table.size(), reference.size()) << "operation " << k;
 }
 
 // Keys from a small vertex range collide and form long runs; a large range rarely does.
@@ -184,24 +165,15 @@ void compareWithUnorderedMap(std::int32_t vertexRange, int operations, unsigned 
   std::uniform_int_distribution<std::int32_t> vertex(0, vertexRange - 1);
   std::uniform_int_distribution<int> action(0, 9);
   EdgeTable table;
-  std::unordered_map<EdgeTable::Key, std::int32_t> reference;
+  Reference reference;
   for (int k = 0; k < operations; ++k)
   {
     const EdgeTable::Key key = keyOf(vertex(random), vertex(random));
-    const int what = action(random);
-    if (what < 5)
+    applyAndCompare(table, reference, key, action(random), k);
+    if (::testing::Test::HasFatalFailure())
     {
-      table.assign(key, k);
-      reference[key] = k;
+      return;
     }
-    else if (what < 8)
-    {
-      table.erase(key);
-      reference.erase(key);
-    }
-    const auto found = reference.find(key);
-    ASSERT_EQ(table.find(key, -1), found == reference.end() ? -1 : found->second) << "operation " << k;
-    ASSERT_EQ(table.size(), reference.size()) << "operation " << k;
   }
   for (std::int32_t a = 0; a < std::min(vertexRange, 200); ++a)
   {
@@ -210,6 +182,32 @@ void compareWithUnorderedMap(std::int32_t vertexRange, int operations, unsigned 
       const auto found = reference.find(keyOf(a, b));
       ASSERT_EQ(table.find(keyOf(a, b), -1), found == reference.end() ? -1 : found->second);
     }
+  }
+}
+
+// Random inserts, reassignments and erases on a bounded table (growing it several times),
+// first below the bound, then past it: the same answers as std::unordered_map throughout.
+TEST(EdgeTable, BoundedTableMatchesUnorderedMapBelowAndPastItsBound)
+{
+  std::mt19937 random(3);
+  const std::int32_t bound = 5000;
+  std::uniform_int_distribution<int> action(0, 9);
+  EdgeTable table;
+  table.clearFor(10, bound);
+  Reference reference;
+  for (int k = 0; k < 200000; ++k)
+  {
+    std::uniform_int_distribution<std::int32_t> vertex(0, (k < 100000 ? bound : 2 * bound) - 1);
+    const EdgeTable::Key key = keyOf(vertex(random), vertex(random));
+    applyAndCompare(table, reference, key, action(random), k);
+    if (::testing::Test::HasFatalFailure())
+    {
+      return;
+    }
+  }
+  for (const auto& entry : reference)
+  {
+    ASSERT_EQ(table.find(entry.first, -1), entry.second);
   }
 }
 
