@@ -599,9 +599,9 @@ void registerSteps(const char* name, void (*function)(benchmark::State&), int n)
   }
 }
 
-// The thread target and the machine's two copies for the cells of size n, right after
-// that size's step runs. Rounds: 5 at 1e3 and 1e4, 3 at 1e5, 1 at 1e6 (about 25 s;
-// scripts/run-benchmarks.sh repeats every benchmark three times and takes the medians).
+// The thread target and the machine's two copies for the cells of size n. Rounds: 5 at
+// 1e3 and 1e4, 3 at 1e5, 1 at 1e6 (20-22 s a round there; scripts/run-benchmarks.sh repeats
+// every benchmark three times and takes the medians).
 void registerThreadSpeedup(int n)
 {
   benchmark::RegisterBenchmark("BM_ThreadSpeedup", BM_ThreadSpeedup)

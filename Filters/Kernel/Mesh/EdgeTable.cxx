@@ -38,7 +38,8 @@ std::size_t EdgeTable::home(Key key) const
   const auto low = static_cast<std::size_t>(key >> 32);
   const Key mixed = ((key & 0xFFFFFFFFull) ^ 0x5bd1e995ull) * 0x9E3779B97F4A7C15ull;
   const auto offset = static_cast<std::size_t>(mixed >> (64 - BlockBits));
-  // With a bound, low * Scale < Slots.size() * 2^16: no wrap (below 2^48, no overflow).
+  // With a bound, a key's low * Scale < Slots.size() * 2^16: no wrap, no overflow (a
+  // lookup of a vertex past the bound, which no key has, may wrap: unsigned, harmless).
   const std::size_t block = this->VertexBound != 0
     ? static_cast<std::size_t>((static_cast<std::uint64_t>(low) * this->Scale) >> ScaleBits)
     : low << BlockBits;
