@@ -58,6 +58,15 @@ if(BUILD_TESTING)
   set(bezmesh_gmp_libraries ${bezmesh_gmpxx_library} ${bezmesh_gmp_library})
   add_subdirectory(Testing/Kernel)
   add_subdirectory(Testing/Fuzz)
+  # The benchmarks' table (standard library Python, the interpreter run-benchmarks.sh uses):
+  # tested without building the benchmarks. find_program, not find_package(Python3), which
+  # would cache an interpreter before ParaView's config looks for its own.
+  find_program(BEZMESH_PYTHON3 NAMES python3 HINTS /usr/bin)
+  if(BEZMESH_PYTHON3)
+    add_test(NAME Benchmarks.PrintTable
+      COMMAND ${BEZMESH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/Testing/Benchmarks/test_print_table.py
+              ${CMAKE_CURRENT_SOURCE_DIR}/Benchmarks/print_table.py)
+  endif()
 endif()
 
 if(BEZMESH_BENCHMARKS)
