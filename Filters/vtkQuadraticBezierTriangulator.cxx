@@ -13,7 +13,6 @@
 #include "vtkUnstructuredGrid.h"
 
 #include <exception>
-#include <limits>
 #include <string>
 
 vtkStandardNewMacro(vtkQuadraticBezierTriangulator);
@@ -51,12 +50,7 @@ int vtkQuadraticBezierTriangulator::RequestData(
   settings.refinement.minAngle = this->MinimumAngle;
   settings.refinement.maxSize = this->MaximumSize;
   settings.refinement.maxBoundaryTurn = this->MaximumBoundaryTurn;
-  settings.refinement.maxInsertions = static_cast<long>(this->MaximumInsertions);
-  constexpr long perInsertion = bezmesh::RefinementSettings::IterationsPerInsertion;
-  settings.refinement.maxIterations =
-    settings.refinement.maxInsertions > std::numeric_limits<long>::max() / perInsertion
-    ? std::numeric_limits<long>::max()
-    : perInsertion * settings.refinement.maxInsertions;
+  settings.refinement.setInsertionBudget(static_cast<long>(this->MaximumInsertions));
   settings.regionRule = this->RegionRule == ALL_ENCLOSED ? bezmesh::RegionRule::AllEnclosed
                                                          : bezmesh::RegionRule::NestingParity;
   bezmesh::TriangulationResult result;

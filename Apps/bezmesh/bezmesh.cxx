@@ -485,8 +485,7 @@ bezmesh::CurvedMesh triangulateBoundary(const Values& values, const bezmesh::Bou
   {
     throw Failure("--triangulation-insertions must be >= 1", 2);
   }
-  settings.refinement.maxInsertions = insertions;
-  settings.refinement.maxIterations = perInsertion * insertions;
+  settings.refinement.setInsertionBudget(insertions);
   bezmesh::TriangulationResult result = bezmesh::triangulate(boundary, settings);
   const bool budgetHit = result.status.code() == bezmesh::StatusCode::BudgetExhausted;
   const std::string remedy = budgetHit ? " (raise --triangulation-insertions)" : "";

@@ -1279,6 +1279,14 @@ long LogicalTriangulation::inputAngleTriangles(const RefinementSettings& setting
   return count;
 }
 
+void RefinementSettings::setInsertionBudget(long insertions)
+{
+  constexpr long most = std::numeric_limits<long>::max();
+  this->maxInsertions = insertions;
+  this->maxIterations =
+    insertions > most / IterationsPerInsertion ? most : IterationsPerInsertion * insertions;
+}
+
 RefinementReport LogicalTriangulation::refine(const RefinementSettings& settings)
 {
   RefinementReport report;

@@ -95,11 +95,14 @@ struct RefinementSettings
   // An iteration visits one queued triangle or segment: every triangle of the starting
   // triangulation, and the about 8 that each insertion changes, so iterations get 10 per
   // insertion (equal budgets stopped a grid of 25000 cells, 1e6 triangles and 275000
-  // insertions, at its first 1e6 visits). A caller that sets maxInsertions sets
-  // maxIterations to IterationsPerInsertion times it.
+  // insertions, at its first 1e6 visits). setInsertionBudget sets both.
   static constexpr long IterationsPerInsertion = 10;
   long maxInsertions = 1000000;
   long maxIterations = IterationsPerInsertion * 1000000;
+
+  // maxInsertions = insertions, maxIterations IterationsPerInsertion times it (at most the
+  // largest long).
+  void setInsertionBudget(long insertions);
 };
 
 // Above about 34 degrees Ruppert-type refinement is not known to terminate.

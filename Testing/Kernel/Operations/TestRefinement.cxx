@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 namespace bezmesh
@@ -106,6 +107,22 @@ TEST(AngleLowerBound, HoldsOnlyWhenEveryAngleIsAtLeastTheBound)
   EXPECT_FALSE(AngleLowerBound(0.5 * Pi).clearlyHolds(a, b, c));
   EXPECT_FALSE(AngleLowerBound(std::nan("")).clearlyHolds(a, b, c));
   EXPECT_FALSE(AngleLowerBound(0.3).clearlyHolds(a, b, a)); // degenerate
+}
+
+// The budget setter gives iterations 10 per insertion, and saturates instead of
+// overflowing.
+TEST(RefinementSettings, InsertionBudgetSetsTheIterationsToo)
+{
+  RefinementSettings settings;
+  settings.setInsertionBudget(40);
+  EXPECT_EQ(settings.maxInsertions, 40);
+  EXPECT_EQ(settings.maxIterations, 400);
+  const long most = std::numeric_limits<long>::max();
+  settings.setInsertionBudget(most / 10);
+  EXPECT_EQ(settings.maxIterations, most / 10 * 10);
+  settings.setInsertionBudget(most / 10 + 1);
+  EXPECT_EQ(settings.maxInsertions, most / 10 + 1);
+  EXPECT_EQ(settings.maxIterations, most);
 }
 
 TEST(LogicalTriangulation, KnotPointsAreDelaunayAndRecoveredSegmentsAreEdges)
