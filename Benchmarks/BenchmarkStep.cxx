@@ -323,6 +323,23 @@ private:
   cpu_set_t Before;
 };
 
+// stepSettings, its workers started on the vCPUs other than `cpu`, then `pin` holding the
+// calling thread on `cpu` (nothing pinned when cpu < 0).
+SimulationSettings pinnedStepSettings(
+  int cpu, std::optional<PinnedToCpu>& pin, double dt, int threads, double maxSize)
+{
+  if (cpu >= 0)
+  {
+    pin.emplace(cpu, true); // the workers start on the other vCPUs
+  }
+  SimulationSettings settings = stepSettings(dt, threads, maxSize);
+  if (cpu >= 0)
+  {
+    pin.emplace(cpu); // the caller alone on its vCPU
+  }
+  return settings;
+}
+
 double median(std::vector<double> values)
 {
   std::sort(values.begin(), values.end());
@@ -338,14 +355,9 @@ double median(std::vector<double> values)
 double timedCopy(const CurvedMesh& cells, int cpu, std::atomic<int>& ready, int copies, int steps,
   int threads = 1)
 {
-  std::optional<PinnedToCpu> pin;
-  if (threads > 1)
-  {
-    pin.emplace(cpu, true); // the workers start on the other vCPUs
-  }
   const double dt = 0.1;
-  const SimulationSettings settings = stepSettings(dt, threads, CellMaxSize);
-  pin.emplace(cpu);
+  std::optional<PinnedToCpu> pin;
+  const SimulationSettings settings = pinnedStepSettings(cpu, pin, dt, threads, CellMaxSize);
   const ShearField field(StrainPerStep / dt);
   MeshSimulation simulation(cells, settings);
   simulation.advance(field);
@@ -487,14 +499,10 @@ void benchmarkSteps(
     const int cpu = fastestCpuNow();
     const long long before = heap::liveBytes();
     std::optional<PinnedToCpu> pin;
+    const SimulationSettings settings =
+      pinnedStepSettings(cpu, pin, dt, static_cast<int>(state.range(1)), maxSize);
     if (cpu >= 0)
     {
-      pin.emplace(cpu, true); // the workers start on the other vCPUs
-    }
-    const SimulationSettings settings = stepSettings(dt, static_cast<int>(state.range(1)), maxSize);
-    if (cpu >= 0)
-    {
-      pin.emplace(cpu); // the caller alone on its vCPU
       state.counters["vcpu"] = cpu;
     }
     const int untimed = 3;
