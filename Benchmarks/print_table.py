@@ -262,7 +262,6 @@ class Case:
             chosen = self._size_argument(sizes)
             self.size = chosen[1]
             self.variant += [s[2] for s in sizes if s is not chosen]
-        self.without_threads = "/".join([self.family] + self.variant + [str(self.size)])
 
     @staticmethod
     def _size_argument(sizes):
