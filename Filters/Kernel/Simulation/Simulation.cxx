@@ -276,6 +276,25 @@ void checkObjectLoops(ObjectPart& part)
   }
 }
 
+// The number of loops of the mesh the parts were split from (CurvedMesh::loopCount), from
+// the parts' loop maps: every loop is some part's. Read off the mesh instead, it cost a
+// scan of all its edges on one thread every step, and at 1e3 triangles of four cells on 2
+// threads that scan, by the caller, of edges the worker then overwrote in the join made
+// the worker's copy of its part take 9 us instead of 3 (the 2-thread step: 632-638 us
+// against 648-665).
+int loopCountOfParts(const std::vector<ObjectPart>& parts)
+{
+  int count = 0;
+  for (const ObjectPart& part : parts)
+  {
+    for (const int loop : part.loops)
+    {
+      count = std::max(count, loop + 1);
+    }
+  }
+  return count;
+}
+
 // The statistics of the joined mesh from those of its parts (loop areas back in the whole
 // mesh's numbering).
 MeshStatistics joinedStatistics(const std::vector<ObjectPart>& parts, int loops)
@@ -823,7 +842,7 @@ Status MeshSimulation::stepObjects(
     }
     return failureNamingContact(moved, lastValid, report.advection, this->Settings);
   }
-  const int loops = this->Mesh.loopCount();
+  const int loops = loopCountOfParts(pieces);
   std::optional<Status> collision;
   if (this->Settings.detectCollisions)
   {
