@@ -68,19 +68,6 @@ BoundaryLoop mapLoop(const BoundaryLoop& loop, const Map& map)
   return mapped;
 }
 
-Eigen::AlignedBox2d controlBox(const BoundaryLoop& loop)
-{
-  Eigen::AlignedBox2d box;
-  for (const QuadraticBSpline& curve : loop.curves)
-  {
-    for (const Point2& p : curve.deBoorPoints())
-    {
-      box.extend(p);
-    }
-  }
-  return box;
-}
-
 std::vector<std::pair<double, Point2>> outlinePolyline(const EvansFung& shape, int count)
 {
   std::vector<std::pair<double, Point2>> polyline;
@@ -754,6 +741,19 @@ Status checkBoundaryLoop(const BoundaryLoop& loop, std::size_t index, double rel
   return checkLoop(loop, index, relativeResolution);
 }
 
+Eigen::AlignedBox2d controlBox(const BoundaryLoop& loop)
+{
+  Eigen::AlignedBox2d box;
+  for (const QuadraticBSpline& curve : loop.curves)
+  {
+    for (const Point2& p : curve.deBoorPoints())
+    {
+      box.extend(p);
+    }
+  }
+  return box;
+}
+
 Status checkLoopsApart(const Boundary& boundary, double relativeResolution)
 {
   requireResolution("checkLoopsApart", relativeResolution);
@@ -763,17 +763,26 @@ Status checkLoopsApart(const Boundary& boundary, double relativeResolution)
   {
     boxes.push_back(controlBox(loop));
   }
-  // Each curve lies in the convex hull of its de Boor points, so loops whose control
-  // boxes are disjoint cannot meet; touching boxes are still tested.
+  return checkLoopsApart(
+    boxes, [&](std::size_t l) -> const BoundaryLoop& { return boundary[l]; }, relativeResolution);
+}
+
+Status checkLoopsApart(const std::vector<Eigen::AlignedBox2d>& boxes,
+  const std::function<const BoundaryLoop&(std::size_t)>& loop, double relativeResolution)
+{
+  requireResolution("checkLoopsApart", relativeResolution);
+  // Loops whose control boxes are disjoint cannot meet; touching boxes are still tested.
   for (const auto& [l, k] : loopsWithMeetingBoxes(boxes))
   {
-    for (std::size_t a = 0; a < boundary[l].curves.size(); ++a)
+    const BoundaryLoop& first = loop(l);
+    const BoundaryLoop& second = loop(k);
+    const std::string pair = loopName(l) + " and " + loopName(k);
+    for (std::size_t a = 0; a < first.curves.size(); ++a)
     {
-      for (std::size_t b = 0; b < boundary[k].curves.size(); ++b)
+      for (std::size_t b = 0; b < second.curves.size(); ++b)
       {
-        const CurveIntersection meet = findCurveIntersection(
-          boundary[l].curves[a], boundary[k].curves[b], false, relativeResolution);
-        const std::string pair = loopName(l) + " and " + loopName(k);
+        const CurveIntersection meet =
+          findCurveIntersection(first.curves[a], second.curves[b], false, relativeResolution);
         if (!meet.status.isOk())
         {
           return intersectionStatus(meet.status, pair);

@@ -13,7 +13,10 @@
 #include "Geometry/QuadraticBSpline.h"
 #include "Status.h"
 
+#include <cstddef>
+#include <functional>
 #include <optional>
+#include <vector>
 
 namespace bezmesh
 {
@@ -159,6 +162,17 @@ Status checkBoundary(const Boundary& boundary, double relativeResolution = 1e-10
 Status checkBoundaryLoop(
   const BoundaryLoop& loop, std::size_t index, double relativeResolution = 1e-10);
 Status checkLoopsApart(const Boundary& boundary, double relativeResolution = 1e-10);
+
+// The box of a loop's de Boor points, which holds its curves (each lies in the convex hull
+// of its de Boor points).
+Eigen::AlignedBox2d controlBox(const BoundaryLoop& loop);
+
+// checkLoopsApart for loops given by their control boxes (boxes[l] is loop l's), and by
+// loop(l) for the loops whose boxes meet: a caller holding its loops apart (a simulation's
+// objects) computes the boxes where the loops are and joins nothing. Loop l is named as
+// in checkLoopsApart.
+Status checkLoopsApart(const std::vector<Eigen::AlignedBox2d>& boxes,
+  const std::function<const BoundaryLoop&(std::size_t)>& loop, double relativeResolution = 1e-10);
 
 } // namespace bezmesh
 

@@ -194,10 +194,11 @@ struct ObjectPart
   std::vector<int> loops; // loop l of the part is loop loops[l] of the whole mesh
   StepReport report;      // with the statistics of the part after its step
   Status status;
-  // With settings.detectCollisions, after a successful step: the part's loops as curves
-  // and the first failure of their own checks (by whole-mesh loop number; see
-  // checkObjectLoops).
+  // With settings.detectCollisions, after a successful step: the part's loops as curves,
+  // their control boxes and the first failure of their own checks (by whole-mesh loop
+  // number; see checkObjectLoops).
   Boundary boundary;
+  std::vector<Eigen::AlignedBox2d> boxes;
   Status ownLoops;
   int failingLoop = -1;
   // After a successful step: the part's mesh is what partInput and buildPart would build
@@ -260,6 +261,11 @@ bool loopsInVertexOrder(const CurvedMesh& mesh)
 void checkObjectLoops(ObjectPart& part)
 {
   part.boundary = part.mesh.boundary();
+  part.boxes.clear();
+  for (const BoundaryLoop& loop : part.boundary)
+  {
+    part.boxes.push_back(controlBox(loop));
+  }
   for (std::size_t l = 0; l < part.boundary.size(); ++l)
   {
     const int whole = part.loops.at(l);
@@ -520,7 +526,7 @@ Status asCollision(const Status& boundary)
 // detectCollisions of the joined mesh, from its parts' own checks (checkObjectLoops) and
 // the check of loops against each other: the same first failure, as the parts' loops are
 // the joined mesh's (no value if a loop of the whole mesh is missing from every part).
-std::optional<Status> collisionsOfParts(std::vector<ObjectPart>& parts, int loops)
+std::optional<Status> collisionsOfParts(const std::vector<ObjectPart>& parts, int loops)
 {
   const ObjectPart* first = nullptr;
   for (const ObjectPart& part : parts)
@@ -534,20 +540,24 @@ std::optional<Status> collisionsOfParts(std::vector<ObjectPart>& parts, int loop
   {
     return asCollision(first->ownLoops);
   }
-  Boundary whole(static_cast<std::size_t>(loops));
-  for (ObjectPart& part : parts)
+  std::vector<Eigen::AlignedBox2d> boxes(static_cast<std::size_t>(loops));
+  std::vector<const BoundaryLoop*> loopAt(static_cast<std::size_t>(loops), nullptr);
+  for (const ObjectPart& part : parts)
   {
     for (std::size_t l = 0; l < part.boundary.size(); ++l)
     {
-      whole.at(static_cast<std::size_t>(part.loops.at(l))) = std::move(part.boundary[l]);
+      const auto whole = static_cast<std::size_t>(part.loops.at(l));
+      boxes.at(whole) = part.boxes.at(l);
+      loopAt.at(whole) = &part.boundary[l];
     }
   }
-  if (whole.empty() || std::any_of(whole.begin(), whole.end(),
-                         [](const BoundaryLoop& loop) { return loop.curves.empty(); }))
+  if (loopAt.empty() || std::any_of(loopAt.begin(), loopAt.end(),
+                          [](const BoundaryLoop* loop) { return !loop || loop->curves.empty(); }))
   {
     return std::nullopt;
   }
-  return asCollision(checkLoopsApart(whole));
+  return asCollision(checkLoopsApart(
+    boxes, [&](std::size_t l) -> const BoundaryLoop& { return *loopAt[l]; }));
 }
 
 // A step that could not keep its elements valid is often the squeeze of a contact: the

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <set>
 #include <vector>
 
 namespace
@@ -626,6 +627,39 @@ TEST(CheckBoundary, FirstMeetingPairAmongManyLoops)
   EXPECT_TRUE(failsWith(checkLoopsApart(loops), "loop 10 and loop 60 cross or touch"));
   loops[60] = BoundaryLoop{ { circleSpline(Point2(-300.0, 0.0), 1.0, 12) } };
   EXPECT_TRUE(failsWith(checkLoopsApart(loops), "loop 40 and loop 61 cross or touch"));
+}
+
+// Given the loops' control boxes, checkLoopsApart asks for the curves of the loops whose
+// boxes meet and of no other, and finds what it finds from the loops themselves.
+TEST(CheckBoundary, LoopsApartFromTheirBoxes)
+{
+  Boundary loops;
+  for (int k = 0; k < 10; ++k)
+  {
+    loops.push_back(BoundaryLoop{ { circleSpline(Point2(2.5 * k, 0.0), 1.0, 12) } });
+  }
+  // Overlaps loops 2 and 3 (centres 5 and 7.5): (2, 10) is the first pair that meets.
+  loops.push_back(BoundaryLoop{ { circleSpline(Point2(6.25, 0.0), 1.0, 12) } });
+  std::vector<Eigen::AlignedBox2d> boxes;
+  for (const BoundaryLoop& loop : loops)
+  {
+    boxes.push_back(controlBox(loop));
+  }
+  std::set<std::size_t> asked;
+  auto loopAt = [&](std::size_t l) -> const BoundaryLoop&
+  {
+    asked.insert(l);
+    return loops[l];
+  };
+  const Status s = checkLoopsApart(boxes, loopAt);
+  EXPECT_TRUE(failsWith(s, "loop 2 and loop 10 cross or touch")) << s.message();
+  EXPECT_EQ(s.message(), checkLoopsApart(loops).message());
+  EXPECT_EQ(asked, (std::set<std::size_t>{ 2, 10 }));
+  asked.clear();
+  boxes.pop_back(); // without loop 10 no boxes meet
+  EXPECT_TRUE(checkLoopsApart(boxes, loopAt).isOk());
+  EXPECT_TRUE(asked.empty());
+  EXPECT_THROW(checkLoopsApart(boxes, loopAt, 0.0), InputError);
 }
 
 // checkBoundary's own-loop half names the loop by the index it is given.
