@@ -8,6 +8,7 @@
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -194,10 +195,9 @@ struct ObjectPart
   std::vector<int> loops; // loop l of the part is loop loops[l] of the whole mesh
   StepReport report;      // with the statistics of the part after its step
   Status status;
-  // With settings.detectCollisions, after a successful step: the part's loops as curves,
-  // their control boxes and the first failure of their own checks (by whole-mesh loop
-  // number; see checkObjectLoops).
-  Boundary boundary;
+  // With settings.detectCollisions, after a successful step: the control boxes of the
+  // part's loops and the first failure of their own checks (by whole-mesh loop number;
+  // see checkObjectLoops).
   std::vector<Eigen::AlignedBox2d> boxes;
   Status ownLoops;
   int failingLoop = -1;
@@ -260,20 +260,20 @@ bool loopsInVertexOrder(const CurvedMesh& mesh)
 // loop, so only the check of loops against each other needs the whole mesh.
 void checkObjectLoops(ObjectPart& part)
 {
-  part.boundary = part.mesh.boundary();
+  const Boundary boundary = part.mesh.boundary();
   part.boxes.clear();
-  for (const BoundaryLoop& loop : part.boundary)
+  for (const BoundaryLoop& loop : boundary)
   {
     part.boxes.push_back(controlBox(loop));
   }
-  for (std::size_t l = 0; l < part.boundary.size(); ++l)
+  for (std::size_t l = 0; l < boundary.size(); ++l)
   {
     const int whole = part.loops.at(l);
     if (part.failingLoop >= 0 && whole > part.failingLoop)
     {
       continue; // the first failure in the whole mesh's loop order is the one reported
     }
-    const Status own = checkBoundaryLoop(part.boundary[l], static_cast<std::size_t>(whole));
+    const Status own = checkBoundaryLoop(boundary[l], static_cast<std::size_t>(whole));
     if (!own.isOk())
     {
       part.ownLoops = own;
@@ -505,7 +505,7 @@ void prepareKeptPart(ObjectPart& part, const NodeFields& fields, const JoinedIds
 {
   part.report = StepReport();
   part.status = Status::ok();
-  part.boundary.clear();
+  part.boxes.clear();
   part.ownLoops = Status::ok();
   part.failingLoop = -1;
   part.keepable = false;
@@ -540,24 +540,36 @@ std::optional<Status> collisionsOfParts(const std::vector<ObjectPart>& parts, in
   {
     return asCollision(first->ownLoops);
   }
+  // Each loop's box, and where it is: its part and its number there.
   std::vector<Eigen::AlignedBox2d> boxes(static_cast<std::size_t>(loops));
-  std::vector<const BoundaryLoop*> loopAt(static_cast<std::size_t>(loops), nullptr);
+  std::vector<std::pair<const ObjectPart*, std::size_t>> where(static_cast<std::size_t>(loops));
   for (const ObjectPart& part : parts)
   {
-    for (std::size_t l = 0; l < part.boundary.size(); ++l)
+    for (std::size_t l = 0; l < part.boxes.size(); ++l)
     {
       const auto whole = static_cast<std::size_t>(part.loops.at(l));
-      boxes.at(whole) = part.boxes.at(l);
-      loopAt.at(whole) = &part.boundary[l];
+      boxes.at(whole) = part.boxes[l];
+      where.at(whole) = { &part, l };
     }
   }
-  if (loopAt.empty() || std::any_of(loopAt.begin(), loopAt.end(),
-                          [](const BoundaryLoop* loop) { return !loop || loop->curves.empty(); }))
+  if (where.empty() ||
+    std::any_of(where.begin(), where.end(), [](const auto& at) { return at.first == nullptr; }))
   {
     return std::nullopt;
   }
-  return asCollision(checkLoopsApart(
-    boxes, [&](std::size_t l) -> const BoundaryLoop& { return *loopAt[l]; }));
+  // The curves of the parts whose loops' boxes meet (few of them), extracted once each.
+  std::map<const ObjectPart*, Boundary> curves;
+  auto loopAt = [&](std::size_t l) -> const BoundaryLoop&
+  {
+    const auto& [part, local] = where[l];
+    auto known = curves.find(part);
+    if (known == curves.end())
+    {
+      known = curves.emplace(part, part->mesh.boundary()).first;
+    }
+    return known->second.at(local);
+  };
+  return asCollision(checkLoopsApart(boxes, loopAt));
 }
 
 // A step that could not keep its elements valid is often the squeeze of a contact: the
