@@ -171,14 +171,19 @@ Scenario disc(int wantedTriangles)
 
 // --- Gmsh ---------------------------------------------------------------------------------
 
-// Gmsh's settings for every remesh: quiet (its messages logged, for gmshTrouble), and
-// curves meshed with a looser integration of the size field (Mesh.LcIntegrationPrecision
-// 1e-5 instead of 1e-9: the same curve nodes to the eye and the same counts, but 20x
-// faster, 0.7 instead of 15 ms per cell outline; the faster setting keeps the comparison
-// from being inflated by Gmsh's default).
+// Gmsh's settings for every remesh: quiet (its warnings and errors logged, for
+// gmshTrouble), and curves meshed with a looser integration of the size field
+// (Mesh.LcIntegrationPrecision 1e-5 instead of 1e-9: the same curve nodes to the eye and
+// the same counts, but 20x faster, 0.7 instead of 15 ms per cell outline; the faster
+// setting keeps the comparison from being inflated by Gmsh's default). Gmsh 4.8's logger
+// is not thread-safe, and at its default verbosity the curves meshed on 2 threads log
+// an Info line each: BenchmarkRemesh crashed in 3 of 30 runs of its 2-thread case of 1e4
+// cells (AddressSanitizer: a double free in the logger's vector of strings, from
+// meshGEdge in an OpenMP region). Verbosity 2 keeps warnings and errors only.
 void configureGmsh()
 {
   gmsh::option::setNumber("General.Terminal", 0);
+  gmsh::option::setNumber("General.Verbosity", 2);
   gmsh::option::setNumber("Mesh.LcIntegrationPrecision", 1e-5);
   gmsh::logger::start();
 }
