@@ -68,6 +68,19 @@ BoundaryLoop mapLoop(const BoundaryLoop& loop, const Map& map)
   return mapped;
 }
 
+Eigen::AlignedBox2d controlBox(const BoundaryLoop& loop)
+{
+  Eigen::AlignedBox2d box;
+  for (const QuadraticBSpline& curve : loop.curves)
+  {
+    for (const Point2& p : curve.deBoorPoints())
+    {
+      box.extend(p);
+    }
+  }
+  return box;
+}
+
 std::vector<std::pair<double, Point2>> outlinePolyline(const EvansFung& shape, int count)
 {
   std::vector<std::pair<double, Point2>> polyline;
@@ -741,30 +754,21 @@ Status checkBoundaryLoop(const BoundaryLoop& loop, std::size_t index, double rel
   return checkLoop(loop, index, relativeResolution);
 }
 
-Eigen::AlignedBox2d controlBox(const BoundaryLoop& loop)
+std::vector<Eigen::AlignedBox2d> controlBoxes(const Boundary& boundary)
 {
-  Eigen::AlignedBox2d box;
-  for (const QuadraticBSpline& curve : loop.curves)
-  {
-    for (const Point2& p : curve.deBoorPoints())
-    {
-      box.extend(p);
-    }
-  }
-  return box;
-}
-
-Status checkLoopsApart(const Boundary& boundary, double relativeResolution)
-{
-  requireResolution("checkLoopsApart", relativeResolution);
   std::vector<Eigen::AlignedBox2d> boxes;
   boxes.reserve(boundary.size());
   for (const BoundaryLoop& loop : boundary)
   {
     boxes.push_back(controlBox(loop));
   }
-  return checkLoopsApart(
-    boxes, [&](std::size_t l) -> const BoundaryLoop& { return boundary[l]; }, relativeResolution);
+  return boxes;
+}
+
+Status checkLoopsApart(const Boundary& boundary, double relativeResolution)
+{
+  return checkLoopsApart(controlBoxes(boundary),
+    [&](std::size_t l) -> const BoundaryLoop& { return boundary[l]; }, relativeResolution);
 }
 
 Status checkLoopsApart(const std::vector<Eigen::AlignedBox2d>& boxes,

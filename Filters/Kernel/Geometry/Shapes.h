@@ -163,9 +163,9 @@ Status checkBoundaryLoop(
   const BoundaryLoop& loop, std::size_t index, double relativeResolution = 1e-10);
 Status checkLoopsApart(const Boundary& boundary, double relativeResolution = 1e-10);
 
-// The box of a loop's de Boor points, which holds its curves (each lies in the convex hull
-// of its de Boor points).
-Eigen::AlignedBox2d controlBox(const BoundaryLoop& loop);
+// The box of each loop's de Boor points, which holds its curves (each lies in the convex
+// hull of its de Boor points).
+std::vector<Eigen::AlignedBox2d> controlBoxes(const Boundary& boundary);
 
 // checkLoopsApart for loops given by their control boxes (boxes[l] is loop l's), and by
 // loop(l) for the loops whose boxes meet: a caller holding its loops apart (a simulation's

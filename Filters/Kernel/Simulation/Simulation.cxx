@@ -261,11 +261,7 @@ bool loopsInVertexOrder(const CurvedMesh& mesh)
 void checkObjectLoops(ObjectPart& part)
 {
   const Boundary boundary = part.mesh.boundary();
-  part.boxes.clear();
-  for (const BoundaryLoop& loop : boundary)
-  {
-    part.boxes.push_back(controlBox(loop));
-  }
+  part.boxes = controlBoxes(boundary);
   for (std::size_t l = 0; l < boundary.size(); ++l)
   {
     const int whole = part.loops.at(l);

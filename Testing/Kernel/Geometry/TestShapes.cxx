@@ -640,11 +640,7 @@ TEST(CheckBoundary, LoopsApartFromTheirBoxes)
   }
   // Overlaps loops 2 and 3 (centres 5 and 7.5): (2, 10) is the first pair that meets.
   loops.push_back(BoundaryLoop{ { circleSpline(Point2(6.25, 0.0), 1.0, 12) } });
-  std::vector<Eigen::AlignedBox2d> boxes;
-  for (const BoundaryLoop& loop : loops)
-  {
-    boxes.push_back(controlBox(loop));
-  }
+  std::vector<Eigen::AlignedBox2d> boxes = controlBoxes(loops);
   std::set<std::size_t> asked;
   auto loopAt = [&](std::size_t l) -> const BoundaryLoop&
   {
