@@ -45,3 +45,9 @@ if(BUILD_TESTING)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/RedBloodCells/CheckRedBloodCells.cmake)
   bezmesh_mark_opengl_test(Example.RedBloodCells)
 endif()
+
+# LeVeque's reversed single vortex, one run's figures (kernel only);
+# scripts/run-vortex-grid.sh runs the grid of settings.
+add_executable(ReversedVortex ReversedVortex/ReversedVortex.cxx)
+target_link_libraries(ReversedVortex PRIVATE bezmesh_kernel)
+target_compile_options(ReversedVortex PRIVATE ${bezmesh_warning_flags})

@@ -181,7 +181,7 @@ int vtkBezierFlowAdvector::RequestData(
     return 0;
   }
   this->NumberOfSubSteps = result.subSteps;
-  this->MaximumBoundaryResidual = result.maxBoundaryResidual;
+  this->MaximumBoundaryResidual = result.maxRefitResidual;
   if (!result.status.isOk())
   {
     vtkErrorMacro("Advection from t = " << time << " by dt = " << this->TimeStep

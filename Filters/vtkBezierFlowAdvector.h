@@ -187,7 +187,8 @@ public:
 
   /**
    * Of the last run: accepted sub-steps (1 when the whole step was valid at once), and the
-   * largest distance of an advected boundary sample from its refitted B-spline.
+   * largest distance of an advected boundary check point from its refitted B-spline,
+   * relative to the curve's size (what the step added to the boundary's error).
    */
   vtkGetMacro(NumberOfSubSteps, int);
   vtkGetMacro(MaximumBoundaryResidual, double);

@@ -54,6 +54,17 @@ public:
 
   ///@{
   /**
+   * The boundary tolerance, relative to each boundary curve's size (default 1e-6; >= 0):
+   * boundary pieces are split where the curve's tracking error estimate is above it, and
+   * coarsening changes the boundary by at most that much. 0: no splits for tracking, and
+   * coarsening keeps every boundary vertex.
+   */
+  vtkSetClampMacro(BoundaryTolerance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(BoundaryTolerance, double);
+  ///@}
+
+  ///@{
+  /**
    * Largest angle between a boundary piece's chord and its end tangents, radians (default
    * 0.25; in (0, pi/4]); a piece that turns more is split by knot insertion.
    */
@@ -160,6 +171,7 @@ protected:
   // Maintenance properties (defaults: bezmesh::MaintenanceSettings).
   double MinimumAngle = 0.45;
   double MaximumSize = 0.0;
+  double BoundaryTolerance = 1e-6;
   double MaximumBoundaryTurn = 0.25;
   bool Flip = true;
   bool Smooth = true;

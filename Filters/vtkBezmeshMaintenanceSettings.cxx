@@ -23,6 +23,7 @@ void vtkBezmeshMaintenanceSettings::Print(
 {
   os << indent << "MinimumAngle: " << s.minAngle << "\n";
   os << indent << "MaximumSize: " << s.maxSize << "\n";
+  os << indent << "BoundaryTolerance: " << s.boundaryTolerance << "\n";
   os << indent << "MaximumBoundaryTurn: " << s.maxBoundaryTurn << "\n";
   os << indent << "Flip: " << (s.flip ? "On" : "Off") << "\n";
   os << indent << "Smooth: " << (s.smooth ? "On" : "Off") << "\n";

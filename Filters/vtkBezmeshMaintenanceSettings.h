@@ -32,6 +32,7 @@ public:
     s.minAngle = f->GetMinimumAngle();
     s.maxSize = f->GetMaximumSize();
     s.maxBoundaryTurn = f->GetMaximumBoundaryTurn();
+    s.boundaryTolerance = f->GetBoundaryTolerance();
     s.flip = f->GetFlip();
     s.smooth = f->GetSmooth();
     s.refine = f->GetRefine();

@@ -125,7 +125,6 @@ const std::vector<OptionSpec>& optionSpecs()
     { "integrator", "NAME", "rk4", "rk4 or adaptive (Dormand-Prince 5(4))" },
     { "tolerance", "TOL", "1e-8", "adaptive: absolute and relative tolerance" },
     { "max-sub-steps", "N", "64", "accepted advection sub-steps per step" },
-    { "samples-per-piece", "N", "8", "boundary refit samples per piece (>= 3)" },
     { "sub-step-maintenance", "on|off", "on", "flips and smoothing between the sub-steps of a step" },
     // Maintenance
     { "coarsen-every", "N", "20", "coarsen after every N-th step (0: never)" },
@@ -143,7 +142,7 @@ const std::vector<OptionSpec>& optionSpecs()
     { "coarsening-scale", "X", "1", "coarsening: ball radius scale beta" },
     { "coarsening-grading", "G", "0.5", "coarsening: grading of the default spacing" },
     { "max-deletions", "N", "1000000", "budget: deletions per coarsening" },
-    { "boundary-tolerance", "X", "1e-3", "coarsening: Douglas-Peucker tolerance on the boundary (0: keep)" },
+    { "boundary-tolerance", "X", "1e-6", "boundary tolerance relative to each curve's size: tracking error and coarsening (0: no tracking splits, coarsening keeps the boundary)" },
     { "collisions", "on|off", "on", "fail a step where objects collide or pinch" },
     { "check", "on|off", "on", "check every mesh invariant after each step" },
     // Output
@@ -590,7 +589,6 @@ bezmesh::SimulationSettings simulationSettings(const Values& values, const vtkBe
   bezmesh::SimulationSettings s;
   s.dt = number(values, "dt");
   s.advection = vtkBezmeshFlow::AdvectionOptions(flow);
-  s.advection.samplesPerPiece = static_cast<int>(integer(values, "samples-per-piece"));
   s.coarsenEvery = static_cast<int>(integer(values, "coarsen-every"));
   s.maintainBetweenSubSteps = flag(values, "sub-step-maintenance");
   s.detectCollisions = flag(values, "collisions");
@@ -614,7 +612,7 @@ bezmesh::SimulationSettings simulationSettings(const Values& values, const vtkBe
   m.coarsening.spacingScale = number(values, "coarsening-scale");
   m.coarsening.grading = number(values, "coarsening-grading");
   m.coarsening.maxDeletions = static_cast<int>(integer(values, "max-deletions"));
-  m.coarsening.boundaryTolerance = number(values, "boundary-tolerance");
+  m.boundaryTolerance = number(values, "boundary-tolerance");
   return s;
 }
 

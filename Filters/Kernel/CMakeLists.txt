@@ -4,6 +4,7 @@ set(bezmesh_kernel_sources
   Geometry/BezierCurve.cxx
   Geometry/BezierTriangle.cxx
   Geometry/QuadraticBSpline.cxx
+  Geometry/BoundaryMarkers.cxx
   Geometry/OutlineFit.cxx
   Predicates/ExactPredicates.cxx
   Predicates/CurveSide.cxx

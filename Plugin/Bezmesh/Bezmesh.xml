@@ -300,7 +300,7 @@
       </IntVectorProperty>
       <DoubleVectorProperty name="MaximumBoundaryResidualInfo" command="GetMaximumBoundaryResidual" number_of_elements="1" default_values="0" information_only="1">
         <SimpleDoubleInformationHelper/>
-        <Documentation>Of the last run: the largest distance of an advected boundary sample from its refitted B-spline.</Documentation>
+        <Documentation>Of the last run: the largest distance of an advected boundary check point from its refitted B-spline, relative to the curve's size (what the step added to the boundary's error).</Documentation>
       </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="Bezmesh"/>
@@ -326,6 +326,10 @@
       <DoubleVectorProperty name="MaximumSize" command="SetMaximumSize" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Longest logical edge allowed (0: no size bound; &gt;= 0). Default: 0.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="BoundaryTolerance" command="SetBoundaryTolerance" number_of_elements="1" default_values="1e-06" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>The boundary tolerance, relative to each curve's size: boundary pieces are split where the curve's tracking error estimate is above it, and coarsening changes the boundary by at most that much (0: no tracking splits; coarsening keeps the boundary). Default: 1e-6.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MaximumBoundaryTurn" command="SetMaximumBoundaryTurn" number_of_elements="1" default_values="0.25" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.01" max="0.7853981633974483"/>
@@ -541,6 +545,10 @@
       <DoubleVectorProperty name="MaximumSize" command="SetMaximumSize" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Longest logical edge allowed (0: no size bound; &gt;= 0). Default: 0.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="BoundaryTolerance" command="SetBoundaryTolerance" number_of_elements="1" default_values="1e-06" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>The boundary tolerance, relative to each curve's size: boundary pieces are split where the curve's tracking error estimate is above it, and coarsening changes the boundary by at most that much (0: no tracking splits; coarsening keeps the boundary). Default: 1e-6.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MaximumBoundaryTurn" command="SetMaximumBoundaryTurn" number_of_elements="1" default_values="0.25" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.01" max="0.7853981633974483"/>

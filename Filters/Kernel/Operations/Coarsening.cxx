@@ -361,7 +361,23 @@ CoarseningResult coarsen(CurvedMesh& mesh, const CoarseningOptions& options)
 
   const std::vector<Point2> boundary = boundaryPositions(mesh);
   const NearestPoint nearestBoundary(boundary);
-  const std::vector<VertexId> candidates = boundaryCandidates(mesh, options.boundaryTolerance);
+  std::vector<VertexId> candidates;
+  if (options.boundaryCandidate)
+  {
+    for (const VertexId v : mesh.vertexIds())
+    {
+      const MeshVertex& vertex = mesh.vertex(v);
+      if (vertex.boundary.isBoundary() && vertex.boundary.curve >= 0 && !vertex.corner &&
+        options.boundaryCandidate(mesh, v))
+      {
+        candidates.push_back(v);
+      }
+    }
+  }
+  else
+  {
+    candidates = boundaryCandidates(mesh, options.boundaryTolerance);
+  }
   result.boundaryCandidates = static_cast<int>(candidates.size());
   std::vector<Ball> balls;
   for (const VertexId v : mesh.vertexIds())

@@ -71,6 +71,10 @@ struct CoarseningOptions
   // a dropped de Boor point lies within 2.8e-3 of the kept polygon on the unit circle,
   // the size of maxDeviation's bound; on a 178-piece circle 50 knots go (see above).
   double boundaryTolerance = 1e-3;
+  // When set, decides which boundary vertices are removal candidates instead of
+  // Douglas-Peucker (boundaryTolerance is then unused); called for vertices tagged on a
+  // curve that are not corners.
+  std::function<bool(const CurvedMesh&, VertexId)> boundaryCandidate;
   BoundaryDeletionOptions boundaryDeletion;
   // When set, called instead of removeVertex for every vertex selected for removal; returns
   // true when it removed the vertex (the maintenance uses it to carry point fields).

@@ -1,5 +1,7 @@
 #include "Operations/Maintenance.h"
 
+#include "Geometry/BoundaryMarkers.h"
+
 #include "Mesh/IdMarks.h"
 #include "Mesh/PointLocation.h"
 #include "Operations/FieldTransfer.h"
@@ -12,6 +14,7 @@
 #include <cmath>
 #include <deque>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -111,13 +114,91 @@ std::pair<VertexId, VertexId> sortedEnds(const MeshEdge& e)
   return std::minmax(e.vertices[0], e.vertices[1]);
 }
 
+// The smoothness estimate at every boundary vertex's knot (knotSmoothnessErrors),
+// relative to its curve's size, by vertex id (0 off the curves).
+std::vector<double> relativeKnotErrors(const CurvedMesh& mesh)
+{
+  std::vector<double> errors(static_cast<std::size_t>(mesh.vertexIdEnd()), 0.0);
+  const CurvedMesh::CurveEdges curves = mesh.allBoundaryEdges();
+  for (std::size_t l = 0; l < curves.size(); ++l)
+  {
+    for (std::size_t c = 0; c < curves[l].size(); ++c)
+    {
+      const std::vector<EdgeId>& edges = curves[l][c];
+      if (edges.empty())
+      {
+        continue;
+      }
+      const QuadraticBSpline spline =
+        mesh.boundaryCurve(static_cast<int>(l), static_cast<int>(c), edges);
+      const std::vector<double> knots = knotSmoothnessErrors(spline);
+      const double size = curveSize(spline);
+      for (std::size_t k = 0; k < edges.size() && k < knots.size(); ++k)
+      {
+        errors[mesh.edge(edges[k]).vertices[0]] = knots[k] / size;
+      }
+    }
+  }
+  return errors;
+}
+
+// Removing a knot doubles the markers' spacing there, and the estimate grows about 8
+// times; twice that leaves a margin.
+constexpr double mergedErrorGrowth = 16.0;
+
+// Whether the piece that removing boundary vertex v's knot would leave is well inside the
+// refinement's split rules (chord at most maxChord, turn at most maxTurn, the smoothness
+// estimates at v and the knots beside it at most maxKnotError), so that the next
+// maintenance does not split it again. The merged piece's control point is estimated
+// as the meeting point of the curve's tangents at its ends (the pieces' legs there).
+bool mergedPieceStaysUnsplit(const CurvedMesh& mesh, VertexId v, double maxChord, double maxTurn,
+  const std::vector<double>& knotErrors, double maxKnotError)
+{
+  EdgeId ending = NoId;
+  EdgeId starting = NoId;
+  for (const EdgeId e : mesh.edgesAround(v))
+  {
+    const MeshEdge& edge = mesh.edge(e);
+    if (edge.boundary.isTagged())
+    {
+      (edge.vertices[1] == v ? ending : starting) = e;
+    }
+  }
+  if (ending == NoId || starting == NoId)
+  {
+    return false;
+  }
+  const VertexId first = mesh.edge(ending).vertices[0];
+  const VertexId last = mesh.edge(starting).vertices[1];
+  for (const VertexId near : { first, v, last })
+  {
+    if (knotErrors[near] > maxKnotError)
+    {
+      return false;
+    }
+  }
+  const Point2& a = mesh.position(first);
+  const Point2& b = mesh.position(last);
+  const Point2 chord = b - a;
+  if (chord.norm() > maxChord)
+  {
+    return false;
+  }
+  auto angle = [](const Point2& x, const Point2& y)
+  { return std::atan2(std::abs(cross(x, y)), x.dot(y)); };
+  return angle(chord, mesh.controlPoint(ending) - a) <= maxTurn &&
+    angle(chord, b - mesh.controlPoint(starting)) <= maxTurn;
+}
+
 // One maintenance pass over a mesh; the steps of the file comment of Maintenance.h.
 class Maintainer
 {
 public:
-  Maintainer(CurvedMesh& mesh, const MaintenanceSettings& settings, NodeFields* fields)
+  Maintainer(CurvedMesh& mesh, const MaintenanceSettings& settings, NodeFields* fields,
+    const std::vector<PieceResidual>* refitResiduals = nullptr)
     : Mesh(mesh)
     , Settings(settings)
+    , RefitResiduals(refitResiduals)
     , Carrier(mesh, fields, this->Report)
     , ShortestPiece(1e-6 * extent(mesh))
     , LocationEps(defaultLocationEps(mesh))
@@ -237,8 +318,45 @@ public:
     this->Carrier.recordChangesInto(nullptr);
   }
 
+  // Knot insertion where the last advection's refit residual per distance travelled is
+  // above the tolerance; see Maintenance.h, step 3a.
+  void splitForTracking()
+  {
+    const double tolerance = this->Settings.boundaryTolerance;
+    if (tolerance <= 0.0 || !this->RefitResiduals)
+    {
+      return;
+    }
+    // A halving of a piece lowers its residual about 8 times (third order).
+    std::vector<std::pair<EdgeId, int>> work;
+    for (const PieceResidual& piece : *this->RefitResiduals)
+    {
+      if (piece.residualPerDisplacement > tolerance)
+      {
+        const double halvings = std::ceil(std::log(piece.residualPerDisplacement / tolerance) / std::log(8.0));
+        work.emplace_back(piece.edge, std::clamp(static_cast<int>(halvings), 1, maxTrackingHalvings));
+      }
+    }
+    for (std::size_t k = 0; k < work.size() && this->Report.status.isOk(); ++k)
+    {
+      const auto [e, halvings] = work[k];
+      if (!this->Mesh.isEdgeAlive(e) || !this->Mesh.edge(e).boundary.isTagged() ||
+        this->GivenUpPieces.count(sortedEnds(this->Mesh.edge(e))))
+      {
+        continue;
+      }
+      const std::optional<std::array<EdgeId, 2>> halves = this->splitPiece(e);
+      if (halves && halvings > 1)
+      {
+        work.emplace_back((*halves)[0], halvings - 1);
+        work.emplace_back((*halves)[1], halvings - 1);
+      }
+    }
+  }
+
   void refineUntilDone()
   {
+    this->splitForTracking();
     for (const EdgeId e : this->Mesh.edgeIds())
     {
       if (this->Mesh.edge(e).boundary.isTagged())
@@ -323,6 +441,7 @@ private:
 
   CurvedMesh& Mesh;
   const MaintenanceSettings& Settings;
+  const std::vector<PieceResidual>* RefitResiduals;
   FieldCarrier Carrier;
   // Each triangle's last smoothing decision (with the mesh's validity options), and the
   // triangles refinement changed.
@@ -518,12 +637,12 @@ private:
     }
   }
 
-  // Knot insertion at the middle of the piece's knot interval.
-  bool splitPiece(EdgeId e)
+  // Knot insertion at the middle of the piece's knot interval; the two halves when done.
+  std::optional<std::array<EdgeId, 2>> splitPiece(EdgeId e)
   {
     if (!this->insertionBudgetLeft())
     {
-      return false;
+      return std::nullopt;
     }
     const MeshEdge& edge = this->Mesh.edge(e);
     const std::pair<VertexId, VertexId> ends = sortedEnds(edge);
@@ -533,7 +652,7 @@ private:
     {
       ++this->Report.refusedInsertions;
       this->GivenUpPieces.insert(ends);
-      return false;
+      return std::nullopt;
     }
     this->Carrier.capture(aliveOnly(edge.triangles));
     const SplitEdgeResult split = this->Mesh.splitEdge(e, 0.5);
@@ -541,7 +660,7 @@ private:
     {
       ++this->Report.refusedInsertions;
       this->GivenUpPieces.insert(ends);
-      return false;
+      return std::nullopt;
     }
     ++this->Report.boundarySplits;
     const std::vector<TriangleId> created = aliveOnly(split.triangles);
@@ -549,7 +668,7 @@ private:
     this->Pieces.push_back(split.halves[0]);
     this->Pieces.push_back(split.halves[1]);
     this->afterNewVertex(split.vertex, created);
-    return true;
+    return split.halves;
   }
 
   // The triangle stays below the bound in this call (counted as a refused insertion).
@@ -614,10 +733,39 @@ private:
       this->splitInstead(t, encroached);
       return;
     }
-    if (!this->insertCircumcentre(c, host))
+    // Half the shortest edge s: a circumcentre is at least the circumradius R from the
+    // vertices of a Delaunay mesh, and R = s / (2 sin(smallest angle)) >= s / 2.
+    const double clearance = 0.5 *
+      std::min({ (p[1] - p[0]).norm(), (p[2] - p[1]).norm(), (p[0] - p[2]).norm() });
+    if (!this->insertCircumcentre(c, host, clearance) && !this->insertTowards(t, c, clearance))
     {
       this->giveUp(t);
     }
+  }
+
+  // When the circumcentre c of t cannot be inserted (a new element would not be certified,
+  // typically where c falls near a curved edge of its host): points between t's centroid
+  // and c, nearer t, inside t's circumcircle (the disc is convex), so that their insertion
+  // and the flips after it destroy t too. True when one was inserted.
+  bool insertTowards(TriangleId t, const Point2& c, double clearance)
+  {
+    const std::array<Point2, 3> p = this->Mesh.logicalTriangle(t);
+    const Point2 centroid = (p[0] + p[1] + p[2]) / 3.0;
+    for (const double fraction : { 0.5, 0.25 })
+    {
+      const Point2 x = centroid + fraction * (c - centroid);
+      EdgeId blocking = NoId;
+      const TriangleId host = this->walkTowards(t, x, blocking);
+      if (blocking != NoId || host == NoId || this->encroachedPieceAround(host, x) != NoId)
+      {
+        continue;
+      }
+      if (this->insertCircumcentre(x, host, clearance))
+      {
+        return true;
+      }
+    }
+    return false;
   }
 
   // A skinny angle between two boundary pieces: the input's at a corner (left alone), else
@@ -791,7 +939,33 @@ private:
     return NoId;
   }
 
-  bool insertCircumcentre(const Point2& c, TriangleId hint)
+  // Inserts c (a circumcentre, or insertTowards' point) in the curved mesh, located from
+  // hint; false when refused, and when c lies nearer than `clearance` to a vertex of the
+  // triangle it falls in or of that triangle's neighbours. In a Delaunay mesh a
+  // circumcentre is at least its circumradius from every vertex; nearer, the mesh is not
+  // Delaunay there (refused flips), and the new vertex would make triangles thinner than
+  // the one it was meant to remove.
+  bool clearOfVertices(const Point2& c, TriangleId t, double clearance) const
+  {
+    const MeshTriangle& tri = this->Mesh.triangle(t);
+    for (const TriangleId near : { t, tri.n[0], tri.n[1], tri.n[2] })
+    {
+      if (near == NoId)
+      {
+        continue;
+      }
+      for (const VertexId v : this->Mesh.triangle(near).v)
+      {
+        if ((this->Mesh.position(v) - c).norm() < clearance)
+        {
+          return false;
+        }
+      }
+    }
+    return true;
+  }
+
+  bool insertCircumcentre(const Point2& c, TriangleId hint, double clearance)
   {
     if (!this->insertionBudgetLeft())
     {
@@ -806,6 +980,10 @@ private:
     }
     const TriangleId t = located.triangle;
     const MeshTriangle& tri = this->Mesh.triangle(t);
+    if (!this->clearOfVertices(c, t, clearance))
+    {
+      return false;
+    }
     std::vector<TriangleId> region{ t };
     for (const TriangleId n : tri.n)
     {
@@ -888,15 +1066,17 @@ void validateMaintenanceSettings(const MaintenanceSettings& settings)
   require(std::isfinite(settings.maxBoundaryTurn) && settings.maxBoundaryTurn > 0.0 &&
       settings.maxBoundaryTurn <= Pi / 4.0,
     "maxBoundaryTurn must be in (0, pi/4] radians");
+  require(std::isfinite(settings.boundaryTolerance) && settings.boundaryTolerance >= 0.0,
+    "boundaryTolerance must be finite and >= 0");
   require(settings.maxFlips >= 0, "maxFlips must be >= 0");
   require(settings.maxInsertions >= 0, "maxInsertions must be >= 0");
 }
 
-MaintenanceReport maintainMesh(
-  CurvedMesh& mesh, const MaintenanceSettings& settings, NodeFields* fields)
+MaintenanceReport maintainMesh(CurvedMesh& mesh, const MaintenanceSettings& settings,
+  NodeFields* fields, const std::vector<PieceResidual>* refitResiduals)
 {
   validateMaintenanceSettings(settings);
-  Maintainer maintainer(mesh, settings, fields);
+  Maintainer maintainer(mesh, settings, fields, refitResiduals);
   if (settings.flip)
   {
     maintainer.flipToDelaunay({}, nullptr);
@@ -931,6 +1111,28 @@ CoarseningOptions coarseningWithinSizeBound(const MaintenanceSettings& settings)
   {
     options.maxSpacing = 0.5 * settings.maxSize;
   }
+  options.boundaryDeletion.maxDeviation = settings.boundaryTolerance;
+  if (settings.boundaryTolerance == 0.0)
+  {
+    options.boundaryTolerance = 0.0; // every boundary vertex stays
+    return options;
+  }
+  const double size = settings.maxSize > 0.0 ? settings.maxSize
+                                             : std::numeric_limits<double>::infinity();
+  const double turn = settings.maxBoundaryTurn;
+  const double tolerance = settings.boundaryTolerance;
+  // The knots' smoothness estimates, relative, by vertex, of the mesh the candidates are
+  // collected from (coarsen collects them all before it removes any).
+  auto errors = std::make_shared<std::pair<const CurvedMesh*, std::vector<double>>>();
+  options.boundaryCandidate = [size, turn, tolerance, errors](const CurvedMesh& mesh, VertexId v)
+  {
+    if (errors->first != &mesh)
+    {
+      *errors = { &mesh, relativeKnotErrors(mesh) };
+    }
+    return mergedPieceStaysUnsplit(mesh, v, 0.5 * size, 0.5 * turn, errors->second,
+      tolerance / mergedErrorGrowth);
+  };
   return options;
 }
 

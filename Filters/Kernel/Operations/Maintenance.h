@@ -14,7 +14,10 @@
 // 3. Refinement (5.2.1, 7), Ruppert style on the logical mesh, with the curved elements
 //    split by de Casteljau:
 //    a. a boundary piece is split by knot insertion at the middle of its knot interval
-//       (the curve does not change) when it turns more than maxBoundaryTurn, is longer
+//       (the curve does not change; its marker becomes the new vertex) when the last
+//       advection's refit residual per distance travelled there is above
+//       boundaryTolerance (refitResiduals; once per 8 times above it, at most
+//       maxTrackingHalvings times), when it turns more than maxBoundaryTurn, is longer
 //       than the size bound, or is encroached: the vertex opposite it lies in its
 //       protective lens (the diametral disk of its chord, or its control triangle);
 //    b. a triangle whose smallest logical angle is below minAngle, or whose longest edge
@@ -35,8 +38,12 @@
 // stays valid; the budgets end the loops with BudgetExhausted (the mesh is then valid, the
 // quality bound perhaps not reached).
 //
-// coarsenMesh: function-based coarsening with Douglas-Peucker on the boundary
-// (Operations/Coarsening.h), then maintainMesh to restore the angle bound. With a size
+// coarsenMesh: function-based coarsening (Operations/Coarsening.h), then maintainMesh to
+// restore the angle bound. Its boundary candidates are the vertices whose removal leaves a
+// piece that step 3 would not split again: chord at most half the size bound, turn at most
+// half maxBoundaryTurn, and at the knot and its two neighbours a knotSmoothnessErrors
+// estimate below boundaryTolerance / 16 (a removal doubles the markers' spacing there);
+// each removal deviates from the old curve by at most boundaryTolerance. With a size
 // bound, vertices are spaced at most maxSize / 2 apart: a mesh at its bound (edges up to
 // maxSize) loses only vertices nearer than that to a kept one, where it is denser than the
 // bound needs, and not vertices that refinement would put back in the same call.
@@ -66,6 +73,14 @@ struct MaintenanceSettings
   // Largest angle between a boundary piece's chord and its end tangents (radians), as in
   // the triangulator. In (0, pi/4].
   double maxBoundaryTurn = 0.25;
+  // The boundary tolerance. It bounds what tracking adds to the boundary's error, per
+  // distance travelled (step 3a splits a piece whose last refit residual is above it
+  // times the distance its check points moved), and every boundary change of coarsenMesh,
+  // relative to each curve's size (curveSize: the diagonal of its de Boor points' box):
+  // the largest deviation of a knot removal, and the removal candidates' smoothness
+  // (knotSmoothnessErrors). 0: no splits for tracking, and coarsening keeps every boundary
+  // vertex. Finite and >= 0.
+  double boundaryTolerance = 1e-6;
   bool flip = true;   // step 1
   bool smooth = true; // step 2
   bool refine = true; // step 3
@@ -76,6 +91,16 @@ struct MaintenanceSettings
   long maxInsertions = 100000;
   // Used by coarsenMesh.
   CoarseningOptions coarsening;
+};
+
+// The refit residual of one boundary piece in one advection (Simulation/Advection.h): the largest distance of its check
+// points' exact images from the refitted curve, divided by the largest distance they
+// moved (a ratio of lengths; 0 when the residual is rounding). A curve whose pieces keep
+// it below tol over a motion gains at most tol times the distance travelled.
+struct PieceResidual
+{
+  EdgeId edge = NoId; // in the advected mesh (the ids of the mesh moved from)
+  double residualPerDisplacement = 0.0;
 };
 
 struct MaintenanceReport
@@ -102,16 +127,23 @@ struct MaintenanceReport
 // Throws InputError for settings out of range.
 void validateMaintenanceSettings(const MaintenanceSettings& settings);
 
-// Flips, smoothing and refinement; see the file comment.
-MaintenanceReport maintainMesh(
-  CurvedMesh& mesh, const MaintenanceSettings& settings, NodeFields* fields = nullptr);
+// Flips, smoothing and refinement; see the file comment. refitResiduals: the last
+// advection's (ascending edge ids of this mesh), for step 3a's tracking splits; none
+// without them.
+MaintenanceReport maintainMesh(CurvedMesh& mesh, const MaintenanceSettings& settings,
+  NodeFields* fields = nullptr, const std::vector<PieceResidual>* refitResiduals = nullptr);
 
 // Flips and smoothing only: the light repair between the sub-steps of one advection.
 MaintenanceReport flipAndSmooth(
   CurvedMesh& mesh, const MaintenanceSettings& settings, NodeFields* fields = nullptr);
 
+// Most halvings of one piece for tracking in one maintenance call.
+constexpr int maxTrackingHalvings = 3;
+
 // The coarsening options coarsenMesh uses: settings.coarsening, with maxSpacing =
-// maxSize / 2 when there is a size bound and maxSpacing is not set (0).
+// maxSize / 2 when there is a size bound and maxSpacing is not set (0), the boundary
+// candidates above (boundaryTolerance 0 when settings.boundaryTolerance is 0) and
+// boundaryDeletion.maxDeviation = settings.boundaryTolerance.
 CoarseningOptions coarseningWithinSizeBound(const MaintenanceSettings& settings);
 
 // Coarsening (with coarseningWithinSizeBound's options), then maintainMesh.

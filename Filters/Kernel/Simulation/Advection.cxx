@@ -1,10 +1,12 @@
 #include "Simulation/Advection.h"
 
+#include "Geometry/BoundaryMarkers.h"
 #include "Predicates/ExactPredicates.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <string>
 #include <utility>
@@ -20,8 +22,9 @@ struct CurvePlan
 {
   QuadraticBSpline spline;
   std::vector<EdgeId> edges;
-  std::vector<double> parameters;
-  std::size_t firstSample = 0;
+  std::vector<double> parameters; // the markers'
+  std::vector<double> checks;     // the check points', checkPointsPerPiece a piece
+  std::size_t firstSample = 0;    // the markers, then the check points
 };
 
 struct MoveOutcome
@@ -29,7 +32,8 @@ struct MoveOutcome
   Status status;
   SampleStatus fieldStatus = SampleStatus::Ok;
   bool valid = false;
-  double residual = 0.0;
+  double refitResidual = 0.0;
+  std::vector<PieceResidual> pieceResiduals;
 };
 
 // The points moved, in the memory of `storage`.
@@ -43,7 +47,7 @@ BatchAdvance advancePoints(const VelocityField& field, const PointList& points, 
   return rk4Step(field, points, t, h, std::move(storage));
 }
 
-std::vector<CurvePlan> planCurves(const CurvedMesh& mesh, int samplesPerPiece)
+std::vector<CurvePlan> planCurves(const CurvedMesh& mesh)
 {
   const CurvedMesh::CurveEdges curves = mesh.allBoundaryEdges();
   std::vector<CurvePlan> plans;
@@ -56,24 +60,54 @@ std::vector<CurvePlan> planCurves(const CurvedMesh& mesh, int samplesPerPiece)
         continue;
       }
       CurvePlan plan{ mesh.boundaryCurve(static_cast<int>(l), static_cast<int>(c), curves[l][c]),
-        curves[l][c], {}, 0 };
-      for (int i = 0; i < plan.spline.pieceCount(); ++i)
-      {
-        const auto range = plan.spline.pieceRange(i);
-        for (int k = 0; k < samplesPerPiece; ++k)
-        {
-          plan.parameters.push_back(
-            range.first + (range.second - range.first) * k / samplesPerPiece);
-        }
-      }
-      if (!plan.spline.isClosed())
-      {
-        plan.parameters.push_back(plan.spline.lastParameter());
-      }
+        curves[l][c], {}, {}, 0 };
+      plan.parameters = markerParameters(plan.spline);
+      plan.checks = checkParameters(plan.spline);
       plans.push_back(std::move(plan));
     }
   }
   return plans;
+}
+
+// The piece of marker k (markerParameters' order).
+int markerPiece(const QuadraticBSpline& spline, std::size_t k)
+{
+  const int index = static_cast<int>(k) - (spline.isClosed() ? 0 : 1);
+  return std::clamp(index, 0, spline.pieceCount() - 1);
+}
+
+// The refit's residuals at the plan's check points: each one's distance from the refitted
+// curve, against the distance its exact image moved (Advection.h, PieceResidual).
+void measureRefit(const CurvePlan& plan, const QuadraticBSpline& refitted, const PointList& points,
+  const PointList& positions, MoveOutcome& outcome)
+{
+  const double size = curveSize(refitted);
+  // Below this a residual is rounding (a few ulps of the coordinates).
+  double magnitude = 0.0;
+  for (const Point2& p : refitted.deBoorPoints())
+  {
+    magnitude = std::max(magnitude, p.cwiseAbs().maxCoeff());
+  }
+  const double rounding = 64.0 * std::numeric_limits<double>::epsilon() * magnitude;
+  const std::size_t first = plan.firstSample + plan.parameters.size();
+  for (std::size_t piece = 0; piece < plan.edges.size(); ++piece)
+  {
+    double residual = 0.0;
+    double displacement = 0.0;
+    for (int k = 0; k < checkPointsPerPiece; ++k)
+    {
+      const std::size_t index = piece * checkPointsPerPiece + static_cast<std::size_t>(k);
+      const Point2& image = positions[first + index];
+      residual = std::max(residual,
+        (image - refitted.evaluateOnPiece(static_cast<int>(piece), plan.checks[index])).norm());
+      displacement = std::max(displacement, (image - points[first + index]).norm());
+    }
+    outcome.refitResidual = std::max(outcome.refitResidual, residual / size);
+    if (residual > rounding && displacement > 0.0)
+    {
+      outcome.pieceResiduals.push_back({ plan.edges[piece], residual / displacement });
+    }
+  }
 }
 
 // The mesh moved from `from` over [t, t + h] into `to`, certified.
@@ -81,7 +115,7 @@ MoveOutcome moveMesh(const CurvedMesh& from, const VelocityField& field, double 
   const AdvectionOptions& options, AdvectionCache& cache, CurvedMesh& to)
 {
   MoveOutcome outcome;
-  std::vector<CurvePlan> plans = planCurves(from, options.samplesPerPiece);
+  std::vector<CurvePlan> plans = planCurves(from);
 
   // Vertices placed by a refit: knot points of closed curves, inner knots of open ones.
   std::vector<char> onCurve(from.vertexIdEnd(), 0);
@@ -98,7 +132,7 @@ MoveOutcome moveMesh(const CurvedMesh& from, const VelocityField& field, double 
   std::size_t samples = 0;
   for (const CurvePlan& plan : plans)
   {
-    samples += plan.parameters.size();
+    samples += plan.parameters.size() + plan.checks.size();
   }
   PointList& points = cache.points();
   points.clear();
@@ -130,9 +164,13 @@ MoveOutcome moveMesh(const CurvedMesh& from, const VelocityField& field, double 
     plan.firstSample = points.size();
     for (std::size_t k = 0; k < plan.parameters.size(); ++k)
     {
-      const int piece = std::min(static_cast<int>(k) / options.samplesPerPiece,
-        plan.spline.pieceCount() - 1);
-      points.push_back(plan.spline.evaluateOnPiece(piece, plan.parameters[k]));
+      points.push_back(
+        plan.spline.evaluateOnPiece(markerPiece(plan.spline, k), plan.parameters[k]));
+    }
+    for (std::size_t k = 0; k < plan.checks.size(); ++k)
+    {
+      points.push_back(plan.spline.evaluateOnPiece(
+        static_cast<int>(k) / checkPointsPerPiece, plan.checks[k]));
     }
   }
 
@@ -169,7 +207,6 @@ MoveOutcome moveMesh(const CurvedMesh& from, const VelocityField& field, double 
         "advect: the refit of a boundary curve failed: " + fit.status.message());
       return outcome;
     }
-    outcome.residual = std::max(outcome.residual, fit.maxResidual);
     QuadraticBSpline spline = fit.spline;
     if (!spline.isClosed())
     {
@@ -179,6 +216,7 @@ MoveOutcome moveMesh(const CurvedMesh& from, const VelocityField& field, double 
       deBoor.back() = to.position(from.edge(plan.edges.back()).vertices[1]);
       spline = QuadraticBSpline(std::move(deBoor), spline.knots(), false);
     }
+    measureRefit(plan, spline, points, moved.positions, outcome);
     for (std::size_t k = 0; k < plan.edges.size(); ++k)
     {
       const int piece = static_cast<int>(k);
@@ -213,12 +251,24 @@ MoveOutcome moveMesh(const CurvedMesh& from, const VelocityField& field, double 
   return outcome;
 }
 
+// The residuals of a sub-step added to those of the step: the largest per piece (edge ids
+// stay through the maintenance between sub-steps, which changes no boundary edge).
+void mergePieceResiduals(std::vector<PieceResidual>& into, const std::vector<PieceResidual>& more)
+{
+  into.insert(into.end(), more.begin(), more.end());
+  std::sort(into.begin(), into.end(),
+    [](const PieceResidual& a, const PieceResidual& b)
+    {
+      return a.edge != b.edge ? a.edge < b.edge
+                              : a.residualPerDisplacement > b.residualPerDisplacement;
+    });
+  into.erase(std::unique(into.begin(), into.end(),
+               [](const PieceResidual& a, const PieceResidual& b) { return a.edge == b.edge; }),
+    into.end());
+}
+
 void requireOptions(const AdvectionOptions& options)
 {
-  if (options.samplesPerPiece < 3)
-  {
-    throw InputError("advect: samplesPerPiece must be >= 3");
-  }
   if (options.maxSubSteps < 1 || options.maxBisections < 1)
   {
     throw InputError("advect: maxSubSteps and maxBisections must be >= 1");
@@ -333,7 +383,8 @@ AdvectionResult advect(const CurvedMesh& from, CurvedMesh& to, const VelocityFie
         std::swap(to, candidate);
       }
       current = &to;
-      result.maxBoundaryResidual = std::max(result.maxBoundaryResidual, outcome.residual);
+      result.maxRefitResidual = std::max(result.maxRefitResidual, outcome.refitResidual);
+      mergePieceResiduals(result.pieceResiduals, outcome.pieceResiduals);
       result.smallestFraction = std::min(result.smallestFraction, remaining / dt);
       result.timeReached = end;
       ++result.subSteps;
@@ -343,7 +394,7 @@ AdvectionResult advect(const CurvedMesh& from, CurvedMesh& to, const VelocityFie
     // Largest valid fraction of the remaining interval, by bisection.
     double lo = 0.0;
     double hi = 1.0;
-    double bestResidual = 0.0;
+    MoveOutcome bestOutcome;
     for (int k = 0; k < options.maxBisections; ++k)
     {
       const double mid = 0.5 * (lo + hi);
@@ -358,7 +409,7 @@ AdvectionResult advect(const CurvedMesh& from, CurvedMesh& to, const VelocityFie
       {
         lo = mid;
         std::swap(best, candidate);
-        bestResidual = outcome.residual;
+        bestOutcome = std::move(outcome);
       }
       else
       {
@@ -380,7 +431,7 @@ AdvectionResult advect(const CurvedMesh& from, CurvedMesh& to, const VelocityFie
       {
         lo *= options.subStepBackoff;
         std::swap(best, candidate);
-        bestResidual = outcome.residual;
+        bestOutcome = std::move(outcome);
       }
     }
     const double step = lo * remaining;
@@ -395,7 +446,8 @@ AdvectionResult advect(const CurvedMesh& from, CurvedMesh& to, const VelocityFie
     }
     std::swap(to, best);
     current = &to;
-    result.maxBoundaryResidual = std::max(result.maxBoundaryResidual, bestResidual);
+    result.maxRefitResidual = std::max(result.maxRefitResidual, bestOutcome.refitResidual);
+    mergePieceResiduals(result.pieceResiduals, bestOutcome.pieceResiduals);
     result.smallestFraction = std::min(result.smallestFraction, step / dt);
     result.timeReached += step;
     ++result.subSteps;

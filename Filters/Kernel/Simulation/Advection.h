@@ -8,20 +8,31 @@
 //     mid-edge Lagrange node M = (a + b)/4 + c/2 (c its Bezier control point): M is
 //     advected, and the control point is recovered from the moved nodes,
 //     c' = 2 M' - (a' + b')/2.
-// (b) Boundary curves. Each tagged curve (loop, curve) is sampled at samplesPerPiece known
-//     parameters per piece (local s = k / samplesPerPiece), the samples are advected, and
-//     the de Boor points are refitted by least squares with the SAME knots
-//     (QuadraticBSpline::fitControlPoints), so the curve stays one C1 quadratic B-spline.
-//     The knots and parameters rarely change from one refit to the next: AdvectionCache
-//     keeps each curve's factorisation (within a call, and between the calls of a caller
-//     that passes its own).
-//     The boundary vertices become the refitted curve's knot points (NOT their own advected
-//     positions: those lie off the fitted curve by the fit residual), and the boundary
+// (b) Boundary curves, tracked by markers (Geometry/BoundaryMarkers.h). Each tagged curve
+//     (loop, curve) has one marker in the middle of every knot interval (the boundary
+//     edge's mid-edge node) and, when open, one at each end; the markers are advected like
+//     the interior nodes, and the de Boor points are refitted with the SAME knots so that
+//     the curve interpolates them (QuadraticBSpline::fitControlPoints on as many samples
+//     as de Boor points: a square, well-posed system), so the curve stays one C1 quadratic
+//     B-spline. The next step's markers are then exactly this step's advected points: the
+//     curve never inherits a fit error from an earlier step, and its error is the
+//     interpolation error of its current markers plus the integrator's. The knots and
+//     parameters rarely change from one refit to the next: AdvectionCache keeps each
+//     curve's factorisation (within a call, and between the calls of a caller that passes
+//     its own).
+//     The boundary vertices become the refitted curve's knot points, and the boundary
 //     edges' control points its de Boor points. Open curves end at corners: the corner is
-//     advected as a point and replaces the fitted end de Boor point (d_0 = q_0 of a clamped
+//     advected as a point, a marker, and is the end de Boor point (d_0 = q_0 of a clamped
 //     spline), so chained curves keep meeting exactly at their corners.
 //     An affine flow map (translation, rotation, and what RK4 makes of a linear field) maps
 //     a spline to the spline of the mapped de Boor points, so the refit is exact for it.
+//     The refit is checked at two check points a piece (local s = 1/4 and 3/4, halfway
+//     between markers and knots, Geometry/BoundaryMarkers.h): their exact images, advected
+//     with the markers, against the refitted curve. That residual is what this step added
+//     to the curve's error there; the result reports it per piece, divided by how far the
+//     check points moved (PieceResidual, for the maintenance to split the pieces whose
+//     residual per distance travelled is above its tolerance), and its largest value
+//     relative to the curve's size.
 // (c) Certification. Every triangle of the moved mesh is certified (certifyValidity with the
 //     mesh's validity options) and its logical triangle must stay counter-clockwise (exact
 //     orient2d, a mesh invariant). If one fails (Invalid, Undecided or clockwise) the
@@ -45,6 +56,7 @@
 #define bezmesh_Advection_h
 
 #include "Mesh/CurvedMesh.h"
+#include "Operations/Maintenance.h"
 #include "Simulation/Integrators.h"
 #include "Simulation/VelocityField.h"
 #include "Status.h"
@@ -66,8 +78,6 @@ struct AdvectionOptions
 {
   AdvectionIntegrator integrator = AdvectionIntegrator::RK4;
   AdaptiveOptions adaptive;
-  // Samples per boundary piece for the refit (>= 3: a piece's de Boor point needs them).
-  int samplesPerPiece = 8;
   // Accepted sub-steps allowed in one call (>= 1; one means no sub-stepping).
   int maxSubSteps = 64;
   // Halvings of the remaining interval when looking for the largest valid fraction (>= 1):
@@ -93,7 +103,12 @@ struct AdvectionResult
   int subSteps = 0;              // accepted moves (1 when the whole dt was valid at once)
   int attempts = 0;              // moves tried (accepted, rejected and bisection trials)
   double smallestFraction = 1.0; // shortest accepted sub-step / dt
-  double maxBoundaryResidual = 0.0; // max distance of an advected sample from its refit
+  // The largest check-point residual of an accepted move's refitted curves, each relative
+  // to its curve's size (curveSize).
+  double maxRefitResidual = 0.0;
+  // Per boundary piece with a residual above rounding, the largest over the accepted moves,
+  // ascending edge ids.
+  std::vector<PieceResidual> pieceResiduals;
 };
 
 // Moves mesh from t to t + dt in field; see the file comment.

@@ -81,7 +81,8 @@ Status moveAndMaintain(const CurvedMesh& from, CurvedMesh& mesh, NodeFields& fie
   {
     return report.advection.status;
   }
-  report.maintenance.add(maintainMesh(mesh, maintenance, carried));
+  report.maintenance.add(
+    maintainMesh(mesh, maintenance, carried, &report.advection.pieceResiduals));
   const int every = settings.coarsenEvery;
   if (every > 0 && (step + 1) % every == 0)
   {
@@ -595,12 +596,14 @@ void addAdvection(AdvectionResult& total, const AdvectionResult& part, bool firs
   if (first)
   {
     total = part;
+    total.pieceResiduals.clear(); // the part's edge ids
     return;
   }
   total.subSteps = std::max(total.subSteps, part.subSteps);
   total.attempts += part.attempts;
   total.smallestFraction = std::min(total.smallestFraction, part.smallestFraction);
-  total.maxBoundaryResidual = std::max(total.maxBoundaryResidual, part.maxBoundaryResidual);
+  total.maxRefitResidual = std::max(total.maxRefitResidual, part.maxRefitResidual);
+  total.pieceResiduals.clear(); // the parts' edge ids
   total.timeReached = std::min(total.timeReached, part.timeReached);
 }
 } // namespace

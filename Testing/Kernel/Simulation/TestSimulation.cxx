@@ -235,10 +235,11 @@ TEST(Simulation, CollisionIsDetectedAndStateKept)
   EXPECT_EQ(simulation.time(), lastTime);
   EXPECT_EQ(simulation.step(), lastStep);
   expectSameMesh(simulation.mesh(), lastGood);
-  // The gap of 0.4 between the discs closes at t = 0.2; the splines lie within 3e-4 of the
-  // circles, on the axis at their knot points, inside: at t = 0.2 they are still apart,
-  // and the next step makes them overlap.
-  EXPECT_NEAR(lastTime, 0.2, 1e-12);
+  // The gap of 0.4 between the discs closes at t = 0.2 (the flow translates each disc,
+  // which the markers' refit follows exactly). On the axis each spline has a piece middle,
+  // 3.0e-4 outside its circle (dense samples): the step that ends at t = 0.2 makes them
+  // overlap, and the one before leaves them 0.04 - 6e-4 apart.
+  EXPECT_NEAR(lastTime, 0.18, 1e-12);
   // The objects' loops are checked part by part and then against each other: the same
   // finding as detectCollisions on the joined mesh of that step (replayed unchecked).
   SimulationSettings unchecked = settings;
