@@ -1,5 +1,5 @@
 // Boundary tracking by markers: the points of a boundary B-spline that the flow carries
-// exactly, the check points of a refit, and a smoothness estimate at the knots.
+// exactly, and the check points of a refit.
 //
 // A moving boundary refitted to samples of its own last fit keeps every step's fit error:
 // the errors add up with the number of steps. Here the curve is instead the interpolant of
@@ -23,14 +23,6 @@
 // splits the piece in the middle: its marker becomes the new vertex and two markers are
 // taken on the curve at a quarter of the spacing, so that the next residuals there are
 // about 8 times smaller (third order).
-//
-// knotSmoothnessErrors estimates how far the spline is from the smooth curve through its
-// markers, at every knot u_i: |q_i - P(u_i)|, with P the cubic (in the curve's parameter)
-// through the four markers nearest u_i, two on each side where the curve has them (a
-// fourth-order approximation, q_i a third-order one). It is large where the curve's
-// second derivative jumps at a knot, which a quadratic spline represents exactly: it
-// says where a knot is not needed (coarsening removes only knots where it is small), not
-// how far the curve is from the exact image of the boundary.
 #ifndef bezmesh_BoundaryMarkers_h
 #define bezmesh_BoundaryMarkers_h
 
@@ -45,11 +37,6 @@ namespace bezmesh
 // open curve its first parameter before them and its last after them (as many as the
 // spline has de Boor points).
 std::vector<double> markerParameters(const QuadraticBSpline& spline);
-
-// The estimated distance between the spline and the smooth curve through its markers at
-// every knot point (see the file comment): knots 0..pieceCount() - 1 of a closed curve; of
-// an open curve knots 0..pieceCount(), the two ends (markers themselves) at 0.
-std::vector<double> knotSmoothnessErrors(const QuadraticBSpline& spline);
 
 // Check points: where a refit is compared with the exact image of the curve it replaces,
 // local parameters s = 1/4 and 3/4 of every piece, halfway between the markers and the

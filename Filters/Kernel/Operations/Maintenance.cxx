@@ -1,6 +1,5 @@
 #include "Operations/Maintenance.h"
 
-#include "Geometry/BoundaryMarkers.h"
 
 #include "Mesh/IdMarks.h"
 #include "Mesh/PointLocation.h"
@@ -114,45 +113,26 @@ std::pair<VertexId, VertexId> sortedEnds(const MeshEdge& e)
   return std::minmax(e.vertices[0], e.vertices[1]);
 }
 
-// The smoothness estimate at every boundary vertex's knot (knotSmoothnessErrors),
-// relative to its curve's size, by vertex id (0 off the curves).
-std::vector<double> relativeKnotErrors(const CurvedMesh& mesh)
+// A removal doubles a piece; its refit residuals grow about 8 times (third order), and
+// twice that leaves a margin below the tolerance of the tracking splits.
+constexpr double mergedResidualGrowth = 16.0;
+
+// The residual per displacement of piece e, or -1 when refitResiduals does not have it.
+double residualOf(const std::vector<PieceResidual>& refitResiduals, EdgeId e)
 {
-  std::vector<double> errors(static_cast<std::size_t>(mesh.vertexIdEnd()), 0.0);
-  const CurvedMesh::CurveEdges curves = mesh.allBoundaryEdges();
-  for (std::size_t l = 0; l < curves.size(); ++l)
-  {
-    for (std::size_t c = 0; c < curves[l].size(); ++c)
-    {
-      const std::vector<EdgeId>& edges = curves[l][c];
-      if (edges.empty())
-      {
-        continue;
-      }
-      const QuadraticBSpline spline =
-        mesh.boundaryCurve(static_cast<int>(l), static_cast<int>(c), edges);
-      const std::vector<double> knots = knotSmoothnessErrors(spline);
-      const double size = curveSize(spline);
-      for (std::size_t k = 0; k < edges.size() && k < knots.size(); ++k)
-      {
-        errors[mesh.edge(edges[k]).vertices[0]] = knots[k] / size;
-      }
-    }
-  }
-  return errors;
+  const auto found = std::lower_bound(refitResiduals.begin(), refitResiduals.end(), e,
+    [](const PieceResidual& piece, EdgeId id) { return piece.edge < id; });
+  return found != refitResiduals.end() && found->edge == e ? found->residualPerDisplacement : -1.0;
 }
 
-// Removing a knot doubles the markers' spacing there, and the estimate grows about 8
-// times; twice that leaves a margin.
-constexpr double mergedErrorGrowth = 16.0;
-
 // Whether the piece that removing boundary vertex v's knot would leave is well inside the
-// refinement's split rules (chord at most maxChord, turn at most maxTurn, the smoothness
-// estimates at v and the knots beside it at most maxKnotError), so that the next
-// maintenance does not split it again. The merged piece's control point is estimated
-// as the meeting point of the curve's tangents at its ends (the pieces' legs there).
+// refinement's split rules, so that the next maintenance does not split it again: its
+// chord at most maxChord, its turn at most maxTurn (its control point estimated as the
+// meeting point of the curve's tangents at its ends, the pieces' legs there), and, with
+// refitResiduals, both pieces at v known there with a residual per displacement at most
+// maxResidual.
 bool mergedPieceStaysUnsplit(const CurvedMesh& mesh, VertexId v, double maxChord, double maxTurn,
-  const std::vector<double>& knotErrors, double maxKnotError)
+  const std::vector<PieceResidual>* refitResiduals, double maxResidual)
 {
   EdgeId ending = NoId;
   EdgeId starting = NoId;
@@ -168,17 +148,19 @@ bool mergedPieceStaysUnsplit(const CurvedMesh& mesh, VertexId v, double maxChord
   {
     return false;
   }
-  const VertexId first = mesh.edge(ending).vertices[0];
-  const VertexId last = mesh.edge(starting).vertices[1];
-  for (const VertexId near : { first, v, last })
+  if (refitResiduals)
   {
-    if (knotErrors[near] > maxKnotError)
+    for (const EdgeId piece : { ending, starting })
     {
-      return false;
+      const double residual = residualOf(*refitResiduals, piece);
+      if (residual < 0.0 || residual > maxResidual)
+      {
+        return false;
+      }
     }
   }
-  const Point2& a = mesh.position(first);
-  const Point2& b = mesh.position(last);
+  const Point2& a = mesh.position(mesh.edge(ending).vertices[0]);
+  const Point2& b = mesh.position(mesh.edge(starting).vertices[1]);
   const Point2 chord = b - a;
   if (chord.norm() > maxChord)
   {
@@ -1104,7 +1086,8 @@ MaintenanceReport flipAndSmooth(
   return maintainMesh(mesh, light, fields);
 }
 
-CoarseningOptions coarseningWithinSizeBound(const MaintenanceSettings& settings)
+CoarseningOptions coarseningWithinSizeBound(
+  const MaintenanceSettings& settings, const std::vector<PieceResidual>* refitResiduals)
 {
   CoarseningOptions options = settings.coarsening;
   if (settings.maxSize > 0.0 && options.maxSpacing == 0.0)
@@ -1120,29 +1103,19 @@ CoarseningOptions coarseningWithinSizeBound(const MaintenanceSettings& settings)
   const double size = settings.maxSize > 0.0 ? settings.maxSize
                                              : std::numeric_limits<double>::infinity();
   const double turn = settings.maxBoundaryTurn;
-  const double tolerance = settings.boundaryTolerance;
-  // The knots' smoothness estimates, relative, by vertex, of the mesh the candidates are
-  // collected from (coarsen collects them all before it removes any).
-  auto errors = std::make_shared<std::pair<const CurvedMesh*, std::vector<double>>>();
-  options.boundaryCandidate = [size, turn, tolerance, errors](const CurvedMesh& mesh, VertexId v)
-  {
-    if (errors->first != &mesh)
-    {
-      *errors = { &mesh, relativeKnotErrors(mesh) };
-    }
-    return mergedPieceStaysUnsplit(mesh, v, 0.5 * size, 0.5 * turn, errors->second,
-      tolerance / mergedErrorGrowth);
-  };
+  const double residual = settings.boundaryTolerance / mergedResidualGrowth;
+  options.boundaryCandidate = [size, turn, refitResiduals, residual](const CurvedMesh& mesh, VertexId v)
+  { return mergedPieceStaysUnsplit(mesh, v, 0.5 * size, 0.5 * turn, refitResiduals, residual); };
   return options;
 }
 
-MaintenanceReport coarsenMesh(
-  CurvedMesh& mesh, const MaintenanceSettings& settings, NodeFields* fields)
+MaintenanceReport coarsenMesh(CurvedMesh& mesh, const MaintenanceSettings& settings,
+  NodeFields* fields, const std::vector<PieceResidual>* refitResiduals)
 {
   validateMaintenanceSettings(settings);
   MaintenanceReport report;
   FieldTransferReport moved;
-  const CoarseningOptions options = coarseningWithinSizeBound(settings);
+  const CoarseningOptions options = coarseningWithinSizeBound(settings, refitResiduals);
   const CoarseningResult coarsened =
     fields ? coarsenWithFields(mesh, *fields, options, &moved) : coarsen(mesh, options);
   report.fieldNodesInterpolated = moved.nodesInterpolated + moved.nodesExtrapolated;

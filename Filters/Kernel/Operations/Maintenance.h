@@ -41,9 +41,10 @@
 // coarsenMesh: function-based coarsening (Operations/Coarsening.h), then maintainMesh to
 // restore the angle bound. Its boundary candidates are the vertices whose removal leaves a
 // piece that step 3 would not split again: chord at most half the size bound, turn at most
-// half maxBoundaryTurn, and at the knot and its two neighbours a knotSmoothnessErrors
-// estimate below boundaryTolerance / 16 (a removal doubles the markers' spacing there);
-// each removal deviates from the old curve by at most boundaryTolerance. With a size
+// half maxBoundaryTurn, and, given the last advection's refitResiduals, both pieces with a
+// residual per displacement below boundaryTolerance / 16 (a removal doubles the piece; its
+// residuals grow about 8 times). Each removal deviates from the old curve by at most
+// boundaryTolerance. With a size
 // bound, vertices are spaced at most maxSize / 2 apart: a mesh at its bound (edges up to
 // maxSize) loses only vertices nearer than that to a kept one, where it is denser than the
 // bound needs, and not vertices that refinement would put back in the same call.
@@ -76,10 +77,9 @@ struct MaintenanceSettings
   // The boundary tolerance. It bounds what tracking adds to the boundary's error, per
   // distance travelled (step 3a splits a piece whose last refit residual is above it
   // times the distance its check points moved), and every boundary change of coarsenMesh,
-  // relative to each curve's size (curveSize: the diagonal of its de Boor points' box):
-  // the largest deviation of a knot removal, and the removal candidates' smoothness
-  // (knotSmoothnessErrors). 0: no splits for tracking, and coarsening keeps every boundary
-  // vertex. Finite and >= 0.
+  // relative to each curve's size (curveSize: the diagonal of its de Boor points' box:
+  // the largest deviation of a knot removal). 0: no splits for tracking, and coarsening
+  // keeps every boundary vertex. Finite and >= 0.
   double boundaryTolerance = 1e-6;
   bool flip = true;   // step 1
   bool smooth = true; // step 2
@@ -144,11 +144,13 @@ constexpr int maxTrackingHalvings = 3;
 // maxSize / 2 when there is a size bound and maxSpacing is not set (0), the boundary
 // candidates above (boundaryTolerance 0 when settings.boundaryTolerance is 0) and
 // boundaryDeletion.maxDeviation = settings.boundaryTolerance.
-CoarseningOptions coarseningWithinSizeBound(const MaintenanceSettings& settings);
+CoarseningOptions coarseningWithinSizeBound(const MaintenanceSettings& settings,
+  const std::vector<PieceResidual>* refitResiduals = nullptr);
 
 // Coarsening (with coarseningWithinSizeBound's options), then maintainMesh.
-MaintenanceReport coarsenMesh(
-  CurvedMesh& mesh, const MaintenanceSettings& settings, NodeFields* fields = nullptr);
+// refitResiduals: the last advection's, as for maintainMesh (the ids of this mesh).
+MaintenanceReport coarsenMesh(CurvedMesh& mesh, const MaintenanceSettings& settings,
+  NodeFields* fields = nullptr, const std::vector<PieceResidual>* refitResiduals = nullptr);
 
 // Smallest logical angle over the mesh (radians); 0 for an empty mesh.
 double smallestLogicalAngle(const CurvedMesh& mesh);

@@ -103,10 +103,8 @@ void measureRefit(const CurvePlan& plan, const QuadraticBSpline& refitted, const
       displacement = std::max(displacement, (image - points[first + index]).norm());
     }
     outcome.refitResidual = std::max(outcome.refitResidual, residual / size);
-    if (residual > rounding && displacement > 0.0)
-    {
-      outcome.pieceResiduals.push_back({ plan.edges[piece], residual / displacement });
-    }
+    outcome.pieceResiduals.push_back({ plan.edges[piece],
+      residual > rounding && displacement > 0.0 ? residual / displacement : 0.0 });
   }
 }
 

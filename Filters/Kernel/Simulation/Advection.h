@@ -106,8 +106,7 @@ struct AdvectionResult
   // The largest check-point residual of an accepted move's refitted curves, each relative
   // to its curve's size (curveSize).
   double maxRefitResidual = 0.0;
-  // Per boundary piece with a residual above rounding, the largest over the accepted moves,
-  // ascending edge ids.
+  // Per boundary piece, the largest over the accepted moves, ascending edge ids.
   std::vector<PieceResidual> pieceResiduals;
 };
 

@@ -86,7 +86,8 @@ Status moveAndMaintain(const CurvedMesh& from, CurvedMesh& mesh, NodeFields& fie
   const int every = settings.coarsenEvery;
   if (every > 0 && (step + 1) % every == 0)
   {
-    report.maintenance.add(coarsenMesh(mesh, maintenance, carried));
+    report.maintenance.add(
+      coarsenMesh(mesh, maintenance, carried, &report.advection.pieceResiduals));
     report.coarsened = true;
   }
   return Status::ok();
