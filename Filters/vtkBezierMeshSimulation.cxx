@@ -67,11 +67,19 @@ void addStatistics(vtkFieldData* data, const bezmesh::MeshStatistics& statistics
     areas->InsertNextValue(area);
   }
   data->AddArray(areas);
+  vtkNew<vtkIdTypeArray> markers;
+  markers->SetName(vtkBezmeshArrays::ObjectMarkers);
+  for (const int count : statistics.objectMarkers)
+  {
+    markers->InsertNextValue(count);
+  }
+  data->AddArray(markers);
 }
 
 void addStepReport(vtkFieldData* data, const bezmesh::StepReport& report)
 {
   addCount(data, vtkBezmeshArrays::SubSteps, report.advection.subSteps);
+  addValue(data, vtkBezmeshArrays::BoundaryResidual, report.advection.maxRefitResidual);
   addCount(data, vtkBezmeshArrays::Coarsened, report.coarsened ? 1 : 0);
   vtkBezmeshMaintenanceSettings::AddReport(data, report.maintenance);
 }

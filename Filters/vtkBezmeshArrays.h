@@ -78,6 +78,12 @@ constexpr const char* MinimumJacobian = "MinimumJacobian"; // vtkDoubleArray, ce
 constexpr const char* MeshArea = "MeshArea";               // vtkDoubleArray
 // vtkDoubleArray, one tuple per boundary loop: the area it encloses.
 constexpr const char* ObjectAreas = "ObjectAreas";
+// vtkIdTypeArray, one tuple per boundary loop: its boundary markers (tagged boundary edges
+// and corners; the points the boundary's refit interpolates).
+constexpr const char* ObjectMarkers = "ObjectMarkers";
+// vtkDoubleArray: the step's largest boundary refit residual at a check point, relative to
+// its curve's size (what the step added to the boundary's error).
+constexpr const char* BoundaryResidual = "BoundaryResidual";
 constexpr const char* SubSteps = "SubSteps";   // vtkIdTypeArray: accepted advection sub-steps
 constexpr const char* Coarsened = "Coarsened"; // vtkIdTypeArray: 1 when the step coarsened
 }

@@ -66,7 +66,9 @@ for tol in 1e-4 1e-5 1e-6 1e-7 1e-8; do
   row="| $tol |"
   for dt in 0.02 0.01 0.005; do
     name="tolerance-$tol-$dt"
-    row="$row $(field "$name" radial) / $(field "$name" area_change) (${status:-}$(field "$name" status | tr -d '"' | sed 's/^ok$//')) |"
+    status=$(field "$name" status | tr -d '"')
+    [ "$status" = ok ] && status="" || status=" (fails: $status)"
+    row="$row $(field "$name" radial) / $(field "$name" area_change)$status |"
   done
   echo "$row"
 done

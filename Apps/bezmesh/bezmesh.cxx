@@ -161,7 +161,8 @@ void printHelp(std::ostream& os)
         "Meshes a boundary with curved (quadratic Bezier) triangles and carries it in a flow,\n"
         "writing DIR/frame_<step>.vtu, DIR/bezmesh.pvd (open it in ParaView), DIR/stats.csv\n"
         "(step,time,triangles,vertices,min_angle_deg,min_jacobian,area_<loop>...,flips,\n"
-        "insertions,deletions,smoothings,sub_steps) and DIR/settings.txt.\n\n"
+        "insertions,deletions,smoothings,sub_steps,refused_flips,refused_insertions,\n"
+        "boundary_residual,markers_<loop>...) and DIR/settings.txt.\n\n"
         "Options (default in brackets):\n";
   for (const OptionSpec& spec : optionSpecs())
   {
@@ -635,7 +636,13 @@ public:
     {
       csv << ",area_" << k;
     }
-    csv << ",flips,insertions,deletions,smoothings,sub_steps\n";
+    csv << ",flips,insertions,deletions,smoothings,sub_steps,refused_flips,refused_insertions,"
+           "boundary_residual";
+    for (int k = 0; k < this->Objects; ++k)
+    {
+      csv << ",markers_" << k;
+    }
+    csv << "\n";
     if (!csv)
     {
       throw Failure("cannot write " + this->csvPath());
@@ -698,7 +705,13 @@ public:
     const bezmesh::MaintenanceReport& m = report ? report->maintenance : none;
     csv << "," << m.flips << "," << (m.circumcentres + m.boundarySplits) << ","
         << (m.deletions + m.boundaryDeletions) << "," << m.smoothings << ","
-        << (report ? report->advection.subSteps : 0) << "\n";
+        << (report ? report->advection.subSteps : 0) << "," << m.refusedFlips << ","
+        << m.refusedInsertions << "," << exact(report ? report->advection.maxRefitResidual : 0.0);
+    for (int k = 0; k < this->Objects; ++k)
+    {
+      csv << "," << (k < static_cast<int>(statistics.objectMarkers.size()) ? statistics.objectMarkers[k] : 0);
+    }
+    csv << "\n";
   }
 
   void frame(const bezmesh::CurvedMesh& mesh, double time, long step)
@@ -746,24 +759,27 @@ public:
   {
   }
 
-  void update(long step, double time, int triangles)
+  // residual: the step's largest boundary refit residual (relative); refused: its flips
+  // and insertions that no certified operation could do.
+  void update(long step, double time, int triangles, double residual, long refused)
   {
     const double fraction = this->End > this->Start ? (time - this->Start) / (this->End - this->Start) : 1.0;
     if (this->Terminal)
     {
       const int width = 40;
       const int filled = static_cast<int>(fraction * width + 0.5);
-      std::fprintf(stderr, "\r[%s%s] %3d%%  step %ld  t = %.6g  %d triangles ",
+      std::fprintf(stderr, "\r[%s%s] %3d%%  step %ld  t = %.6g  %d triangles  residual %.1e  refused %ld ",
         std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(),
-        static_cast<int>(100.0 * fraction + 0.5), step, time, triangles);
+        static_cast<int>(100.0 * fraction + 0.5), step, time, triangles, residual, refused);
       std::fflush(stderr);
       return;
     }
     const auto now = std::chrono::steady_clock::now();
     if (now - this->Last >= std::chrono::seconds(5) || fraction >= 1.0)
     {
-      std::fprintf(stderr, "bezmesh: step %ld, t = %.6g (%d%%), %d triangles\n", step, time,
-        static_cast<int>(100.0 * fraction + 0.5), triangles);
+      std::fprintf(stderr,
+        "bezmesh: step %ld, t = %.6g (%d%%), %d triangles, boundary residual %.1e, refused %ld\n",
+        step, time, static_cast<int>(100.0 * fraction + 0.5), triangles, residual, refused);
       this->Last = now;
     }
   }
@@ -913,7 +929,9 @@ int run(int argc, char* argv[])
     {
       outputs.frame(simulation->mesh(), simulation->time(), done);
     }
-    progress.update(done, simulation->time(), statistics.triangles);
+    const bezmesh::MaintenanceReport& maintained = run.last.maintenance;
+    progress.update(done, simulation->time(), statistics.triangles,
+      run.last.advection.maxRefitResidual, maintained.refusedFlips + maintained.refusedInsertions);
   }
   progress.finish();
   return 0;

@@ -104,8 +104,13 @@ public:
     {
       this->Out << ",area_cell_" << k;
     }
-    this->Out << ",flips,insertions,deletions,smoothings,sub_steps\n";
-    this->Out << std::setprecision(10);
+    this->Out << ",flips,insertions,deletions,smoothings,sub_steps,refused_flips,"
+                 "refused_insertions,boundary_residual";
+    for (int k = 0; k < cells; ++k)
+    {
+      this->Out << ",markers_cell_" << k;
+    }
+    this->Out << "\n" << std::setprecision(10);
   }
 
   void add(vtkFieldData* data)
@@ -126,7 +131,15 @@ public:
     this->Out << "," << fieldValue(data, vtkBezmeshArrays::Flips) << "," << insertions << ","
               << fieldValue(data, vtkBezmeshArrays::Deletions) << ","
               << fieldValue(data, vtkBezmeshArrays::Smoothings) << ","
-              << fieldValue(data, vtkBezmeshArrays::SubSteps) << "\n";
+              << fieldValue(data, vtkBezmeshArrays::SubSteps) << ","
+              << fieldValue(data, vtkBezmeshArrays::RefusedFlips) << ","
+              << fieldValue(data, vtkBezmeshArrays::RefusedInsertions) << ","
+              << fieldValue(data, vtkBezmeshArrays::BoundaryResidual);
+    for (vtkIdType k = 0; k < fieldSize(data, vtkBezmeshArrays::ObjectMarkers); ++k)
+    {
+      this->Out << "," << fieldValue(data, vtkBezmeshArrays::ObjectMarkers, static_cast<int>(k));
+    }
+    this->Out << "\n";
   }
 
 private:

@@ -31,6 +31,30 @@ void validateSimulationSettings(const SimulationSettings& settings)
   validateMaintenanceSettings(settings.maintenance);
 }
 
+// Markers per loop (Geometry/BoundaryMarkers.h): one per tagged boundary edge, and one
+// per corner (the end shared by two open curves).
+std::vector<int> loopMarkers(const CurvedMesh& mesh)
+{
+  std::vector<int> markers(mesh.loopCount(), 0);
+  for (const EdgeId e : mesh.edgeIds())
+  {
+    const EdgeBoundaryTag& tag = mesh.edge(e).boundary;
+    if (tag.isTagged())
+    {
+      ++markers[tag.loop];
+    }
+  }
+  for (const VertexId v : mesh.vertexIds())
+  {
+    const MeshVertex& vertex = mesh.vertex(v);
+    if (vertex.corner && vertex.boundary.isBoundary())
+    {
+      ++markers[vertex.boundary.loop];
+    }
+  }
+  return markers;
+}
+
 // Area enclosed by the tagged boundary edges of one loop: per piece (a, d, b) its chord fan
 // cross(a, b) / 2 plus 2/3 of its signed control triangle (exact for quadratic pieces).
 std::vector<double> loopAreas(const CurvedMesh& mesh)
@@ -307,6 +331,7 @@ MeshStatistics joinedStatistics(const std::vector<ObjectPart>& parts, int loops)
   total.minAngle = std::numeric_limits<double>::infinity();
   total.minJacobian = std::numeric_limits<double>::infinity();
   total.objectAreas.assign(loops, 0.0);
+  total.objectMarkers.assign(loops, 0);
   for (const ObjectPart& part : parts)
   {
     const MeshStatistics& s = part.report.statistics;
@@ -319,6 +344,7 @@ MeshStatistics joinedStatistics(const std::vector<ObjectPart>& parts, int loops)
     for (std::size_t l = 0; l < s.objectAreas.size(); ++l)
     {
       total.objectAreas.at(part.loops.at(l)) = s.objectAreas[l];
+      total.objectMarkers.at(part.loops.at(l)) = s.objectMarkers[l];
     }
   }
   return total;
@@ -640,6 +666,7 @@ MeshStatistics meshStatistics(const CurvedMesh& mesh, double minJacobian)
   statistics.minJacobian = mesh.triangleCount() > 0 ? minJacobian : 0.0;
   statistics.area = mesh.totalArea();
   statistics.objectAreas = loopAreas(mesh);
+  statistics.objectMarkers = loopMarkers(mesh);
   return statistics;
 }
 

@@ -91,6 +91,9 @@ struct MeshStatistics
   double minJacobian = 0.0;    // certified lower bound of min det J over the triangles
   double area = 0.0;           // of all curved triangles
   std::vector<double> objectAreas; // area enclosed by each boundary loop (by loop index)
+  // Boundary markers of each loop (Geometry/BoundaryMarkers.h): its tagged boundary edges
+  // and its corners.
+  std::vector<int> objectMarkers;
 };
 MeshStatistics meshStatistics(const CurvedMesh& mesh);
 // The same with minJacobian given (a check of the same triangles has certified them: the
