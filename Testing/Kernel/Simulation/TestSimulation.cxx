@@ -334,10 +334,12 @@ double radialError(const CurvedMesh& mesh, const Point2& centre, double radius)
 // LeVeque's reversed single vortex, T = 8: the disc of radius 0.15 at (0.5, 0.75) is wound
 // into a spiral until T/2 and unwound by T, where the exact solution is the disc again.
 // Every step must succeed with a sound mesh. Figures (dt = 0.01, default maintenance):
-// 160 triangles at t = 0, 354 at T/2, area error 1.47e-4 and max radial error 1.22e-3 at
-// T, about 0.8 % of the radius: the round trip's boundary error (the refit's O(h^3) per
-// step, and Douglas-Peucker's 1e-3 boundary tolerance at every coarsening). The bounds
-// below are twice those figures: a regression in the refit or the coarsening shows.
+// 160 triangles at t = 0, 1633 at T/2, area error 2.3e-7 and max radial error 1.9e-5 from
+// the exact circle at T, of which 1.4e-5 is the 16-point spline's own distance from the
+// circle at t = 0 (dense samples): the boundary markers and
+// the tracking tolerance (1e-6) keep the round trip's error near the start's. The bounds
+// below are about twice those figures: a regression in the tracking or the coarsening
+// shows.
 TEST(Simulation, ReversedVortexReturnsTheDisc)
 {
   const Point2 centre(0.5, 0.75);
@@ -362,8 +364,8 @@ TEST(Simulation, ReversedVortexReturnsTheDisc)
   expectSound(simulation.mesh());
   const double areaError = std::abs(meshStatistics(simulation.mesh()).area - area) / area;
   const double shapeError = radialError(simulation.mesh(), centre, radius);
-  EXPECT_LT(areaError, 3e-4);
-  EXPECT_LT(shapeError, 2.5e-3);
+  EXPECT_LT(areaError, 5e-7);
+  EXPECT_LT(shapeError, 4e-5);
   EXPECT_GT(atHalf, 2 * meshStatistics(discMesh(centre, radius, 0.05, 16)).triangles);
   std::cout << "reversed vortex T = 8: " << atHalf << " triangles at T/2, "
             << simulation.mesh().triangleCount() << " at T, area error " << areaError
