@@ -18,6 +18,7 @@ bezmesh_add_kernel_test(TestPointInCurvedTriangle Predicates/TestPointInCurvedTr
 bezmesh_add_kernel_test(TestTriangleValidity Predicates/TestTriangleValidity.cxx)
 bezmesh_add_kernel_test(TestQuadraticBSpline Geometry/TestQuadraticBSpline.cxx)
 bezmesh_add_kernel_test(TestOutlineFit Geometry/TestOutlineFit.cxx)
+bezmesh_add_kernel_test(TestBoundaryMarkers Geometry/TestBoundaryMarkers.cxx)
 bezmesh_add_kernel_test(TestShapes Geometry/TestShapes.cxx)
 bezmesh_add_kernel_test(TestBoundaryFile Geometry/TestBoundaryFile.cxx)
 bezmesh_add_kernel_test(TestMortonOrder Geometry/TestMortonOrder.cxx)

@@ -565,7 +565,7 @@ BoundaryDeletionResult removeBoundaryVertex(CurvedMesh& mesh, VertexId v,
       delaunay.seeds.push_back(e);
     }
   }
-  result.delaunayFlips = mesh.restoreDelaunay(delaunay).flips;
+  result.delaunayFlips = options.restoreDelaunay ? mesh.restoreDelaunay(delaunay).flips : 0;
   result.clipped = triangles.size() > 1;
   result.triangle = created.empty() ? NoId : created.back();
   return result;

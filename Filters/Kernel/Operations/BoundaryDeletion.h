@@ -75,7 +75,9 @@ struct BoundaryDeletionOptions
   // the unit circle 2.8e-3), far above the error of merging two pieces of a resolved
   // curve, far below a visible change of the shape.
   double maxDeviation = 1e-3;
-  // Lawson flips after the deletion (the mesh stays logically Delaunay).
+  // Lawson flips after the deletion (the mesh stays logically Delaunay), with this policy;
+  // off for a caller that flips itself (one that carries point fields through the flips).
+  bool restoreDelaunay = true;
   FlipPolicy policy = FlipPolicy::Straighten;
 };
 

@@ -3,6 +3,7 @@
 
 #include "Mesh/IdMarks.h"
 #include "Mesh/PointLocation.h"
+#include "Operations/BoundaryDeletion.h"
 #include "Operations/FieldTransfer.h"
 #include "Operations/KnotSliding.h"
 #include "Operations/Refinement.h"
@@ -112,6 +113,19 @@ std::pair<VertexId, VertexId> sortedEnds(const MeshEdge& e)
 {
   return std::minmax(e.vertices[0], e.vertices[1]);
 }
+
+// A point inserted into a triangle with a barycentric coordinate below this splits the
+// edge it is near instead (insertCircumcentre).
+constexpr double nearEdgeCoordinate = 0.05;
+
+// A triangle with an angle above this (150 degrees) is a cap.
+constexpr double capAngle = 2.6179938779914944;
+// Most places one maintenance call avoids after deleting a cap's apex it had inserted.
+constexpr std::size_t maxAvoidedPoints = 256;
+
+// A star whose det J falls below this fraction of its straight value gets its interior
+// edges straightened (smoothIfNeeded): what the flow did there, smoothing did not undo.
+constexpr double nearInversion = 0.05;
 
 // A removal doubles a piece; its refit residuals grow about 8 times (third order), and
 // twice that leaves a margin below the tolerance of the tracking splits.
@@ -346,6 +360,7 @@ public:
         this->Pieces.push_back(e);
       }
     }
+    this->KnotRemovalsLeft = static_cast<int>(this->Pieces.size());
     const std::vector<TriangleId> all = this->Mesh.triangleIds();
     this->Triangles.assign(all.begin(), all.end());
     while (this->Report.status.isOk())
@@ -355,7 +370,7 @@ public:
         const EdgeId e = this->Pieces.front();
         this->Pieces.pop_front();
         if (this->Mesh.isEdgeAlive(e) && this->Mesh.edge(e).boundary.isTagged() &&
-          this->pieceNeedsSplit(e))
+          this->pieceNeedsSplit(e) && !(this->tooShortToSplit(e) && this->removeKnotOf(e)))
         {
           this->splitPiece(e);
         }
@@ -411,14 +426,52 @@ private:
     }
     this->Carrier.capture(aliveOnly(star));
     const SmoothingResult smoothed = smoothEdge(this->Mesh, e, this->Settings.smoothing);
-    if (!smoothed.moved)
+    bool moved = smoothed.moved;
+    if (moved)
+    {
+      ++this->Report.smoothings;
+    }
+    // A star still at the brink of inversion (the flow curved its edges until no smoothing
+    // helps): the edge straight, when that is certified. A triangle whose interior edges
+    // all end straight is straight, hence valid while its logical triangle is.
+    if (this->nearlyInverted(star))
+    {
+      const MeshEdge& edge = this->Mesh.edge(e);
+      const Point2 chordMid =
+        0.5 * (this->Mesh.position(edge.vertices[0]) + this->Mesh.position(edge.vertices[1]));
+      if (edge.controlPoint != chordMid && this->Mesh.moveEdgeControlPoint(e, chordMid).done())
+      {
+        ++this->Report.straightenings;
+        moved = true;
+      }
+    }
+    if (!moved)
     {
       return false;
     }
-    ++this->Report.smoothings;
     this->Carrier.transfer(aliveOnly(star));
     this->Need[star[0]] = this->Need[star[1]] = Unknown;
     return true;
+  }
+
+  // Some triangle of the star has a certified det J lower bound below nearInversion times
+  // its straight value (twice its logical area).
+  bool nearlyInverted(const std::array<TriangleId, 2>& star) const
+  {
+    for (const TriangleId t : star)
+    {
+      if (t == NoId)
+      {
+        continue;
+      }
+      const std::array<Point2, 3> p = this->Mesh.logicalTriangle(t);
+      const double straight = cross(p[1] - p[0], p[2] - p[0]);
+      if (this->Mesh.certifiedLowerBound(t).lowerBound < nearInversion * straight)
+      {
+        return true;
+      }
+    }
+    return false;
   }
 
   CurvedMesh& Mesh;
@@ -435,7 +488,10 @@ private:
   std::set<std::array<VertexId, 3>> GivenUpTriangles;
   std::set<std::pair<VertexId, VertexId>> GivenUpPieces;
   std::set<VertexId> SnappedCorners;
+  std::set<VertexId> Inserted; // by this call
+  std::vector<Point2> Avoided;  // where this call deleted a cap's apex it had inserted
   double ShortestPiece;
+  int KnotRemovalsLeft = 0;
   double LocationEps;
   AngleLowerBound MinAngle;
 
@@ -588,9 +644,21 @@ private:
   // Flips after a new vertex, then everything around it is looked at again.
   void afterNewVertex(VertexId v, const std::vector<TriangleId>& created)
   {
+    this->Inserted.insert(v);
+    this->afterChange(created, this->Mesh.trianglesAround(v));
+  }
+
+  // Flips seeded by the edges of the changed triangles, then those triangles, the flipped
+  // ones and `around` (and their boundary pieces) are looked at again.
+  void afterChange(const std::vector<TriangleId>& changed, std::vector<TriangleId> around)
+  {
     std::vector<EdgeId> seeds;
-    for (const TriangleId t : created)
+    for (const TriangleId t : changed)
     {
+      if (!this->Mesh.isTriangleAlive(t))
+      {
+        continue;
+      }
       for (const EdgeId e : this->Mesh.triangle(t).e)
       {
         seeds.push_back(e);
@@ -598,7 +666,7 @@ private:
     }
     std::vector<TriangleId> touched;
     this->flipToDelaunay(seeds, &touched);
-    for (const TriangleId t : this->Mesh.trianglesAround(v))
+    for (const TriangleId t : around)
     {
       touched.push_back(t);
     }
@@ -619,6 +687,54 @@ private:
     }
   }
 
+  // A piece shorter than the floor against cascades is not split.
+  bool tooShortToSplit(EdgeId e) const
+  {
+    const MeshEdge& edge = this->Mesh.edge(e);
+    return (this->Mesh.position(edge.vertices[0]) - this->Mesh.position(edge.vertices[1])).norm() <
+      this->ShortestPiece;
+  }
+
+  // A piece too short to split: its ends crowd, and one of its knots is removed instead
+  // (knot removal within the boundary tolerance, Operations/BoundaryDeletion.h), at most
+  // once per boundary piece the call started with. True when one was removed; the
+  // triangles around are flipped and looked at again.
+  bool removeKnotOf(EdgeId piece)
+  {
+    if (this->Settings.boundaryTolerance <= 0.0 || this->KnotRemovalsLeft <= 0)
+    {
+      return false;
+    }
+    const std::array<VertexId, 2> ends = this->Mesh.edge(piece).vertices;
+    for (const VertexId v : ends)
+    {
+      const MeshVertex& vertex = this->Mesh.vertex(v);
+      if (vertex.corner || !vertex.boundary.isBoundary() || vertex.boundary.curve < 0)
+      {
+        continue;
+      }
+      const std::vector<VertexId> ring = this->Mesh.verticesAround(v);
+      std::vector<VertexId> region = ring;
+      region.push_back(v);
+      this->Carrier.capture(trianglesTouching(this->Mesh, region));
+      BoundaryDeletionOptions options;
+      options.maxDeviation = this->Settings.boundaryTolerance;
+      options.restoreDelaunay = false; // flipToDelaunay below carries the fields
+      if (!removeBoundaryVertex(this->Mesh, v, options).done())
+      {
+        continue;
+      }
+      --this->KnotRemovalsLeft;
+      ++this->Report.deletions;
+      ++this->Report.boundaryDeletions;
+      const std::vector<TriangleId> changed = trianglesTouching(this->Mesh, ring);
+      this->Carrier.transfer(changed);
+      this->afterChange(changed, changed);
+      return true;
+    }
+    return false;
+  }
+
   // Knot insertion at the middle of the piece's knot interval; the two halves when done.
   std::optional<std::array<EdgeId, 2>> splitPiece(EdgeId e)
   {
@@ -629,8 +745,7 @@ private:
     const MeshEdge& edge = this->Mesh.edge(e);
     const std::pair<VertexId, VertexId> ends = sortedEnds(edge);
     // A floor against cascades the angle rules cannot stop (near small input angles).
-    if ((this->Mesh.position(ends.first) - this->Mesh.position(ends.second)).norm() <
-      this->ShortestPiece)
+    if (this->tooShortToSplit(e))
     {
       ++this->Report.refusedInsertions;
       this->GivenUpPieces.insert(ends);
@@ -696,6 +811,10 @@ private:
     {
       return;
     }
+    if (skinny && this->removedCapApex(t, angles))
+    {
+      return;
+    }
     const Point2 c = circumcentre(p[0], p[1], p[2]);
     if (!isFinite(c))
     {
@@ -719,10 +838,37 @@ private:
     // vertices of a Delaunay mesh, and R = s / (2 sin(smallest angle)) >= s / 2.
     const double clearance = 0.5 *
       std::min({ (p[1] - p[0]).norm(), (p[2] - p[1]).norm(), (p[0] - p[2]).norm() });
-    if (!this->insertCircumcentre(c, host, clearance) && !this->insertTowards(t, c, clearance))
+    if (this->insertCircumcentre(c, host, clearance) || this->insertTowards(t, c, clearance))
     {
-      this->giveUp(t);
+      return;
     }
+    // Last, the paper's fallback: refine the boundary next to the triangle.
+    const EdgeId piece = this->boundaryPieceOf(t);
+    if (piece != NoId)
+    {
+      this->splitInstead(t, piece);
+      return;
+    }
+    this->giveUp(t);
+  }
+
+  // A tagged boundary edge of t (its longest), or NoId.
+  EdgeId boundaryPieceOf(TriangleId t) const
+  {
+    EdgeId piece = NoId;
+    double longest = 0.0;
+    for (const EdgeId e : this->Mesh.triangle(t).e)
+    {
+      const MeshEdge& edge = this->Mesh.edge(e);
+      const double length =
+        (this->Mesh.position(edge.vertices[1]) - this->Mesh.position(edge.vertices[0])).norm();
+      if (edge.boundary.isTagged() && length > longest)
+      {
+        piece = e;
+        longest = length;
+      }
+    }
+    return piece;
   }
 
   // When the circumcentre c of t cannot be inserted (a new element would not be certified,
@@ -748,6 +894,46 @@ private:
       }
     }
     return false;
+  }
+
+  // A cap (an angle above capAngle) whose long edge Lawson's flips could not flip (the
+  // curved flip was refused): no insertion removes it while that edge stays, so its apex is
+  // deleted instead (deleteVertex, certified), when it is an interior vertex. An apex this
+  // call inserted is deleted at most once there: no point is inserted again near its place
+  // (insertCircumcentre), else insertion and deletion could take turns. True when deleted;
+  // the triangles around are flipped and looked at again.
+  bool removedCapApex(TriangleId t, const std::array<double, 3>& angles)
+  {
+    const int wide =
+      static_cast<int>(std::max_element(angles.begin(), angles.end()) - angles.begin());
+    const MeshTriangle& tri = this->Mesh.triangle(t);
+    const VertexId apex = tri.v[wide];
+    const EdgeId opposite = tri.e[(wide + 1) % 3];
+    const bool inserted = this->Inserted.count(apex) > 0;
+    if (angles[wide] < capAngle || (inserted && this->Avoided.size() >= maxAvoidedPoints) ||
+      isBoundaryVertex(this->Mesh, apex) || this->Mesh.isConstraint(opposite) ||
+      this->Mesh.isLocallyDelaunay(opposite))
+    {
+      return false;
+    }
+    const Point2 where = this->Mesh.position(apex);
+    const std::vector<VertexId> ring = this->Mesh.verticesAround(apex);
+    std::vector<VertexId> region = ring;
+    region.push_back(apex);
+    this->Carrier.capture(trianglesTouching(this->Mesh, region));
+    if (!deleteVertex(this->Mesh, apex).done())
+    {
+      return false;
+    }
+    if (inserted)
+    {
+      this->Avoided.push_back(where);
+    }
+    ++this->Report.deletions;
+    const std::vector<TriangleId> changed = trianglesTouching(this->Mesh, ring);
+    this->Carrier.transfer(changed);
+    this->afterChange(changed, changed);
+    return true;
   }
 
   // A skinny angle between two boundary pieces: the input's at a corner (left alone), else
@@ -834,6 +1020,11 @@ private:
       return;
     }
     const std::array<VertexId, 3> key = sortedCorners(this->Mesh.triangle(t));
+    if (this->tooShortToSplit(piece) && this->removeKnotOf(piece))
+    {
+      this->requeue(t);
+      return;
+    }
     if (this->splitPiece(piece))
     {
       this->requeue(t);
@@ -966,6 +1157,13 @@ private:
     {
       return false;
     }
+    for (const Point2& avoided : this->Avoided)
+    {
+      if ((avoided - c).norm() < clearance)
+      {
+        return false;
+      }
+    }
     std::vector<TriangleId> region{ t };
     for (const TriangleId n : tri.n)
     {
@@ -975,22 +1173,27 @@ private:
       }
     }
     this->Carrier.capture(region);
-    InsertResult inserted = this->Mesh.insertAtCoordinates(t, located.coords);
-    if (inserted.done())
-    {
-      ++this->Report.circumcentres;
-      const std::vector<TriangleId> created = aliveOnly(inserted.triangles);
-      this->Carrier.transfer(created);
-      this->afterNewVertex(inserted.vertex, created);
-      return true;
-    }
-    if (inserted.refusal != Refusal::OnEdge)
-    {
-      return false;
-    }
-    // On an edge of t: the edge opposite the smallest coordinate.
+    // The edge opposite the smallest coordinate. A point on it, or near it (a thin sliver
+    // between it and the edge, which the flips after may not be allowed to remove), splits
+    // it instead.
     const std::array<double, 3> w{ { located.coords.u, located.coords.v, located.coords.w } };
     const int low = static_cast<int>(std::min_element(w.begin(), w.end()) - w.begin());
+    if (w[low] >= nearEdgeCoordinate)
+    {
+      InsertResult inserted = this->Mesh.insertAtCoordinates(t, located.coords);
+      if (inserted.done())
+      {
+        ++this->Report.circumcentres;
+        const std::vector<TriangleId> created = aliveOnly(inserted.triangles);
+        this->Carrier.transfer(created);
+        this->afterNewVertex(inserted.vertex, created);
+        return true;
+      }
+      if (inserted.refusal != Refusal::OnEdge)
+      {
+        return false;
+      }
+    }
     const EdgeId e = tri.e[(low + 1) % 3];
     if (this->Mesh.isConstraint(e))
     {

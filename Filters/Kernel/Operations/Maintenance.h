@@ -10,7 +10,9 @@
 //    certified); flips still refused are counted and left.
 // 2. Smoothing (5.2.4, 6): every interior edge whose star is badly curved
 //    (edgeNeedsSmoothing: max |det J / (2 A) - 1| above the threshold) gets its control
-//    point smoothed (smoothEdge: NLopt minimax, patch-local, certified).
+//    point smoothed (smoothEdge: NLopt minimax, patch-local, certified); when a triangle
+//    of the star is still near inversion (certified det J below 5% of its straight value)
+//    the edge is straightened instead, if that is certified (counted in straightenings).
 // 3. Refinement (5.2.1, 7), Ruppert style on the logical mesh, with the curved elements
 //    split by de Casteljau:
 //    a. a boundary piece is split by knot insertion at the middle of its knot interval
@@ -26,14 +28,20 @@
 //       or in a piece's lens: that piece is split instead. The circumcentre is located in
 //       the curved mesh (Mesh/PointLocation.h) and inserted by insertAtCoordinates (on an
 //       interior edge: splitEdgeAtPoint); Lawson flips seeded by the new triangles follow.
+//       A point nearer than half the triangle's shortest edge to a vertex of its host or
+//       the host's neighbours is not inserted (the mesh is not Delaunay there, and the
+//       new triangles would be thinner). When the circumcentre is refused, the points
+//       halfway and a quarter of the way from the triangle's centroid to it are tried
+//       (inside its circumcircle, so that they destroy it too), and last a boundary piece
+//       of the triangle is split.
 //       Small input angles (section 7): a triangle whose small angle lies between two
 //       boundary pieces meeting at a corner gets secant-length snapping, once per corner
 //       and call (Operations/KnotSliding.h: the far knot of the longer piece slides along
 //       its de Boor leg until both secants are equal), and is otherwise left alone
 //       (counted in skippedInputAngle); at a vertex that is not a corner, the longer of
 //       the two pieces is split instead.
-//    An insertion that the certificate refuses is counted, and its triangle is not tried
-//    again in this call.
+//    A triangle for which all of these are refused is counted, and not tried again in
+//    this call.
 // Every operation certifies the triangles it creates and is refused otherwise, so the mesh
 // stays valid; the budgets end the loops with BudgetExhausted (the mesh is then valid, the
 // quality bound perhaps not reached).
@@ -93,10 +101,13 @@ struct MaintenanceSettings
   CoarseningOptions coarsening;
 };
 
-// The refit residual of one boundary piece in one advection (Simulation/Advection.h): the largest distance of its check
-// points' exact images from the refitted curve, divided by the largest distance they
-// moved (a ratio of lengths; 0 when the residual is rounding). A curve whose pieces keep
-// it below tol over a motion gains at most tol times the distance travelled.
+// The refit residual of one boundary piece in one advection (Simulation/Advection.h): the
+// largest distance of its check points' exact images from the refitted curve, divided by
+// the largest distance a check point of its curve moved (a ratio of lengths; 0 when the
+// residual is rounding). A curve whose pieces keep it below tol over a motion gains at
+// most tol times the distance its fastest point travelled. (The curve's, not the piece's
+// own distance: near a stagnation point a piece barely moves, and its ratio would be
+// that of a rounding-level residual to nothing.)
 struct PieceResidual
 {
   EdgeId edge = NoId; // in the advected mesh (the ids of the mesh moved from)
@@ -115,7 +126,8 @@ struct MaintenanceReport
   long refusedInsertions = 0; // skinny or large triangles left: no certified insertion found
   long skippedInputAngle = 0;
   long knotSlides = 0;       // secant-length snaps at corners (knot sliding)
-  long straightenings = 0;   // quads straightened so that a refused flip could be retried
+  long straightenings = 0;   // quads straightened so that a refused flip could be retried,
+                             // and edges straightened near inversion (step 2)
   long deletions = 0;        // interior and boundary vertices removed (coarsenMesh)
   long boundaryDeletions = 0;
   long fieldNodesInterpolated = 0; // field values recomputed by interpolation

@@ -77,7 +77,8 @@ int markerPiece(const QuadraticBSpline& spline, std::size_t k)
 }
 
 // The refit's residuals at the plan's check points: each one's distance from the refitted
-// curve, against the distance its exact image moved (Advection.h, PieceResidual).
+// curve, against the distance the curve's fastest check point moved (Advection.h,
+// PieceResidual).
 void measureRefit(const CurvePlan& plan, const QuadraticBSpline& refitted, const PointList& points,
   const PointList& positions, MoveOutcome& outcome)
 {
@@ -90,19 +91,23 @@ void measureRefit(const CurvePlan& plan, const QuadraticBSpline& refitted, const
   }
   const double rounding = 64.0 * std::numeric_limits<double>::epsilon() * magnitude;
   const std::size_t first = plan.firstSample + plan.parameters.size();
+  std::vector<double> residuals(plan.edges.size(), 0.0);
+  double displacement = 0.0; // of the curve's fastest check point
   for (std::size_t piece = 0; piece < plan.edges.size(); ++piece)
   {
-    double residual = 0.0;
-    double displacement = 0.0;
     for (int k = 0; k < checkPointsPerPiece; ++k)
     {
       const std::size_t index = piece * checkPointsPerPiece + static_cast<std::size_t>(k);
       const Point2& image = positions[first + index];
-      residual = std::max(residual,
+      residuals[piece] = std::max(residuals[piece],
         (image - refitted.evaluateOnPiece(static_cast<int>(piece), plan.checks[index])).norm());
       displacement = std::max(displacement, (image - points[first + index]).norm());
     }
-    outcome.refitResidual = std::max(outcome.refitResidual, residual / size);
+    outcome.refitResidual = std::max(outcome.refitResidual, residuals[piece] / size);
+  }
+  for (std::size_t piece = 0; piece < plan.edges.size(); ++piece)
+  {
+    const double residual = residuals[piece];
     outcome.pieceResiduals.push_back({ plan.edges[piece],
       residual > rounding && displacement > 0.0 ? residual / displacement : 0.0 });
   }

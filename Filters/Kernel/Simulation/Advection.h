@@ -30,9 +30,9 @@
 //     between markers and knots, Geometry/BoundaryMarkers.h): their exact images, advected
 //     with the markers, against the refitted curve. That residual is what this step added
 //     to the curve's error there; the result reports it per piece, divided by how far the
-//     check points moved (PieceResidual, for the maintenance to split the pieces whose
-//     residual per distance travelled is above its tolerance), and its largest value
-//     relative to the curve's size.
+//     curve's fastest check point moved (PieceResidual: the maintenance splits the pieces
+//     whose residual per distance travelled is above its tolerance), and its largest
+//     value relative to the curve's size.
 // (c) Certification. Every triangle of the moved mesh is certified (certifyValidity with the
 //     mesh's validity options) and its logical triangle must stay counter-clockwise (exact
 //     orient2d, a mesh invariant). If one fails (Invalid, Undecided or clockwise) the

@@ -110,9 +110,24 @@ Status moveAndMaintain(const CurvedMesh& from, CurvedMesh& mesh, NodeFields& fie
   const int every = settings.coarsenEvery;
   if (every > 0 && (step + 1) % every == 0)
   {
-    report.maintenance.add(
-      coarsenMesh(mesh, maintenance, carried, &report.advection.pieceResiduals));
-    report.coarsened = true;
+    // A coarsening whose repair leaves a smaller angle than the mesh had (and below the
+    // bound) is not kept: the step goes on with the mesh before it.
+    const double before = smallestLogicalAngle(mesh);
+    CurvedMesh kept = mesh;
+    NodeFields keptFields = fields;
+    const MaintenanceReport coarsened =
+      coarsenMesh(mesh, maintenance, carried, &report.advection.pieceResiduals);
+    if (smallestLogicalAngle(mesh) < std::min(before, maintenance.minAngle))
+    {
+      mesh = std::move(kept);
+      fields = std::move(keptFields);
+      report.coarseningUndone = true;
+    }
+    else
+    {
+      report.maintenance.add(coarsened);
+      report.coarsened = true;
+    }
   }
   return Status::ok();
 }

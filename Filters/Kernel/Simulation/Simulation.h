@@ -7,7 +7,8 @@
 //    an invalid move is sub-stepped, with flipAndSmooth between the sub-steps
 //    (maintainBetweenSubSteps);
 // 2. maintainMesh (Operations/Maintenance.h): flips, smoothing, refinement;
-// 3. every coarsenEvery steps (counted from step 0), coarsenMesh;
+// 3. every coarsenEvery steps (counted from step 0), coarsenMesh, undone when the repair
+//    after it leaves a smaller logical angle than the mesh had before and below the bound;
 // 4. checks: collisions and pinches (detectCollisions: the boundary loops of different
 //    objects meet, or a loop meets itself: tearing and merging are out of scope, so the
 //    step fails), and, when checkEveryStep, mesh.check() (every invariant of DESIGN.md
@@ -113,6 +114,9 @@ struct StepReport
   AdvectionResult advection;
   MaintenanceReport maintenance; // between sub-steps, after the move, and coarsening
   bool coarsened = false;
+  // The coarsening was undone: its repair left a smaller angle than the mesh had, below
+  // the bound (the step then keeps the mesh before it; coarsened stays false).
+  bool coarseningUndone = false;
   MeshStatistics statistics; // of the mesh at the end of the step
 };
 

@@ -253,6 +253,90 @@ TEST(Maintenance, BadSettingsThrow)
   EXPECT_THROW(maintainMesh(mesh, settings), InputError);
 }
 
+// Every tagged boundary edge with the same residual per displacement, ascending ids.
+std::vector<PieceResidual> residualsOfAllPieces(const CurvedMesh& mesh, double residual)
+{
+  std::vector<PieceResidual> residuals;
+  for (const EdgeId e : mesh.edgeIds())
+  {
+    if (mesh.edge(e).boundary.isTagged())
+    {
+      residuals.push_back({ e, residual });
+    }
+  }
+  return residuals;
+}
+
+// The tagged pieces of curve (0, 0) whose knot interval lies in [u0, u1].
+int piecesWithin(const CurvedMesh& mesh, double u0, double u1)
+{
+  int count = 0;
+  for (const EdgeId e : mesh.boundaryEdges(0, 0))
+  {
+    const EdgeBoundaryTag& tag = mesh.edge(e).boundary;
+    count += tag.startParameter >= u0 && tag.endParameter <= u1 ? 1 : 0;
+  }
+  return count;
+}
+
+// Step 3a: a piece whose last refit residual per displacement is 8.5 times the tolerance
+// is halved twice (each halving lowers it about 8 times), one at half the tolerance not
+// at all; the curve does not change.
+TEST(Maintenance, TrackingSplitsFollowTheRefitResiduals)
+{
+  CurvedMesh mesh = test::circleMesh(0.3, 16);
+  const MaintenanceSettings settings;
+  const std::vector<EdgeId> pieces = mesh.boundaryEdges(0, 0);
+  const EdgeBoundaryTag high = mesh.edge(pieces[3]).boundary;
+  const EdgeBoundaryTag low = mesh.edge(pieces[9]).boundary;
+  std::vector<PieceResidual> residuals = residualsOfAllPieces(mesh, 0.0);
+  for (PieceResidual& piece : residuals)
+  {
+    piece.residualPerDisplacement = piece.edge == pieces[3] ? 8.5 * settings.boundaryTolerance
+      : piece.edge == pieces[9]                              ? 0.5 * settings.boundaryTolerance
+                                                             : 0.0;
+  }
+  const std::vector<Point2> curveBefore = boundarySamples(mesh);
+  const MaintenanceReport report = maintainMesh(mesh, settings, nullptr, &residuals);
+  ASSERT_TRUE(report.status.isOk()) << report.status.message();
+  EXPECT_EQ(piecesWithin(mesh, high.startParameter, high.endParameter), 4);
+  EXPECT_EQ(piecesWithin(mesh, low.startParameter, low.endParameter), 1);
+  EXPECT_GE(report.boundarySplits, 3);
+  const std::vector<Point2> curveAfter = boundarySamples(mesh);
+  ASSERT_EQ(curveAfter.size(), curveBefore.size());
+  for (std::size_t k = 0; k < curveAfter.size(); ++k)
+  {
+    EXPECT_LT((curveAfter[k] - curveBefore[k]).norm(), 1e-14);
+  }
+  expectSound(mesh);
+
+  // Tolerance 0: no splits for tracking.
+  CurvedMesh untouched = test::circleMesh(0.3, 16);
+  MaintenanceSettings off;
+  off.boundaryTolerance = 0.0;
+  EXPECT_EQ(maintainMesh(untouched, off, nullptr, &residuals).boundarySplits, 0);
+}
+
+// Coarsening removes a boundary knot only where both pieces' last refit residuals were
+// below a sixteenth of the tolerance (merged, they would not be split again); without
+// residuals, where the merged piece keeps the chord and turn bounds.
+TEST(Maintenance, CoarseningKeepsKnotsWhereTheRefitResidualIsHigh)
+{
+  const MaintenanceSettings settings;
+  CurvedMesh quiet = test::circleMesh(0.05, 16);
+  const std::vector<PieceResidual> none = residualsOfAllPieces(quiet, 0.0);
+  EXPECT_GT(coarsenMesh(quiet, settings, nullptr, &none).boundaryDeletions, 0);
+  expectSound(quiet);
+
+  CurvedMesh busy = test::circleMesh(0.05, 16);
+  const std::vector<PieceResidual> high =
+    residualsOfAllPieces(busy, settings.boundaryTolerance / 8.0);
+  EXPECT_EQ(coarsenMesh(busy, settings, nullptr, &high).boundaryDeletions, 0);
+
+  CurvedMesh given = test::circleMesh(0.05, 16);
+  EXPECT_GT(coarsenMesh(given, settings).boundaryDeletions, 0);
+}
+
 // Coarsening a finely refined disc keeps it valid, removes vertices, and maintenance
 // restores the angle bound afterwards.
 TEST(Maintenance, CoarsenThenRepair)
@@ -335,13 +419,13 @@ TEST(Maintenance, CoarseningWithinTheSizeBoundKeepsAMeshAtItsBound)
 // The smoothing after refinement visits only the stars refinement changed or the first
 // pass left needing it, and must smooth what a whole pass would. A swirl bends a disc's
 // mesh (interior vertices and control points turned by an angle growing towards the
-// centre); maintenance then smooths 4, 12 and 39 control points at swirls 1.2, 1.5 and 2,
+// centre); maintenance then smooths 4, 12 and 40 control points at swirls 1.2, 1.5 and 2,
 // as it does with a whole second pass (measured with one); a second pass that missed
 // refinement's triangles smoothed 11 at 1.5.
 TEST(Maintenance, SmoothingAfterRefinementIsTheWholePass)
 {
   const std::vector<std::pair<double, long>> expected = { { 1.2, 4 }, { 1.5, 12 },
-    { 2.0, 39 } };
+    { 2.0, 40 } };
   for (const auto& [swirl, smoothings] : expected)
   {
     CurvedMesh mesh = test::circleMesh(0.3, 12);

@@ -2,9 +2,11 @@
 
 #include "../Operations/OperationsTestSupport.h"
 
+#include "Geometry/BoundaryMarkers.h"
 #include "Geometry/Shapes.h"
 #include "Operations/Maintenance.h"
 #include "Operations/Triangulate.h"
+#include "Simulation/Integrators.h"
 
 #include <gtest/gtest.h>
 
@@ -168,6 +170,104 @@ TEST(Advection, UniformTranslationIsExactUpToRounding)
     }
     EXPECT_NEAR(mesh.totalArea(), start.totalArea(), 1e-13 * start.totalArea());
     expectSound(mesh);
+  }
+}
+
+// The vortex's disc: radius 0.15 at (0.5, 0.75), 12 de Boor points.
+CurvedMesh vortexDisc()
+{
+  return meshOf(BoundaryLoop{ { circleSpline(Point2(0.5, 0.75), 0.15, 12) } }, 0.05);
+}
+
+// The boundary interpolates its markers, the pieces' midpoints, which move exactly as RK4
+// moves points: after a step of a nonlinear flow the new curve's midpoints are the RK4
+// images of the old ones, and the vertices are its knot points.
+TEST(Advection, BoundaryInterpolatesTheAdvectedMarkers)
+{
+  CurvedMesh mesh = vortexDisc();
+  const ReversedVortexField vortex(2.0);
+  const QuadraticBSpline before = mesh.boundaryCurve(0, 0);
+  const AdvectionResult r = advect(mesh, vortex, 0.1, 0.05);
+  ASSERT_TRUE(r.status.isOk()) << r.status.message();
+  ASSERT_EQ(r.subSteps, 1);
+  const QuadraticBSpline after = mesh.boundaryCurve(0, 0);
+  ASSERT_EQ(after.knots(), before.knots());
+  const std::vector<double> markers = markerParameters(before);
+  ASSERT_EQ(markers.size(), static_cast<std::size_t>(before.pieceCount()));
+  for (std::size_t k = 0; k < markers.size(); ++k)
+  {
+    const Point2 image = rk4Step(vortex, before.evaluate(markers[k]), 0.1, 0.05).position;
+    EXPECT_LT((after.evaluate(markers[k]) - image).norm(), 1e-14) << "marker " << k;
+  }
+  // The flow is not affine: the check points' images are off the new curve, and every
+  // piece reports what its refit added, per distance travelled.
+  EXPECT_GT(r.maxRefitResidual, 0.0);
+  ASSERT_EQ(r.pieceResiduals.size(), static_cast<std::size_t>(after.pieceCount()));
+  for (std::size_t k = 1; k < r.pieceResiduals.size(); ++k)
+  {
+    EXPECT_LT(r.pieceResiduals[k - 1].edge, r.pieceResiduals[k].edge);
+  }
+  for (const PieceResidual& piece : r.pieceResiduals)
+  {
+    EXPECT_TRUE(mesh.edge(piece.edge).boundary.isTagged());
+    EXPECT_GT(piece.residualPerDisplacement, 0.0);
+    EXPECT_LT(piece.residualPerDisplacement, 1e-2);
+  }
+}
+
+// Errors do not accumulate: in the vortex of period 1, unwound at t = 1, the markers come
+// back to within RK4's own error, and with them the whole curve (the knots never change
+// without maintenance). A refit to samples of the last refit left 1e-6 here.
+TEST(Advection, MarkersComeBackWithTheFlow)
+{
+  CurvedMesh mesh = vortexDisc();
+  const QuadraticBSpline start = mesh.boundaryCurve(0, 0);
+  const ReversedVortexField vortex(1.0);
+  double t = 0.0;
+  for (int k = 0; k < 100; ++k)
+  {
+    const AdvectionResult r = advect(mesh, vortex, t, 0.01);
+    ASSERT_TRUE(r.status.isOk()) << r.status.message();
+    t = r.timeReached;
+  }
+  ASSERT_NEAR(t, 1.0, 1e-12);
+  const QuadraticBSpline end = mesh.boundaryCurve(0, 0);
+  double returned = 0.0;
+  double rk4 = 0.0;
+  for (const double u : markerParameters(start))
+  {
+    Point2 p = start.evaluate(u);
+    for (int k = 0; k < 100; ++k)
+    {
+      p = rk4Step(vortex, p, 0.01 * k, 0.01).position;
+    }
+    rk4 = std::max(rk4, (p - start.evaluate(u)).norm());
+    returned = std::max(returned, (end.evaluate(u) - p).norm());
+  }
+  EXPECT_LT(returned, 1e-13); // the markers are the RK4 points themselves
+  double deBoor = 0.0;
+  for (int i = 0; i < start.deBoorPointCount(); ++i)
+  {
+    deBoor = std::max(deBoor, (end.deBoorPoint(i) - start.deBoorPoint(i)).norm());
+  }
+  EXPECT_LT(deBoor, 4.0 * rk4 + 1e-13);
+  std::cout << "vortex of period 1: RK4 error of the markers " << rk4
+            << ", largest de Boor point change " << deBoor << "\n";
+}
+
+// Affine flows map the spline to the spline of the mapped de Boor points: every piece's
+// residual is rounding (0).
+TEST(Advection, AffineFlowsHaveNoRefitResidual)
+{
+  CurvedMesh mesh = circleMesh(0.35);
+  const ShearField shear(0.7);
+  const AdvectionResult r = advect(mesh, shear, 0.0, 0.1);
+  ASSERT_TRUE(r.status.isOk()) << r.status.message();
+  EXPECT_LT(r.maxRefitResidual, 1e-15);
+  ASSERT_FALSE(r.pieceResiduals.empty());
+  for (const PieceResidual& piece : r.pieceResiduals)
+  {
+    EXPECT_EQ(piece.residualPerDisplacement, 0.0);
   }
 }
 
