@@ -1138,7 +1138,10 @@ private:
     return true;
   }
 
-  bool insertCircumcentre(const Point2& c, TriangleId hint, double clearance)
+  // straighten: when the split of the host is refused (c in a bulge of a curved edge,
+  // where a sub-triangle's corners turn clockwise), the host's interior edges are
+  // straightened (each move certified) and the insertion tried once more.
+  bool insertCircumcentre(const Point2& c, TriangleId hint, double clearance, bool straighten = true)
   {
     if (!this->insertionBudgetLeft())
     {
@@ -1191,7 +1194,8 @@ private:
       }
       if (inserted.refusal != Refusal::OnEdge)
       {
-        return false;
+        return straighten && this->straightenSides(NoId, { t }) &&
+          this->insertCircumcentre(c, t, clearance, false);
       }
     }
     const EdgeId e = tri.e[(low + 1) % 3];
