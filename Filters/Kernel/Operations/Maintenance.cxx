@@ -120,8 +120,11 @@ constexpr double nearEdgeCoordinate = 0.05;
 
 // A triangle with an angle above this (150 degrees) is a cap.
 constexpr double capAngle = 2.6179938779914944;
-// Most places one maintenance call avoids after deleting a cap's apex it had inserted.
+// Most places one maintenance call avoids after deleting a cap's apex it had inserted, and
+// how near (times the clearance of insertCircumcentre) a point must be to one to be refused:
+// near enough to be the same insertion again, not a neighbour's.
 constexpr std::size_t maxAvoidedPoints = 256;
+constexpr double avoidedFraction = 0.1;
 
 // A star whose det J falls below this fraction of its straight value gets its interior
 // edges straightened (smoothIfNeeded): what the flow did there, smoothing did not undo.
@@ -899,7 +902,7 @@ private:
   // A cap (an angle above capAngle) whose long edge Lawson's flips could not flip (the
   // curved flip was refused): no insertion removes it while that edge stays, so its apex is
   // deleted instead (deleteVertex, certified), when it is an interior vertex. An apex this
-  // call inserted is deleted at most once there: no point is inserted again near its place
+  // call inserted is deleted at most once there: no point is inserted again at its place
   // (insertCircumcentre), else insertion and deletion could take turns. True when deleted;
   // the triangles around are flipped and looked at again.
   bool removedCapApex(TriangleId t, const std::array<double, 3>& angles)
@@ -1162,7 +1165,7 @@ private:
     }
     for (const Point2& avoided : this->Avoided)
     {
-      if ((avoided - c).norm() < clearance)
+      if ((avoided - c).norm() < avoidedFraction * clearance)
       {
         return false;
       }

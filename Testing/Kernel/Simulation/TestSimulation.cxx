@@ -4,12 +4,15 @@
 #include "Geometry/OutlineFit.h"
 #include "Geometry/Shapes.h"
 #include "Mesh/CanonicalMesh.h"
+#include "Simulation/Integrators.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <functional>
+#include <memory>
 #include <iostream>
 #include <limits>
 #include <string>
@@ -370,6 +373,75 @@ TEST(Simulation, ReversedVortexReturnsTheDisc)
   std::cout << "reversed vortex T = 8: " << atHalf << " triangles at T/2, "
             << simulation.mesh().triangleCount() << " at T, area error " << areaError
             << ", max radial error " << shapeError << "\n";
+}
+
+// Corners are markers that the flow carries as points: a rectangle (four open curves meeting
+// at corners) keeps four corners through a full rigid rotation and through a reversed
+// vortex, each where RK4 takes the corner's starting point (the same steps), up to
+// rounding, with the maintenance (splits, coarsening) running on its curves.
+TEST(Simulation, CornersAreKeptExactly)
+{
+  struct Case
+  {
+    const char* name;
+    std::function<std::unique_ptr<VelocityField>()> field;
+    double dt;
+    double end;
+  };
+  const std::vector<Case> cases = {
+    { "rotation", [] { return std::make_unique<RigidRotationField>(1.0, Point2(0.5, 0.5)); },
+      2.0 * Pi / 400, 2.0 * Pi },
+    { "vortex", [] { return std::make_unique<ReversedVortexField>(2.0); }, 0.01, 2.0 } };
+  for (const Case& c : cases)
+  {
+    const std::unique_ptr<VelocityField> field = c.field();
+    CurvedMesh mesh = meshOf(Boundary{ rectangleLoop(Point2(0.35, 0.6), Point2(0.65, 0.8), 3, 2) }, 0.05);
+    std::vector<Point2> corners;
+    for (const VertexId v : mesh.vertexIds())
+    {
+      if (mesh.vertex(v).corner)
+      {
+        corners.push_back(mesh.position(v));
+      }
+    }
+    ASSERT_EQ(corners.size(), 4u);
+    SimulationSettings settings;
+    settings.dt = c.dt;
+    MeshSimulation simulation(std::move(mesh), settings);
+    std::vector<Point2> expected = corners;
+    double from = 0.0;
+    const MeshSimulation::RunReport run = simulation.runTo(*field, c.end,
+      [&](const StepReport& step)
+      {
+        EXPECT_EQ(step.advection.subSteps, 1) << c.name << " step " << step.step;
+        for (Point2& p : expected)
+        {
+          p = rk4Step(*field, p, from, step.time - from).position;
+        }
+        from = step.time;
+        return true;
+      });
+    ASSERT_TRUE(run.status.isOk()) << c.name << ": " << run.status.message();
+    std::vector<Point2> found;
+    for (const VertexId v : simulation.mesh().vertexIds())
+    {
+      if (simulation.mesh().vertex(v).corner)
+      {
+        found.push_back(simulation.mesh().position(v));
+      }
+    }
+    ASSERT_EQ(found.size(), 4u) << c.name;
+    for (const Point2& p : expected)
+    {
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const Point2& q : found)
+      {
+        nearest = std::min(nearest, (p - q).norm());
+      }
+      EXPECT_LT(nearest, 1e-13) << c.name;
+    }
+    expectSound(simulation.mesh());
+  }
 }
 
 // The paper's experiment in small: two red blood cells (micrometres) carried past a
