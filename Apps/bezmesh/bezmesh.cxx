@@ -709,7 +709,8 @@ public:
         << m.refusedInsertions << "," << exact(report ? report->advection.maxRefitResidual : 0.0);
     for (int k = 0; k < this->Objects; ++k)
     {
-      csv << "," << (k < static_cast<int>(statistics.objectMarkers.size()) ? statistics.objectMarkers[k] : 0);
+      const bool known = k < static_cast<int>(statistics.objectMarkers.size());
+      csv << "," << (known ? statistics.objectMarkers[k] : 0);
     }
     csv << "\n";
   }

@@ -1,7 +1,8 @@
-# Runs ReversedVortex with ARGS (its arguments, separated by spaces) and checks its figures: the run completes, at
-# most MAX_BELOW steps end below the angle bound, the radial error at T is at most
-# MAX_RADIAL, the area change at most MAX_AREA, and the peak triangle count at most
-# MAX_PEAK_RATIO times a fresh triangulation's at T/2 (each check only when given).
+# Runs ReversedVortex with ARGS (its arguments, separated by spaces) and checks its
+# figures: the run completes, at most MAX_BELOW steps end below the angle bound, the
+# radial error at T is at most MAX_RADIAL, the area change at most MAX_AREA, and the peak
+# triangle count at most MAX_PEAK_RATIO times a fresh triangulation's at T/2 (each check
+# only when given).
 separate_arguments(arguments UNIX_COMMAND "${ARGS}")
 execute_process(COMMAND ${PROGRAM} ${arguments} OUTPUT_VARIABLE out ERROR_VARIABLE err
   RESULT_VARIABLE code)

@@ -332,8 +332,10 @@ public:
     {
       if (piece.residualPerDisplacement > tolerance)
       {
-        const double halvings = std::ceil(std::log(piece.residualPerDisplacement / tolerance) / std::log(8.0));
-        work.emplace_back(piece.edge, std::clamp(static_cast<int>(halvings), 1, maxTrackingHalvings));
+        const double halvings =
+          std::ceil(std::log(piece.residualPerDisplacement / tolerance) / std::log(8.0));
+        work.emplace_back(
+          piece.edge, std::clamp(static_cast<int>(halvings), 1, maxTrackingHalvings));
       }
     }
     for (std::size_t k = 0; k < work.size() && this->Report.status.isOk(); ++k)
@@ -1144,7 +1146,8 @@ private:
   // straighten: when the split of the host is refused (c in a bulge of a curved edge,
   // where a sub-triangle's corners turn clockwise), the host's interior edges are
   // straightened (each move certified) and the insertion tried once more.
-  bool insertCircumcentre(const Point2& c, TriangleId hint, double clearance, bool straighten = true)
+  bool insertCircumcentre(
+    const Point2& c, TriangleId hint, double clearance, bool straighten = true)
   {
     if (!this->insertionBudgetLeft())
     {
@@ -1314,7 +1317,8 @@ CoarseningOptions coarseningWithinSizeBound(
                                              : std::numeric_limits<double>::infinity();
   const double turn = settings.maxBoundaryTurn;
   const double residual = settings.boundaryTolerance / mergedResidualGrowth;
-  options.boundaryCandidate = [size, turn, refitResiduals, residual](const CurvedMesh& mesh, VertexId v)
+  options.boundaryCandidate =
+    [size, turn, refitResiduals, residual](const CurvedMesh& mesh, VertexId v)
   { return mergedPieceStaysUnsplit(mesh, v, 0.5 * size, 0.5 * turn, refitResiduals, residual); };
   return options;
 }
