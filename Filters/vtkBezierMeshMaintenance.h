@@ -55,9 +55,9 @@ public:
   ///@{
   /**
    * The boundary tolerance, relative to each boundary curve's size (default 1e-6; >= 0):
-   * boundary pieces are split where the curve's tracking error estimate is above it, and
-   * coarsening changes the boundary by at most that much. 0: no splits for tracking, and
-   * coarsening keeps every boundary vertex.
+   * coarsening changes the boundary by at most that much (0: it keeps every boundary
+   * vertex). The splits that keep a moving boundary within it need the advection's refit
+   * residuals, which vtkBezierMeshSimulation passes on and this filter does not have.
    */
   vtkSetClampMacro(BoundaryTolerance, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(BoundaryTolerance, double);

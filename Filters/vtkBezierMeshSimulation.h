@@ -223,9 +223,9 @@ public:
   ///@{
   /**
    * The boundary tolerance, relative to each boundary curve's size (default 1e-6; >= 0):
-   * boundary pieces are split where the curve's tracking error estimate is above it, and
-   * coarsening changes the boundary by at most that much. 0: no splits for tracking, and
-   * coarsening keeps every boundary vertex.
+   * boundary pieces are split where a step's refit residual, per distance travelled, is
+   * above it, and coarsening changes the boundary by at most that much. 0: no splits for
+   * tracking, and coarsening keeps every boundary vertex.
    */
   vtkSetClampMacro(BoundaryTolerance, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(BoundaryTolerance, double);

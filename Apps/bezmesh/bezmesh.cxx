@@ -142,7 +142,7 @@ const std::vector<OptionSpec>& optionSpecs()
     { "coarsening-scale", "X", "1", "coarsening: ball radius scale beta" },
     { "coarsening-grading", "G", "0.5", "coarsening: grading of the default spacing" },
     { "max-deletions", "N", "1000000", "budget: deletions per coarsening" },
-    { "boundary-tolerance", "X", "1e-6", "boundary tolerance relative to each curve's size: tracking error and coarsening (0: no tracking splits, coarsening keeps the boundary)" },
+    { "boundary-tolerance", "X", "1e-6", "boundary tolerance relative to each curve's size: refit residual per distance travelled, and coarsening (0: no tracking splits, coarsening keeps the boundary)" },
     { "collisions", "on|off", "on", "fail a step where objects collide or pinch" },
     { "check", "on|off", "on", "check every mesh invariant after each step" },
     // Output

@@ -329,7 +329,7 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="BoundaryTolerance" command="SetBoundaryTolerance" number_of_elements="1" default_values="1e-06" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>The boundary tolerance, relative to each curve's size: boundary pieces are split where the curve's tracking error estimate is above it, and coarsening changes the boundary by at most that much (0: no tracking splits; coarsening keeps the boundary). Default: 1e-6.</Documentation>
+        <Documentation>The boundary tolerance, relative to each curve's size: coarsening changes the boundary by at most that much (0: it keeps the boundary). The splits that keep a moving boundary within it need the advection's refit residuals, which Bezier Mesh Simulation passes on and this filter does not have. Default: 1e-6.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MaximumBoundaryTurn" command="SetMaximumBoundaryTurn" number_of_elements="1" default_values="0.25" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.01" max="0.7853981633974483"/>
@@ -548,7 +548,7 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="BoundaryTolerance" command="SetBoundaryTolerance" number_of_elements="1" default_values="1e-06" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>The boundary tolerance, relative to each curve's size: boundary pieces are split where the curve's tracking error estimate is above it, and coarsening changes the boundary by at most that much (0: no tracking splits; coarsening keeps the boundary). Default: 1e-6.</Documentation>
+        <Documentation>The boundary tolerance, relative to each curve's size: boundary pieces are split where a step's refit residual, per distance travelled, is above it, and coarsening changes the boundary by at most that much (0: no tracking splits; coarsening keeps the boundary). Default: 1e-6.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MaximumBoundaryTurn" command="SetMaximumBoundaryTurn" number_of_elements="1" default_values="0.25" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.01" max="0.7853981633974483"/>

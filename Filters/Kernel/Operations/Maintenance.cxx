@@ -1,6 +1,5 @@
 #include "Operations/Maintenance.h"
 
-
 #include "Mesh/IdMarks.h"
 #include "Mesh/PointLocation.h"
 #include "Operations/BoundaryDeletion.h"
@@ -14,7 +13,6 @@
 #include <cmath>
 #include <deque>
 #include <limits>
-#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -439,16 +437,10 @@ private:
     // A star still at the brink of inversion (the flow curved its edges until no smoothing
     // helps): the edge straight, when that is certified. A triangle whose interior edges
     // all end straight is straight, hence valid while its logical triangle is.
-    if (this->nearlyInverted(star))
+    if (this->nearlyInverted(star) && this->straightenEdge(e))
     {
-      const MeshEdge& edge = this->Mesh.edge(e);
-      const Point2 chordMid =
-        0.5 * (this->Mesh.position(edge.vertices[0]) + this->Mesh.position(edge.vertices[1]));
-      if (edge.controlPoint != chordMid && this->Mesh.moveEdgeControlPoint(e, chordMid).done())
-      {
-        ++this->Report.straightenings;
-        moved = true;
-      }
+      ++this->Report.straightenings;
+      moved = true;
     }
     if (!moved)
     {
@@ -457,6 +449,16 @@ private:
     this->Carrier.transfer(aliveOnly(star));
     this->Need[star[0]] = this->Need[star[1]] = Unknown;
     return true;
+  }
+
+  // Moves e's control point to its chord's midpoint, certified by the mesh; true when it
+  // moved (the caller carries the fields).
+  bool straightenEdge(EdgeId e)
+  {
+    const MeshEdge& edge = this->Mesh.edge(e);
+    const Point2 chordMid =
+      0.5 * (this->Mesh.position(edge.vertices[0]) + this->Mesh.position(edge.vertices[1]));
+    return edge.controlPoint != chordMid && this->Mesh.moveEdgeControlPoint(e, chordMid).done();
   }
 
   // Some triangle of the star has a certified det J lower bound below nearInversion times
@@ -570,13 +572,7 @@ private:
     bool moved = false;
     for (const EdgeId side : sides)
     {
-      const MeshEdge& edge = this->Mesh.edge(side);
-      const Point2 chordMid =
-        0.5 * (this->Mesh.position(edge.vertices[0]) + this->Mesh.position(edge.vertices[1]));
-      if (edge.controlPoint != chordMid && this->Mesh.moveEdgeControlPoint(side, chordMid).done())
-      {
-        moved = true;
-      }
+      moved = this->straightenEdge(side) || moved;
     }
     if (moved)
     {
@@ -718,26 +714,38 @@ private:
       {
         continue;
       }
-      const std::vector<VertexId> ring = this->Mesh.verticesAround(v);
-      std::vector<VertexId> region = ring;
-      region.push_back(v);
-      this->Carrier.capture(trianglesTouching(this->Mesh, region));
       BoundaryDeletionOptions options;
       options.maxDeviation = this->Settings.boundaryTolerance;
-      options.restoreDelaunay = false; // flipToDelaunay below carries the fields
-      if (!removeBoundaryVertex(this->Mesh, v, options).done())
+      options.restoreDelaunay = false; // afterChange's flips carry the fields
+      if (this->removeAndRepair(
+            v, [&] { return removeBoundaryVertex(this->Mesh, v, options).done(); }))
       {
-        continue;
+        --this->KnotRemovalsLeft;
+        ++this->Report.boundaryDeletions;
+        return true;
       }
-      --this->KnotRemovalsLeft;
-      ++this->Report.deletions;
-      ++this->Report.boundaryDeletions;
-      const std::vector<TriangleId> changed = trianglesTouching(this->Mesh, ring);
-      this->Carrier.transfer(changed);
-      this->afterChange(changed, changed);
-      return true;
     }
     return false;
+  }
+
+  // Removes v by `remove` (true when it did), the fields carried from v's star to the
+  // triangles around its old neighbours, which are then flipped and looked at again.
+  template <typename Remove>
+  bool removeAndRepair(VertexId v, const Remove& remove)
+  {
+    const std::vector<VertexId> ring = this->Mesh.verticesAround(v);
+    std::vector<VertexId> region = ring;
+    region.push_back(v);
+    this->Carrier.capture(trianglesTouching(this->Mesh, region));
+    if (!remove())
+    {
+      return false;
+    }
+    ++this->Report.deletions;
+    const std::vector<TriangleId> changed = trianglesTouching(this->Mesh, ring);
+    this->Carrier.transfer(changed);
+    this->afterChange(changed, changed);
+    return true;
   }
 
   // Knot insertion at the middle of the piece's knot interval; the two halves when done.
@@ -922,11 +930,7 @@ private:
       return false;
     }
     const Point2 where = this->Mesh.position(apex);
-    const std::vector<VertexId> ring = this->Mesh.verticesAround(apex);
-    std::vector<VertexId> region = ring;
-    region.push_back(apex);
-    this->Carrier.capture(trianglesTouching(this->Mesh, region));
-    if (!deleteVertex(this->Mesh, apex).done())
+    if (!this->removeAndRepair(apex, [&] { return deleteVertex(this->Mesh, apex).done(); }))
     {
       return false;
     }
@@ -934,10 +938,6 @@ private:
     {
       this->Avoided.push_back(where);
     }
-    ++this->Report.deletions;
-    const std::vector<TriangleId> changed = trianglesTouching(this->Mesh, ring);
-    this->Carrier.transfer(changed);
-    this->afterChange(changed, changed);
     return true;
   }
 
@@ -1117,12 +1117,7 @@ private:
     return NoId;
   }
 
-  // Inserts c (a circumcentre, or insertTowards' point) in the curved mesh, located from
-  // hint; false when refused, and when c lies nearer than `clearance` to a vertex of the
-  // triangle it falls in or of that triangle's neighbours. In a Delaunay mesh a
-  // circumcentre is at least its circumradius from every vertex; nearer, the mesh is not
-  // Delaunay there (refused flips), and the new vertex would make triangles thinner than
-  // the one it was meant to remove.
+  // No vertex of t or of its neighbours is nearer than `clearance` to c.
   bool clearOfVertices(const Point2& c, TriangleId t, double clearance) const
   {
     const MeshTriangle& tri = this->Mesh.triangle(t);
@@ -1143,9 +1138,15 @@ private:
     return true;
   }
 
-  // straighten: when the split of the host is refused (c in a bulge of a curved edge,
-  // where a sub-triangle's corners turn clockwise), the host's interior edges are
-  // straightened (each move certified) and the insertion tried once more.
+  // Inserts c (a circumcentre, or insertTowards' point) in the curved mesh, located from
+  // hint; false when refused, and when c lies nearer than `clearance` to a vertex of the
+  // triangle it falls in or of that triangle's neighbours (clearOfVertices). In a Delaunay
+  // mesh a circumcentre is at least its circumradius from every vertex; nearer, the mesh is
+  // not Delaunay there (refused flips), and the new vertex would make triangles thinner
+  // than the one it was meant to remove. straighten: when the split of the host is refused
+  // (c in a bulge of a curved edge, where a sub-triangle's corners turn clockwise), the
+  // host's interior edges are straightened (each move certified) and the insertion tried
+  // once more.
   bool insertCircumcentre(
     const Point2& c, TriangleId hint, double clearance, bool straighten = true)
   {
