@@ -191,6 +191,7 @@ int vtkBezierFlowAdvector::RequestData(
 
   // The nodes keep their ids and their values: the fields ride with the material.
   output->ShallowCopy(vtkBezmeshConversion::GridFromMesh(mesh, fields));
+  vtkBezmeshConversion::AddBoundaryRefitResiduals(output, mesh, result.pieceResiduals);
   vtkBezmeshFlow::SetTimeAndStep(output, time + this->TimeStep, step + 1);
   return 1;
 }

@@ -15,8 +15,10 @@
  * mid-edge nodes moved by the integrator, boundary B-splines refitted with the same knots,
  * every element certified; a move that would invert an element is sub-stepped). t is the
  * input's field data array Time (0 when absent); the output's Time is t + TimeStep and its
- * Step the input's Step (0 when absent) plus one. No maintenance is done here (see
- * vtkBezierMeshMaintenance, vtkBezierMeshSimulation).
+ * Step the input's Step (0 when absent) plus one. The point array BoundaryRefitResidual
+ * gives each boundary piece's refit residual per distance travelled, which a
+ * vtkBezierMeshMaintenance downstream uses for its tracking splits. No maintenance is done
+ * here (see vtkBezierMeshMaintenance, vtkBezierMeshSimulation).
  *
  * Point fields: every vtkDoubleArray of the input's point data that is not a Bezmesh array
  * rides with the material (each node keeps its values as it moves). Other point and cell

@@ -41,12 +41,21 @@ int vtkBezierMeshMaintenance::RequestData(
     vtkErrorMacro("The input is not a Bezmesh mesh: " << error);
     return 0;
   }
+  std::vector<bezmesh::PieceResidual> residuals;
+  if (!vtkBezmeshConversion::BoundaryRefitResidualsFromGrid(input, mesh, residuals, error))
+  {
+    vtkErrorMacro("The input's boundary refit residuals: " << error);
+    return 0;
+  }
+  // The advector's residuals drive the tracking splits and keep knots in coarsening.
+  const std::vector<bezmesh::PieceResidual>* refitResiduals =
+    residuals.empty() ? nullptr : &residuals;
   bezmesh::MaintenanceReport report;
   try
   {
     bezmesh::validateMaintenanceSettings(settings);
-    report = this->Coarsen ? bezmesh::coarsenMesh(mesh, settings, &fields)
-                           : bezmesh::maintainMesh(mesh, settings, &fields);
+    report = this->Coarsen ? bezmesh::coarsenMesh(mesh, settings, &fields, refitResiduals)
+                           : bezmesh::maintainMesh(mesh, settings, &fields, refitResiduals);
   }
   catch (const bezmesh::InputError& e)
   {

@@ -11,7 +11,8 @@
  * stays certified valid. The input's Time and Step field data are passed on; the counts of
  * the maintenance are added as field data (Flips, RefusedFlips, Smoothings, Circumcentres,
  * BoundarySplits, RefusedInsertions, SkippedInputAngle, Deletions, BoundaryDeletions,
- * FieldNodesInterpolated, MaintenanceStatus; see vtkBezmeshArrays.h).
+ * FieldNodesInterpolated, MaintenanceStatus; see vtkBezmeshArrays.h). The input's
+ * BoundaryRefitResidual array (see BoundaryTolerance) is not passed on.
  *
  * Point fields: every vtkDoubleArray of the input's point data that is not a Bezmesh array
  * is carried through the operations (values at the vertices and mid-edge nodes, the
@@ -57,7 +58,9 @@ public:
    * The boundary tolerance, relative to each boundary curve's size (default 1e-6; >= 0):
    * coarsening changes the boundary by at most that much (0: it keeps every boundary
    * vertex). The splits that keep a moving boundary within it need the advection's refit
-   * residuals, which vtkBezierMeshSimulation passes on and this filter does not have.
+   * residuals: the input's BoundaryRefitResidual array (vtkBezierFlowAdvector writes it);
+   * pieces whose residual per distance travelled exceeds the tolerance are split, and
+   * coarsening keeps the knots of pieces near it. Without the array, no tracking splits.
    */
   vtkSetClampMacro(BoundaryTolerance, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(BoundaryTolerance, double);

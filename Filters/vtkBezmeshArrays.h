@@ -31,6 +31,12 @@ constexpr const char* BoundaryKnot = "BoundaryKnot";
 // node's edge (for corner points, the point itself). It makes grid -> mesh -> grid exact;
 // without it the control points are recomputed from the nodes, P1 = 2 M - (P0 + P2) / 2.
 constexpr const char* BezierControlPoint = "BezierControlPoint";
+// Point data, vtkDoubleArray, written by vtkBezierFlowAdvector: on the mid-edge node of each
+// boundary piece, the advection's refit residual of that piece per distance travelled by
+// its curve's fastest point (NaN on other points). vtkBezierMeshMaintenance splits the
+// pieces where it exceeds BoundaryTolerance and keeps their knots in coarsening; it drops
+// the array from its output (the maintained mesh has other pieces).
+constexpr const char* BoundaryRefitResidual = "BoundaryRefitResidual";
 // Field data, vtkDoubleArray with one tuple: simulation time.
 constexpr const char* Time = "Time";
 // Field data, vtkIdTypeArray with one tuple: simulation step.

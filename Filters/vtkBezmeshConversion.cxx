@@ -485,7 +485,7 @@ bool isBezmeshPointArray(const char* name)
 {
   for (const char* bezmeshName : { vtkBezmeshArrays::BoundaryLoopId, vtkBezmeshArrays::CornerFlag,
          vtkBezmeshArrays::BoundaryCurveId, vtkBezmeshArrays::BoundaryKnot,
-         vtkBezmeshArrays::BezierControlPoint })
+         vtkBezmeshArrays::BezierControlPoint, vtkBezmeshArrays::BoundaryRefitResidual })
   {
     if (std::string(name) == bezmeshName)
     {
@@ -572,4 +572,68 @@ vtkSmartPointer<vtkUnstructuredGrid> vtkBezmeshConversion::GridFromMesh(
     grid->GetPointData()->AddArray(array);
   }
   return grid;
+}
+
+void vtkBezmeshConversion::AddBoundaryRefitResiduals(vtkUnstructuredGrid* grid,
+  const bezmesh::CurvedMesh& mesh, const std::vector<bezmesh::PieceResidual>& residuals)
+{
+  auto array = newArray<vtkDoubleArray>(
+    vtkBezmeshArrays::BoundaryRefitResidual, 1, grid->GetNumberOfPoints());
+  array->Fill(std::nan(""));
+  // GridFromMesh's points: the vertices in id order, then the edges' mid nodes.
+  std::vector<vtkIdType> pointOfEdge(mesh.edgeIdEnd(), -1);
+  vtkIdType next = static_cast<vtkIdType>(mesh.vertexIds().size());
+  for (bezmesh::EdgeId e : mesh.edgeIds())
+  {
+    pointOfEdge[e] = next++;
+  }
+  for (const bezmesh::PieceResidual& piece : residuals)
+  {
+    array->SetValue(pointOfEdge.at(piece.edge), piece.residualPerDisplacement);
+  }
+  grid->GetPointData()->AddArray(array);
+}
+
+bool vtkBezmeshConversion::BoundaryRefitResidualsFromGrid(vtkUnstructuredGrid* grid,
+  const bezmesh::CurvedMesh& mesh, std::vector<bezmesh::PieceResidual>& residuals,
+  std::string& error)
+{
+  residuals.clear();
+  vtkAbstractArray* found =
+    grid->GetPointData()->GetAbstractArray(vtkBezmeshArrays::BoundaryRefitResidual);
+  if (!found)
+  {
+    return true;
+  }
+  auto* array = vtkDoubleArray::SafeDownCast(found);
+  if (!array || array->GetNumberOfComponents() != 1 ||
+    array->GetNumberOfTuples() != grid->GetNumberOfPoints())
+  {
+    error = std::string(vtkBezmeshArrays::BoundaryRefitResidual) +
+      " is not a vtkDoubleArray of one component per point";
+    return false;
+  }
+  const std::map<vtkIdType, bezmesh::VertexId> vertexOfPoint = cornerPoints(grid);
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+  {
+    grid->GetCellPoints(c, ids);
+    for (int i = 0; i < 3; ++i)
+    {
+      const double value = array->GetValue(ids->GetId(3 + i));
+      const bezmesh::EdgeId e = mesh.edgeBetween(
+        vertexOfPoint.at(ids->GetId(i)), vertexOfPoint.at(ids->GetId((i + 1) % 3)));
+      if (std::isfinite(value) && e != bezmesh::NoId && mesh.edge(e).boundary.isTagged())
+      {
+        residuals.push_back({ e, value });
+      }
+    }
+  }
+  std::sort(residuals.begin(), residuals.end(),
+    [](const bezmesh::PieceResidual& a, const bezmesh::PieceResidual& b) { return a.edge < b.edge; });
+  residuals.erase(std::unique(residuals.begin(), residuals.end(),
+                    [](const bezmesh::PieceResidual& a, const bezmesh::PieceResidual& b)
+                    { return a.edge == b.edge; }),
+    residuals.end());
+  return true;
 }

@@ -13,6 +13,7 @@
 #include "Geometry/BezierTriangle.h"
 #include "Geometry/BoundaryLoop.h"
 #include "Mesh/CurvedMesh.h"
+#include "Operations/Maintenance.h"
 
 #include "vtkSmartPointer.h"
 #include "vtkType.h"
@@ -79,6 +80,25 @@ public:
    */
   static vtkSmartPointer<vtkUnstructuredGrid> GridFromMesh(
     const bezmesh::CurvedMesh& mesh, const bezmesh::NodeFields& fields);
+
+  /**
+   * Adds the BoundaryRefitResidual point array to `grid`, GridFromMesh(mesh) or
+   * GridFromMesh(mesh, fields): each residual's value on its edge's mid-edge node, NaN on
+   * every other point.
+   */
+  static void AddBoundaryRefitResiduals(vtkUnstructuredGrid* grid, const bezmesh::CurvedMesh& mesh,
+    const std::vector<bezmesh::PieceResidual>& residuals);
+
+  /**
+   * The BoundaryRefitResidual array of `grid` as the residuals of the boundary pieces of
+   * `mesh`, which MeshFromGrid made from `grid`: one per tagged boundary edge with a finite
+   * value, in ascending edge ids (what maintainMesh takes). Empty when the grid has no such
+   * array; returns false with a message in `error` when it is not a one-component
+   * vtkDoubleArray over the points.
+   */
+  static bool BoundaryRefitResidualsFromGrid(vtkUnstructuredGrid* grid,
+    const bezmesh::CurvedMesh& mesh, std::vector<bezmesh::PieceResidual>& residuals,
+    std::string& error);
 
   /**
    * B-spline loops as vtkPolyData (the output of vtkBSplineBoundarySource), exactly:

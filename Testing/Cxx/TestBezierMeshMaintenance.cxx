@@ -1,6 +1,8 @@
 // vtkBezierMeshMaintenance: a meshed circle sheared by an affine flow (valid, but with thin
 // triangles) is maintained back to the angle bound with every cell certified valid, a
-// linear point field carried exactly, coarsening keeps validity, bad settings give an error.
+// linear point field carried exactly, coarsening keeps validity, bad settings give an error;
+// behind a vtkBezierFlowAdvector, the advector's boundary refit residuals drive the
+// maintenance's tracking splits.
 #include "vtkBSplineBoundarySource.h"
 #include "vtkBezierFlowAdvector.h"
 #include "vtkBezierMeshMaintenance.h"
@@ -23,6 +25,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <map>
+#include <utility>
 #include <sstream>
 #include <string>
 
@@ -131,6 +135,107 @@ bool checkMaintenance(vtkUnstructuredGrid* sheared)
   return ok;
 }
 
+// The boundary refit residuals of one advection step, through the pipeline: the advector
+// writes one finite value on the mid-edge node of every boundary piece (NaN elsewhere), zero
+// at rounding for an affine flow (shear) and positive in the reversed vortex; the
+// maintenance behind it splits pieces by them (a tolerance below every residual splits more
+// pieces than the same input without the array) and drops the array from its output.
+bool checkTrackingResiduals()
+{
+  bool ok = true;
+  vtkNew<vtkBSplineBoundarySource> source;
+  source->SetShapeToCircle();
+  source->SetCenter(0.5, 0.75);
+  source->SetRadius(0.15);
+  vtkNew<vtkQuadraticBezierTriangulator> triangulator;
+  triangulator->SetInputConnection(source->GetOutputPort());
+  vtkNew<vtkBezierFlowAdvector> advector;
+  advector->SetInputConnection(triangulator->GetOutputPort());
+  advector->SetTimeStep(0.05);
+  advector->SetFlowTypeToShear();
+  advector->Update();
+  auto finiteValues = [](vtkUnstructuredGrid* grid, double& largest)
+  {
+    vtkDataArray* a = grid->GetPointData()->GetArray(vtkBezmeshArrays::BoundaryRefitResidual);
+    int finite = 0;
+    largest = 0.0;
+    for (vtkIdType p = 0; a && p < a->GetNumberOfTuples(); ++p)
+    {
+      if (std::isfinite(a->GetComponent(p, 0)))
+      {
+        ++finite;
+        largest = std::max(largest, a->GetComponent(p, 0));
+      }
+    }
+    return a ? finite : -1;
+  };
+  // The boundary pieces are the mid-edge nodes on the loop: BoundaryLoopId marks vertices
+  // only, so count the cells' edges whose two corners are on the loop and that no other
+  // cell shares.
+  vtkUnstructuredGrid* meshed = triangulator->GetOutput();
+  std::map<std::pair<vtkIdType, vtkIdType>, int> edgeUses;
+  for (vtkIdType c = 0; c < meshed->GetNumberOfCells(); ++c)
+  {
+    const vtkIdType* ids = nullptr;
+    vtkIdType count = 0;
+    meshed->GetCellPoints(c, count, ids);
+    for (int i = 0; i < 3; ++i)
+    {
+      ++edgeUses[std::minmax(ids[i], ids[(i + 1) % 3])];
+    }
+  }
+  int pieces = 0;
+  for (const auto& use : edgeUses)
+  {
+    pieces += use.second == 1 ? 1 : 0;
+  }
+  double largest = 0.0;
+  const int sheared = finiteValues(advector->GetOutput(), largest);
+  std::cout << "shear: " << sheared << " residuals for " << pieces << " pieces, largest "
+            << largest << "\n";
+  ok &= check(sheared == pieces, "one residual per boundary piece");
+  ok &= check(largest < 1e-12, "affine flow: residuals at rounding");
+
+  advector->SetFlowTypeToReversedVortex();
+  advector->Update();
+  auto advected = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  advected->DeepCopy(advector->GetOutput());
+  double smallest = 1e300;
+  vtkDataArray* residuals =
+    advected->GetPointData()->GetArray(vtkBezmeshArrays::BoundaryRefitResidual);
+  for (vtkIdType p = 0; residuals && p < residuals->GetNumberOfTuples(); ++p)
+  {
+    if (std::isfinite(residuals->GetComponent(p, 0)))
+    {
+      smallest = std::min(smallest, residuals->GetComponent(p, 0));
+    }
+  }
+  ok &= check(finiteValues(advected, largest) == pieces && largest > 0.0,
+    "vortex: a positive residual per piece");
+
+  auto boundarySplits = [](vtkUnstructuredGrid* input, double tolerance, bool& passedOn)
+  {
+    vtkNew<vtkBezierMeshMaintenance> maintenance;
+    maintenance->SetInputData(input);
+    maintenance->SetBoundaryTolerance(tolerance);
+    maintenance->Update();
+    passedOn = maintenance->GetOutput()->GetPointData()->GetArray(
+                 vtkBezmeshArrays::BoundaryRefitResidual) != nullptr;
+    return fieldValue(maintenance->GetOutput(), vtkBezmeshArrays::BoundarySplits);
+  };
+  bool passedOn = false;
+  const double tracked = boundarySplits(advected, 0.5 * smallest, passedOn);
+  ok &= check(!passedOn, "the maintenance drops the residuals");
+  auto untracked = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  untracked->DeepCopy(advected);
+  untracked->GetPointData()->RemoveArray(vtkBezmeshArrays::BoundaryRefitResidual);
+  const double plain = boundarySplits(untracked, 0.5 * smallest, passedOn);
+  std::cout << "vortex: residuals " << smallest << " .. " << largest << "; boundary splits "
+            << tracked << " with them, " << plain << " without\n";
+  ok &= check(tracked >= plain + pieces, "every piece above the tolerance is split");
+  return ok;
+}
+
 // A circle meshed finely (size bound 0.15) is coarsened without a size bound: fewer
 // points, still valid and at the angle bound.
 bool checkCoarsening()
@@ -196,6 +301,7 @@ int TestBezierMeshMaintenance(int, char*[])
   bool ok = check(sheared->GetNumberOfCells() > 0, "sheared mesh");
   ok &= checkMaintenance(sheared);
   ok &= checkCoarsening();
+  ok &= checkTrackingResiduals();
   ok &= checkBadSettings(sheared);
   vtkNew<vtkBezierMeshMaintenance> printed;
   std::ostringstream settings;
