@@ -18,9 +18,9 @@
 //                  would, and coarsening spaces by the mesh's own edges (grading 0: the
 //                  default grading would thin the middle and refinement fill it again).
 // Everything else is the default SimulationSettings (maintenance, collision detection,
-// the mesh check after every step, coarsening every 20 steps). The timed steps are steps
+// the mesh check after every step, coarsening every 10 steps). The timed steps are steps
 // 1.., so no coarsening falls in them; one coarsening step is timed after them, from the
-// mesh they leave, and Bezmesh's cost is amortized over the period (19 plain steps and
+// mesh they leave, and Bezmesh's cost is amortized over the period (9 plain steps and
 // one coarsening step).
 //
 // Each iteration times, separately:

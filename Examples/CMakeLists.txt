@@ -54,8 +54,8 @@ target_compile_options(ReversedVortex PRIVATE ${bezmesh_warning_flags})
 
 if(BUILD_TESTING)
   # A reduced grid of the vortex (scripts/run-vortex-grid.sh runs all 36 settings): each run
-  # completes and keeps its figures (MAX_BELOW: steps allowed below the angle bound, 0 where
-  # every step keeps it; Accuracy still has 2, which is open work).
+  # completes and keeps its figures (MAX_BELOW: steps allowed below the angle bound, 0: every
+  # step keeps it; MAX_PEAK_RATIO: the peak triangle count over a fresh triangulation's at T/2).
   function(bezmesh_vortex_test name)
     cmake_parse_arguments(V "" "MAX_BELOW;MAX_RADIAL;MAX_AREA;MAX_PEAK_RATIO" "ARGS" ${ARGN})
     set(limits "")
@@ -70,10 +70,14 @@ if(BUILD_TESTING)
               -P ${CMAKE_CURRENT_SOURCE_DIR}/ReversedVortex/CheckReversedVortex.cmake)
   endfunction()
   bezmesh_vortex_test(Accuracy ARGS 24 0.01 0.01
-    MAX_BELOW 2 MAX_RADIAL 1e-5 MAX_AREA 1e-6 MAX_PEAK_RATIO 2)
+    MAX_BELOW 0 MAX_RADIAL 1e-5 MAX_AREA 1e-6 MAX_PEAK_RATIO 2)
   bezmesh_vortex_test(AngleBound ARGS 24 0.02 0.01 MAX_BELOW 0 MAX_RADIAL 2e-5 MAX_AREA 1e-6
     MAX_PEAK_RATIO 3)
   bezmesh_vortex_test(NoSizeBound ARGS 16 0 0.01 MAX_BELOW 0 MAX_RADIAL 5e-5 MAX_AREA 1e-5)
-  bezmesh_vortex_test(CoarseStep ARGS 24 0.05 0.02 MAX_BELOW 0 MAX_RADIAL 5e-5 MAX_AREA 1e-5)
-  bezmesh_vortex_test(FineTolerance ARGS 24 0.01 0.005 1e-8 MAX_RADIAL 2e-7 MAX_AREA 1e-8)
+  bezmesh_vortex_test(CoarseStep ARGS 24 0.05 0.02 MAX_BELOW 0 MAX_RADIAL 5e-5 MAX_AREA 1e-5
+    MAX_PEAK_RATIO 3)
+  bezmesh_vortex_test(CoarseStepFineSize ARGS 16 0.01 0.02 MAX_BELOW 0 MAX_RADIAL 1e-5
+    MAX_AREA 1e-6 MAX_PEAK_RATIO 3)
+  bezmesh_vortex_test(FineTolerance ARGS 24 0.01 0.005 1e-8 MAX_BELOW 0 MAX_RADIAL 2e-7
+    MAX_AREA 1e-8)
 endif()

@@ -316,7 +316,8 @@ public:
 
   ///@{
   /**
-   * Coarsen after every CoarsenEvery-th step (the paper's 20, the default; 0: never).
+   * Coarsen after every CoarsenEvery-th step (default 10; the paper's experiment uses 20;
+   * 0: never).
    */
   vtkSetClampMacro(CoarsenEvery, int, 0, VTK_INT_MAX);
   vtkGetMacro(CoarsenEvery, int);
@@ -395,7 +396,7 @@ protected:
   double CoarseningScale = 1.0;
   double CoarseningGrading = 0.5;
   int MaximumDeletions = 1000000;
-  int CoarsenEvery = 20;
+  int CoarsenEvery = 10;
   bool MaintainBetweenSubSteps = true;
   bool DetectCollisions = true;
   bool CheckEveryStep = true;

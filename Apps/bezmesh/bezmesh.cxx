@@ -127,7 +127,7 @@ const std::vector<OptionSpec>& optionSpecs()
     { "max-sub-steps", "N", "64", "accepted advection sub-steps per step" },
     { "sub-step-maintenance", "on|off", "on", "flips and smoothing between the sub-steps of a step" },
     // Maintenance
-    { "coarsen-every", "N", "20", "coarsen after every N-th step (0: never)" },
+    { "coarsen-every", "N", "10", "coarsen after every N-th step (0: never)" },
     { "flip", "on|off", "on", "maintenance: Delaunay flips" },
     { "smooth", "on|off", "on", "maintenance: control-point smoothing" },
     { "refine", "on|off", "on", "maintenance: refinement (circumcentres, boundary splits)" },

@@ -1,6 +1,6 @@
-// MovingMeshFigures: the moving mesh's figures for the record (issue 4). Each case carries a
+// MovingMeshFigures: the moving mesh's figures for the record. Each case carries a
 // curved mesh through a flow with the default maintenance (min angle 0.45 rad, coarsening
-// every 20 steps) and prints what a reader compares: triangles at the start, the middle
+// every 10 steps) and prints what a reader compares: triangles at the start, the middle
 // and the end, the smallest logical angle and certified det J over the run, the area
 // error, the operation counts, and the wall time per step per 1000 triangles.
 //

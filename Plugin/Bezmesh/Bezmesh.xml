@@ -608,9 +608,9 @@
         <IntRangeDomain name="range" min="0"/>
         <Documentation>Coarsening: the most deletions attempted (&gt;= 0). Default: 1000000.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="CoarsenEvery" command="SetCoarsenEvery" number_of_elements="1" default_values="20">
+      <IntVectorProperty name="CoarsenEvery" command="SetCoarsenEvery" number_of_elements="1" default_values="10">
         <IntRangeDomain name="range" min="0"/>
-        <Documentation>Coarsen after every CoarsenEvery-th step (the paper's 20; 0: never). Default: 20.</Documentation>
+        <Documentation>Coarsen after every CoarsenEvery-th step (the paper's experiment uses 20; 0: never). Default: 10.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="MaintainBetweenSubSteps" command="SetMaintainBetweenSubSteps" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>

@@ -116,8 +116,9 @@ std::pair<VertexId, VertexId> sortedEnds(const MeshEdge& e)
 // edge it is near instead (insertCircumcentre).
 constexpr double nearEdgeCoordinate = 0.05;
 
-// A triangle with an angle above this (150 degrees) is a cap.
-constexpr double capAngle = 2.6179938779914944;
+// A triangle with an angle above this (90 degrees) counts as a cap: its circumcentre lies
+// beyond its long edge, so while that edge cannot be flipped no insertion removes it.
+constexpr double capAngle = 1.5707963267948966;
 // Most places one maintenance call avoids after deleting a cap's apex it had inserted, and
 // how near (times the clearance of insertCircumcentre) a point must be to one to be refused:
 // near enough to be the same insertion again, not a neighbour's.
@@ -546,23 +547,47 @@ private:
   }
 
   // Moves the control points of the quad's interior sides to their chords' midpoints
-  // (each move certified by the mesh); true when one moved. The fields are carried.
+  // (each move certified by the mesh); true when one moved. A side whose move is refused
+  // (the triangle across it would not be certified) is tried again once the free sides of
+  // that triangle are straightened: the flow bends chains of neighbouring interior edges
+  // alike, and one of them alone cannot be straightened. The fields are carried.
   bool straightenSides(EdgeId e, const std::vector<TriangleId>& quad)
   {
-    std::vector<TriangleId> region;
+    const auto inQuad = [&quad](TriangleId t)
+    { return std::find(quad.begin(), quad.end(), t) != quad.end(); };
     std::vector<EdgeId> sides;
     for (const TriangleId t : quad)
     {
       for (const EdgeId side : this->Mesh.triangle(t).e)
       {
-        if (side == e || this->hasFixedControlPoint(side))
+        if (side != e && !this->hasFixedControlPoint(side))
+        {
+          sides.push_back(side);
+        }
+      }
+    }
+    std::vector<std::vector<EdgeId>> farSides(sides.size());
+    std::vector<TriangleId> region;
+    for (std::size_t i = 0; i < sides.size(); ++i)
+    {
+      for (const TriangleId across : aliveOnly(this->Mesh.edge(sides[i]).triangles))
+      {
+        region.push_back(across);
+        if (inQuad(across))
         {
           continue;
         }
-        sides.push_back(side);
-        for (const TriangleId n : this->Mesh.edge(side).triangles)
+        for (const EdgeId far : this->Mesh.triangle(across).e)
         {
-          region.push_back(n);
+          if (far == sides[i] || this->hasFixedControlPoint(far))
+          {
+            continue;
+          }
+          farSides[i].push_back(far);
+          for (const TriangleId n : aliveOnly(this->Mesh.edge(far).triangles))
+          {
+            region.push_back(n);
+          }
         }
       }
     }
@@ -570,9 +595,23 @@ private:
     region.erase(std::unique(region.begin(), region.end()), region.end());
     this->Carrier.capture(region);
     bool moved = false;
-    for (const EdgeId side : sides)
+    for (std::size_t i = 0; i < sides.size(); ++i)
     {
-      moved = this->straightenEdge(side) || moved;
+      if (this->straightenEdge(sides[i]))
+      {
+        moved = true;
+        continue;
+      }
+      bool farMoved = false;
+      for (const EdgeId far : farSides[i])
+      {
+        farMoved = this->straightenEdge(far) || farMoved;
+      }
+      if (farMoved)
+      {
+        moved = true;
+        this->straightenEdge(sides[i]);
+      }
     }
     if (moved)
     {

@@ -72,8 +72,10 @@ struct SimulationSettings
   double dt = 0.01; // > 0, finite
   AdvectionOptions advection;
   MaintenanceSettings maintenance;
-  // Coarsen after every coarsenEvery-th step (the paper's 20); 0: never. >= 0.
-  int coarsenEvery = 20;
+  // Coarsen after every coarsenEvery-th step; 0: never. >= 0. The paper's experiment
+  // coarsens every 20 steps; every 10 bounds what strong deformation adds between two
+  // coarsenings at coarse time steps, and costs little more at fine ones.
+  int coarsenEvery = 10;
   bool maintainBetweenSubSteps = true;
   bool detectCollisions = true;
   bool checkEveryStep = true;

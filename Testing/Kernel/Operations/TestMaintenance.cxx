@@ -419,13 +419,12 @@ TEST(Maintenance, CoarseningWithinTheSizeBoundKeepsAMeshAtItsBound)
 // The smoothing after refinement visits only the stars refinement changed or the first
 // pass left needing it, and must smooth what a whole pass would. A swirl bends a disc's
 // mesh (interior vertices and control points turned by an angle growing towards the
-// centre); maintenance then smooths 4, 12 and 40 control points at swirls 1.2, 1.5 and 2,
-// as it does with a whole second pass (measured with one); a second pass that missed
-// refinement's triangles smoothed 11 at 1.5.
+// centre); maintenance then smooths 4, 12 and 31 control points at swirls 1.2, 1.5 and 2,
+// as it does with a whole second pass (measured with one).
 TEST(Maintenance, SmoothingAfterRefinementIsTheWholePass)
 {
   const std::vector<std::pair<double, long>> expected = { { 1.2, 4 }, { 1.5, 12 },
-    { 2.0, 40 } };
+    { 2.0, 31 } };
   for (const auto& [swirl, smoothings] : expected)
   {
     CurvedMesh mesh = test::circleMesh(0.3, 12);
