@@ -39,6 +39,11 @@ function(bezmesh_mark_opengl_test name)
   endif()
 endfunction()
 
+# Where `cmake --install` puts things (GNU layout); the package configuration's folder is
+# shared by the kernel's, the module's and the plugin's exports.
+include(GNUInstallDirs)
+set(BEZMESH_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/Bezmesh")
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(NLopt REQUIRED CONFIG)
 if(TARGET NLopt::nlopt_cxx)
@@ -76,3 +81,5 @@ endif()
 if(BEZMESH_WITH_VTK)
   include("${CMAKE_CURRENT_LIST_DIR}/CMake/BezmeshVTK.cmake")
 endif()
+
+include("${CMAKE_CURRENT_LIST_DIR}/CMake/BezmeshPackage.cmake")

@@ -15,7 +15,6 @@ list(REMOVE_DUPLICATES bezmesh_vtk_components)
 find_package(VTK 9.1 REQUIRED COMPONENTS ${bezmesh_vtk_components})
 message(STATUS "Bezmesh: VTK ${VTK_VERSION} from ${VTK_DIR}")
 
-include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
@@ -23,6 +22,9 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 # The module's directory is the repository root, which vtk_module_build would add again
 # at CMAKE_BINARY_DIR itself; a function-local CMAKE_BINARY_DIR moves that pass to
 # <build>/module, and BEZMESH_MODULE_PASS tells the root CMakeLists to only declare the module.
+# Installed: the headers in include/bezmesh, the library, and in BEZMESH_INSTALL_CMAKEDIR
+# the export Bezmesh (Bezmesh-targets.cmake), the module's properties and the packages its
+# modules find (vtk_module_find_package), which BezmeshConfig.cmake reads.
 function(bezmesh_build_module)
   vtk_module_scan(
     MODULE_FILES "${PROJECT_SOURCE_DIR}/vtk.module"
@@ -34,10 +36,16 @@ function(bezmesh_build_module)
   vtk_module_build(
     MODULES ${bezmesh_modules}
     HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/bezmesh"
+    INSTALL_EXPORT Bezmesh
+    CMAKE_DESTINATION "${BEZMESH_INSTALL_CMAKEDIR}"
     TEST_DIRECTORY_NAME Testing
     TEST_DATA_TARGET BezmeshData
     TEST_INPUT_DATA_DIRECTORY "${PROJECT_SOURCE_DIR}/Testing"
     TEST_OUTPUT_DATA_DIRECTORY "${CMAKE_BINARY_DIR}/ExternalData/Testing")
+  vtk_module_export_find_packages(
+    CMAKE_DESTINATION "${BEZMESH_INSTALL_CMAKEDIR}"
+    FILE_NAME "Bezmesh-vtk-module-find-packages.cmake"
+    MODULES ${bezmesh_modules})
 endfunction()
 bezmesh_build_module()
 

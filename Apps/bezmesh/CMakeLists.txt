@@ -4,6 +4,13 @@ add_executable(bezmesh bezmesh.cxx)
 target_link_libraries(bezmesh PRIVATE Bezmesh::Filters bezmesh_kernel VTK::IOXML VTK::IOLegacy)
 target_compile_options(bezmesh PRIVATE ${bezmesh_warning_flags})
 
+# Installed in <prefix>/bin; its RPATH finds the module's library in <prefix>/<libdir>
+# wherever the prefix is moved.
+file(RELATIVE_PATH bezmesh_bin_to_lib
+  "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${CMAKE_INSTALL_LIBDIR}")
+set_target_properties(bezmesh PROPERTIES INSTALL_RPATH "$ORIGIN/${bezmesh_bin_to_lib}")
+install(TARGETS bezmesh RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}" COMPONENT runtime)
+
 if(BUILD_TESTING)
   set(out "${CMAKE_CURRENT_BINARY_DIR}/Testing")
   set(check "${CMAKE_CURRENT_SOURCE_DIR}/Testing")

@@ -38,6 +38,30 @@ add_library(bezmesh_kernel STATIC ${bezmesh_kernel_sources})
 add_library(Bezmesh::Kernel ALIAS bezmesh_kernel)
 set_target_properties(bezmesh_kernel PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_features(bezmesh_kernel PUBLIC cxx_std_17)
-target_include_directories(bezmesh_kernel PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+set(bezmesh_kernel_include_destination "${CMAKE_INSTALL_INCLUDEDIR}/bezmesh/Kernel")
+target_include_directories(bezmesh_kernel PUBLIC
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"
+  "$<INSTALL_INTERFACE:${bezmesh_kernel_include_destination}>")
 target_link_libraries(bezmesh_kernel PUBLIC Eigen3::Eigen ${bezmesh_nlopt_target})
 target_compile_options(bezmesh_kernel PRIVATE ${bezmesh_warning_flags})
+
+# Installed as Bezmesh::Kernel with its headers (in the folders they are included by):
+# the kernel alone for programs without VTK, and what a static Bezmesh::Filters links.
+# BezmeshConfig.cmake finds Eigen and NLopt for it.
+set_target_properties(bezmesh_kernel PROPERTIES EXPORT_NAME Kernel)
+install(TARGETS bezmesh_kernel
+  EXPORT BezmeshKernel
+  ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}" COMPONENT development)
+install(DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/"
+  DESTINATION "${bezmesh_kernel_include_destination}"
+  COMPONENT development
+  FILES_MATCHING PATTERN "*.h" PATTERN "*.txx")
+install(EXPORT BezmeshKernel
+  NAMESPACE Bezmesh::
+  FILE BezmeshKernel-targets.cmake
+  DESTINATION "${BEZMESH_INSTALL_CMAKEDIR}"
+  COMPONENT development)
+# The build tree's copy, which a static module's build-tree export refers to.
+export(EXPORT BezmeshKernel
+  NAMESPACE Bezmesh::
+  FILE "${CMAKE_BINARY_DIR}/${BEZMESH_INSTALL_CMAKEDIR}/BezmeshKernel-targets.cmake")
