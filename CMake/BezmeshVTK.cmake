@@ -64,3 +64,8 @@ option(BEZMESH_WITH_PLUGIN "Build the ParaView plugin in Plugin/ (needs ParaView
 if(BEZMESH_WITH_PLUGIN)
   add_subdirectory(Plugin)
 endif()
+
+# The installed package, built and used from outside (after the plugin, which it installs).
+if(BUILD_TESTING)
+  add_subdirectory(Testing/Install)
+endif()
