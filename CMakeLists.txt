@@ -74,12 +74,13 @@ if(BUILD_TESTING)
   endif()
 endif()
 
-if(BEZMESH_BENCHMARKS)
-  add_subdirectory(Benchmarks)
-endif()
-
 if(BEZMESH_WITH_VTK)
   include("${CMAKE_CURRENT_LIST_DIR}/CMake/BezmeshVTK.cmake")
+endif()
+
+# After the module: BenchmarkStep measures the formula flow when Bezmesh::Filters is built.
+if(BEZMESH_BENCHMARKS)
+  add_subdirectory(Benchmarks)
 endif()
 
 include("${CMAKE_CURRENT_LIST_DIR}/CMake/BezmeshPackage.cmake")

@@ -32,6 +32,21 @@
 // - share_of_machine: two_threads_speedup over two_copies_speedup, round by round;
 // - alone_faster_ms, alone_slower_ms, together_ms, two_threads_ms: ms per step.
 // BEZMESH_BENCH_QUICK=1 skips 1e6.
+//
+// BM_StepVortex: strong deformation. LeVeque's reversed single vortex (period T = 8) winds
+// a disc of radius 0.15 at (0.5, 0.75) into a spiral until T/2 and back by T, as
+// Examples/ReversedVortex runs it (N = 24, H = 0.01, DT = 0.01, default maintenance); the
+// mesh grows with the spiral and coarsening thins it again. The whole period, 800 steps
+// from the same meshed disc, in two flows: /builtin, the kernel's ReversedVortexField;
+// /formula, the same velocity as the formula flow of the filters and of bezmesh --flow
+// formula (vtkBezmeshFlow's FORMULA, sampled by the expression parser; measured when the
+// program is built with the VTK module, skipped otherwise). The formulas follow the
+// built-in's order of operations, so that both flows give the same velocities, bit for bit,
+// and make the same steps (counter triangle_steps). Counters: ms_per_1000_triangles (the
+// run's time over its triangle-steps), cpu_ms_per_1000_triangles (the same in the calling
+// thread's CPU time, which time lost to other processes on a shared machine does not
+// inflate), triangles (the mean after a step), peak_triangles, triangle_steps, vcpu. One
+// thread: the disc is one object.
 #include "CountedHeap.h"
 #include "Geometry/Shapes.h"
 #include "Mesh/CanonicalMesh.h"
@@ -39,9 +54,15 @@
 #include "Simulation/Simulation.h"
 #include "Simulation/VelocityField.h"
 
+#if BEZMESH_BENCH_HAVE_FORMULA
+#include "vtkBezmeshFlow.h"
+#include "vtkBezmeshFlowTypes.h"
+#endif
+
 #include <benchmark/benchmark.h>
 
 #include <sched.h>
+#include <time.h>
 
 #include <algorithm>
 #include <atomic>
@@ -51,8 +72,10 @@
 #include <exception>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <stdexcept>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -581,6 +604,156 @@ void BM_ThreadSpeedup(benchmark::State& state)
   state.counters["two_threads_ms"] = median(twoThreads);
 }
 
+// --- Strong deformation: the reversed vortex ---------------------------------------------
+
+constexpr double VortexPeriod = 8.0;
+constexpr int VortexControlPoints = 24; // de Boor points of the disc's circle
+constexpr double VortexMaxSize = 0.01;
+constexpr double VortexDt = 0.01;
+constexpr int VortexSteps = 800; // T / DT: from the disc to the spiral and back
+
+SimulationSettings vortexSettings()
+{
+  SimulationSettings settings;
+  settings.dt = VortexDt;
+  settings.maintenance.maxSize = VortexMaxSize;
+  return settings;
+}
+
+// The disc at t = 0, meshed once for both flows as Examples/ReversedVortex meshes it.
+const CurvedMesh& vortexDisc()
+{
+  static const CurvedMesh disc = []
+  {
+    TriangulationSettings triangulation;
+    triangulation.refinement.maxSize = VortexMaxSize;
+    triangulation.refinement.minAngle = vortexSettings().maintenance.minAngle;
+    TriangulationResult result = triangulate(
+      Boundary{ BoundaryLoop{ { circleSpline(Point2(0.5, 0.75), 0.15, VortexControlPoints) } } },
+      triangulation);
+    if (!result.status.isOk())
+    {
+      throw std::runtime_error("vortex disc: " + result.status.message());
+    }
+    return std::move(result.mesh);
+  }();
+  return disc;
+}
+
+// The reversed vortex as the formula flow, or nullptr with why in `error`. The built-in
+// computes u = sx sx sin(2 pi y) c, v = -sin(2 pi x) sy sy c, with sx = sin(pi x),
+// sy = sin(pi y), c = cos(pi t / T), left to right; the formulas are written in that order.
+std::unique_ptr<VelocityField> vortexFormulaField(std::string& error)
+{
+#if BEZMESH_BENCH_HAVE_FORMULA
+  static_assert(VortexPeriod == 8.0, "the formulas divide t by the period, 8");
+  const std::string pi = "3.141592653589793";
+  const std::string c = "cos(" + pi + "*t/8)";
+  vtkBezmeshFlow::Parameters parameters;
+  parameters.FlowType = vtkBezmeshFlowTypes::FORMULA;
+  parameters.UFormula = "sin(" + pi + "*x)*sin(" + pi + "*x)*sin(2*" + pi + "*y)*" + c;
+  parameters.VFormula = "-sin(2*" + pi + "*x)*sin(" + pi + "*y)*sin(" + pi + "*y)*" + c;
+  return vtkBezmeshFlow::CreateField(parameters, nullptr, error);
+#else
+  error = "the formula flow needs the VTK module (configure with BEZMESH_WITH_VTK=ON)";
+  return nullptr;
+#endif
+}
+
+// CPU seconds the calling thread has used.
+double threadCpuSeconds()
+{
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+// Steps the meshed disc through the whole period in `field`, every step timed, on the vCPU
+// that is fastest now.
+void benchmarkVortex(benchmark::State& state, const VelocityField& field)
+{
+  const int cpu = fastestCpuNow();
+  std::optional<PinnedToCpu> pin;
+  if (cpu >= 0)
+  {
+    pin.emplace(cpu);
+    state.counters["vcpu"] = cpu;
+  }
+  MeshSimulation simulation(vortexDisc(), vortexSettings());
+  double seconds = 0.0;
+  double cpuSeconds = 0.0;
+  long long triangleSteps = 0;
+  int peak = 0;
+  int steps = 0;
+  heap::setCounting(false);
+  for (auto _ : state)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    const double cpuStart = threadCpuSeconds();
+    const StepReport report = simulation.advance(field);
+    cpuSeconds += threadCpuSeconds() - cpuStart;
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!report.status.isOk())
+    {
+      state.SkipWithError(("step failed: " + report.status.message()).c_str());
+      break;
+    }
+    const int triangles = simulation.mesh().triangleCount();
+    triangleSteps += triangles;
+    peak = std::max(peak, triangles);
+    ++steps;
+  }
+  heap::setCounting(true);
+  if (steps == 0)
+  {
+    return;
+  }
+  state.counters["ms_per_1000_triangles"] = 1e3 * seconds / (triangleSteps / 1e3);
+  state.counters["cpu_ms_per_1000_triangles"] = 1e3 * cpuSeconds / (triangleSteps / 1e3);
+  state.counters["triangles"] = static_cast<double>(triangleSteps) / steps;
+  state.counters["peak_triangles"] = peak;
+  state.counters["triangle_steps"] = static_cast<double>(triangleSteps);
+}
+
+void BM_StepVortexBuiltin(benchmark::State& state)
+{
+  try
+  {
+    benchmarkVortex(state, ReversedVortexField(VortexPeriod));
+  }
+  catch (const std::exception& error)
+  {
+    state.SkipWithError(error.what());
+  }
+}
+
+void BM_StepVortexFormula(benchmark::State& state)
+{
+  std::string error;
+  const std::unique_ptr<VelocityField> field = vortexFormulaField(error);
+  if (!field)
+  {
+    skip(state, error.c_str());
+    return;
+  }
+  try
+  {
+    benchmarkVortex(state, *field);
+  }
+  catch (const std::exception& failure)
+  {
+    state.SkipWithError(failure.what());
+  }
+}
+
+void registerVortex(const char* name, void (*function)(benchmark::State&))
+{
+  benchmark::RegisterBenchmark(name, function)
+    ->Iterations(VortexSteps)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+}
+
 // Steps timed per size: the shear strains every object by 1% per step, so the count is
 // fixed (a steady shear would stretch a disc without end); 3 at 1e6 triangles, where a
 // step takes seconds, the last of them a coarsening step (see benchmarkSteps).
@@ -633,6 +806,8 @@ int main(int argc, char** argv)
   {
     registerSteps("BM_StepDisc", BM_StepDisc, n);
   }
+  registerVortex("BM_StepVortex/builtin", BM_StepVortexBuiltin);
+  registerVortex("BM_StepVortex/formula", BM_StepVortexFormula);
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

@@ -1,6 +1,7 @@
 # Google Benchmark programs (DESIGN.md section 6): speed and memory, measured and printed,
 # never asserted. scripts/run-benchmarks.sh builds them in build-bench/ and prints the table.
-# They use the kernel only; Gmsh (Debian's libgmsh-dev) is optional and enables the
+# They use the kernel; BenchmarkStep also uses the VTK module when it is built (the formula
+# flow of BM_StepVortex). Gmsh (Debian's libgmsh-dev) is optional and enables the
 # remesh-from-scratch comparison.
 find_package(benchmark REQUIRED)
 find_path(bezmesh_gmsh_include gmsh.h)
@@ -26,6 +27,10 @@ endfunction()
 # BenchmarkStep counts its allocations with the tests' CountedHeap (memory per triangle).
 bezmesh_add_benchmark(BenchmarkStep BenchmarkStep.cxx "${PROJECT_SOURCE_DIR}/Testing/Kernel/CountedHeap.cxx")
 target_include_directories(BenchmarkStep PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Kernel")
+if(TARGET Bezmesh::Filters)
+  target_link_libraries(BenchmarkStep PRIVATE Bezmesh::Filters)
+  target_compile_definitions(BenchmarkStep PRIVATE BEZMESH_BENCH_HAVE_FORMULA=1)
+endif()
 bezmesh_add_benchmark(BenchmarkBoundaryError BenchmarkBoundaryError.cxx)
 if(BEZMESH_HAVE_GMSH)
   # Remeshing from scratch with Gmsh at order 2 against a Bezmesh step, side by side.

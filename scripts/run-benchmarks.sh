@@ -11,7 +11,8 @@
 #   --filter REGEX   runs only the benchmarks matching REGEX (--benchmark_filter)
 #   --help           prints this help
 #
-# Builds in build-bench/ (Release, kernel only: no VTK, no tests); each program writes
+# Builds in build-bench/ (Release; the kernel and the VTK module, which BenchmarkStep's
+# formula flow uses; no tests, no plugin); each program writes
 # build-bench/results/<program>.json, which Benchmarks/print_table.py reads.
 set -euo pipefail
 
@@ -21,7 +22,7 @@ results="$build/results"
 programs=(BenchmarkKernel BenchmarkStep BenchmarkRemesh BenchmarkBoundaryError)
 
 usage() {
-  sed -n '2,15p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+  sed -n '2,16p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
 }
 
 quick=0
@@ -64,7 +65,7 @@ bash "$root/scripts/install-deps.sh"
 install_if_missing libgmsh-dev
 
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DBEZMESH_BENCHMARKS=ON \
-  -DBEZMESH_WITH_VTK=OFF -DBUILD_TESTING=OFF
+  -DBEZMESH_WITH_VTK=ON -DBEZMESH_WITH_PLUGIN=OFF -DBUILD_TESTING=OFF
 cmake --build "$build" -j "$(nproc)" --target bezmesh_kernel
 
 # Program by program, so that one that is absent (not registered, or BenchmarkRemesh
