@@ -25,6 +25,11 @@ are printed, never asserted (the exit status does not depend on them):
                                               copies at once, one per vCPU), printed beside
                                               it with the share (share_of_machine) and
                                               how far apart the vCPUs ran alone
+  formula_over_builtin                <= 1.3  ms_per_1000_triangles of the formula flow over
+                                              the built-in one, the same flow on the same
+                                              steps (BM_StepVortex/formula over
+                                              BM_StepVortex/builtin, medians), and beside it
+                                              the same of cpu_ms_per_1000_triangles
 
 A benchmark name is "family/arg/arg...": the family is the part before the first '/'.
 An argument "threads:N" (or "smp_threads:N": any key with "thread") gives the thread count,
@@ -349,6 +354,37 @@ def thread_speedup(entries):
     return results
 
 
+# A flow given as formulas against the same flow built in, on the same steps: the cost of
+# evaluating the expressions. Benchmarks named "<family>/formula" and "<family>/builtin".
+FORMULA_FLOW = "formula"
+BUILTIN_FLOW = "builtin"
+
+
+CPU_COST_COUNTER = "cpu_ms_per_1000_triangles"  # the same in the thread's CPU time
+
+
+def formula_over_builtin(entries):
+    """(case, ratio, note) of ms_per_1000_triangles, formula over built-in, per family and
+    thread count; the note gives the ratio in CPU time when both report it."""
+    costs = defaultdict(dict)
+    for _, case, counters in entries:
+        if COST_COUNTER in counters and case.variant and case.variant[-1] in (FORMULA_FLOW, BUILTIN_FLOW):
+            label = "/".join([case.family] + case.variant[:-1])
+            group = f"{label} threads:{case.threads if case.threads is not None else 1}"
+            costs[group][case.variant[-1]] = counters
+    results = []
+    for group, by_flow in sorted(costs.items()):
+        formula, builtin = by_flow.get(FORMULA_FLOW), by_flow.get(BUILTIN_FLOW)
+        if not formula or not builtin or builtin[COST_COUNTER] <= 0:
+            continue
+        note = ""
+        if formula.get(CPU_COST_COUNTER, 0) > 0 and builtin.get(CPU_COST_COUNTER, 0) > 0:
+            note = f" (CPU time: {format_number(formula[CPU_COST_COUNTER] / builtin[CPU_COST_COUNTER])})"
+        results.append((f"{group}, {FORMULA_FLOW} / {BUILTIN_FLOW}",
+                        formula[COST_COUNTER] / builtin[COST_COUNTER], note))
+    return results
+
+
 TARGETS = [
     # name, how it is measured, comparison, target
     ("speedup_vs_gmsh", lambda e: counter_targets(e, "speedup_vs_gmsh"), ">=", 30.0),
@@ -357,6 +393,7 @@ TARGETS = [
     ("triangle_ratio_linear_over_curved",
      lambda e: counter_targets(e, "triangle_ratio_linear_over_curved"), ">=", 5.0),
     ("thread_speedup", thread_speedup, ">=", 1.8),
+    ("formula_over_builtin", formula_over_builtin, "<=", 1.3),
 ]
 
 

@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Benchmarks/print_table.py on hand-made results: the targets it prints are computed from
 the counters as documented (the thread target from BM_ThreadSpeedup, medians of the
-repetitions, flatness from the largest size over the smallest), a file cut short is
-salvaged, and the exit status does not depend on the targets. Standard library only.
+repetitions, flatness from the largest size over the smallest, the formula flow over the
+built-in one), a file cut short is salvaged, and the exit status does not depend on the
+targets. Standard library only.
 
 Usage: test_print_table.py PATH/TO/print_table.py
 """
@@ -45,6 +46,19 @@ def step_runs():
                       ms_per_1000_triangles=1.0, bytes_per_triangle=250.0, threads=1),
             iteration("BM_StepCells/triangles:1000000/threads:1/iterations:3/real_time",
                       ms_per_1000_triangles=1.2, bytes_per_triangle=310.0, threads=1)]
+
+
+def vortex_runs():
+    """Three repetitions of each flow of BM_StepVortex (medians: built-in 2.0, formula 3.0;
+    in CPU time 1.6 and 2.0)."""
+    entries = []
+    for flow, costs, cpu in (("builtin", (2.1, 2.0, 1.9), (1.6, 1.5, 1.7)),
+                             ("formula", (3.3, 2.9, 3.0), (2.0, 2.1, 1.9))):
+        name = f"BM_StepVortex/{flow}/iterations:800/real_time"
+        entries += [iteration(name, k, 3, ms_per_1000_triangles=cost, cpu_ms_per_1000_triangles=c,
+                              triangles=5000.0)
+                    for k, (cost, c) in enumerate(zip(costs, cpu))]
+    return entries
 
 
 def run_table(folder):
@@ -93,6 +107,16 @@ class PrintTableTargets(unittest.TestCase):
         self.assertIn("bytes_per_triangle BM_StepCells/triangles:1000000/threads:1 310 <= 300 MISSED",
                       " ".join(result.stdout.split()))
         self.assertIn("thread_speedup not measured >= 1.8", " ".join(result.stdout.split()))
+
+    def test_formula_over_builtin_is_the_ratio_of_the_medians(self):
+        self.write("BenchmarkStep", step_runs() + vortex_runs())
+        result = run_table(self.path)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertEqual(target_line(result.stdout, "formula_over_builtin", "BM_StepVortex"),
+                         "formula_over_builtin BM_StepVortex threads:1, formula / builtin 1.5 "
+                         "<= 1.3 MISSED (CPU time: 1.25)")
+        # Named by their flow, not by a size: no flatness is made of them.
+        self.assertNotIn("cost_flatness BM_StepVortex", " ".join(result.stdout.split()))
 
     def test_a_file_cut_short_is_salvaged(self):
         text = json.dumps({"context": {}, "benchmarks": step_runs()})
