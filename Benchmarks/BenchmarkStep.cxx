@@ -1,5 +1,5 @@
 // BenchmarkStep: the cost of one simulation step (MeshSimulation::advance: advect, maintain,
-// coarsen every 20 steps, check) per 1000 curved triangles, from 1e3 to 1e6 triangles, in
+// coarsen every 10 steps, check) per 1000 curved triangles, from 1e3 to 1e6 triangles, in
 // two shapes of problem:
 // - Cells: a grid of Evans-Fung red blood cells (about 250 triangles each) in a shear flow
 //   (rows slide past each other, every cell is strained by 1% per step);

@@ -625,7 +625,7 @@ bool vtkBezmeshConversion::BoundaryRefitResidualsFromGrid(vtkUnstructuredGrid* g
         vertexOfPoint.at(ids->GetId(i)), vertexOfPoint.at(ids->GetId((i + 1) % 3)));
       if (std::isfinite(value) && e != bezmesh::NoId && mesh.edge(e).boundary.isTagged())
       {
-        residuals.push_back({ e, value });
+        residuals.push_back({ e, value, mesh.edge(e).vertices });
       }
     }
   }

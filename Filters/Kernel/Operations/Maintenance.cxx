@@ -129,16 +129,19 @@ constexpr double avoidedFraction = 0.1;
 // edges straightened (smoothIfNeeded): what the flow did there, smoothing did not undo.
 constexpr double nearInversion = 0.05;
 
+// A boundary vertex whose shorter piece is below this fraction of its longer one crowds the
+// curve (thinCrowdedKnots): three tracking halvings make pieces an eighth of a neighbour.
+constexpr double crowdedFraction = 1.0 / 16.0;
+
 // A removal doubles a piece; its refit residuals grow about 8 times (third order), and
 // twice that leaves a margin below the tolerance of the tracking splits.
 constexpr double mergedResidualGrowth = 16.0;
 
 // The residual per displacement of piece e, or -1 when refitResiduals does not have it.
-double residualOf(const std::vector<PieceResidual>& refitResiduals, EdgeId e)
+double residualOf(const std::vector<PieceResidual>& refitResiduals, const CurvedMesh& mesh, EdgeId e)
 {
-  const auto found = std::lower_bound(refitResiduals.begin(), refitResiduals.end(), e,
-    [](const PieceResidual& piece, EdgeId id) { return piece.edge < id; });
-  return found != refitResiduals.end() && found->edge == e ? found->residualPerDisplacement : -1.0;
+  const PieceResidual* found = findPieceResidual(refitResiduals, mesh, e);
+  return found ? found->residualPerDisplacement : -1.0;
 }
 
 // Whether the piece that removing boundary vertex v's knot would leave is well inside the
@@ -168,7 +171,7 @@ bool mergedPieceStaysUnsplit(const CurvedMesh& mesh, VertexId v, double maxChord
   {
     for (const EdgeId piece : { ending, starting })
     {
-      const double residual = residualOf(*refitResiduals, piece);
+      const double residual = residualOf(*refitResiduals, mesh, piece);
       if (residual < 0.0 || residual > maxResidual)
       {
         return false;
@@ -327,10 +330,13 @@ public:
     }
     // A halving of a piece lowers its residual about 8 times (third order).
     std::vector<std::pair<EdgeId, int>> work;
+    std::vector<std::array<VertexId, 2>> ends; // work[k]'s piece's vertices
     for (const PieceResidual& piece : *this->RefitResiduals)
     {
-      if (piece.residualPerDisplacement > tolerance)
+      if (piece.residualPerDisplacement > tolerance &&
+        findPieceResidual(*this->RefitResiduals, this->Mesh, piece.edge) == &piece)
       {
+        ends.push_back(piece.ends);
         const double halvings =
           std::ceil(std::log(piece.residualPerDisplacement / tolerance) / std::log(8.0));
         work.emplace_back(
@@ -341,6 +347,7 @@ public:
     {
       const auto [e, halvings] = work[k];
       if (!this->Mesh.isEdgeAlive(e) || !this->Mesh.edge(e).boundary.isTagged() ||
+        this->Mesh.edge(e).vertices != ends[k] ||
         this->GivenUpPieces.count(sortedEnds(this->Mesh.edge(e))))
       {
         continue;
@@ -348,8 +355,11 @@ public:
       const std::optional<std::array<EdgeId, 2>> halves = this->splitPiece(e);
       if (halves && halvings > 1)
       {
-        work.emplace_back((*halves)[0], halvings - 1);
-        work.emplace_back((*halves)[1], halvings - 1);
+        for (const EdgeId half : *halves)
+        {
+          work.emplace_back(half, halvings - 1);
+          ends.push_back(this->Mesh.edge(half).vertices);
+        }
       }
     }
   }
@@ -357,6 +367,7 @@ public:
   void refineUntilDone()
   {
     this->splitForTracking();
+    this->thinCrowdedKnots();
     for (const EdgeId e : this->Mesh.edgeIds())
     {
       if (this->Mesh.edge(e).boundary.isTagged())
@@ -723,6 +734,64 @@ private:
         {
           this->Pieces.push_back(e);
         }
+      }
+    }
+  }
+
+  // A boundary vertex whose shorter piece is below crowdedFraction of its longer one crowds
+  // the curve (a converging flow brings boundary vertices together); its knot is removed
+  // within the boundary tolerance when the merged piece would not be split again
+  // (mergedPieceStaysUnsplit, as coarsening's candidates), at every maintenance, so that
+  // no cluster of boundary vertices starts a refinement cascade between two coarsenings.
+  void thinCrowdedKnots()
+  {
+    const double tolerance = this->Settings.boundaryTolerance;
+    if (tolerance <= 0.0)
+    {
+      return;
+    }
+    const double size = this->sizeBound();
+    const auto crowded = [&](VertexId v)
+    {
+      const MeshVertex& vertex = this->Mesh.vertex(v);
+      if (vertex.corner || !vertex.boundary.isBoundary() || vertex.boundary.curve < 0)
+      {
+        return false;
+      }
+      double shortest = std::numeric_limits<double>::infinity();
+      double longest = 0.0;
+      for (const EdgeId e : this->Mesh.edgesAround(v))
+      {
+        const MeshEdge& edge = this->Mesh.edge(e);
+        if (edge.boundary.isTagged())
+        {
+          const double chord =
+            (this->Mesh.position(edge.vertices[1]) - this->Mesh.position(edge.vertices[0])).norm();
+          shortest = std::min(shortest, chord);
+          longest = std::max(longest, chord);
+        }
+      }
+      return shortest < crowdedFraction * longest &&
+        mergedPieceStaysUnsplit(this->Mesh, v, 0.5 * size, 0.5 * this->Settings.maxBoundaryTurn,
+          this->RefitResiduals, tolerance / mergedResidualGrowth);
+    };
+    std::vector<VertexId> candidates;
+    for (const VertexId v : this->Mesh.vertexIds())
+    {
+      if (crowded(v))
+      {
+        candidates.push_back(v);
+      }
+    }
+    BoundaryDeletionOptions options;
+    options.maxDeviation = tolerance;
+    options.restoreDelaunay = false; // afterChange's flips carry the fields
+    for (const VertexId v : candidates)
+    {
+      if (this->Report.status.isOk() && this->Mesh.isVertexAlive(v) && crowded(v) &&
+        this->removeAndRepair(v, [&] { return removeBoundaryVertex(this->Mesh, v, options).done(); }))
+      {
+        ++this->Report.boundaryDeletions;
       }
     }
   }
@@ -1263,6 +1332,19 @@ private:
 };
 
 } // namespace
+
+const PieceResidual* findPieceResidual(
+  const std::vector<PieceResidual>& refitResiduals, const CurvedMesh& mesh, EdgeId e)
+{
+  const auto found = std::lower_bound(refitResiduals.begin(), refitResiduals.end(), e,
+    [](const PieceResidual& piece, EdgeId id) { return piece.edge < id; });
+  if (found == refitResiduals.end() || found->edge != e || !mesh.isEdgeAlive(e))
+  {
+    return nullptr;
+  }
+  const MeshEdge& edge = mesh.edge(e);
+  return edge.boundary.isTagged() && edge.vertices == found->ends ? &*found : nullptr;
+}
 
 void MaintenanceReport::add(const MaintenanceReport& other)
 {

@@ -67,6 +67,9 @@
 #include "Operations/Smoothing.h"
 #include "Status.h"
 
+#include <array>
+#include <vector>
+
 namespace bezmesh
 {
 
@@ -108,11 +111,19 @@ struct MaintenanceSettings
 // most tol times the distance its fastest point travelled. (The curve's, not the piece's
 // own distance: near a stagnation point a piece barely moves, and its ratio would be
 // that of a rounding-level residual to nothing.)
+// The maintenance reuses the ids of what it removes, so a residual names its piece by its
+// edge and that edge's two vertices in the advected mesh: it applies to an edge of the
+// maintained mesh only while that edge is a boundary piece with the same two vertices.
 struct PieceResidual
 {
   EdgeId edge = NoId; // in the advected mesh (the ids of the mesh moved from)
   double residualPerDisplacement = 0.0;
+  std::array<VertexId, 2> ends{ { NoId, NoId } }; // edge's vertices there
 };
+// The residual for edge e of mesh: the entry of refitResiduals (ascending edge ids) that
+// names e with e's vertices, when e is a tagged boundary piece.
+const PieceResidual* findPieceResidual(
+  const std::vector<PieceResidual>& refitResiduals, const CurvedMesh& mesh, EdgeId e);
 
 struct MaintenanceReport
 {

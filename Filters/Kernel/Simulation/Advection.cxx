@@ -22,6 +22,7 @@ struct CurvePlan
 {
   QuadraticBSpline spline;
   std::vector<EdgeId> edges;
+  std::vector<std::array<VertexId, 2>> ends; // each edge's vertices
   std::vector<double> parameters; // the markers'
   std::vector<double> checks;     // the check points', checkPointsPerPiece a piece
   std::size_t firstSample = 0;    // the markers, then the check points
@@ -60,7 +61,11 @@ std::vector<CurvePlan> planCurves(const CurvedMesh& mesh)
         continue;
       }
       CurvePlan plan{ mesh.boundaryCurve(static_cast<int>(l), static_cast<int>(c), curves[l][c]),
-        curves[l][c], {}, {}, 0 };
+        curves[l][c], {}, {}, {}, 0 };
+      for (const EdgeId e : plan.edges)
+      {
+        plan.ends.push_back(mesh.edge(e).vertices);
+      }
       plan.parameters = markerParameters(plan.spline);
       plan.checks = checkParameters(plan.spline);
       plans.push_back(std::move(plan));
@@ -109,7 +114,8 @@ void measureRefit(const CurvePlan& plan, const QuadraticBSpline& refitted, const
   {
     const double residual = residuals[piece];
     outcome.pieceResiduals.push_back({ plan.edges[piece],
-      residual > rounding && displacement > 0.0 ? residual / displacement : 0.0 });
+      residual > rounding && displacement > 0.0 ? residual / displacement : 0.0,
+      plan.ends[piece] });
   }
 }
 

@@ -261,7 +261,7 @@ std::vector<PieceResidual> residualsOfAllPieces(const CurvedMesh& mesh, double r
   {
     if (mesh.edge(e).boundary.isTagged())
     {
-      residuals.push_back({ e, residual });
+      residuals.push_back({ e, residual, mesh.edge(e).vertices });
     }
   }
   return residuals;
@@ -315,6 +315,58 @@ TEST(Maintenance, TrackingSplitsFollowTheRefitResiduals)
   MaintenanceSettings off;
   off.boundaryTolerance = 0.0;
   EXPECT_EQ(maintainMesh(untouched, off, nullptr, &residuals).boundarySplits, 0);
+
+  // A residual names its piece by the edge and its vertices: an edge id that now joins
+  // other vertices (ids are reused) is not that piece, and is not split for it.
+  CurvedMesh renamed = test::circleMesh(0.3, 16);
+  std::vector<PieceResidual> stale = residuals;
+  for (PieceResidual& piece : stale)
+  {
+    piece.ends = { { piece.ends[1], piece.ends[0] } };
+  }
+  const std::vector<Point2> unsplit = boundarySamples(renamed);
+  const MaintenanceReport ignored = maintainMesh(renamed, settings, nullptr, &stale);
+  EXPECT_EQ(piecesWithin(renamed, high.startParameter, high.endParameter), 1);
+  EXPECT_EQ(findPieceResidual(stale, renamed, pieces[3]), nullptr);
+  EXPECT_EQ(findPieceResidual(residuals, test::circleMesh(0.3, 16), pieces[3])->edge, pieces[3]);
+  EXPECT_LT(ignored.boundarySplits, report.boundarySplits);
+  EXPECT_EQ(boundarySamples(renamed).size(), unsplit.size());
+}
+
+// A boundary vertex a converging flow has brought next to another (a knot 1% into its
+// piece) is thinned by the maintenance itself, not left to the next coarsening: its knot
+// goes (the curve unchanged, as the knot insertion that made it), the mesh stays sound.
+TEST(Maintenance, CrowdedBoundaryKnotsAreThinnedAtEveryMaintenance)
+{
+  CurvedMesh mesh = test::circleMesh(0.3, 32);
+  const MaintenanceSettings settings;
+  maintainMesh(mesh, settings); // settled: a second maintenance changes nothing there
+  const std::vector<EdgeId> pieces = mesh.boundaryEdges(0, 0);
+  const std::vector<Point2> curveBefore = boundarySamples(mesh);
+  ASSERT_TRUE(mesh.splitEdge(pieces[5], 0.01).done());
+  ASSERT_EQ(mesh.boundaryEdges(0, 0).size(), pieces.size() + 1);
+  const MaintenanceReport report = maintainMesh(mesh, settings);
+  ASSERT_TRUE(report.status.isOk()) << report.status.message();
+  EXPECT_EQ(report.boundaryDeletions, 1);
+  EXPECT_EQ(mesh.boundaryEdges(0, 0).size(), pieces.size());
+  const std::vector<Point2> curveAfter = boundarySamples(mesh);
+  ASSERT_EQ(curveAfter.size(), curveBefore.size());
+  for (std::size_t k = 0; k < curveAfter.size(); ++k)
+  {
+    EXPECT_LT((curveAfter[k] - curveBefore[k]).norm(), 1e-12);
+  }
+  expectSound(mesh);
+
+  // Tolerance 0 keeps every boundary vertex: the crowded knot stays, and refinement splits
+  // the pieces around it (the cascade the thinning prevents).
+  CurvedMesh kept = test::circleMesh(0.3, 32);
+  MaintenanceSettings off;
+  off.boundaryTolerance = 0.0;
+  maintainMesh(kept, off);
+  const std::size_t settled = kept.boundaryEdges(0, 0).size();
+  ASSERT_TRUE(kept.splitEdge(kept.boundaryEdges(0, 0)[5], 0.01).done());
+  EXPECT_EQ(maintainMesh(kept, off).boundaryDeletions, 0);
+  EXPECT_GT(kept.boundaryEdges(0, 0).size(), settled + 1);
 }
 
 // Coarsening removes a boundary knot only where both pieces' last refit residuals were
