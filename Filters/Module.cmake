@@ -16,6 +16,7 @@ set(headers
 set(private_classes
   Filters/vtkBezmeshConversion
   Filters/vtkBezmeshFlow
+  Filters/vtkBezmeshInputValidity
   Filters/vtkBezmeshMaintenanceSettings
   Filters/vtkBezmeshVelocityFields
 )

@@ -2,6 +2,7 @@
 
 #include "vtkBezmeshConversion.h"
 #include "vtkBezmeshFlow.h"
+#include "vtkBezmeshInputValidity.h"
 
 #include "Operations/FieldTransfer.h"
 #include "Simulation/Advection.h"
@@ -138,6 +139,12 @@ int vtkBezierFlowAdvector::RequestData(
   if (!vtkBezmeshConversion::MeshFromGrid(input, mesh, fields, error))
   {
     vtkErrorMacro("The input is not a Bezmesh mesh: " << error);
+    return 0;
+  }
+  if (!vtkBezmeshInputValidity::CertifyEveryCell(mesh, error))
+  {
+    vtkErrorMacro(
+      "The input is refused: " << error << " (only a mesh of certified valid cells is advected)");
     return 0;
   }
   const vtkBezmeshFlow::Parameters parameters = vtkBezmeshFlow::ParametersOf(this);

@@ -2,6 +2,7 @@
 
 #include "vtkBezmeshConversion.h"
 #include "vtkBezmeshFlow.h"
+#include "vtkBezmeshInputValidity.h"
 #include "vtkBezmeshMaintenanceSettings.h"
 
 #include "Operations/FieldTransfer.h"
@@ -39,6 +40,12 @@ int vtkBezierMeshMaintenance::RequestData(
   if (!vtkBezmeshConversion::MeshFromGrid(input, mesh, fields, error))
   {
     vtkErrorMacro("The input is not a Bezmesh mesh: " << error);
+    return 0;
+  }
+  if (!vtkBezmeshInputValidity::CertifyEveryCell(mesh, error))
+  {
+    vtkErrorMacro(
+      "The input is refused: " << error << " (only a mesh of certified valid cells is maintained)");
     return 0;
   }
   std::vector<bezmesh::PieceResidual> residuals;

@@ -20,8 +20,9 @@
  * are dropped (the cells change).
  *
  * A budget that ends the maintenance early gives the (valid) mesh with a warning; settings
- * out of range and an input that is not a Bezmesh mesh give vtkErrorMacro and an empty
- * output.
+ * out of range, an input that is not a Bezmesh mesh and an input with a cell that is not
+ * certified valid (inverted, certified invalid or undecided; the message names the first
+ * such cell by its id) give vtkErrorMacro and an empty output.
  */
 #ifndef vtkBezierMeshMaintenance_h
 #define vtkBezierMeshMaintenance_h

@@ -3,6 +3,7 @@
 #include "vtkBezmeshArrays.h"
 
 #include "Operations/FieldTransfer.h"
+#include "Predicates/ExactPredicates.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -111,6 +112,19 @@ bezmesh::MeshInput MeshInputFromGrid(vtkUnstructuredGrid* grid,
     for (int i = 0; i < 3; ++i)
     {
       triangle[i] = vertexOfPoint.at(ids->GetId(i));
+    }
+    // An inverted cell is named by its cell id (fromTriangles refuses it too, by triangle
+    // number); NaN corners are left to fromTriangles.
+    const bezmesh::Point2& a = input.vertices[triangle[0]];
+    const bezmesh::Point2& b = input.vertices[triangle[1]];
+    const bezmesh::Point2& d = input.vertices[triangle[2]];
+    if (bezmesh::isFinite(a) && bezmesh::isFinite(b) && bezmesh::isFinite(d) &&
+      bezmesh::orient2d(a, b, d) != bezmesh::Sign::Positive)
+    {
+      throw bezmesh::InputError("cell " + std::to_string(c) +
+        " is inverted: its corners (points " + std::to_string(ids->GetId(0)) + ", " +
+        std::to_string(ids->GetId(1)) + ", " + std::to_string(ids->GetId(2)) +
+        ") are clockwise or collinear");
     }
     bezmesh::QuadraticTriangle controlPoints;
     if (controls)

@@ -56,12 +56,14 @@ public:
   static vtkSmartPointer<vtkUnstructuredGrid> GridFromMesh(const bezmesh::CurvedMesh& mesh);
 
   /**
-   * The grid as a mesh. Every cell must be a VTK_QUADRATIC_TRIANGLE, counter-clockwise,
-   * with neighbours sharing their edges' nodes. Control points come from the
-   * BezierControlPoint array when present (exact), else from the nodes. Boundary tags come
-   * from BoundaryLoopId, BoundaryCurveId, BoundaryKnot and CornerFlag when present. Returns
-   * false with a message in `error` (and leaves `mesh` alone) when the grid is not a
-   * Bezmesh mesh.
+   * The grid as a mesh, triangle c made from cell c. Every cell must be a
+   * VTK_QUADRATIC_TRIANGLE with counter-clockwise corners (a cell that is not is named in
+   * `error` by its id), with neighbours sharing their edges' nodes. Control points come
+   * from the BezierControlPoint array when present (exact), else from the nodes. Boundary
+   * tags come from BoundaryLoopId, BoundaryCurveId, BoundaryKnot and CornerFlag when
+   * present. Returns false with a message in `error` (and leaves `mesh` alone) when the
+   * grid is not a Bezmesh mesh. A curved cell that is not valid (det J <= 0 inside it) is
+   * not refused here: see vtkBezmeshInputValidity.
    */
   static bool MeshFromGrid(vtkUnstructuredGrid* grid, bezmesh::CurvedMesh& mesh, std::string& error);
 

@@ -2,10 +2,11 @@
 // against its exact linear map, adaptive against the exact rotation), a translation, a
 // linear field sampled from a dataset, chained steps with their time, and bad input (dt <= 0,
 // bad formulas, NaN velocity, a dataset that does not cover the mesh, a grid that is not a
-// mesh): an error and an empty output.
+// mesh, a mesh with a folded or a clockwise cell): an error and an empty output.
 #include "vtkBSplineBoundarySource.h"
 #include "vtkBezierFlowAdvector.h"
 #include "vtkBezmeshArrays.h"
+#include "InvalidCellTest.h"
 #include "vtkQuadraticBezierTriangulator.h"
 
 #include "vtkCellType.h"
@@ -457,6 +458,7 @@ int TestBezierFlowAdvector(int, char*[])
   ok &= checkDataSetFlow(mesh);
   ok &= checkTemporalDataSetFlow(mesh);
   ok &= checkBadInput(mesh);
+  ok &= refusesInvalidCells(mesh, [] { return vtkSmartPointer<vtkBezierFlowAdvector>::New(); });
 
   vtkNew<vtkBezierFlowAdvector> printed;
   std::ostringstream settings;

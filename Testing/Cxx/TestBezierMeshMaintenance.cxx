@@ -1,13 +1,15 @@
 // vtkBezierMeshMaintenance: a meshed circle sheared by an affine flow (valid, but with thin
 // triangles) is maintained back to the angle bound with every cell certified valid, a
-// linear point field carried exactly, coarsening keeps validity, bad settings give an error;
-// behind a vtkBezierFlowAdvector, the advector's boundary refit residuals drive the
-// maintenance's tracking splits.
+// linear point field carried exactly, coarsening keeps validity, bad settings give an error,
+// an input with a folded or a clockwise cell is refused, naming the cell; behind a
+// vtkBezierFlowAdvector, the advector's boundary refit residuals drive the maintenance's
+// tracking splits.
 #include "vtkBSplineBoundarySource.h"
 #include "vtkBezierFlowAdvector.h"
 #include "vtkBezierMeshMaintenance.h"
 #include "vtkBezierMeshQuality.h"
 #include "vtkBezmeshArrays.h"
+#include "InvalidCellTest.h"
 #include "vtkQuadraticBezierTriangulator.h"
 
 #include "vtkCellData.h"
@@ -303,6 +305,12 @@ int TestBezierMeshMaintenance(int, char*[])
   ok &= checkCoarsening();
   ok &= checkTrackingResiduals();
   ok &= checkBadSettings(sheared);
+  ok &= refusesInvalidCells(sheared, [] { return vtkSmartPointer<vtkBezierMeshMaintenance>::New(); });
+  ok &= refusesInvalidCells(sheared, [] {
+    auto coarsening = vtkSmartPointer<vtkBezierMeshMaintenance>::New();
+    coarsening->CoarsenOn();
+    return coarsening;
+  });
   vtkNew<vtkBezierMeshMaintenance> printed;
   std::ostringstream settings;
   printed->Print(settings);
