@@ -20,6 +20,7 @@ set(bezmesh_kernel_sources
   Mesh/CanonicalMesh.cxx
   Operations/Smoothing.cxx
   Operations/Triangulate.cxx
+  Operations/TriangulationDemand.cxx
   Operations/Refinement.cxx
   Simulation/VelocityField.cxx
   Simulation/Integrators.cxx
