@@ -27,9 +27,10 @@
  * Errors (vtkErrorMacro with the kernel's message, and an empty output): an input that is
  * not a Bezmesh mesh, an input with a cell that is not certified valid (inverted, certified
  * invalid or undecided; the message names the first such cell by its id), TimeStep <= 0 or
- * not finite, a formula that does not parse, a NaN or infinite velocity, a point outside
- * the field's domain (a dataset that does not cover the mesh, the inside of the cylinder),
- * a step that cannot be made valid by sub-stepping.
+ * not finite, a formula that does not parse, a dataset with a NaN or infinite vector (the
+ * message names the point), a NaN or infinite velocity, a point outside the field's
+ * domain (a dataset that does not cover the mesh, the inside of the cylinder), a step that
+ * cannot be made valid by sub-stepping.
  */
 #ifndef vtkBezierFlowAdvector_h
 #define vtkBezierFlowAdvector_h

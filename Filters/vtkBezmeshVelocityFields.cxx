@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 namespace
 {
@@ -163,6 +164,22 @@ std::unique_ptr<vtkBezmeshDataSetField> vtkBezmeshDataSetField::Create(
       std::string(vectors->GetName() ? vectors->GetName() : "") + "\" has " +
       std::to_string(components) + " components, not 2 or 3";
     return nullptr;
+  }
+  // A NaN or infinite vector would fail a step only when the mesh comes near it, and then
+  // as a velocity somewhere in its cells: it is refused here, named by its point.
+  for (vtkIdType p = 0; p < vectors->GetNumberOfTuples(); ++p)
+  {
+    const double u = vectors->GetComponent(p, 0);
+    const double v = vectors->GetComponent(p, 1);
+    if (!std::isfinite(u) || !std::isfinite(v))
+    {
+      std::ostringstream message;
+      message << "dataset velocity field: point " << p << " of array \""
+              << (vectors->GetName() ? vectors->GetName() : "") << "\" has the vector (" << u
+              << ", " << v << "), not finite";
+      error = message.str();
+      return nullptr;
+    }
   }
   std::unique_ptr<vtkBezmeshDataSetField> field(new vtkBezmeshDataSetField);
   field->Data = data;

@@ -71,7 +71,8 @@ public:
    * z = (zmin + zmax) / 2 of its bounds (a 2D dataset lies in a plane z = const). The
    * dataset is referenced, not copied: do not modify it while the field lives. Returns
    * nullptr with a message in `error` when there is no such array, it is not a vector
-   * array, or the dataset has no cells.
+   * array, the dataset has no cells, or a point's vector has a NaN or infinite x or y
+   * component (the message names the first such point by its id).
    */
   static std::unique_ptr<vtkBezmeshDataSetField> Create(
     vtkDataSet* data, const std::string& arrayName, std::string& error);

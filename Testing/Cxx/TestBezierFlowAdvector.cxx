@@ -1,8 +1,9 @@
 // vtkBezierFlowAdvector: a meshed circle carried by a rigid rotation (a quarter turn, RK4
 // against its exact linear map, adaptive against the exact rotation), a translation, a
 // linear field sampled from a dataset, chained steps with their time, and bad input (dt <= 0,
-// bad formulas, NaN velocity, a dataset that does not cover the mesh, a grid that is not a
-// mesh, a mesh with a folded or a clockwise cell): an error and an empty output.
+// bad formulas, NaN velocity, a dataset with a NaN vector or that does not cover the mesh,
+// a grid that is not a mesh, a mesh with a folded or a clockwise cell): an error and an
+// empty output.
 #include "vtkBSplineBoundarySource.h"
 #include "vtkBezierFlowAdvector.h"
 #include "vtkBezmeshArrays.h"
@@ -418,6 +419,16 @@ bool checkBadInput(vtkUnstructuredGrid* mesh)
     auto a = advectorOf(mesh);
     a->SetFlowTypeToDataSet();
     ok &= checkFails(a, "input port 1", "DataSet flow without a dataset");
+  }
+  {
+    // A NaN vector far from the mesh is refused all the same, before any step.
+    auto a = advectorOf(mesh);
+    a->SetFlowTypeToDataSet();
+    vtkSmartPointer<vtkImageData> image = rotationImage(-4, -4, 8, 0, 0);
+    image->GetPointData()->GetArray("Flow")->SetComponent(3, 1, std::nan(""));
+    a->SetFlowData(image);
+    a->SetVectorArrayName("Flow");
+    ok &= checkFails(a, "point 3 of array \"Flow\" has the vector (", "dataset with a NaN vector");
   }
   {
     // The cylinder of radius 1 about the circle's centre contains the mesh's centre.

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <limits>
 
 namespace
 {
@@ -204,6 +205,24 @@ bool testDataSetField()
   ok &= check(vtkBezmeshDataSetField::Create(image, "S", error) == nullptr &&
       error.find("1 components") != std::string::npos, "a scalar array is refused");
   ok &= check(vtkBezmeshDataSetField::Create(nullptr, "V", error) == nullptr, "no dataset");
+  // A NaN or infinite x or y is refused, the first such point named; the third component
+  // is ignored, whatever it holds.
+  vtkDataArray* vectors = image->GetPointData()->GetArray("V");
+  vectors->SetComponent(40, 2, std::numeric_limits<double>::quiet_NaN());
+  ok &= check(vtkBezmeshDataSetField::Create(image, "V", error) != nullptr,
+    "a NaN third component is ignored");
+  vectors->SetComponent(23, 1, -std::numeric_limits<double>::infinity());
+  vectors->SetComponent(17, 0, std::numeric_limits<double>::quiet_NaN());
+  error.clear();
+  ok &= check(vtkBezmeshDataSetField::Create(image, "V", error) == nullptr &&
+      error.find("point 17 of array \"V\" has the vector (nan, ") != std::string::npos,
+    "a NaN vector is refused, its point named");
+  std::cout << "NaN vector: " << error << "\n";
+  vectors->SetComponent(17, 0, 1.0);
+  ok &= check(vtkBezmeshDataSetField::Create(image, "V", error) == nullptr &&
+      error.find("point 23 of array \"V\" has the vector (") != std::string::npos &&
+      error.find(", -inf)") != std::string::npos,
+    "an infinite vector is refused, its point named");
   vtkNew<vtkImageData> empty;
   ok &= check(vtkBezmeshDataSetField::Create(empty, "V", error) == nullptr, "no cells");
   return ok;
