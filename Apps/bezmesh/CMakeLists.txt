@@ -26,6 +26,12 @@ if(BUILD_TESTING)
   add_test(NAME App.bezmesh.BadInput
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bezmesh> -DOUTPUT=${out}/bad
             -P ${check}/CheckBadInput.cmake)
+  # Input refused at once: one line, the documented exit status, nothing written.
+  foreach(case EndBeforeStart)
+    add_test(NAME App.bezmesh.Refuses${case}
+      COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bezmesh> -DOUTPUT=${out}/refuses${case}
+              -DCASE=${case} -P ${check}/CheckRefusal.cmake)
+  endforeach()
   # A restart from a middle frame ends with the same files, byte for byte.
   add_test(NAME App.bezmesh.Restart
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bezmesh> -DOUTPUT=${out}/restart

@@ -316,12 +316,27 @@ std::string frameName(long step)
   return name;
 }
 
-// Shortest text that reads back to the same double.
+// Text that reads back to the same double (17 significant digits).
 std::string exact(double value)
 {
   char text[64];
   std::snprintf(text, sizeof text, "%.17g", value);
   return text;
+}
+
+// The shortest text that reads back to the same double (0.2, not exact's
+// 0.20000000000000001), for messages.
+std::string readable(double value)
+{
+  char text[64];
+  for (int digits = 1;; ++digits)
+  {
+    std::snprintf(text, sizeof text, "%.*g", digits, value);
+    if (digits >= 17 || std::strtod(text, nullptr) == value)
+    {
+      return text;
+    }
+  }
 }
 
 const char* const SettingsFile = "settings.txt";
@@ -501,6 +516,18 @@ bezmesh::CurvedMesh triangulateBoundary(const Values& values, const bezmesh::Bou
               << "\n";
   }
   return std::move(result.mesh);
+}
+
+// A run ends at or after its start: t = 0, or the frame's time with --restart.
+void requireEndNotBeforeStart(double endTime, double startTime, const std::string& restart)
+{
+  if (endTime >= startTime)
+  {
+    return;
+  }
+  throw Failure("--end-time " + readable(endTime) + " is before the start time " +
+      readable(startTime) + (restart.empty() ? "" : " of the frame '" + restart + "'"),
+    2);
 }
 
 // --- Flow -------------------------------------------------------------------------------
@@ -867,6 +894,14 @@ int run(int argc, char* argv[])
   {
     throw Failure("--every must be >= 1", 2);
   }
+  double time = 0.0;
+  long step = 0;
+  bezmesh::CurvedMesh mesh;
+  if (!restart.empty())
+  {
+    mesh = readFrame(restart, time, step);
+  }
+  requireEndNotBeforeStart(endTime, time, restart);
   vtkSmartPointer<vtkDataSet> data;
   if (flow.FlowType == vtkBezmeshFlowTypes::DATA_SET)
   {
@@ -879,10 +914,10 @@ int run(int argc, char* argv[])
     throw Failure("--flow " + values.at("flow") + ": " + error);
   }
 
-  double time = 0.0;
-  long step = 0;
-  bezmesh::CurvedMesh mesh = restart.empty() ? triangulateBoundary(values, makeBoundary(values))
-                                             : readFrame(restart, time, step);
+  if (restart.empty())
+  {
+    mesh = triangulateBoundary(values, makeBoundary(values));
+  }
   // The same certificate budget on both paths (a frame does not carry it).
   mesh.setValidityOptions(bezmesh::SubdivisionOptions());
   std::unique_ptr<bezmesh::MeshSimulation> simulation;

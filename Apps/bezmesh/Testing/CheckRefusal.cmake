@@ -1,0 +1,53 @@
+# Input bezmesh refuses at once (CASE): one line on stderr that says what and why, the
+# documented exit status, and nothing written.
+#   EndBeforeStart   --end-time before 0, and before a restart frame's time: status 2
+file(REMOVE_RECURSE "${OUTPUT}")
+file(MAKE_DIRECTORY "${OUTPUT}")
+
+# Runs bezmesh with ARGN; it must exit with `status`, print exactly one line on stderr
+# matching "bezmesh: <message>" (a regular expression), and create no folder `unwritten`.
+function(expect_refusal name status message unwritten)
+  execute_process(COMMAND "${PROGRAM}" ${ARGN}
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc STREQUAL "${status}")
+    message(FATAL_ERROR "${name}: exit status '${rc}', expected ${status}; stderr: ${err}")
+  endif()
+  if(NOT err MATCHES "^bezmesh: ${message}\n$")
+    message(FATAL_ERROR "${name}: stderr '${err}' is not the one line 'bezmesh: ${message}'")
+  endif()
+  if(EXISTS "${unwritten}")
+    message(FATAL_ERROR "${name}: '${unwritten}' was written")
+  endif()
+  message(STATUS "${name}: exit ${rc}, ${err}")
+endfunction()
+
+set(small --shape circle --control-points 12 --max-size 0.4 --dt 0.01)
+
+if(CASE STREQUAL "EndBeforeStart")
+  expect_refusal("end time before 0" 2 "--end-time -5 is before the start time 0"
+    "${OUTPUT}/negative" ${small} --end-time -5 --output "${OUTPUT}/negative")
+  # A run to t = 0.05 restarted from its frame at t = 0.03: an end time before the frame's
+  # is refused, and the run's files stay as they were (no truncation of stats.csv).
+  execute_process(COMMAND "${PROGRAM}" ${small} --end-time 0.05 --output "${OUTPUT}/run"
+    RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "the run to restart exited with ${rc}: ${err}")
+  endif()
+  file(READ "${OUTPUT}/run/stats.csv" before)
+  expect_refusal("end time before the restart frame's" 2
+    "--end-time 0\\.01 is before the start time 0\\.03 of the frame '${OUTPUT}/run/frame_000003\\.vtu'"
+    "${OUTPUT}/run/frame_000006.vtu"
+    --restart "${OUTPUT}/run/frame_000003.vtu" --end-time 0.01)
+  file(READ "${OUTPUT}/run/stats.csv" after)
+  if(NOT before STREQUAL after)
+    message(FATAL_ERROR "the refused restart changed stats.csv")
+  endif()
+  # The end time may equal the start time: a fresh run writes its first mesh only.
+  execute_process(COMMAND "${PROGRAM}" ${small} --end-time 0 --output "${OUTPUT}/zero"
+    RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0 OR NOT EXISTS "${OUTPUT}/zero/frame_000000.vtu" OR EXISTS "${OUTPUT}/zero/frame_000001.vtu")
+    message(FATAL_ERROR "--end-time 0: exit ${rc} (${err}), expected 0 and frame 0 alone")
+  endif()
+else()
+  message(FATAL_ERROR "unknown CASE '${CASE}'")
+endif()
