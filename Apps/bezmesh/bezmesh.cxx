@@ -23,6 +23,7 @@
 #include "Geometry/Shapes.h"
 #include "Mesh/CanonicalMesh.h"
 #include "Operations/Triangulate.h"
+#include "Operations/TriangulationDemand.h"
 #include "Simulation/Simulation.h"
 
 #include "vtkDataSet.h"
@@ -488,7 +489,7 @@ bezmesh::Boundary makeBoundary(const Values& values)
   return boundary;
 }
 
-bezmesh::CurvedMesh triangulateBoundary(const Values& values, const bezmesh::Boundary& boundary)
+bezmesh::TriangulationSettings triangulationSettings(const Values& values)
 {
   bezmesh::TriangulationSettings settings;
   settings.refinement.minAngle = number(values, "min-angle");
@@ -501,6 +502,36 @@ bezmesh::CurvedMesh triangulateBoundary(const Values& values, const bezmesh::Bou
     throw Failure("--triangulation-insertions must be >= 1", 2);
   }
   settings.refinement.setInsertionBudget(insertions);
+  return settings;
+}
+
+// A size bound that needs more vertices than the first triangulation may insert is a usage
+// error, found before meshing in time linear in the boundary's pieces instead of after the
+// whole budget is spent. The figures are proved lower bounds
+// (Operations/TriangulationDemand.h), so a triangulation that could meet the bound is never
+// refused; a boundary the triangulation refuses anyway is left to it.
+void requireSizeBoundWithinBudget(
+  const bezmesh::Boundary& boundary, const bezmesh::TriangulationSettings& settings)
+{
+  const bezmesh::TriangulationDemand demand = bezmesh::triangulationDemand(boundary, settings);
+  if (!demand.status.isOk() || !demand.exceedsInsertionBudget)
+  {
+    return;
+  }
+  char message[512];
+  std::snprintf(message, sizeof message,
+    "--max-size %s needs at least %.3g triangles (meshed area %.6g, at most %.3g per "
+    "triangle) and %.3g vertex insertions, more than --triangulation-insertions %ld; raise "
+    "--max-size or --triangulation-insertions",
+    readable(settings.refinement.maxSize).c_str(), demand.fewestTriangles, demand.meshedArea,
+    std::sqrt(3.0) / 4.0 * settings.refinement.maxSize * settings.refinement.maxSize,
+    demand.fewestInsertions, settings.refinement.maxInsertions);
+  throw Failure(message, 2);
+}
+
+bezmesh::CurvedMesh triangulateBoundary(
+  const bezmesh::Boundary& boundary, const bezmesh::TriangulationSettings& settings)
+{
   bezmesh::TriangulationResult result = bezmesh::triangulate(boundary, settings);
   const bool budgetHit = result.status.code() == bezmesh::StatusCode::BudgetExhausted;
   const std::string remedy = budgetHit ? " (raise --triangulation-insertions)" : "";
@@ -896,12 +927,21 @@ int run(int argc, char* argv[])
   }
   double time = 0.0;
   long step = 0;
+  bezmesh::Boundary boundary;
+  bezmesh::TriangulationSettings triangulation;
   bezmesh::CurvedMesh mesh;
-  if (!restart.empty())
+  if (restart.empty())
+  {
+    requireEndNotBeforeStart(endTime, time, restart);
+    boundary = makeBoundary(values);
+    triangulation = triangulationSettings(values);
+    requireSizeBoundWithinBudget(boundary, triangulation);
+  }
+  else
   {
     mesh = readFrame(restart, time, step);
+    requireEndNotBeforeStart(endTime, time, restart);
   }
-  requireEndNotBeforeStart(endTime, time, restart);
   vtkSmartPointer<vtkDataSet> data;
   if (flow.FlowType == vtkBezmeshFlowTypes::DATA_SET)
   {
@@ -916,7 +956,7 @@ int run(int argc, char* argv[])
 
   if (restart.empty())
   {
-    mesh = triangulateBoundary(values, makeBoundary(values));
+    mesh = triangulateBoundary(boundary, triangulation);
   }
   // The same certificate budget on both paths (a frame does not carry it).
   mesh.setValidityOptions(bezmesh::SubdivisionOptions());

@@ -1,6 +1,7 @@
 # Input bezmesh refuses at once (CASE): one line on stderr that says what and why, the
 # documented exit status, and nothing written.
 #   EndBeforeStart   --end-time before 0, and before a restart frame's time: status 2
+#   SizeOverBudget   a --max-size the triangulation budget cannot meet: status 2
 file(REMOVE_RECURSE "${OUTPUT}")
 file(MAKE_DIRECTORY "${OUTPUT}")
 
@@ -47,6 +48,22 @@ if(CASE STREQUAL "EndBeforeStart")
     RESULT_VARIABLE rc ERROR_VARIABLE err)
   if(NOT rc EQUAL 0 OR NOT EXISTS "${OUTPUT}/zero/frame_000000.vtu" OR EXISTS "${OUTPUT}/zero/frame_000001.vtu")
     message(FATAL_ERROR "--end-time 0: exit ${rc} (${err}), expected 0 and frame 0 alone")
+  endif()
+elseif(CASE STREQUAL "SizeOverBudget")
+  expect_refusal("size bound 1e-9 on the default cell" 2
+    "--max-size 1e-09 needs at least 3\\.04e\\+19 triangles \\(meshed area 13\\.1495, at most 4\\.33e-19 per triangle\\) and 1\\.52e\\+19 vertex insertions, more than --triangulation-insertions 1000000; raise --max-size or --triangulation-insertions"
+    "${OUTPUT}/tiny" --max-size 1e-9 --output "${OUTPUT}/tiny")
+  # A unit disc of 12 pieces at h = 0.1 needs at least 709 triangles and 354 insertions
+  # (the triangulation makes 1602 and about 840): a budget of 100 is refused, one of 2000
+  # meshes.
+  set(disc --shape circle --control-points 12 --max-size 0.1 --end-time 0.01 --dt 0.01)
+  expect_refusal("budget below the size bound's need" 2
+    "--max-size 0\\.1 needs at least 709 triangles \\(meshed area 3\\.06995, at most 0\\.00433 per triangle\\) and 354 vertex insertions, more than --triangulation-insertions 100; raise --max-size or --triangulation-insertions"
+    "${OUTPUT}/budget" ${disc} --triangulation-insertions 100 --output "${OUTPUT}/budget")
+  execute_process(COMMAND "${PROGRAM}" ${disc} --triangulation-insertions 2000 --output "${OUTPUT}/enough"
+    RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "a budget of 2000 for h = 0.1: exit ${rc}: ${err}")
   endif()
 else()
   message(FATAL_ERROR "unknown CASE '${CASE}'")

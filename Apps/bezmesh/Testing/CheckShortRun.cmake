@@ -83,9 +83,10 @@ if(NOT last MATCHES "^5,0\\.05[0-9]*,[0-9]+,[0-9]+,[^,]+,[^,]+,0\\.868[0-9]*,")
   message(FATAL_ERROR "dataset run, last row: ${last} (area 0.868 expected)")
 endif()
 # A triangulation that runs out of its budget still gives a valid mesh, and the run goes
-# on; the user is told, and how to avoid it.
+# on; the user is told, and how to avoid it. (The size bound needs at least 354
+# insertions, a smaller budget is refused before meshing; the refinement makes about 840.)
 execute_process(COMMAND "${PROGRAM}" --shape circle --control-points 12 --max-size 0.1
-    --triangulation-insertions 40 --end-time 0.01 --dt 0.01 --output "${OUTPUT}/budget"
+    --triangulation-insertions 400 --end-time 0.01 --dt 0.01 --output "${OUTPUT}/budget"
   RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "the run after a triangulation budget ran out exited with ${rc}: ${err}")
