@@ -27,7 +27,7 @@ if(BUILD_TESTING)
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bezmesh> -DOUTPUT=${out}/bad
             -P ${check}/CheckBadInput.cmake)
   # Input refused at once: one line, the documented exit status, nothing written.
-  foreach(case EndBeforeStart SizeOverBudget)
+  foreach(case EndBeforeStart SizeOverBudget NonFiniteFlow)
     add_test(NAME App.bezmesh.Refuses${case}
       COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bezmesh> -DOUTPUT=${out}/refuses${case}
               -DCASE=${case} -P ${check}/CheckRefusal.cmake)

@@ -171,8 +171,15 @@ void printHelp(std::ostream& os)
     os << std::left << std::setw(34) << left << " " << spec.help << " [" << spec.defaultValue << "]\n";
   }
   os << std::left << std::setw(34) << "  --help" << " this text\n\n"
-     << "Exit status: 0 on success, 1 when the input is bad or a step fails (the frames\n"
-        "written so far stay), 2 for a bad command line.\n";
+     << "Exit status (every failure is one line on stderr):\n"
+        "  0  success\n"
+        "  1  bad input: a boundary, dataset or restart frame that cannot be used (a dataset\n"
+        "     with a NaN or infinite vector names the point), a failed triangulation, or a\n"
+        "     failed step (the frames written so far stay)\n"
+        "  2  bad command line: an unknown option or value, an --end-time before the start\n"
+        "     time (0, or the frame's time with --restart), or a --max-size that needs more\n"
+        "     vertex insertions than --triangulation-insertions allows (said before meshing,\n"
+        "     with the fewest triangles it needs)\n";
 }
 
 // Options of argv, in order (getopt_long: --name value or --name=value).
@@ -951,7 +958,10 @@ int run(int argc, char* argv[])
   const std::unique_ptr<bezmesh::VelocityField> field = vtkBezmeshFlow::CreateField(flow, data, error);
   if (!field)
   {
-    throw Failure("--flow " + values.at("flow") + ": " + error);
+    const bool dataset = flow.FlowType == vtkBezmeshFlowTypes::DATA_SET;
+    throw Failure(
+      (dataset ? "--dataset '" + values.at("dataset") + "'" : "--flow " + values.at("flow")) +
+      ": " + error);
   }
 
   if (restart.empty())

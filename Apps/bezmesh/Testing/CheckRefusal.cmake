@@ -2,6 +2,7 @@
 # documented exit status, and nothing written.
 #   EndBeforeStart   --end-time before 0, and before a restart frame's time: status 2
 #   SizeOverBudget   a --max-size the triangulation budget cannot meet: status 2
+#   NonFiniteFlow    a dataset flow with a NaN or an infinite vector: status 1
 file(REMOVE_RECURSE "${OUTPUT}")
 file(MAKE_DIRECTORY "${OUTPUT}")
 
@@ -64,6 +65,39 @@ elseif(CASE STREQUAL "SizeOverBudget")
     RESULT_VARIABLE rc ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "a budget of 2000 for h = 0.1: exit ${rc}: ${err}")
+  endif()
+elseif(CASE STREQUAL "NonFiniteFlow")
+  # A 3 x 3 image over [-3, 3]^2, the flow (1, 0) but at point 5 (NaN, or an infinite y).
+  function(write_flow path vector)
+    set(vectors "1 0 0  1 0 0  1 0 0  1 0 0  1 0 0  ${vector}  1 0 0  1 0 0  1 0 0")
+    file(WRITE "${path}" "<?xml version=\"1.0\"?>
+<VTKFile type=\"ImageData\" version=\"0.1\" byte_order=\"LittleEndian\">
+  <ImageData WholeExtent=\"0 2 0 2 0 0\" Origin=\"-3 -3 0\" Spacing=\"3 3 1\">
+    <Piece Extent=\"0 2 0 2 0 0\">
+      <PointData Vectors=\"Flow\">
+        <DataArray type=\"Float64\" Name=\"Flow\" NumberOfComponents=\"3\" format=\"ascii\">
+          ${vectors}
+        </DataArray>
+      </PointData>
+    </Piece>
+  </ImageData>
+</VTKFile>
+")
+  endfunction()
+  write_flow("${OUTPUT}/nan.vti" "nan 0 0")
+  write_flow("${OUTPUT}/inf.vti" "1 inf 0")
+  write_flow("${OUTPUT}/finite.vti" "1 0 0")
+  set(flow ${small} --end-time 0.02 --flow dataset --vectors Flow)
+  expect_refusal("NaN vector" 1
+    "--dataset '${OUTPUT}/nan\\.vti': dataset velocity field: point 5 of array \"Flow\" has the vector \\(nan, 0\\), not finite"
+    "${OUTPUT}/nan" ${flow} --dataset "${OUTPUT}/nan.vti" --output "${OUTPUT}/nan")
+  expect_refusal("infinite vector" 1
+    "--dataset '${OUTPUT}/inf\\.vti': dataset velocity field: point 5 of array \"Flow\" has the vector \\(1, inf\\), not finite"
+    "${OUTPUT}/inf" ${flow} --dataset "${OUTPUT}/inf.vti" --output "${OUTPUT}/inf")
+  execute_process(COMMAND "${PROGRAM}" ${flow} --dataset "${OUTPUT}/finite.vti" --output "${OUTPUT}/finite"
+    RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "the same dataset with a finite vector: exit ${rc}: ${err}")
   endif()
 else()
   message(FATAL_ERROR "unknown CASE '${CASE}'")
