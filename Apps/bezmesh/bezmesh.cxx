@@ -23,6 +23,7 @@
 #include "Geometry/Shapes.h"
 #include "Mesh/CanonicalMesh.h"
 #include "Operations/Triangulate.h"
+#include "Operations/TriangulationDemand.h"
 #include "Simulation/Simulation.h"
 
 #include "vtkDataSet.h"
@@ -170,8 +171,15 @@ void printHelp(std::ostream& os)
     os << std::left << std::setw(34) << left << " " << spec.help << " [" << spec.defaultValue << "]\n";
   }
   os << std::left << std::setw(34) << "  --help" << " this text\n\n"
-     << "Exit status: 0 on success, 1 when the input is bad or a step fails (the frames\n"
-        "written so far stay), 2 for a bad command line.\n";
+     << "Exit status (every failure is one line on stderr):\n"
+        "  0  success\n"
+        "  1  bad input: a boundary, dataset or restart frame that cannot be used (a dataset\n"
+        "     with a NaN or infinite vector names the point), a failed triangulation, or a\n"
+        "     failed step (the frames written so far stay)\n"
+        "  2  bad command line: an unknown option or value, an --end-time before the start\n"
+        "     time (0, or the frame's time with --restart), or a --max-size that needs more\n"
+        "     vertex insertions than --triangulation-insertions allows (said before meshing,\n"
+        "     with the fewest triangles it needs)\n";
 }
 
 // Options of argv, in order (getopt_long: --name value or --name=value).
@@ -316,12 +324,27 @@ std::string frameName(long step)
   return name;
 }
 
-// Shortest text that reads back to the same double.
+// Text that reads back to the same double (17 significant digits).
 std::string exact(double value)
 {
   char text[64];
   std::snprintf(text, sizeof text, "%.17g", value);
   return text;
+}
+
+// The shortest text that reads back to the same double (0.2, not exact's
+// 0.20000000000000001), for messages.
+std::string readable(double value)
+{
+  char text[64];
+  for (int digits = 1;; ++digits)
+  {
+    std::snprintf(text, sizeof text, "%.*g", digits, value);
+    if (digits >= 17 || std::strtod(text, nullptr) == value)
+    {
+      return text;
+    }
+  }
 }
 
 const char* const SettingsFile = "settings.txt";
@@ -473,7 +496,7 @@ bezmesh::Boundary makeBoundary(const Values& values)
   return boundary;
 }
 
-bezmesh::CurvedMesh triangulateBoundary(const Values& values, const bezmesh::Boundary& boundary)
+bezmesh::TriangulationSettings triangulationSettings(const Values& values)
 {
   bezmesh::TriangulationSettings settings;
   settings.refinement.minAngle = number(values, "min-angle");
@@ -486,6 +509,36 @@ bezmesh::CurvedMesh triangulateBoundary(const Values& values, const bezmesh::Bou
     throw Failure("--triangulation-insertions must be >= 1", 2);
   }
   settings.refinement.setInsertionBudget(insertions);
+  return settings;
+}
+
+// A size bound that needs more vertices than the first triangulation may insert is a usage
+// error, found before meshing in time linear in the boundary's pieces instead of after the
+// whole budget is spent. The figures are proved lower bounds
+// (Operations/TriangulationDemand.h), so a triangulation that could meet the bound is never
+// refused; a boundary the triangulation refuses anyway is left to it.
+void requireSizeBoundWithinBudget(
+  const bezmesh::Boundary& boundary, const bezmesh::TriangulationSettings& settings)
+{
+  const bezmesh::TriangulationDemand demand = bezmesh::triangulationDemand(boundary, settings);
+  if (!demand.status.isOk() || !demand.exceedsInsertionBudget)
+  {
+    return;
+  }
+  char message[512];
+  std::snprintf(message, sizeof message,
+    "--max-size %s needs at least %.3g triangles (meshed area %.6g, at most %.3g per "
+    "triangle) and %.3g vertex insertions, more than --triangulation-insertions %ld; raise "
+    "--max-size or --triangulation-insertions",
+    readable(settings.refinement.maxSize).c_str(), demand.fewestTriangles, demand.meshedArea,
+    std::sqrt(3.0) / 4.0 * settings.refinement.maxSize * settings.refinement.maxSize,
+    demand.fewestInsertions, settings.refinement.maxInsertions);
+  throw Failure(message, 2);
+}
+
+bezmesh::CurvedMesh triangulateBoundary(
+  const bezmesh::Boundary& boundary, const bezmesh::TriangulationSettings& settings)
+{
   bezmesh::TriangulationResult result = bezmesh::triangulate(boundary, settings);
   const bool budgetHit = result.status.code() == bezmesh::StatusCode::BudgetExhausted;
   const std::string remedy = budgetHit ? " (raise --triangulation-insertions)" : "";
@@ -501,6 +554,18 @@ bezmesh::CurvedMesh triangulateBoundary(const Values& values, const bezmesh::Bou
               << "\n";
   }
   return std::move(result.mesh);
+}
+
+// A run ends at or after its start: t = 0, or the frame's time with --restart.
+void requireEndNotBeforeStart(double endTime, double startTime, const std::string& restart)
+{
+  if (endTime >= startTime)
+  {
+    return;
+  }
+  throw Failure("--end-time " + readable(endTime) + " is before the start time " +
+      readable(startTime) + (restart.empty() ? "" : " of the frame '" + restart + "'"),
+    2);
 }
 
 // --- Flow -------------------------------------------------------------------------------
@@ -867,6 +932,23 @@ int run(int argc, char* argv[])
   {
     throw Failure("--every must be >= 1", 2);
   }
+  double time = 0.0;
+  long step = 0;
+  bezmesh::Boundary boundary;
+  bezmesh::TriangulationSettings triangulation;
+  bezmesh::CurvedMesh mesh;
+  if (restart.empty())
+  {
+    requireEndNotBeforeStart(endTime, time, restart);
+    boundary = makeBoundary(values);
+    triangulation = triangulationSettings(values);
+    requireSizeBoundWithinBudget(boundary, triangulation);
+  }
+  else
+  {
+    mesh = readFrame(restart, time, step);
+    requireEndNotBeforeStart(endTime, time, restart);
+  }
   vtkSmartPointer<vtkDataSet> data;
   if (flow.FlowType == vtkBezmeshFlowTypes::DATA_SET)
   {
@@ -876,13 +958,16 @@ int run(int argc, char* argv[])
   const std::unique_ptr<bezmesh::VelocityField> field = vtkBezmeshFlow::CreateField(flow, data, error);
   if (!field)
   {
-    throw Failure("--flow " + values.at("flow") + ": " + error);
+    const bool dataset = flow.FlowType == vtkBezmeshFlowTypes::DATA_SET;
+    throw Failure(
+      (dataset ? "--dataset '" + values.at("dataset") + "'" : "--flow " + values.at("flow")) +
+      ": " + error);
   }
 
-  double time = 0.0;
-  long step = 0;
-  bezmesh::CurvedMesh mesh = restart.empty() ? triangulateBoundary(values, makeBoundary(values))
-                                             : readFrame(restart, time, step);
+  if (restart.empty())
+  {
+    mesh = triangulateBoundary(boundary, triangulation);
+  }
   // The same certificate budget on both paths (a frame does not carry it).
   mesh.setValidityOptions(bezmesh::SubdivisionOptions());
   std::unique_ptr<bezmesh::MeshSimulation> simulation;
