@@ -16,6 +16,10 @@ set(bezmesh_kernel_sources
   Mesh/EdgeTable.cxx
   Mesh/LargePages.cxx
   Mesh/CurvedMesh.cxx
+  Mesh/CurvedMeshBuild.cxx
+  Mesh/CurvedMeshBoundary.cxx
+  Mesh/CurvedMeshOperations.cxx
+  Mesh/CurvedMeshCheck.cxx
   Mesh/PointLocation.cxx
   Mesh/CanonicalMesh.cxx
   Operations/Smoothing.cxx

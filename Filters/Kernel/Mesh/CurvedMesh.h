@@ -34,14 +34,20 @@
 // the tagged edges: boundaryCurve(loop, curve) rebuilds the quadratic B-spline exactly,
 // de Boor points = edge control points, knots = the edges' stored parameters.
 //
-// Invariant (DESIGN.md section 4): no operation leaves the mesh worse. Every operation that
-// changes geometry certifies the triangles it would create (certifyValidity) and refuses,
-// leaving the mesh unchanged, when one of them is not certified Valid (Invalid or
-// Undecided). Raw setters (setEdgeControlPoint, addTriangle, ...) are building blocks for
-// the triangulator and do not check; isValid() checks everything afterwards.
+// Invariant: no operation leaves the mesh worse. Every operation that changes geometry
+// certifies the triangles it would create (certifyValidity) and refuses, leaving the mesh
+// unchanged, when one of them is not certified Valid (Invalid or Undecided). Raw setters
+// (setEdgeControlPoint, addTriangle, ...) are building blocks for the triangulator and do
+// not check; isValid() checks everything afterwards.
 //
 // Misuse (a dead or out-of-range id, NaN coordinates, a parameter outside its range)
 // throws InputError; a refusal on well-formed input is reported in the result.
+//
+// The class is implemented in one file per job: Mesh/CurvedMesh.cxx (records, adjacency,
+// views), Mesh/CurvedMeshBuild.cxx (construction, copies, renumbering, side by side, the
+// building blocks), Mesh/CurvedMeshBoundary.cxx (boundary tags and curves),
+// Mesh/CurvedMeshOperations.cxx (certified operations, checkpoints) and
+// Mesh/CurvedMeshCheck.cxx (checks); Mesh/CurvedMeshInternal.h holds their shared helpers.
 #ifndef bezmesh_CurvedMesh_h
 #define bezmesh_CurvedMesh_h
 
