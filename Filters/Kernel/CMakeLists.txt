@@ -50,9 +50,10 @@ target_include_directories(bezmesh_kernel PUBLIC
 target_link_libraries(bezmesh_kernel PUBLIC Eigen3::Eigen ${bezmesh_nlopt_target})
 target_compile_options(bezmesh_kernel PRIVATE ${bezmesh_warning_flags})
 
-# Installed as Bezmesh::Kernel with its headers (in the folders they are included by):
-# the kernel alone for programs without VTK, and what a static Bezmesh::Filters links.
-# BezmeshConfig.cmake finds Eigen and NLopt for it.
+# Installed as Bezmesh::Kernel with its headers (in the folders they are included by;
+# not the *Internal.h headers private to a few sources): the kernel alone for programs
+# without VTK, and what a static Bezmesh::Filters links. BezmeshConfig.cmake finds Eigen
+# and NLopt for it.
 set_target_properties(bezmesh_kernel PROPERTIES EXPORT_NAME Kernel)
 install(TARGETS bezmesh_kernel
   EXPORT BezmeshKernel
@@ -60,7 +61,8 @@ install(TARGETS bezmesh_kernel
 install(DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/"
   DESTINATION "${bezmesh_kernel_include_destination}"
   COMPONENT development
-  FILES_MATCHING PATTERN "*.h" PATTERN "*.txx")
+  FILES_MATCHING PATTERN "*.h" PATTERN "*.txx"
+  PATTERN "*Internal.h" EXCLUDE)
 install(EXPORT BezmeshKernel
   NAMESPACE Bezmesh::
   FILE BezmeshKernel-targets.cmake
