@@ -78,6 +78,6 @@ if(BUILD_TESTING)
     MAX_PEAK_RATIO 3)
   bezmesh_vortex_test(CoarseStepFineSize ARGS 16 0.01 0.02 MAX_BELOW 0 MAX_RADIAL 1e-5
     MAX_AREA 1e-6 MAX_PEAK_RATIO 3)
-  bezmesh_vortex_test(FineTolerance ARGS 24 0.01 0.005 1e-8 MAX_BELOW 0 MAX_RADIAL 2e-7
+  bezmesh_vortex_test(FineTolerance ARGS 24 0.01 0.005 1e-8 MAX_BELOW 0 MAX_RADIAL 1e-7
     MAX_AREA 1e-8)
 endif()

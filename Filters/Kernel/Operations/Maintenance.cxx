@@ -133,6 +133,15 @@ constexpr double nearInversion = 0.05;
 // curve (thinCrowdedKnots): three tracking halvings make pieces an eighth of a neighbour.
 constexpr double crowdedFraction = 1.0 / 16.0;
 
+// The most one knot removal may change the curve, relative to its size, for a boundary
+// tolerance tol: half of it. The markers keep the tracking's errors from adding up from
+// step to step, but removals at one place add up over the coarsenings and thinnings of a
+// run; a smaller share keeps more knots, and more triangles along the boundary.
+constexpr double removalDeviation(double tolerance)
+{
+  return tolerance / 2.0;
+}
+
 // A removal doubles a piece; its refit residuals grow about 8 times (third order), and
 // twice that leaves a margin below the tolerance of the tracking splits.
 constexpr double mergedResidualGrowth = 16.0;
@@ -784,7 +793,7 @@ private:
       }
     }
     BoundaryDeletionOptions options;
-    options.maxDeviation = tolerance;
+    options.maxDeviation = removalDeviation(tolerance);
     options.restoreDelaunay = false; // afterChange's flips carry the fields
     for (const VertexId v : candidates)
     {
@@ -823,7 +832,7 @@ private:
         continue;
       }
       BoundaryDeletionOptions options;
-      options.maxDeviation = this->Settings.boundaryTolerance;
+      options.maxDeviation = removalDeviation(this->Settings.boundaryTolerance);
       options.restoreDelaunay = false; // afterChange's flips carry the fields
       if (this->removeAndRepair(
             v, [&] { return removeBoundaryVertex(this->Mesh, v, options).done(); }))
@@ -1429,7 +1438,7 @@ CoarseningOptions coarseningWithinSizeBound(
   {
     options.maxSpacing = 0.5 * settings.maxSize;
   }
-  options.boundaryDeletion.maxDeviation = settings.boundaryTolerance;
+  options.boundaryDeletion.maxDeviation = removalDeviation(settings.boundaryTolerance);
   if (settings.boundaryTolerance == 0.0)
   {
     options.boundaryTolerance = 0.0; // every boundary vertex stays

@@ -7,7 +7,8 @@
 //    logical edge and the four control-net edges), certified: first with the new edge
 //    straight, then keeping the old control point, and when both are refused, once more
 //    straight after the quad's curved interior sides were straightened (each move
-//    certified); flips still refused are counted and left.
+//    certified; a side that cannot be straightened alone is tried again after the other
+//    sides of the triangle across it); flips still refused are counted and left.
 // 2. Smoothing (5.2.4, 6): every interior edge whose star is badly curved
 //    (edgeNeedsSmoothing: max |det J / (2 A) - 1| above the threshold) gets its control
 //    point smoothed (smoothEdge: NLopt minimax, patch-local, certified); when a triangle
@@ -15,6 +16,9 @@
 //    the edge is straightened instead, if that is certified (counted in straightenings).
 // 3. Refinement (5.2.1, 7), Ruppert style on the logical mesh, with the curved elements
 //    split by de Casteljau:
+//    Before them, a boundary vertex whose shorter piece is below 1/16 of its longer one
+//    (the flow brought it next to another) loses its knot (within boundaryTolerance / 2)
+//    when the merged piece would not be split again, as coarsening's candidates below.
 //    a. a boundary piece is split by knot insertion at the middle of its knot interval
 //       (the curve does not change; its marker becomes the new vertex) when the last
 //       advection's refit residual per distance travelled there is above
@@ -33,7 +37,9 @@
 //       new triangles would be thinner). When the circumcentre is refused, the points
 //       halfway and a quarter of the way from the triangle's centroid to it are tried
 //       (inside its circumcircle, so that they destroy it too), and last a boundary piece
-//       of the triangle is split.
+//       of the triangle is split. A triangle with an angle above 90 degrees whose long
+//       edge cannot be flipped (its circumcentre lies beyond that edge) loses its apex
+//       instead, when that is an interior vertex.
 //       Small input angles (section 7): a triangle whose small angle lies between two
 //       boundary pieces meeting at a corner gets secant-length snapping, once per corner
 //       and call (Operations/KnotSliding.h: the far knot of the longer piece slides along
@@ -52,10 +58,11 @@
 // half maxBoundaryTurn, and, given the last advection's refitResiduals, both pieces with a
 // residual per displacement below boundaryTolerance / 16 (a removal doubles the piece; its
 // residuals grow about 8 times). Each removal deviates from the old curve by at most
-// boundaryTolerance. With a size
-// bound, vertices are spaced at most maxSize / 2 apart: a mesh at its bound (edges up to
-// maxSize) loses only vertices nearer than that to a kept one, where it is denser than the
-// bound needs, and not vertices that refinement would put back in the same call.
+// boundaryTolerance / 2 (removals at one place add up over a run; the tracking's errors do
+// not). With a size bound, vertices are spaced at most maxSize / 2 apart: a mesh at its
+// bound (edges up to maxSize) loses only vertices nearer than that to a kept one, where it
+// is denser than the bound needs, and not vertices that refinement would put back in the
+// same call.
 //
 // Fields: when `fields` is given, every operation carries the point fields through by
 // interpolation in the old curved elements (Operations/FieldTransfer.h).
@@ -166,7 +173,7 @@ constexpr int maxTrackingHalvings = 3;
 // The coarsening options coarsenMesh uses: settings.coarsening, with maxSpacing =
 // maxSize / 2 when there is a size bound and maxSpacing is not set (0), the boundary
 // candidates above (boundaryTolerance 0 when settings.boundaryTolerance is 0) and
-// boundaryDeletion.maxDeviation = settings.boundaryTolerance.
+// boundaryDeletion.maxDeviation = settings.boundaryTolerance / 2.
 CoarseningOptions coarseningWithinSizeBound(const MaintenanceSettings& settings,
   const std::vector<PieceResidual>* refitResiduals = nullptr);
 
