@@ -1,6 +1,6 @@
 // BenchmarkRemesh: one Bezmesh simulation step against what a user would do without
 // Bezmesh, remeshing every time step from scratch with a high-order mesher (Gmsh at element
-// order 2), for the same shapes at the same number of triangles, side by side (issue 6).
+// order 2), for the same shapes at the same number of triangles, side by side.
 //
 // Cases (arguments: triangles wanted, threads):
 //   RedBloodCells  Evans-Fung cells (redBloodCell, 24 de Boor points, triangulated with the
