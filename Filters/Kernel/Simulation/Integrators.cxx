@@ -60,46 +60,88 @@ PointAdvance fieldFailure(
   return r;
 }
 
-// Classical RK4; the point and the step are already checked.
-PointAdvance rk4Checked(const VelocityField& field, const Point2& x, double t, double dt)
+// Points an RK4 call samples at once: each stage of a batch is one sampleBatch call over
+// this many points, whose scratch (the stage positions and the four samples) stays on the
+// stack and in the first-level cache.
+constexpr std::size_t rk4Chunk = 256;
+
+// Scratch for rk4Points over up to `capacity` points.
+struct Rk4Scratch
+{
+  Point2* at;        // the stage positions
+  FieldSample* s[4]; // the stages' samples
+};
+
+template <std::size_t Capacity>
+struct Rk4Storage
+{
+  Point2 at[Capacity];
+  FieldSample s[4][Capacity];
+  Rk4Scratch scratch() { return { this->at, { this->s[0], this->s[1], this->s[2], this->s[3] } }; }
+};
+
+// Classical RK4 of p[0, n) into out[0, n), stage by stage, each stage one sampleBatch call
+// (the points and the step are already checked). Each point takes the very steps it would
+// alone. Returns how many points come before the first that fails (n when none does), that
+// point's failure in `failure`: the failure it would meet alone, at its first failing stage
+// or, when finite velocities overflow its position, at the end. Points after it are not
+// sampled further, and out[i] is meaningful only below the returned count.
+std::size_t rk4Points(const VelocityField& field, const Point2* p, std::size_t n, double t,
+  double dt, Point2* out, const Rk4Scratch& scratch, PointAdvance& failure)
 {
   const char* where = "rk4Step";
   const double half = 0.5 * dt;
-  const FieldSample s1 = field.sample(x, t);
-  if (s1.status != SampleStatus::Ok)
+  std::size_t live = n;
+  FieldSample* const s1 = scratch.s[0];
+  FieldSample* const s2 = scratch.s[1];
+  FieldSample* const s3 = scratch.s[2];
+  FieldSample* const s4 = scratch.s[3];
+  // Samples the live points at `at` and time `time` into s, and ends the live range at the
+  // first that fails.
+  auto stage = [&](const Point2* at, double time, FieldSample* s)
   {
-    return fieldFailure(x, s1, x, t, where);
-  }
-  const Point2 x2 = x + half * s1.velocity;
-  const FieldSample s2 = field.sample(x2, t + half);
-  if (s2.status != SampleStatus::Ok)
+    field.sampleBatch(at, live, time, s);
+    for (std::size_t i = 0; i < live; ++i)
+    {
+      if (s[i].status != SampleStatus::Ok)
+      {
+        failure = fieldFailure(p[i], s[i], at[i], time, where);
+        live = i;
+        break;
+      }
+    }
+  };
+  stage(p, t, s1);
+  for (std::size_t i = 0; i < live; ++i)
   {
-    return fieldFailure(x, s2, x2, t + half, where);
+    scratch.at[i] = p[i] + half * s1[i].velocity;
   }
-  const Point2 x3 = x + half * s2.velocity;
-  const FieldSample s3 = field.sample(x3, t + half);
-  if (s3.status != SampleStatus::Ok)
+  stage(scratch.at, t + half, s2);
+  for (std::size_t i = 0; i < live; ++i)
   {
-    return fieldFailure(x, s3, x3, t + half, where);
+    scratch.at[i] = p[i] + half * s2[i].velocity;
   }
-  const Point2 x4 = x + dt * s3.velocity;
-  const FieldSample s4 = field.sample(x4, t + dt);
-  if (s4.status != SampleStatus::Ok)
+  stage(scratch.at, t + half, s3);
+  for (std::size_t i = 0; i < live; ++i)
   {
-    return fieldFailure(x, s4, x4, t + dt, where);
+    scratch.at[i] = p[i] + dt * s3[i].velocity;
   }
-  PointAdvance r;
-  r.position = x +
-    (dt / 6.0) * (s1.velocity + 2.0 * s2.velocity + 2.0 * s3.velocity + s4.velocity);
-  r.acceptedSteps = 1;
-  if (!isFinite(r.position))
+  stage(scratch.at, t + dt, s4);
+  for (std::size_t i = 0; i < live; ++i)
   {
-    // Finite velocities can still overflow the position.
-    FieldSample overflow;
-    overflow.status = SampleStatus::NonFinite;
-    return fieldFailure(x, overflow, x, t, where);
+    out[i] = p[i] +
+      (dt / 6.0) * (s1[i].velocity + 2.0 * s2[i].velocity + 2.0 * s3[i].velocity + s4[i].velocity);
+    if (!isFinite(out[i]))
+    {
+      // Finite velocities can still overflow the position.
+      FieldSample overflow;
+      overflow.status = SampleStatus::NonFinite;
+      failure = fieldFailure(p[i], overflow, p[i], t, where);
+      live = i;
+      break;
+    }
   }
-  return r;
+  return live;
 }
 
 // Dormand-Prince 5(4) tableau (Hairer, Norsett, Wanner, Solving ODEs I, table 5.2).
@@ -261,6 +303,18 @@ PointAdvance adaptiveChecked(
   return r;
 }
 
+// The batch failed at point i with `failure`: nothing moves.
+BatchAdvance batchFailure(
+  const PointList& x, std::size_t i, const PointAdvance& failure, BatchAdvance batch)
+{
+  batch.positions = x;
+  batch.status = Status::error(
+    failure.status.code(), "point " + std::to_string(i) + ": " + failure.status.message());
+  batch.fieldStatus = failure.fieldStatus;
+  batch.failedIndex = i;
+  return batch;
+}
+
 template <typename Advance>
 BatchAdvance advanceBatch(const PointList& x, Advance advance, PointList storage)
 {
@@ -274,12 +328,7 @@ BatchAdvance advanceBatch(const PointList& x, Advance advance, PointList storage
     batch.rejectedSteps += r.rejectedSteps;
     if (!r.status.isOk())
     {
-      batch.positions = x;
-      batch.status = Status::error(
-        r.status.code(), "point " + std::to_string(i) + ": " + r.status.message());
-      batch.fieldStatus = r.fieldStatus;
-      batch.failedIndex = i;
-      return batch;
+      return batchFailure(x, i, r, std::move(batch));
     }
     batch.positions[i] = r.position;
   }
@@ -292,7 +341,13 @@ PointAdvance rk4Step(const VelocityField& field, const Point2& x, double t, doub
 {
   requireTimeStep(t, dt, "rk4Step");
   requireFinite({ x }, "rk4Step");
-  return rk4Checked(field, x, t, dt);
+  Rk4Storage<1> storage;
+  PointAdvance r;
+  if (rk4Points(field, &x, 1, t, dt, &r.position, storage.scratch(), r) == 1)
+  {
+    r.acceptedSteps = 1;
+  }
+  return r;
 }
 
 BatchAdvance rk4Step(const VelocityField& field, const PointList& x, double t, double dt)
@@ -305,8 +360,24 @@ BatchAdvance rk4Step(
 {
   requireTimeStep(t, dt, "rk4Step");
   requireFinite(x, "rk4Step");
-  return advanceBatch(
-    x, [&](const Point2& p) { return rk4Checked(field, p, t, dt); }, std::move(storage));
+  BatchAdvance batch;
+  batch.positions = std::move(storage);
+  batch.positions.resize(x.size());
+  Rk4Storage<rk4Chunk> chunk;
+  const Rk4Scratch scratch = chunk.scratch();
+  for (std::size_t first = 0; first < x.size(); first += rk4Chunk)
+  {
+    const std::size_t n = std::min(rk4Chunk, x.size() - first);
+    PointAdvance failure;
+    const std::size_t done =
+      rk4Points(field, x.data() + first, n, t, dt, batch.positions.data() + first, scratch, failure);
+    batch.acceptedSteps += static_cast<int>(done);
+    if (done < n)
+    {
+      return batchFailure(x, first + done, failure, std::move(batch));
+    }
+  }
+  return batch;
 }
 
 PointAdvance integrateAdaptive(

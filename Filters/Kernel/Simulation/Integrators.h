@@ -44,6 +44,9 @@ struct BatchAdvance
 // k3 = u(x + dt/2 k2, t + dt/2), k4 = u(x + dt k3, t + dt), x' = x + dt/6 (k1 + 2k2 + 2k3 + k4).
 // A failed stage sample fails the step. Global error O(dt^4).
 PointAdvance rk4Step(const VelocityField& field, const Point2& x, double t, double dt);
+// A batch is stepped stage by stage, each stage sampled by VelocityField::sampleBatch over
+// up to 256 points at a time; every point takes the steps it takes alone, bit for bit, and
+// the batch fails at the first point that fails alone, with its message.
 BatchAdvance rk4Step(const VelocityField& field, const PointList& x, double t, double dt);
 // The same, the positions written into the memory of `storage` (its contents are
 // overwritten): a caller that advects a batch every step passes its last positions back.

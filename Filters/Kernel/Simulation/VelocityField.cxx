@@ -46,6 +46,15 @@ FieldSample VelocityField::sample(const Point2& x, double t) const
   return s;
 }
 
+void VelocityField::sampleBatch(
+  const Point2* x, std::size_t n, double t, FieldSample* out) const
+{
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    out[i] = this->sample(x[i], t);
+  }
+}
+
 Status sampleError(const FieldSample& sample, const Point2& x, double t, const char* where)
 {
   switch (sample.status)

@@ -11,6 +11,10 @@
 // sampleError() turns a failed sample into a Status with a clear message ("NaN or infinite
 // velocity ...", "... outside the domain of the velocity field ..."), the messages the
 // integrators and the simulation report.
+// sampleBatch(x, n, t, out) samples many points at one time: the batch RK4 samples each of
+// its stages that way, so that a field whose cost is per call rather than per point (an
+// expression evaluator taken from a pool, say) pays that cost once per batch; its default
+// calls sample() point by point.
 //
 // Built-in fields (all exact formulas, steady unless said):
 //   UniformField            u = U
@@ -28,6 +32,7 @@
 #include "Geometry/Point.h"
 #include "Status.h"
 
+#include <cstddef>
 #include <string>
 
 namespace bezmesh
@@ -56,6 +61,9 @@ public:
 
   // Velocity with a status; see the file comment.
   virtual FieldSample sample(const Point2& x, double t) const;
+
+  // out[i] = sample(x[i], t) for i < n, the same values bit for bit; see the file comment.
+  virtual void sampleBatch(const Point2* x, std::size_t n, double t, FieldSample* out) const;
 
   // True when the velocity does not depend on t.
   virtual bool isSteady() const { return false; }

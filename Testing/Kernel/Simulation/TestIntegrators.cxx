@@ -47,6 +47,26 @@ public:
   }
 };
 
+// The reversed vortex where x <= 1, NaN beyond (x > 1 is left by a point near the line in
+// any of the four stages); counts its sampleBatch calls and the points they sample.
+class CountingVortexField : public VelocityField
+{
+public:
+  Point2 velocity(const Point2& x, double t) const override
+  {
+    return x.x() > 1.0 ? Point2(std::numeric_limits<double>::quiet_NaN(), 0.0)
+                       : ReversedVortexField(8.0).velocity(x, t);
+  }
+  void sampleBatch(const Point2* x, std::size_t n, double t, FieldSample* out) const override
+  {
+    ++this->Calls;
+    this->Points += n;
+    VelocityField::sampleBatch(x, n, t, out);
+  }
+  mutable int Calls = 0;
+  mutable std::size_t Points = 0;
+};
+
 double rk4TurnError(int steps)
 {
   const RigidRotationField rotation(1.0);
@@ -106,6 +126,57 @@ TEST(Integrators, RK4BatchMatchesSinglePoints)
   }
   EXPECT_EQ(batch.acceptedSteps, 3);
   EXPECT_TRUE(rk4Step(vortex, PointList(), 0.0, 0.1).positions.empty());
+}
+
+TEST(Integrators, RK4BatchSamplesStageByStage)
+{
+  // 1000 points on the vortex's square (4 chunks of at most 256): the batch samples each
+  // stage of each chunk in one call, and every point moves as it moves alone.
+  PointList points;
+  for (int i = 0; i < 1000; ++i)
+  {
+    points.emplace_back(std::fmod(0.618034 * i, 1.0), std::fmod(0.414214 * i, 1.0));
+  }
+  const CountingVortexField field;
+  const BatchAdvance batch = rk4Step(field, points, 1.3, 0.05);
+  ASSERT_TRUE(batch.status.isOk()) << batch.status.message();
+  EXPECT_EQ(field.Calls, 16);
+  EXPECT_EQ(field.Points, 4000u);
+  EXPECT_EQ(batch.acceptedSteps, 1000);
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    ASSERT_EQ(batch.positions[i], rk4Step(field, points[i], 1.3, 0.05).position) << i;
+  }
+}
+
+TEST(Integrators, RK4BatchFailsAtTheFirstPointThatFailsAlone)
+{
+  // In u = (1, 0) left of x = 1, NaN beyond, with dt = 0.1: a point at x = 0.95 fails in its
+  // fourth stage (x = 1.05), one at 2 in its first. Whatever the stages, the batch reports
+  // the lowest index that fails alone, with the message it has alone.
+  const NaNBeyondField field;
+  for (const std::size_t late : { std::size_t(3), std::size_t(300), std::size_t(700) })
+  {
+    PointList points(800, Point2(0.0, 0.0));
+    points[late] = Point2(0.95, 0.0);   // fails in stage 4
+    points[late + 5] = Point2(2.0, 0.0); // fails in stage 1
+    points[late + 300 < 800 ? late + 300 : 799] = Point2(0.97, 0.0);
+    const BatchAdvance batch = rk4Step(field, points, 0.0, 0.1);
+    const PointAdvance alone = rk4Step(field, points[late], 0.0, 0.1);
+    ASSERT_FALSE(alone.status.isOk());
+    EXPECT_EQ(batch.failedIndex, late);
+    EXPECT_EQ(batch.fieldStatus, SampleStatus::NonFinite);
+    EXPECT_EQ(batch.status.message(), "point " + std::to_string(late) + ": " + alone.status.message());
+    EXPECT_EQ(batch.acceptedSteps, static_cast<int>(late));
+    EXPECT_EQ(batch.positions, points);
+  }
+  // Velocities that overflow the position fail the point at the end of its step.
+  const UniformField huge(Point2(1e307, 0.0));
+  const PointList points = { Point2(0.0, 0.0), Point2(1.7e308, 0.0) };
+  const BatchAdvance batch = rk4Step(huge, points, 0.0, 1.0);
+  EXPECT_EQ(batch.failedIndex, 1u);
+  EXPECT_EQ(batch.status.message(),
+    "point 1: " + rk4Step(huge, points[1], 0.0, 1.0).status.message());
 }
 
 TEST(Integrators, AdaptiveMeetsToleranceOnRotation)
