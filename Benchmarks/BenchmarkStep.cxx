@@ -39,8 +39,9 @@
 // mesh grows with the spiral and coarsening thins it again. The whole period, 800 steps
 // from the same meshed disc, in two flows: /builtin, the kernel's ReversedVortexField;
 // /formula, the same velocity as the formula flow of the filters and of bezmesh --flow
-// formula (vtkBezmeshFlow's FORMULA, sampled by the expression parser; measured when the
-// program is built with the VTK module, skipped otherwise). The formulas follow the
+// formula (vtkBezmeshFlow's FORMULA, the expressions compiled with ExprTk and evaluated
+// stage by stage over the batch; measured when the program is built with the VTK module,
+// skipped otherwise). The formulas follow the
 // built-in's order of operations, so that both flows give the same velocities, bit for bit,
 // and make the same steps (counter triangle_steps). Counters: ms_per_1000_triangles (the
 // run's time over its triangle-steps), cpu_ms_per_1000_triangles (the same in the calling

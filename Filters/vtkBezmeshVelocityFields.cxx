@@ -11,9 +11,24 @@
 #include "vtkPointData.h"
 #include "vtkStaticCellLocator.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <sstream>
+
+// ExprTk as VTK bundles it, configured as vtkExprTkFunctionParser compiles it (the same
+// definitions of the same templates; the options change the parser, not the evaluation).
+#if __has_include("vtk_exprtk.h") &&                                                        \
+  (__has_include(<vtkexprtk/exprtk.hpp>) || __has_include(<exprtk.hpp>))
+#define BEZMESH_HAVE_EXPRTK 1
+#define exprtk_disable_string_capabilities
+#define exprtk_disable_rtl_io_file
+#define exprtk_disable_caseinsensitivity
+#include "vtk_exprtk.h"
+#else
+#define BEZMESH_HAVE_EXPRTK 0
+#endif
 
 namespace
 {
@@ -105,33 +120,206 @@ double evaluate(vtkExprTkFunctionParser* parser, const bezmesh::Point2& x, doubl
   return parser->GetScalarResult();
 }
 
+// The sample of the velocity (u, v) as the parser gives it: a NaN or infinite component is
+// NaN (the parser's replacement value), and the sample NonFinite.
+bezmesh::FieldSample formulaSample(double u, double v)
+{
+  bezmesh::FieldSample s;
+  const bool uFinite = std::isfinite(u);
+  const bool vFinite = std::isfinite(v);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  s.velocity = bezmesh::Point2(uFinite ? u : nan, vFinite ? v : nan);
+  s.status = uFinite && vFinite ? bezmesh::SampleStatus::Ok : bezmesh::SampleStatus::NonFinite;
+  return s;
+}
+
 } // namespace
 
 //------------------------------------------------------------------------------
+class vtkBezmeshFormulaField::Evaluator
+{
+public:
+  virtual ~Evaluator() = default;
+  // out[i] = formulaSample(u, v) at (x[i], t), i < n.
+  virtual void Evaluate(
+    const bezmesh::Point2* x, std::size_t n, double t, bezmesh::FieldSample* out) = 0;
+};
+
+namespace
+{
+
+// The formulas evaluated by two parsers.
+class ParsedFormulas final : public vtkBezmeshFormulaField::Evaluator
+{
+public:
+  ParsedFormulas(vtkSmartPointer<vtkExprTkFunctionParser> u,
+    vtkSmartPointer<vtkExprTkFunctionParser> v)
+    : U(std::move(u))
+    , V(std::move(v))
+  {
+  }
+
+  void Evaluate(
+    const bezmesh::Point2* x, std::size_t n, double t, bezmesh::FieldSample* out) override
+  {
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      out[i] = formulaSample(evaluate(this->U, x[i], t), evaluate(this->V, x[i], t));
+    }
+  }
+
+private:
+  vtkSmartPointer<vtkExprTkFunctionParser> U;
+  vtkSmartPointer<vtkExprTkFunctionParser> V;
+};
+
+#if BEZMESH_HAVE_EXPRTK
+
+// The formulas compiled with ExprTk over this evaluator's x, y, t. ExprTk compiles the
+// string the parser compiles (the formula without white space) with the parser's
+// optimisations, so that the trees and their values are the parser's.
+class CompiledFormulas final : public vtkBezmeshFormulaField::Evaluator
+{
+public:
+  // nullptr when ExprTk does not compile both formulas with these symbols (they need the
+  // parser's vector additions).
+  static std::unique_ptr<CompiledFormulas> Compile(const std::string& u, const std::string& v)
+  {
+    std::unique_ptr<CompiledFormulas> formulas(new CompiledFormulas);
+    exprtk::parser<double> parser;
+    exprtk::symbol_table<double>& symbols = formulas->Symbols;
+    symbols.add_variable("x", formulas->X);
+    symbols.add_variable("y", formulas->Y);
+    symbols.add_variable("t", formulas->T);
+    formulas->U.register_symbol_table(symbols);
+    formulas->V.register_symbol_table(symbols);
+    if (!parser.compile(withoutSpaces(u), formulas->U) ||
+      !parser.compile(withoutSpaces(v), formulas->V))
+    {
+      return nullptr;
+    }
+    return formulas;
+  }
+
+  void Evaluate(
+    const bezmesh::Point2* x, std::size_t n, double t, bezmesh::FieldSample* out) override
+  {
+    this->T = t;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      this->X = x[i].x();
+      this->Y = x[i].y();
+      const double u = this->U.value();
+      const double v = this->V.value();
+      out[i] = formulaSample(u, v);
+    }
+  }
+
+private:
+  CompiledFormulas() = default;
+
+  static std::string withoutSpaces(std::string formula)
+  {
+    formula.erase(std::remove_if(formula.begin(), formula.end(),
+                    [](unsigned char c) { return std::isspace(c) != 0; }),
+      formula.end());
+    return formula;
+  }
+
+  double X = 0.0;
+  double Y = 0.0;
+  double T = 0.0;
+  exprtk::symbol_table<double> Symbols;
+  exprtk::expression<double> U;
+  exprtk::expression<double> V;
+};
+
+#endif
+
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkBezmeshFormulaField::vtkBezmeshFormulaField() = default;
+
 std::unique_ptr<vtkBezmeshFormulaField> vtkBezmeshFormulaField::Create(
   const std::string& uFormula, const std::string& vFormula, std::string& error)
 {
+  vtkSmartPointer<vtkExprTkFunctionParser> u = parseFormula(uFormula, "u", error);
+  if (!u)
+  {
+    return nullptr;
+  }
+  vtkSmartPointer<vtkExprTkFunctionParser> v = parseFormula(vFormula, "v", error);
+  if (!v)
+  {
+    return nullptr;
+  }
   std::unique_ptr<vtkBezmeshFormulaField> field(new vtkBezmeshFormulaField);
-  field->U = parseFormula(uFormula, "u", error);
-  if (!field->U)
+  field->UFormula = uFormula;
+  field->VFormula = vFormula;
+  field->Steady = !u->GetScalarVariableNeeded("t") && !v->GetScalarVariableNeeded("t");
+#if BEZMESH_HAVE_EXPRTK
+  if (std::unique_ptr<CompiledFormulas> compiled = CompiledFormulas::Compile(uFormula, vFormula))
   {
-    return nullptr;
+    field->Compiled = true;
+    field->Idle.push_back(std::move(compiled));
+    return field;
   }
-  field->V = parseFormula(vFormula, "v", error);
-  if (!field->V)
-  {
-    return nullptr;
-  }
-  field->Steady =
-    !field->U->GetScalarVariableNeeded("t") && !field->V->GetScalarVariableNeeded("t");
+#endif
+  field->Idle.push_back(std::make_unique<ParsedFormulas>(std::move(u), std::move(v)));
   return field;
 }
 
 vtkBezmeshFormulaField::~vtkBezmeshFormulaField() = default;
 
+std::unique_ptr<vtkBezmeshFormulaField::Evaluator> vtkBezmeshFormulaField::Take() const
+{
+  {
+    std::lock_guard<std::mutex> lock(this->PoolMutex);
+    if (!this->Idle.empty())
+    {
+      std::unique_ptr<Evaluator> evaluator = std::move(this->Idle.back());
+      this->Idle.pop_back();
+      return evaluator;
+    }
+  }
+  // Every evaluator is busy on another thread: a new one, made as Create() made the first.
+#if BEZMESH_HAVE_EXPRTK
+  if (this->Compiled)
+  {
+    return CompiledFormulas::Compile(this->UFormula, this->VFormula);
+  }
+#endif
+  std::string error;
+  return std::make_unique<ParsedFormulas>(
+    parseFormula(this->UFormula, "u", error), parseFormula(this->VFormula, "v", error));
+}
+
+void vtkBezmeshFormulaField::Give(std::unique_ptr<Evaluator> evaluator) const
+{
+  std::lock_guard<std::mutex> lock(this->PoolMutex);
+  this->Idle.push_back(std::move(evaluator));
+}
+
+void vtkBezmeshFormulaField::Evaluate(
+  const bezmesh::Point2* x, std::size_t n, double t, bezmesh::FieldSample* out) const
+{
+  std::unique_ptr<Evaluator> evaluator = this->Take();
+  evaluator->Evaluate(x, n, t, out);
+  this->Give(std::move(evaluator));
+}
+
 bezmesh::Point2 vtkBezmeshFormulaField::velocity(const bezmesh::Point2& x, double t) const
 {
-  return bezmesh::Point2(evaluate(this->U, x, t), evaluate(this->V, x, t));
+  bezmesh::FieldSample s;
+  this->Evaluate(&x, 1, t, &s);
+  return s.velocity;
+}
+
+void vtkBezmeshFormulaField::sampleBatch(
+  const bezmesh::Point2* x, std::size_t n, double t, bezmesh::FieldSample* out) const
+{
+  this->Evaluate(x, n, t, out);
 }
 
 //------------------------------------------------------------------------------

@@ -5,15 +5,20 @@
  * Private to the module (it speaks the kernel's types). Three fields:
  * - vtkBezmeshFormulaField: u(x, y, t), v(x, y, t) given as expressions and parsed as
  *   ParaView's Calculator does (vtkExprTkFunctionParser: "sin(x)*y", "-y", "x^2 + t", ...).
- *   Variables: x, y, t.
+ *   Variables: x, y, t. The formulas are checked by that parser, then compiled once per
+ *   thread with the ExprTk VTK bundles (the same expression trees as the parser's, so the
+ *   same values bit for bit) and evaluated over whole batches; formulas that need the
+ *   parser's own additions (vectors: iHat, mag, cross, norm, dot, ...), or a VTK that does
+ *   not install ExprTk's header, are evaluated by parsers, one pair per thread.
  * - vtkBezmeshDataSetField: the point vector array of any vtkDataSet, interpolated in the
  *   cell that contains the point (vtkStaticCellLocator, the cell's interpolation weights);
  *   steady; a point in no cell is OutOfDomain ("the field does not cover it").
  * - vtkBezmeshTimeInterpolatedField: two steady fields at times t0 < t1, linear in time in
  *   between, OutOfDomain for t outside [t0, t1]: the building block of a temporal input.
  *
- * Thread safety: none of them may be sampled from several threads at once (the parsers and
- * the cached cell are mutable state); use one field per thread.
+ * Thread safety: the formula field may be sampled from several threads at once (each call
+ * takes an evaluator of its own from the field's pool). The others may not (the cached cell
+ * is mutable state); use one field per thread.
  */
 #ifndef vtkBezmeshVelocityFields_h
 #define vtkBezmeshVelocityFields_h
@@ -22,13 +27,14 @@
 
 #include "vtkSmartPointer.h"
 
+#include <cstddef>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
 class vtkDataArray;
 class vtkDataSet;
-class vtkExprTkFunctionParser;
 class vtkGenericCell;
 class vtkStaticCellLocator;
 
@@ -45,21 +51,52 @@ public:
   ~vtkBezmeshFormulaField() override;
 
   /**
-   * NaN or inf where the formulas give them (e.g. "1/x" at x = 0): sample() reports
-   * NonFinite there.
+   * NaN in a component whose formula gives NaN or inf (e.g. "1/x" at x = 0): sample()
+   * reports NonFinite there.
    */
   bezmesh::Point2 velocity(const bezmesh::Point2& x, double t) const override;
+
+  /**
+   * The samples sample() gives, bit for bit, from one evaluator for the whole batch.
+   */
+  void sampleBatch(const bezmesh::Point2* x, std::size_t n, double t,
+    bezmesh::FieldSample* out) const override;
 
   /**
    * True when neither formula uses t.
    */
   bool isSteady() const override { return this->Steady; }
 
+  /**
+   * True: every call evaluates with an evaluator that no other thread holds meanwhile.
+   */
+  bool isThreadSafe() const override { return true; }
+
+  /**
+   * True when the formulas are compiled with ExprTk, false when parsers evaluate them (see
+   * the file comment).
+   */
+  bool IsCompiled() const { return this->Compiled; }
+
+  /**
+   * One thread's means of evaluating both formulas (defined in the .cxx).
+   */
+  class Evaluator;
+
 private:
-  vtkBezmeshFormulaField() = default;
-  vtkSmartPointer<vtkExprTkFunctionParser> U;
-  vtkSmartPointer<vtkExprTkFunctionParser> V;
+  vtkBezmeshFormulaField();
+  // An idle evaluator from the pool, or a new one.
+  std::unique_ptr<Evaluator> Take() const;
+  // Back into the pool.
+  void Give(std::unique_ptr<Evaluator> evaluator) const;
+  void Evaluate(const bezmesh::Point2* x, std::size_t n, double t, bezmesh::FieldSample* out) const;
+
+  std::string UFormula;
+  std::string VFormula;
+  bool Compiled = false;
   bool Steady = false;
+  mutable std::mutex PoolMutex;
+  mutable std::vector<std::unique_ptr<Evaluator>> Idle;
 };
 
 class vtkBezmeshDataSetField : public bezmesh::VelocityField

@@ -2,17 +2,25 @@
 // dataset (exact on a linear field), and the linear-in-time blend of two fields.
 #include "vtkBezmeshVelocityFields.h"
 
+#include "Geometry/Shapes.h"
+#include "Mesh/CanonicalMesh.h"
+#include "Operations/Triangulate.h"
 #include "Simulation/Integrators.h"
+#include "Simulation/Simulation.h"
 
 #include "vtkDoubleArray.h"
+#include "vtkExprTkFunctionParser.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <iostream>
 #include <limits>
+#include <random>
+#include <thread>
 
 namespace
 {
@@ -144,6 +152,279 @@ bool testFormulaField()
     const bezmesh::PointAdvance r = bezmesh::rk4Step(*singular, bezmesh::Point2(0.0, 1.0), 0.0, 0.1);
     ok &= check(r.status.message().find("NaN or infinite velocity") != std::string::npos,
       "RK4 reports the infinite velocity");
+  }
+  return ok;
+}
+
+// Equal bits, or both NaN (the parser's replacement value).
+bool sameValue(double a, double b)
+{
+  return std::memcmp(&a, &b, sizeof a) == 0 || (std::isnan(a) && std::isnan(b));
+}
+
+bool sameVelocity(const bezmesh::Point2& a, const bezmesh::Point2& b)
+{
+  return sameValue(a.x(), b.x()) && sameValue(a.y(), b.y());
+}
+
+// The reversed vortex as formulas in the built-in's order of operations (BenchmarkStep's).
+std::unique_ptr<vtkBezmeshFormulaField> vortexFormulas(std::string& error)
+{
+  const std::string pi = "3.141592653589793";
+  const std::string c = "cos(" + pi + "*t/8)";
+  return vtkBezmeshFormulaField::Create(
+    "sin(" + pi + "*x)*sin(" + pi + "*x)*sin(2*" + pi + "*y)*" + c,
+    "-sin(2*" + pi + "*x)*sin(" + pi + "*y)*sin(" + pi + "*y)*" + c, error);
+}
+
+// The formula vortex equals the built-in one bit for bit at 1e6 random points of the unit
+// square over [0, 8], sampled point by point and in batches of 1000 points at one time.
+bool testFormulaVortexIsBuiltIn()
+{
+  std::string error;
+  auto formulas = vortexFormulas(error);
+  if (!check(formulas != nullptr, "the vortex formulas parse"))
+  {
+    std::cerr << error << "\n";
+    return false;
+  }
+  bool ok = check(formulas->IsCompiled(), "the vortex formulas are compiled");
+  const bezmesh::ReversedVortexField vortex(8.0);
+  std::mt19937_64 random(22);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const std::size_t batch = 1000;
+  bezmesh::PointList points(batch);
+  std::vector<bezmesh::FieldSample> samples(batch);
+  long long differences = 0;
+  for (int b = 0; b < 1000; ++b)
+  {
+    const double t = 8.0 * unit(random);
+    for (bezmesh::Point2& x : points)
+    {
+      x = bezmesh::Point2(unit(random), unit(random));
+    }
+    formulas->sampleBatch(points.data(), batch, t, samples.data());
+    for (std::size_t i = 0; i < batch; ++i)
+    {
+      const bezmesh::Point2 exact = vortex.velocity(points[i], t);
+      differences += !(samples[i].status == bezmesh::SampleStatus::Ok &&
+        samples[i].velocity == exact && formulas->velocity(points[i], t) == exact);
+    }
+  }
+  std::cout << "formula vortex: " << differences << " of 1e6 samples differ from the built-in\n";
+  ok &= check(differences == 0, "the formula vortex is the built-in one, bit for bit");
+  return ok;
+}
+
+// u(x, y, t) by the parser itself, as the field's formulas were before they were compiled.
+double parserValue(vtkExprTkFunctionParser* parser, double x, double y, double t)
+{
+  parser->SetScalarVariableValue("x", x);
+  parser->SetScalarVariableValue("y", y);
+  parser->SetScalarVariableValue("t", t);
+  return parser->GetScalarResult();
+}
+
+// A random formula in x, y, t: numbers, + - * / ^, unary minus, parentheses and functions,
+// the cached ones among them.
+std::string randomFormula(std::mt19937_64& random, int depth = 0)
+{
+  static const char* const variables[] = { "x", "y", "t" };
+  static const char* const numbers[] = { "2", "0.5", "3", "1e-3", "3.141592653589793", "0.1",
+    "7", "1.25", "1/3", "10" };
+  static const char* const functions[] = { "sin", "cos", "tan", "exp", "log", "ln", "atan",
+    "sqrt", "abs", "tanh", "sinh", "erf", "asin", "log10", "floor", "expm1", "log1p", "sinc",
+    "cot", "ncdf", "max", "min", "pow", "atan2", "hypot" };
+  static const char* const operators[] = { "+", "-", "*", "/", "^" };
+  auto pick = [&](auto& list) { return std::string(list[random() % std::size(list)]); };
+  switch (random() % (depth > 3 ? 3 : 9))
+  {
+    case 0:
+    case 1:
+      return pick(variables);
+    case 2:
+      return pick(numbers);
+    case 3:
+    case 4:
+    case 5:
+    {
+      const std::string op = pick(operators);
+      if (op == "^")
+      {
+        return "(" + randomFormula(random, depth + 1) + ")^" + pick(numbers);
+      }
+      return randomFormula(random, depth + 1) + " " + op + " " + randomFormula(random, depth + 1);
+    }
+    case 6:
+      return "-" + randomFormula(random, depth + 1);
+    case 7:
+      return "(" + randomFormula(random, depth + 1) + ")";
+    default:
+    {
+      const std::string f = pick(functions);
+      const bool binary = f == "max" || f == "min" || f == "pow" || f == "atan2" || f == "hypot";
+      return f + "(" + randomFormula(random, depth + 1) +
+        (binary ? ", " + randomFormula(random, depth + 1) : std::string()) + ")";
+    }
+  }
+}
+
+// The compiled formulas give the parser's values, bit for bit (NaN where the parser
+// replaces NaN or inf), for fixed and random formulas at random points; formulas that use
+// the parser's vector additions are evaluated by parsers, with the same values.
+bool testCompiledFormulasAreTheParsers()
+{
+  bool ok = true;
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> coordinate(-2.0, 2.0);
+  std::vector<std::string> formulas = { "-y", "x + 0.1*sin(t)", "x*2*3", "2*x*3*y",
+    "x/2/3", "sin(2)*x*3", "ln(2)*x*3", "x^3 + y^-2 - t^0.5", "-sin(x)*-cos(y)",
+    "exp(-x*x - y*y)*(1 + t)", "x - -y", "1/(x - x)", "sqrt(-1) + x", "sign(x)*y",
+    "mag(iHat)*x", "dot(iHat, jHat) + y", "x > 0 ? sin(y) : cos(t)", "if(x < y, x, y)" };
+  for (int i = 0; i < 400; ++i)
+  {
+    formulas.push_back(randomFormula(random));
+  }
+  int compiled = 0;
+  int compared = 0;
+  for (const std::string& formula : formulas)
+  {
+    std::string error;
+    auto field = vtkBezmeshFormulaField::Create(formula, "0", error);
+    if (!field)
+    {
+      continue; // refused by the parser too (e.g. the result is not a scalar)
+    }
+    compiled += field->IsCompiled();
+    vtkNew<vtkExprTkFunctionParser> parser;
+    parser->SetReplaceInvalidValues(true);
+    parser->SetReplacementValue(std::numeric_limits<double>::quiet_NaN());
+    for (const char* variable : { "x", "y", "t" })
+    {
+      parser->SetScalarVariableValue(variable, 0.0);
+    }
+    parser->SetFunction(formula.c_str());
+    bezmesh::PointList points;
+    for (int k = 0; k < 40; ++k)
+    {
+      const double x = coordinate(random);
+      points.emplace_back(x, k % 5 == 0 ? x : coordinate(random)); // x = y now and then
+    }
+    std::vector<bezmesh::FieldSample> samples(points.size());
+    for (const double t : { 0.25, coordinate(random) })
+    {
+      field->sampleBatch(points.data(), points.size(), t, samples.data());
+      for (std::size_t k = 0; k < points.size(); ++k)
+      {
+        const double expected = parserValue(parser, points[k].x(), points[k].y(), t);
+        ++compared;
+        if (!sameValue(samples[k].velocity.x(), expected) ||
+          !sameValue(field->velocity(points[k], t).x(), expected) ||
+          (samples[k].status == bezmesh::SampleStatus::Ok) != std::isfinite(expected))
+        {
+          std::cerr << "FAILED: \"" << formula << "\" at (" << points[k].x() << ", "
+                    << points[k].y() << "), t = " << t << ": " << samples[k].velocity.x()
+                    << " against the parser's " << expected << "\n";
+          ok = false;
+          break;
+        }
+      }
+    }
+    if (formula == "mag(iHat)*x" || formula == "dot(iHat, jHat) + y")
+    {
+      ok &= check(!field->IsCompiled(), "a formula with the parser's vectors is parsed");
+    }
+    if (formula == "x > 0 ? sin(y) : cos(t)")
+    {
+      ok &= check(field->IsCompiled(), "conditionals are compiled");
+    }
+  }
+  std::cout << "compiled formulas: " << compiled << " of " << formulas.size() << " compiled, "
+            << compared << " values compared with the parser's\n";
+  ok &= check(compiled >= 250, "most formulas are compiled");
+  return ok;
+}
+
+// Two threads sampling one field at once get what one thread gets.
+bool testFormulaFieldOnThreads()
+{
+  std::string error;
+  auto field = vortexFormulas(error);
+  if (!field)
+  {
+    return check(false, "the vortex formulas parse");
+  }
+  bezmesh::PointList points;
+  for (int i = 0; i < 5000; ++i)
+  {
+    points.emplace_back(std::fmod(0.618034 * i, 1.0), std::fmod(0.414214 * i, 1.0));
+  }
+  std::vector<bezmesh::FieldSample> expected(points.size());
+  field->sampleBatch(points.data(), points.size(), 1.5, expected.data());
+  bool same[2] = { true, true };
+  auto work = [&](int thread)
+  {
+    std::vector<bezmesh::FieldSample> samples(points.size());
+    for (int round = 0; round < 20; ++round)
+    {
+      for (std::size_t first = 0; first < points.size(); first += 100)
+      {
+        field->sampleBatch(points.data() + first, 100, 1.5, samples.data() + first);
+      }
+      for (std::size_t i = 0; i < points.size(); ++i)
+      {
+        same[thread] = same[thread] && samples[i].velocity == expected[i].velocity &&
+          field->velocity(points[i], 1.5) == expected[i].velocity;
+      }
+    }
+  };
+  std::thread other(work, 1);
+  work(0);
+  other.join();
+  bool ok = check(field->isThreadSafe(), "the formula field is thread safe");
+  ok &= check(same[0] && same[1], "two threads sample what one samples");
+  return ok;
+}
+
+// Two discs in the formula rotation, their objects stepped on two threads, take the steps
+// of the built-in rotation on one, record for record.
+bool testFormulaFlowSteppedOnThreads()
+{
+  std::string error;
+  auto rotation = vtkBezmeshFormulaField::Create("-y", "x", error);
+  if (!rotation)
+  {
+    return check(false, "the rotation formulas parse");
+  }
+  bezmesh::TriangulationSettings triangulation;
+  triangulation.refinement.maxSize = 0.3;
+  const bezmesh::TriangulationResult discs = bezmesh::triangulate(
+    bezmesh::Boundary{
+      bezmesh::BoundaryLoop{ { bezmesh::circleSpline(bezmesh::Point2(-2.0, 0.0), 1.0, 12) } },
+      bezmesh::BoundaryLoop{ { bezmesh::circleSpline(bezmesh::Point2(2.0, 0.0), 1.0, 12) } } },
+    triangulation);
+  if (!check(discs.status.isOk(), "two discs meshed"))
+  {
+    return false;
+  }
+  bezmesh::SimulationSettings settings;
+  settings.dt = 0.1;
+  bezmesh::MeshSimulation serial(discs.mesh, settings);
+  settings.parallelFor = bezmesh::threadedFor(2);
+  bezmesh::MeshSimulation parallel(discs.mesh, settings);
+  const bezmesh::RigidRotationField exact(1.0);
+  bool ok = true;
+  for (int step = 0; step < 5 && ok; ++step)
+  {
+    ok &= check(serial.advance(exact).status.isOk(), "a step in the built-in rotation");
+    ok &= check(parallel.advance(*rotation).status.isOk(), "a step in the formula rotation");
+    std::string why;
+    ok &= check(bezmesh::identicalRecords(serial.mesh(), parallel.mesh(), &why),
+      "the formula flow on two threads steps as the built-in one on one");
+    if (!why.empty())
+    {
+      std::cerr << why << "\n";
+    }
   }
   return ok;
 }
@@ -280,6 +561,10 @@ bool testTimeInterpolatedField()
 int TestBezmeshVelocityFields(int, char*[])
 {
   bool ok = testFormulaField();
+  ok &= testFormulaVortexIsBuiltIn();
+  ok &= testCompiledFormulasAreTheParsers();
+  ok &= testFormulaFieldOnThreads();
+  ok &= testFormulaFlowSteppedOnThreads();
   ok &= testDataSetField();
   ok &= testTimeInterpolatedField();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
