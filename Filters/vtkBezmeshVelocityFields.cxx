@@ -14,6 +14,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <sstream>
 
@@ -175,6 +177,69 @@ private:
 
 #if BEZMESH_HAVE_EXPRTK
 
+using ExprTkSettings = exprtk::parser<double>::settings_store;
+
+// One of ExprTk's own unary functions, computed as its built-in node computes it, that
+// returns its last result again when it is called again with the same argument (the same
+// bits): a repeated subexpression, such as sin(pi*x) in sin(pi*x)*sin(pi*x), and one of t
+// alone, such as cos(pi*t/8) over a batch at one time, are computed once. The value is the
+// built-in one in every case; only the number of calls changes.
+class RepeatedCallCache final : public exprtk::ifunction<double>
+{
+public:
+  using Function = double (*)(double);
+
+  RepeatedCallCache(Function f, bool sideEffects)
+    : exprtk::ifunction<double>(1)
+    , F(f)
+    , Value(f(0.0))
+  {
+    // ExprTk folds a call of a function without side effects on constants, as it folds its
+    // built-in functions; ln, a free function of the parser's, it does not fold.
+    this->has_side_effects() = sideEffects;
+  }
+
+  double operator()(const double& v) override
+  {
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    if (bits != this->Argument)
+    {
+      this->Argument = bits;
+      this->Value = this->F(v);
+    }
+    return this->Value;
+  }
+
+private:
+  Function F;
+  std::uint64_t Argument = 0; // the bits of 0.0
+  double Value;
+};
+
+// The functions worth a cache (transcendental ones): ExprTk's built-in ones, disabled in
+// the parser and registered under their names, and the parser's ln (std::log).
+struct CachedFunction
+{
+  const char* Name;
+  ExprTkSettings::settings_base_funcs BaseFunction; // e_bf_unknown: not one of ExprTk's
+  RepeatedCallCache::Function F;
+};
+
+#define BEZMESH_EXPRTK_FUNCTION(name)                                                         \
+  { #name, ExprTkSettings::e_bf_##name, [](double v) { return exprtk::details::numeric::name(v); } }
+const CachedFunction cachedFunctions[] = { BEZMESH_EXPRTK_FUNCTION(sin),
+  BEZMESH_EXPRTK_FUNCTION(cos), BEZMESH_EXPRTK_FUNCTION(tan), BEZMESH_EXPRTK_FUNCTION(cot),
+  BEZMESH_EXPRTK_FUNCTION(sec), BEZMESH_EXPRTK_FUNCTION(csc), BEZMESH_EXPRTK_FUNCTION(asin),
+  BEZMESH_EXPRTK_FUNCTION(acos), BEZMESH_EXPRTK_FUNCTION(atan), BEZMESH_EXPRTK_FUNCTION(sinh),
+  BEZMESH_EXPRTK_FUNCTION(cosh), BEZMESH_EXPRTK_FUNCTION(tanh), BEZMESH_EXPRTK_FUNCTION(asinh),
+  BEZMESH_EXPRTK_FUNCTION(acosh), BEZMESH_EXPRTK_FUNCTION(atanh), BEZMESH_EXPRTK_FUNCTION(exp),
+  BEZMESH_EXPRTK_FUNCTION(expm1), BEZMESH_EXPRTK_FUNCTION(log), BEZMESH_EXPRTK_FUNCTION(log10),
+  BEZMESH_EXPRTK_FUNCTION(log2), BEZMESH_EXPRTK_FUNCTION(log1p), BEZMESH_EXPRTK_FUNCTION(erf),
+  BEZMESH_EXPRTK_FUNCTION(erfc), BEZMESH_EXPRTK_FUNCTION(ncdf), BEZMESH_EXPRTK_FUNCTION(sinc),
+  { "ln", ExprTkSettings::e_bf_unknown, [](double v) { return std::log(v); } } };
+#undef BEZMESH_EXPRTK_FUNCTION
+
 // The formulas compiled with ExprTk over this evaluator's x, y, t. ExprTk compiles the
 // string the parser compiles (the formula without white space) with the parser's
 // optimisations, so that the trees and their values are the parser's.
@@ -191,6 +256,20 @@ public:
     symbols.add_variable("x", formulas->X);
     symbols.add_variable("y", formulas->Y);
     symbols.add_variable("t", formulas->T);
+    for (std::size_t i = 0; i < std::size(cachedFunctions); ++i)
+    {
+      const CachedFunction& f = cachedFunctions[i];
+      const bool base = f.BaseFunction != ExprTkSettings::e_bf_unknown;
+      formulas->Caches[i] = std::make_unique<RepeatedCallCache>(f.F, !base);
+      if (base)
+      {
+        parser.settings().disable_base_function(f.BaseFunction);
+      }
+      if (!symbols.add_reserved_function(f.Name, *formulas->Caches[i]))
+      {
+        return nullptr;
+      }
+    }
     formulas->U.register_symbol_table(symbols);
     formulas->V.register_symbol_table(symbols);
     if (!parser.compile(withoutSpaces(u), formulas->U) ||
@@ -229,6 +308,7 @@ private:
   double X = 0.0;
   double Y = 0.0;
   double T = 0.0;
+  std::unique_ptr<RepeatedCallCache> Caches[std::size(cachedFunctions)];
   exprtk::symbol_table<double> Symbols;
   exprtk::expression<double> U;
   exprtk::expression<double> V;

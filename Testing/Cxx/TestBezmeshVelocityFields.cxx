@@ -334,14 +334,14 @@ bool testCompiledFormulasAreTheParsers()
     {
       ok &= check(!field->IsCompiled(), "a formula with the parser's vectors is parsed");
     }
-    if (formula == "x > 0 ? sin(y) : cos(t)")
+    if (formula == "ln(2)*x*3" || formula == "x > 0 ? sin(y) : cos(t)")
     {
-      ok &= check(field->IsCompiled(), "conditionals are compiled");
+      ok &= check(field->IsCompiled(), "ln and conditionals are compiled");
     }
   }
   std::cout << "compiled formulas: " << compiled << " of " << formulas.size() << " compiled, "
             << compared << " values compared with the parser's\n";
-  ok &= check(compiled >= 250, "most formulas are compiled");
+  ok &= check(compiled >= 300, "most formulas are compiled");
   return ok;
 }
 
