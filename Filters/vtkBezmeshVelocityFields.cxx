@@ -21,8 +21,10 @@
 
 // ExprTk as VTK bundles it, configured as vtkExprTkFunctionParser compiles it (the same
 // definitions of the same templates; the options change the parser, not the evaluation).
-#if __has_include("vtk_exprtk.h") &&                                                        \
+// clang-format off
+#if __has_include("vtk_exprtk.h") && \
   (__has_include(<vtkexprtk/exprtk.hpp>) || __has_include(<exprtk.hpp>))
+// clang-format on
 #define BEZMESH_HAVE_EXPRTK 1
 #define exprtk_disable_string_capabilities
 #define exprtk_disable_rtl_io_file
@@ -154,8 +156,8 @@ namespace
 class ParsedFormulas final : public vtkBezmeshFormulaField::Evaluator
 {
 public:
-  ParsedFormulas(vtkSmartPointer<vtkExprTkFunctionParser> u,
-    vtkSmartPointer<vtkExprTkFunctionParser> v)
+  ParsedFormulas(
+    vtkSmartPointer<vtkExprTkFunctionParser> u, vtkSmartPointer<vtkExprTkFunctionParser> v)
     : U(std::move(u))
     , V(std::move(v))
   {
@@ -226,8 +228,10 @@ struct CachedFunction
   RepeatedCallCache::Function F;
 };
 
-#define BEZMESH_EXPRTK_FUNCTION(name)                                                         \
+// clang-format off
+#define BEZMESH_EXPRTK_FUNCTION(name) \
   { #name, ExprTkSettings::e_bf_##name, [](double v) { return exprtk::details::numeric::name(v); } }
+// clang-format on
 const CachedFunction cachedFunctions[] = { BEZMESH_EXPRTK_FUNCTION(sin),
   BEZMESH_EXPRTK_FUNCTION(cos), BEZMESH_EXPRTK_FUNCTION(tan), BEZMESH_EXPRTK_FUNCTION(cot),
   BEZMESH_EXPRTK_FUNCTION(sec), BEZMESH_EXPRTK_FUNCTION(csc), BEZMESH_EXPRTK_FUNCTION(asin),

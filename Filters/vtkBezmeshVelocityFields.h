@@ -59,8 +59,8 @@ public:
   /**
    * The samples sample() gives, bit for bit, from one evaluator for the whole batch.
    */
-  void sampleBatch(const bezmesh::Point2* x, std::size_t n, double t,
-    bezmesh::FieldSample* out) const override;
+  void sampleBatch(
+    const bezmesh::Point2* x, std::size_t n, double t, bezmesh::FieldSample* out) const override;
 
   /**
    * True when neither formula uses t.

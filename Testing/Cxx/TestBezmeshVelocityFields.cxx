@@ -162,11 +162,6 @@ bool sameValue(double a, double b)
   return std::memcmp(&a, &b, sizeof a) == 0 || (std::isnan(a) && std::isnan(b));
 }
 
-bool sameVelocity(const bezmesh::Point2& a, const bezmesh::Point2& b)
-{
-  return sameValue(a.x(), b.x()) && sameValue(a.y(), b.y());
-}
-
 // The reversed vortex as formulas in the built-in's order of operations (BenchmarkStep's).
 std::unique_ptr<vtkBezmeshFormulaField> vortexFormulas(std::string& error)
 {
@@ -230,11 +225,11 @@ double parserValue(vtkExprTkFunctionParser* parser, double x, double y, double t
 std::string randomFormula(std::mt19937_64& random, int depth = 0)
 {
   static const char* const variables[] = { "x", "y", "t" };
-  static const char* const numbers[] = { "2", "0.5", "3", "1e-3", "3.141592653589793", "0.1",
-    "7", "1.25", "1/3", "10" };
-  static const char* const functions[] = { "sin", "cos", "tan", "exp", "log", "ln", "atan",
-    "sqrt", "abs", "tanh", "sinh", "erf", "asin", "log10", "floor", "expm1", "log1p", "sinc",
-    "cot", "ncdf", "max", "min", "pow", "atan2", "hypot" };
+  static const char* const numbers[] = { "2", "0.5", "3", "1e-3", "3.141592653589793", "0.1", "7",
+    "1.25", "1/3", "10" };
+  static const char* const functions[] = { "sin", "cos", "tan", "exp", "log", "ln", "atan", "sqrt",
+    "abs", "tanh", "sinh", "erf", "asin", "log10", "floor", "expm1", "log1p", "sinc", "cot", "ncdf",
+    "max", "min", "pow", "atan2", "hypot" };
   static const char* const operators[] = { "+", "-", "*", "/", "^" };
   auto pick = [&](auto& list) { return std::string(list[random() % std::size(list)]); };
   switch (random() % (depth > 3 ? 3 : 9))
@@ -277,10 +272,10 @@ bool testCompiledFormulasAreTheParsers()
   bool ok = true;
   std::mt19937_64 random(7);
   std::uniform_real_distribution<double> coordinate(-2.0, 2.0);
-  std::vector<std::string> formulas = { "-y", "x + 0.1*sin(t)", "x*2*3", "2*x*3*y",
-    "x/2/3", "sin(2)*x*3", "ln(2)*x*3", "x^3 + y^-2 - t^0.5", "-sin(x)*-cos(y)",
-    "exp(-x*x - y*y)*(1 + t)", "x - -y", "1/(x - x)", "sqrt(-1) + x", "sign(x)*y",
-    "mag(iHat)*x", "dot(iHat, jHat) + y", "x > 0 ? sin(y) : cos(t)", "if(x < y, x, y)" };
+  std::vector<std::string> formulas = { "-y", "x + 0.1*sin(t)", "x*2*3", "2*x*3*y", "x/2/3",
+    "sin(2)*x*3", "ln(2)*x*3", "x^3 + y^-2 - t^0.5", "-sin(x)*-cos(y)", "exp(-x*x - y*y)*(1 + t)",
+    "x - -y", "1/(x - x)", "sqrt(-1) + x", "sign(x)*y", "mag(iHat)*x", "dot(iHat, jHat) + y",
+    "x > 0 ? sin(y) : cos(t)", "if(x < y, x, y)" };
   for (int i = 0; i < 400; ++i)
   {
     formulas.push_back(randomFormula(random));

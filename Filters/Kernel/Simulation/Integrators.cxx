@@ -369,8 +369,8 @@ BatchAdvance rk4Step(
   {
     const std::size_t n = std::min(rk4Chunk, x.size() - first);
     PointAdvance failure;
-    const std::size_t done =
-      rk4Points(field, x.data() + first, n, t, dt, batch.positions.data() + first, scratch, failure);
+    const std::size_t done = rk4Points(
+      field, x.data() + first, n, t, dt, batch.positions.data() + first, scratch, failure);
     batch.acceptedSteps += static_cast<int>(done);
     if (done < n)
     {

@@ -46,8 +46,7 @@ FieldSample VelocityField::sample(const Point2& x, double t) const
   return s;
 }
 
-void VelocityField::sampleBatch(
-  const Point2* x, std::size_t n, double t, FieldSample* out) const
+void VelocityField::sampleBatch(const Point2* x, std::size_t n, double t, FieldSample* out) const
 {
   for (std::size_t i = 0; i < n; ++i)
   {

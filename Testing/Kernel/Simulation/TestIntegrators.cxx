@@ -158,7 +158,7 @@ TEST(Integrators, RK4BatchFailsAtTheFirstPointThatFailsAlone)
   for (const std::size_t late : { std::size_t(3), std::size_t(300), std::size_t(700) })
   {
     PointList points(800, Point2(0.0, 0.0));
-    points[late] = Point2(0.95, 0.0);   // fails in stage 4
+    points[late] = Point2(0.95, 0.0);    // fails in stage 4
     points[late + 5] = Point2(2.0, 0.0); // fails in stage 1
     points[late + 300 < 800 ? late + 300 : 799] = Point2(0.97, 0.0);
     const BatchAdvance batch = rk4Step(field, points, 0.0, 0.1);
@@ -166,7 +166,8 @@ TEST(Integrators, RK4BatchFailsAtTheFirstPointThatFailsAlone)
     ASSERT_FALSE(alone.status.isOk());
     EXPECT_EQ(batch.failedIndex, late);
     EXPECT_EQ(batch.fieldStatus, SampleStatus::NonFinite);
-    EXPECT_EQ(batch.status.message(), "point " + std::to_string(late) + ": " + alone.status.message());
+    EXPECT_EQ(
+      batch.status.message(), "point " + std::to_string(late) + ": " + alone.status.message());
     EXPECT_EQ(batch.acceptedSteps, static_cast<int>(late));
     EXPECT_EQ(batch.positions, points);
   }
@@ -175,8 +176,8 @@ TEST(Integrators, RK4BatchFailsAtTheFirstPointThatFailsAlone)
   const PointList points = { Point2(0.0, 0.0), Point2(1.7e308, 0.0) };
   const BatchAdvance batch = rk4Step(huge, points, 0.0, 1.0);
   EXPECT_EQ(batch.failedIndex, 1u);
-  EXPECT_EQ(batch.status.message(),
-    "point 1: " + rk4Step(huge, points[1], 0.0, 1.0).status.message());
+  EXPECT_EQ(
+    batch.status.message(), "point 1: " + rk4Step(huge, points[1], 0.0, 1.0).status.message());
 }
 
 TEST(Integrators, AdaptiveMeetsToleranceOnRotation)
