@@ -89,6 +89,7 @@ private:
   std::unique_ptr<Evaluator> Take() const;
   // Back into the pool.
   void Give(std::unique_ptr<Evaluator> evaluator) const;
+  // The samples at x[i], t (i < n), by an evaluator taken for the call.
   void Evaluate(const bezmesh::Point2* x, std::size_t n, double t, bezmesh::FieldSample* out) const;
 
   std::string UFormula;
