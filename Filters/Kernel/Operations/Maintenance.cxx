@@ -200,6 +200,23 @@ bool mergedPieceStaysUnsplit(const CurvedMesh& mesh, VertexId v, double maxChord
     angle(chord, b - mesh.controlPoint(starting)) <= maxTurn;
 }
 
+// A boundary vertex at a knot of one curve, not a corner: knot removal may take it.
+bool isRemovableKnot(const MeshVertex& vertex)
+{
+  return !vertex.corner && vertex.boundary.isBoundary() && vertex.boundary.curve >= 0;
+}
+
+// The rule coarsening and the per-step thinning share for removing boundary vertex v's
+// knot: the merged piece stays well inside the splits' bounds (half the size bound, half
+// the turn bound) and, with refitResiduals, both pieces' residuals are below the tracking
+// tolerance divided by mergedResidualGrowth.
+bool knotRemovalLeavesPieceUnsplit(const CurvedMesh& mesh, VertexId v, double sizeBound,
+  double maxBoundaryTurn, double tolerance, const std::vector<PieceResidual>* refitResiduals)
+{
+  return mergedPieceStaysUnsplit(mesh, v, 0.5 * sizeBound, 0.5 * maxBoundaryTurn,
+    refitResiduals, tolerance / mergedResidualGrowth);
+}
+
 // One maintenance pass over a mesh; the steps of the file comment of Maintenance.h.
 class Maintainer
 {
@@ -762,8 +779,7 @@ private:
     const double size = this->sizeBound();
     const auto crowded = [&](VertexId v)
     {
-      const MeshVertex& vertex = this->Mesh.vertex(v);
-      if (vertex.corner || !vertex.boundary.isBoundary() || vertex.boundary.curve < 0)
+      if (!isRemovableKnot(this->Mesh.vertex(v)))
       {
         return false;
       }
@@ -781,8 +797,8 @@ private:
         }
       }
       return shortest < crowdedFraction * longest &&
-        mergedPieceStaysUnsplit(this->Mesh, v, 0.5 * size, 0.5 * this->Settings.maxBoundaryTurn,
-          this->RefitResiduals, tolerance / mergedResidualGrowth);
+        knotRemovalLeavesPieceUnsplit(this->Mesh, v, size, this->Settings.maxBoundaryTurn,
+          tolerance, this->RefitResiduals);
     };
     std::vector<VertexId> candidates;
     for (const VertexId v : this->Mesh.vertexIds())
@@ -792,15 +808,11 @@ private:
         candidates.push_back(v);
       }
     }
-    BoundaryDeletionOptions options;
-    options.maxDeviation = removalDeviation(tolerance);
-    options.restoreDelaunay = false; // afterChange's flips carry the fields
     for (const VertexId v : candidates)
     {
-      if (this->Report.status.isOk() && this->Mesh.isVertexAlive(v) && crowded(v) &&
-        this->removeAndRepair(v, [&] { return removeBoundaryVertex(this->Mesh, v, options).done(); }))
+      if (this->Report.status.isOk() && this->Mesh.isVertexAlive(v) && crowded(v))
       {
-        ++this->Report.boundaryDeletions;
+        this->removeBoundaryKnot(v);
       }
     }
   }
@@ -826,23 +838,34 @@ private:
     const std::array<VertexId, 2> ends = this->Mesh.edge(piece).vertices;
     for (const VertexId v : ends)
     {
-      const MeshVertex& vertex = this->Mesh.vertex(v);
-      if (vertex.corner || !vertex.boundary.isBoundary() || vertex.boundary.curve < 0)
-      {
-        continue;
-      }
-      BoundaryDeletionOptions options;
-      options.maxDeviation = removalDeviation(this->Settings.boundaryTolerance);
-      options.restoreDelaunay = false; // afterChange's flips carry the fields
-      if (this->removeAndRepair(
-            v, [&] { return removeBoundaryVertex(this->Mesh, v, options).done(); }))
+      if (this->removeBoundaryKnot(v))
       {
         --this->KnotRemovalsLeft;
-        ++this->Report.boundaryDeletions;
         return true;
       }
     }
     return false;
+  }
+
+  // Removes v's knot from its curve (knot removal within removalDeviation of the boundary
+  // tolerance, Operations/BoundaryDeletion.h) when isRemovableKnot; true when removed,
+  // the triangles around repaired as removeAndRepair does.
+  bool removeBoundaryKnot(VertexId v)
+  {
+    if (!isRemovableKnot(this->Mesh.vertex(v)))
+    {
+      return false;
+    }
+    BoundaryDeletionOptions options;
+    options.maxDeviation = removalDeviation(this->Settings.boundaryTolerance);
+    options.restoreDelaunay = false; // afterChange's flips carry the fields
+    if (!this->removeAndRepair(
+          v, [&] { return removeBoundaryVertex(this->Mesh, v, options).done(); }))
+    {
+      return false;
+    }
+    ++this->Report.boundaryDeletions;
+    return true;
   }
 
   // Removes v by `remove` (true when it did), the fields carried from v's star to the
@@ -1447,10 +1470,10 @@ CoarseningOptions coarseningWithinSizeBound(
   const double size = settings.maxSize > 0.0 ? settings.maxSize
                                              : std::numeric_limits<double>::infinity();
   const double turn = settings.maxBoundaryTurn;
-  const double residual = settings.boundaryTolerance / mergedResidualGrowth;
+  const double tolerance = settings.boundaryTolerance;
   options.boundaryCandidate =
-    [size, turn, refitResiduals, residual](const CurvedMesh& mesh, VertexId v)
-  { return mergedPieceStaysUnsplit(mesh, v, 0.5 * size, 0.5 * turn, refitResiduals, residual); };
+    [size, turn, tolerance, refitResiduals](const CurvedMesh& mesh, VertexId v)
+  { return knotRemovalLeavesPieceUnsplit(mesh, v, size, turn, tolerance, refitResiduals); };
   return options;
 }
 
