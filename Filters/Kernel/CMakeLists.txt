@@ -7,12 +7,14 @@ set(bezmesh_kernel_sources
   Geometry/BoundaryMarkers.cxx
   Geometry/OutlineFit.cxx
   Predicates/ExactPredicates.cxx
+  Predicates/ProtectiveLens.cxx
   Predicates/CurveSide.cxx
   Predicates/PointInCurvedTriangle.cxx
   Predicates/TriangleValidity.cxx
   Geometry/Shapes.cxx
   Geometry/BoundaryFile.cxx
   Geometry/MortonOrder.cxx
+  Geometry/TriangleGeometry.cxx
   Mesh/EdgeTable.cxx
   Mesh/LargePages.cxx
   Mesh/CurvedMesh.cxx
@@ -22,6 +24,7 @@ set(bezmesh_kernel_sources
   Mesh/CurvedMeshCheck.cxx
   Mesh/PointLocation.cxx
   Mesh/CanonicalMesh.cxx
+  Mesh/LogicalTriangulation.cxx
   Operations/Smoothing.cxx
   Operations/Triangulate.cxx
   Operations/TriangulationDemand.cxx

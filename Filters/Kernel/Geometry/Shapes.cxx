@@ -1,5 +1,7 @@
 #include "Geometry/Shapes.h"
 
+#include "Geometry/Constants.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -13,8 +15,6 @@ namespace bezmesh
 {
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
-
 void requireFiniteValue(double value, const char* where, const char* what)
 {
   if (!std::isfinite(value))

@@ -57,6 +57,7 @@
 #include "Geometry/QuadraticBSpline.h"
 #include "Mesh/EdgeTable.h"
 #include "Mesh/LargePages.h"
+#include "Mesh/MeshIds.h"
 #include "Parallel.h"
 #include "Predicates/TriangleValidity.h"
 #include "Status.h"
@@ -70,11 +71,6 @@
 
 namespace bezmesh
 {
-
-using VertexId = std::int32_t;
-using EdgeId = std::int32_t;
-using TriangleId = std::int32_t;
-constexpr std::int32_t NoId = -1;
 
 // Where a vertex sits on the boundary. Interior vertices have loop == -1.
 // curve/parameter: the curve of `loop` that contains the vertex, or starts at it, and the

@@ -3,7 +3,7 @@
 #include "Mesh/CurvedMesh.h"
 
 #include "Mesh/CurvedMeshInternal.h"
-#include "Mesh/IdMarks.h"
+#include "Mesh/LawsonFlips.h"
 #include "Predicates/ExactPredicates.h"
 
 #include <algorithm>
@@ -724,54 +724,34 @@ DelaunayResult CurvedMesh::restoreDelaunay(const DelaunayOptions& options)
   {
     throw InputError("CurvedMesh::restoreDelaunay: maxFlips must be >= 0");
   }
+  for (const EdgeId e : options.seeds)
+  {
+    this->edge(e);
+  }
   DelaunayResult result;
-  std::vector<EdgeId> stack;
-  if (options.seeds.empty())
-  {
-    stack = this->edgeIds();
-  }
-  else
-  {
-    for (const EdgeId e : options.seeds)
-    {
-      this->edge(e);
-      stack.push_back(e);
-    }
-  }
-  IdMarks queued(this->Edges.size(), options.seeds.empty());
-  for (const EdgeId e : stack)
-  {
-    queued.mark(e);
-  }
   const FlipPolicy other = options.policy == FlipPolicy::Straighten
     ? FlipPolicy::KeepControlPoint
     : FlipPolicy::Straighten;
-  // Termination: every flip of a failing edge lowers the lifted (paraboloid) triangulation,
-  // so no flip sequence repeats; skipped flips change nothing. The budget bounds the work.
-  while (!stack.empty())
-  {
-    const EdgeId e = stack.back();
-    stack.pop_back();
-    queued.unmark(e);
-    if (!this->isEdgeAlive(e) || this->isLocallyDelaunay(e))
+  flipToDelaunay(*this, options.seeds,
+    [&](EdgeId e) -> std::optional<FlipResult>
     {
-      continue;
-    }
-    if (result.flips >= options.maxFlips)
-    {
-      result.status = Status::error(StatusCode::BudgetExhausted,
-        "CurvedMesh::restoreDelaunay: flip budget of " + std::to_string(options.maxFlips) +
-          " reached");
-      return result;
-    }
-    FlipResult flip = this->flipEdge(e, options.policy);
-    if (flip.refusal == Refusal::InvalidElement || flip.refusal == Refusal::UndecidedElement)
-    {
-      flip = this->flipEdge(e, other);
-    }
-    if (!flip.done())
-    {
-      if (flip.refusal == Refusal::NotConvex)
+      if (result.flips >= options.maxFlips)
+      {
+        result.status = Status::error(StatusCode::BudgetExhausted,
+          "CurvedMesh::restoreDelaunay: flip budget of " + std::to_string(options.maxFlips) +
+            " reached");
+        return std::nullopt;
+      }
+      FlipResult flip = this->flipEdge(e, options.policy);
+      if (flip.refusal == Refusal::InvalidElement || flip.refusal == Refusal::UndecidedElement)
+      {
+        flip = this->flipEdge(e, other);
+      }
+      if (flip.done())
+      {
+        ++result.flips;
+      }
+      else if (flip.refusal == Refusal::NotConvex)
       {
         ++result.skippedNotConvex;
       }
@@ -779,25 +759,8 @@ DelaunayResult CurvedMesh::restoreDelaunay(const DelaunayOptions& options)
       {
         ++result.skippedInvalid;
       }
-      continue;
-    }
-    ++result.flips;
-    for (const TriangleId t : flip.triangles)
-    {
-      for (const EdgeId outer : this->Triangles[t].e)
-      {
-        if (outer == e)
-        {
-          continue;
-        }
-        if (!queued.has(outer))
-        {
-          queued.mark(outer);
-          stack.push_back(outer);
-        }
-      }
-    }
-  }
+      return flip;
+    });
   return result;
 }
 

@@ -1,6 +1,7 @@
 #include "Operations/KnotSliding.h"
 
 #include "Geometry/BezierTriangle.h"
+#include "Geometry/Constants.h"
 #include "Geometry/QuadraticBSpline.h"
 #include "Predicates/ExactPredicates.h"
 #include "Predicates/TriangleValidity.h"
@@ -18,8 +19,6 @@ namespace bezmesh
 {
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
-
 // Boundary vertex v as knot `knot` of curve (loop, curve): the curve rebuilt from the
 // mesh and its tagged edges in curve order (edge k starts at knot k).
 struct KnotOfVertex

@@ -1,12 +1,15 @@
 #include "Operations/Maintenance.h"
 
-#include "Mesh/IdMarks.h"
+#include "Geometry/Constants.h"
+#include "Geometry/TriangleGeometry.h"
+#include "Mesh/LawsonFlips.h"
 #include "Mesh/PointLocation.h"
 #include "Operations/BoundaryDeletion.h"
 #include "Operations/FieldTransfer.h"
 #include "Operations/KnotSliding.h"
 #include "Operations/Refinement.h"
 #include "Predicates/ExactPredicates.h"
+#include "Predicates/ProtectiveLens.h"
 
 #include <algorithm>
 #include <array>
@@ -23,8 +26,6 @@ namespace bezmesh
 {
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
-
 template <std::size_t N>
 std::vector<TriangleId> aliveOnly(const std::array<TriangleId, N>& ids)
 {
@@ -240,48 +241,29 @@ public:
   // Lawson flips from the seeds (every edge when empty); flipped triangles go to touched.
   void flipToDelaunay(std::vector<EdgeId> seeds, std::vector<TriangleId>* touched)
   {
-    const bool all = seeds.empty();
-    std::vector<EdgeId> stack = all ? this->Mesh.edgeIds() : std::move(seeds);
-    IdMarks queued(this->Mesh.edgeIdEnd(), all);
-    for (const EdgeId e : stack)
+    if (!this->Report.status.isOk())
     {
-      queued.mark(e);
+      return;
     }
-    while (!stack.empty() && this->Report.status.isOk())
-    {
-      const EdgeId e = stack.back();
-      stack.pop_back();
-      queued.unmark(e);
-      if (!this->Mesh.isEdgeAlive(e) || this->Mesh.isLocallyDelaunay(e))
+    bezmesh::flipToDelaunay(this->Mesh, std::move(seeds),
+      [&](EdgeId e) -> std::optional<FlipResult>
       {
-        continue;
-      }
-      if (this->Report.flips >= this->Settings.maxFlips)
-      {
-        this->exhausted("flip budget of " + std::to_string(this->Settings.maxFlips));
-        return;
-      }
-      const FlipResult flip = this->flip(e);
-      if (!flip.done())
-      {
-        continue;
-      }
-      for (const TriangleId t : flip.triangles)
-      {
-        if (touched)
+        if (this->Report.flips >= this->Settings.maxFlips)
         {
-          touched->push_back(t);
+          this->exhausted("flip budget of " + std::to_string(this->Settings.maxFlips));
+          return std::nullopt;
         }
-        for (const EdgeId outer : this->Mesh.triangle(t).e)
+        const FlipResult flip = this->flip(e);
+        if (flip.done() && touched)
         {
-          if (outer != e && !queued.has(outer))
-          {
-            queued.mark(outer);
-            stack.push_back(outer);
-          }
+          touched->insert(touched->end(), flip.triangles.begin(), flip.triangles.end());
         }
-      }
-    }
+        if (!this->Report.status.isOk())
+        {
+          return std::nullopt;
+        }
+        return flip;
+      });
   }
 
   // Smoothing of every edge whose star needs it, deciding each triangle once (it is in

@@ -1,5 +1,6 @@
 #include "Operations/Triangulate.h"
 
+#include "Geometry/Constants.h"
 #include "Geometry/MortonOrder.h"
 #include "Geometry/Shapes.h"
 #include "Operations/Smoothing.h"
@@ -14,8 +15,6 @@ namespace bezmesh
 {
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
-
 struct PieceBox
 {
   std::array<Point2, 3> points;
@@ -319,12 +318,11 @@ QuadraticTriangle controlTriangle(const LogicalTriangulation& lt, int t)
   {
     q[i] = lt.vertices()[tri.v[i]].position;
   }
-  // VTK edge k joins corners k and k+1: it is opposite corner k+2, slot (k + 2) % 3.
+  // VTK edge k joins corners k and k+1, as side k does.
   for (int k = 0; k < 3; ++k)
   {
-    const int slot = (k + 2) % 3;
-    const int s = tri.segment[slot];
-    q[3 + k] = s >= 0 ? lt.segmentControlPoint(s) : 0.5 * (q[k] + q[(k + 1) % 3]);
+    const SegmentId s = tri.segment[k];
+    q[3 + k] = s != NoId ? lt.segmentControlPoint(s) : 0.5 * (q[k] + q[(k + 1) % 3]);
   }
   return q;
 }
@@ -531,7 +529,7 @@ TriangulationResult triangulate(const Boundary& boundary, const TriangulationSet
   LogicalTriangulation lt(boundary);
   long insertions = 0;
   long splits = 0;
-  const Status recovered = lt.recoverBoundary(settings.refinement, insertions, splits);
+  const Status recovered = recoverBoundary(lt, settings.refinement, insertions, splits);
   if (!recovered.isOk())
   {
     return failure(recovered);
@@ -551,7 +549,7 @@ TriangulationResult triangulate(const Boundary& boundary, const TriangulationSet
   {
     // Once a budget is hit, later rounds only split the pieces next to uncertified
     // triangles, without refining again.
-    const RefinementReport refined = report.budgetHit ? RefinementReport() : lt.refine(refinement);
+    const RefinementReport refined = report.budgetHit ? RefinementReport() : refine(lt, refinement);
     report.circumcentres += refined.circumcentres;
     report.boundarySplits += refined.boundarySplits;
     refinement.maxInsertions =
@@ -572,7 +570,7 @@ TriangulationResult triangulate(const Boundary& boundary, const TriangulationSet
       repair.sizing = nullptr;
       repair.maxInsertions = RefinementSettings().maxInsertions;
       repair.maxIterations = RefinementSettings().maxIterations;
-      const RefinementReport repaired = lt.refine(repair);
+      const RefinementReport repaired = refine(lt, repair);
       report.circumcentres += repaired.circumcentres;
       report.boundarySplits += repaired.boundarySplits;
       if (repaired.budgetHit)
@@ -625,7 +623,7 @@ TriangulationResult triangulate(const Boundary& boundary, const TriangulationSet
   {
     report.minAngle = std::min(report.minAngle, logicalMinAngle(result.mesh.bezierTriangle(t)));
   }
-  report.skippedInputAngle = lt.inputAngleTriangles(settings.refinement);
+  report.skippedInputAngle = inputAngleTriangles(lt, settings.refinement);
   for (const LogicalTriangulation::Segment& seg : lt.segments())
   {
     if (seg.alive)

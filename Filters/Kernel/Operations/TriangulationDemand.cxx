@@ -20,7 +20,7 @@ TriangulationDemand triangulationDemand(
   }
   LogicalTriangulation lt(boundary);
   long splits = 0;
-  demand.status = lt.recoverBoundary(settings.refinement, demand.recoveryInsertions, splits);
+  demand.status = recoverBoundary(lt, settings.refinement, demand.recoveryInsertions, splits);
   if (!demand.status.isOk())
   {
     demand.recoveryInsertions = 0;

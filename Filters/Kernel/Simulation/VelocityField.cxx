@@ -1,5 +1,7 @@
 #include "Simulation/VelocityField.h"
 
+#include "Geometry/Constants.h"
+
 #include <complex>
 #include <limits>
 #include <sstream>
@@ -10,7 +12,6 @@ namespace bezmesh
 namespace
 {
 
-constexpr double pi = 3.14159265358979323846;
 
 Point2 notANumber()
 {
@@ -168,14 +169,14 @@ ChannelCylinderFlowField::ChannelCylinderFlowField(
   }
   if (K >= 0)
   {
-    // sum_{k > K} 1/k^2 = pi^2/6 - sum_{k <= K} 1/k^2, summed small terms first.
+    // sum_{k > K} 1/k^2 = Pi^2/6 - sum_{k <= K} 1/k^2, summed small terms first.
     double head = 0.0;
     for (int k = K; k >= 1; --k)
     {
       head += 1.0 / (double(k) * double(k));
     }
     const double L = 2.0 * H;
-    this->Tail = -(2.0 / (L * L)) * (pi * pi / 6.0 - head);
+    this->Tail = -(2.0 / (L * L)) * (Pi * Pi / 6.0 - head);
   }
 }
 
@@ -201,9 +202,9 @@ FieldSample ChannelCylinderFlowField::sample(const Point2& x, double) const
   Complex images;
   if (this->K == allImages)
   {
-    // sum_{k in Z} 1/(z - i k L)^2 = (pi/L)^2 / sinh^2(pi z / L).
-    const Complex sh = std::sinh(pi * z / L);
-    images = (pi / L) * (pi / L) / (sh * sh);
+    // sum_{k in Z} 1/(z - i k L)^2 = (Pi/L)^2 / sinh^2(Pi z / L).
+    const Complex sh = std::sinh(Pi * z / L);
+    images = (Pi / L) * (Pi / L) / (sh * sh);
   }
   else
   {
@@ -237,10 +238,10 @@ ReversedVortexField::ReversedVortexField(double T)
 
 Point2 ReversedVortexField::velocity(const Point2& x, double t) const
 {
-  const double sx = std::sin(pi * x.x());
-  const double sy = std::sin(pi * x.y());
-  const double c = std::cos(pi * t / this->T);
-  return Point2(sx * sx * std::sin(2.0 * pi * x.y()) * c, -std::sin(2.0 * pi * x.x()) * sy * sy * c);
+  const double sx = std::sin(Pi * x.x());
+  const double sy = std::sin(Pi * x.y());
+  const double c = std::cos(Pi * t / this->T);
+  return Point2(sx * sx * std::sin(2.0 * Pi * x.y()) * c, -std::sin(2.0 * Pi * x.x()) * sy * sy * c);
 }
 
 } // namespace bezmesh

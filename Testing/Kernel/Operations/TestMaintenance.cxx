@@ -1,8 +1,8 @@
 #include "Operations/Maintenance.h"
 
 #include "OperationsTestSupport.h"
+#include "Geometry/TriangleGeometry.h"
 #include "Operations/FieldTransfer.h"
-#include "Operations/Refinement.h"
 #include "Operations/VertexDeletion.h"
 
 #include <gtest/gtest.h>

@@ -1,6 +1,8 @@
 #include "Operations/Refinement.h"
 
+#include "Geometry/Constants.h"
 #include "Geometry/Shapes.h"
+#include "Geometry/TriangleGeometry.h"
 #include "Predicates/ExactPredicates.h"
 
 #include <gtest/gtest.h>
@@ -15,7 +17,6 @@ namespace bezmesh
 namespace
 {
 using LT = LogicalTriangulation;
-constexpr double Pi = 3.14159265358979323846;
 
 // Counter-clockwise triangles, symmetric neighbours, and every non-segment interior edge
 // locally Delaunay (exact incircle).
@@ -132,7 +133,7 @@ TEST(LogicalTriangulation, KnotPointsAreDelaunayAndRecoveredSegmentsAreEdges)
   expectConstrainedDelaunay(lt);
   long insertions = 0;
   long splits = 0;
-  ASSERT_TRUE(lt.recoverBoundary(RefinementSettings(), insertions, splits).isOk());
+  ASSERT_TRUE(recoverBoundary(lt, RefinementSettings(), insertions, splits).isOk());
   expectConstrainedDelaunay(lt);
   for (std::size_t s = 0; s < lt.segments().size(); ++s)
   {
@@ -151,7 +152,7 @@ TEST(LogicalTriangulation, SegmentSplitIsKnotInsertion)
   LT lt(Boundary{ BoundaryLoop{ { circle } } });
   long insertions = 0;
   long splits = 0;
-  ASSERT_TRUE(lt.recoverBoundary(RefinementSettings(), insertions, splits).isOk());
+  ASSERT_TRUE(recoverBoundary(lt, RefinementSettings(), insertions, splits).isOk());
   const int before = lt.boundary()[0].curves[0].pieceCount();
   EXPECT_THROW(lt.splitSegment(-1), InputError);
   int alive = 0;
@@ -198,9 +199,9 @@ TEST(LogicalTriangulation, RefinementReachesTheAngleBoundAndStaysDelaunay)
   settings.maxSize = 0.2;
   long insertions = 0;
   long splits = 0;
-  ASSERT_TRUE(lt.recoverBoundary(settings, insertions, splits).isOk());
+  ASSERT_TRUE(recoverBoundary(lt, settings, insertions, splits).isOk());
   lt.classifyRegions(false);
-  const RefinementReport report = lt.refine(settings);
+  const RefinementReport report = refine(lt, settings);
   ASSERT_TRUE(report.status.isOk()) << report.status.message();
   EXPECT_FALSE(report.budgetHit);
   expectConstrainedDelaunay(lt);
@@ -235,9 +236,9 @@ TEST(LogicalTriangulation, IterationBudgetEndsTheLoop)
   settings.maxIterations = 50;
   long insertions = 0;
   long splits = 0;
-  ASSERT_TRUE(lt.recoverBoundary(settings, insertions, splits).isOk());
+  ASSERT_TRUE(recoverBoundary(lt, settings, insertions, splits).isOk());
   lt.classifyRegions(false);
-  const RefinementReport report = lt.refine(settings);
+  const RefinementReport report = refine(lt, settings);
   EXPECT_EQ(report.status.code(), StatusCode::BudgetExhausted);
   EXPECT_TRUE(report.budgetHit);
   EXPECT_EQ(report.iterations, 50);
@@ -258,9 +259,9 @@ TEST(LogicalTriangulation, SmallInputAngleIsLeftAloneAndCounted)
   RefinementSettings settings;
   long insertions = 0;
   long splits = 0;
-  ASSERT_TRUE(lt.recoverBoundary(settings, insertions, splits).isOk());
+  ASSERT_TRUE(recoverBoundary(lt, settings, insertions, splits).isOk());
   lt.classifyRegions(false);
-  const RefinementReport report = lt.refine(settings);
+  const RefinementReport report = refine(lt, settings);
   ASSERT_TRUE(report.status.isOk()) << report.status.message();
   expectConstrainedDelaunay(lt);
   long skinny = 0;
@@ -290,7 +291,7 @@ TEST(LogicalTriangulation, SmallInputAngleIsLeftAloneAndCounted)
   }
   EXPECT_EQ(skinny, 1);
   EXPECT_EQ(report.skippedInputAngle, 1);
-  EXPECT_EQ(lt.inputAngleTriangles(settings), 1);
+  EXPECT_EQ(inputAngleTriangles(lt, settings), 1);
 }
 
 } // namespace
