@@ -49,6 +49,19 @@ function(bezmesh_build_module)
 endfunction()
 bezmesh_build_module()
 
+# The Python package (CMake/BezmeshPython.cmake): on by default when this VTK has Python
+# wrapping, except in sanitizer builds (python3 cannot load an instrumented module).
+if(VTK_WRAP_PYTHON AND NOT BEZMESH_SANITIZE)
+  set(bezmesh_python_default ON)
+else()
+  set(bezmesh_python_default OFF)
+endif()
+option(BEZMESH_WITH_PYTHON "Build the Python package bezmesh (needs a VTK with Python wrapping)"
+  ${bezmesh_python_default})
+if(BEZMESH_WITH_PYTHON)
+  include("${CMAKE_CURRENT_LIST_DIR}/BezmeshPython.cmake")
+endif()
+
 add_subdirectory(Examples)
 add_subdirectory(Apps)
 
@@ -65,7 +78,12 @@ if(BEZMESH_WITH_PLUGIN)
   add_subdirectory(Plugin)
 endif()
 
-# The installed package, built and used from outside (after the plugin, which it installs).
+if(BUILD_TESTING AND BEZMESH_WITH_PYTHON)
+  add_subdirectory(Testing/Python)
+endif()
+
+# The installed package, built and used from outside (after the plugin and the Python
+# package, which it installs).
 if(BUILD_TESTING)
   add_subdirectory(Testing/Install)
 endif()

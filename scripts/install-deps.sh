@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   cmake g++ make
   clang libclang-rt-14-dev
-  paraview-dev python3-paraview
+  paraview-dev python3-paraview python3-dev
   openmpi-bin libopenmpi-dev
   libeigen3-dev libnlopt-cxx-dev
   libgtest-dev libbenchmark-dev libgmp-dev

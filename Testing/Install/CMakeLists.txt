@@ -3,15 +3,23 @@
 # BezmeshInstalled):
 # - Install.Prefix: `cmake --install` of this build into the prefix; the headers, the
 #   libraries, the package configuration, the bezmesh command and the plugin are there, and
-#   the command and the plugin load the module's library from the prefix;
+#   the command, the plugin and the Python package load the module's library from the
+#   prefix;
 # - Install.Example: Examples/Installed configured with CMAKE_PREFIX_PATH alone (its
 #   find_package(Bezmesh) finds the prefix and VTK), built and run, its mesh file checked;
 # - Install.Plugin: pvbatch loads the installed plugin and meshes a cell with it;
-# - Install.ReadmeExample: the README's C++ pipeline is the example's code.
+# - Install.Python: the README's Python pipeline run with the package bezmesh imported from
+#   the prefix, its mesh checked (Testing/Python/TestCellsPipeline.py);
+# - Install.ReadmeExample: the README's C++ and Python pipelines are the example's code.
 set(bezmesh_install_prefix "${CMAKE_CURRENT_BINARY_DIR}/prefix")
 set(bezmesh_installed_plugin "")
 if(BEZMESH_WITH_PLUGIN)
   set(bezmesh_installed_plugin "${CMAKE_INSTALL_LIBDIR}/paraview-plugins/Bezmesh/$<TARGET_FILE_NAME:Bezmesh>")
+endif()
+set(bezmesh_installed_python_module "")
+if(BEZMESH_WITH_PYTHON)
+  set(bezmesh_installed_python_module
+    "${BEZMESH_PYTHON_DESTINATION}/bezmesh/$<TARGET_FILE_NAME:BezmeshFiltersPython>")
 endif()
 
 add_test(NAME Install.Prefix
@@ -25,6 +33,7 @@ add_test(NAME Install.Prefix
     "-DMODULE_LIBRARY=$<TARGET_FILE_NAME:Bezmesh::Filters>"
     "-DKERNEL_LIBRARY=$<TARGET_FILE_NAME:bezmesh_kernel>"
     "-DPLUGIN=${bezmesh_installed_plugin}"
+    "-DPYTHON_MODULE=${bezmesh_installed_python_module}"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/InstallPrefix.cmake")
 set_tests_properties(Install.Prefix PROPERTIES FIXTURES_SETUP BezmeshInstalled)
 
@@ -59,6 +68,16 @@ if(BEZMESH_WITH_PLUGIN)
       "${bezmesh_install_prefix}"
       "$<TARGET_FILE_NAME:Bezmesh::Filters>")
   set_tests_properties(Install.Plugin PROPERTIES FIXTURES_REQUIRED BezmeshInstalled TIMEOUT 120)
+endif()
+
+if(BEZMESH_WITH_PYTHON)
+  add_test(NAME Install.Python
+    COMMAND ${BEZMESH_PYTHON_EXECUTABLE} "${PROJECT_SOURCE_DIR}/Testing/Python/TestCellsPipeline.py"
+      "${PROJECT_SOURCE_DIR}/Examples/Installed/cells_pipeline.py"
+      "${CMAKE_CURRENT_BINARY_DIR}/python" "${bezmesh_install_prefix}")
+  set_tests_properties(Install.Python PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${bezmesh_install_prefix}/${BEZMESH_PYTHON_DESTINATION}"
+    FIXTURES_REQUIRED BezmeshInstalled TIMEOUT 120)
 endif()
 
 if(BEZMESH_PYTHON3)

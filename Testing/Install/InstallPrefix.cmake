@@ -1,8 +1,9 @@
 # Install.Prefix: installs the build BUILD into a fresh PREFIX and checks what a user of the
 # install needs is there (BINDIR, LIBDIR, INCLUDEDIR, CMAKEDIR: the install folders;
 # MODULE_LIBRARY, KERNEL_LIBRARY: library file names; PLUGIN: the plugin under the prefix,
-# empty without one), and that the bezmesh command and the plugin load the module's
-# library from the prefix, not from the build.
+# empty without one; PYTHON_MODULE: the wrapped module of the Python package under the
+# prefix, empty without one), and that the bezmesh command, the plugin and the Python
+# module load the module's library from the prefix, not from the build.
 #   cmake -DBUILD=... -DPREFIX=... ... -P InstallPrefix.cmake
 file(REMOVE_RECURSE "${PREFIX}")
 execute_process(COMMAND "${CMAKE_COMMAND}" --install "${BUILD}" --prefix "${PREFIX}"
@@ -39,6 +40,10 @@ if(PLUGIN)
     "${CMAKEDIR}/BezmeshPlugins-targets.cmake"
     "${CMAKEDIR}/BezmeshPlugins-paraview-plugin-properties.cmake")
 endif()
+if(PYTHON_MODULE)
+  get_filename_component(python_package "${PYTHON_MODULE}" DIRECTORY)
+  list(APPEND expected "${PYTHON_MODULE}" "${python_package}/__init__.py")
+endif()
 set(missing "")
 foreach(file IN LISTS expected)
   if(NOT EXISTS "${PREFIX}/${file}")
@@ -70,6 +75,9 @@ check_loads_module_from_prefix("${BINDIR}/bezmesh")
 if(PLUGIN)
   check_loads_module_from_prefix("${PLUGIN}")
 endif()
+if(PYTHON_MODULE)
+  check_loads_module_from_prefix("${PYTHON_MODULE}")
+endif()
 
 execute_process(COMMAND "${PREFIX}/${BINDIR}/bezmesh" --help
   RESULT_VARIABLE status OUTPUT_VARIABLE output ERROR_VARIABLE errors)
@@ -77,4 +85,4 @@ if(NOT status EQUAL 0 OR NOT output MATCHES "--flow")
   message(FATAL_ERROR "the installed bezmesh --help exited ${status}:\n${output}\n${errors}")
 endif()
 list(LENGTH expected count)
-message(STATUS "installed into ${PREFIX}: the ${count} files checked are there; bezmesh and the plugin load ${LIBDIR}/${MODULE_LIBRARY} from the prefix")
+message(STATUS "installed into ${PREFIX}: the ${count} files checked are there; bezmesh, the plugin and the Python module load ${LIBDIR}/${MODULE_LIBRARY} from the prefix")

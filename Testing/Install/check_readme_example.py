@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
-"""The README's C++ pipeline is the installed example's code: every fenced block of the
-README from the line that starts with "A C++ pipeline" to the next heading appears, line
-by line (leading and trailing blanks aside, empty lines included), in the example folder:
-a cpp block in one of its .cxx files, a cmake block in its CMakeLists.txt. Standard
-library only.
+"""The README's C++ and Python pipelines are the installed example's code: every fenced
+block of the README from the line that starts with "A C++ pipeline" to the next heading
+appears, line by line (leading and trailing blanks aside, empty lines included), in the
+example folder: a cpp block in one of its .cxx files, a cmake block in its
+CMakeLists.txt, a python block in one of its .py files. Standard library only.
 
 Usage: check_readme_example.py README.md EXAMPLE_FOLDER
 """
@@ -11,7 +11,7 @@ Usage: check_readme_example.py README.md EXAMPLE_FOLDER
 import sys
 from pathlib import Path
 
-SOURCES = {"cpp": "*.cxx", "cmake": "CMakeLists.txt"}
+SOURCES = {"cpp": "*.cxx", "cmake": "CMakeLists.txt", "python": "*.py"}
 
 
 def pipeline_blocks(readme):
