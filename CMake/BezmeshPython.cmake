@@ -9,7 +9,8 @@
 # libdir) and bezmesh/__init__.py (Python/bezmesh/__init__.py). Put the folder on
 # PYTHONPATH to import it.
 #
-# Sets BEZMESH_PYTHON_EXECUTABLE, the interpreter VTK's Python was found with.
+# Sets BEZMESH_PYTHON_EXECUTABLE, the interpreter VTK's Python module finds (its
+# find_package(Python3) asks for the Interpreter with the development files).
 find_package(VTK REQUIRED COMPONENTS Python WrappingPythonCore)
 set(BEZMESH_PYTHON_EXECUTABLE "${Python3_EXECUTABLE}")
 

@@ -1,5 +1,6 @@
 # The Python package bezmesh from the build tree (PYTHONPATH: its folder), in the python3
-# that VTK's wrapping was built for and in ParaView's pvpython when there is one: the
+# that VTK's wrapping was built for and, when the module is built for ParaView (ParaView
+# found: its VTK is the default one), in ParaView's pvpython: the
 # README's Python pipeline (Examples/Installed/cells_pipeline.py) run and its mesh checked
 # (TestCellsPipeline.py). Install.Python runs the same test against the install prefix.
 set(bezmesh_python_path "${CMAKE_BINARY_DIR}/${BEZMESH_PYTHON_DESTINATION}")
@@ -12,8 +13,8 @@ add_test(NAME Python.CellsPipeline
     "${CMAKE_CURRENT_BINARY_DIR}/python3" "${CMAKE_BINARY_DIR}")
 set(bezmesh_python_tests Python.CellsPipeline)
 
-find_program(BEZMESH_PVPYTHON pvpython)
-if(BEZMESH_PVPYTHON)
+if(ParaView_FOUND)
+  find_program(BEZMESH_PVPYTHON pvpython REQUIRED)
   add_test(NAME Python.CellsPipeline.pvpython
     COMMAND ${BEZMESH_PVPYTHON} ${bezmesh_python_test}
       "${CMAKE_CURRENT_BINARY_DIR}/pvpython" "${CMAKE_BINARY_DIR}")
