@@ -3,6 +3,8 @@
 #   cmake -S Examples/Installed -B build-example -DCMAKE_PREFIX_PATH=P
 #   cmake --build build-example && build-example/CellsPipeline cells.vtu
 # (the test Install.Example does this against a fresh install of the build).
+# cells_pipeline.py beside it is the same pipeline in Python, which needs no build: run it
+# with the install's Python package on PYTHONPATH (Install.Python does).
 cmake_minimum_required(VERSION 3.16)
 project(BezmeshInstalledExample LANGUAGES CXX)
 

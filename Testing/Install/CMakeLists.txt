@@ -2,9 +2,9 @@
 # folder that Install.Prefix makes afresh (the tests that use it require it: fixture
 # BezmeshInstalled):
 # - Install.Prefix: `cmake --install` of this build into the prefix; the headers, the
-#   libraries, the package configuration, the bezmesh command and the plugin are there, and
-#   the command, the plugin and the Python package load the module's library from the
-#   prefix;
+#   libraries, the package configuration, the bezmesh command, the plugin and the Python
+#   package are there, and the command, the plugin and the package's module load the
+#   module's library from the prefix;
 # - Install.Example: Examples/Installed configured with CMAKE_PREFIX_PATH alone (its
 #   find_package(Bezmesh) finds the prefix and VTK), built and run, its mesh file checked;
 # - Install.Plugin: pvbatch loads the installed plugin and meshes a cell with it;

@@ -36,7 +36,6 @@ R0, C0, C2, C4 = 3.91, 0.81, 7.83, -4.39
 FIT_ERROR = 6.1e-3
 MINIMUM_ANGLE = 0.45
 CENTRES = [(10.0 * i, 10.0 * j) for j in range(2) for i in range(3)]
-QUADRATIC_TRIANGLE = 22  # VTK_QUADRATIC_TRIANGLE
 # Nodes of a quadratic triangle: corners 0, 1, 2; mid-edge nodes 3 on (0, 1), 4 on (1, 2),
 # 5 on (2, 0).
 EDGES = ((0, 1, 3), (1, 2, 4), (2, 0, 5))
@@ -150,12 +149,12 @@ def read_grid(file_name):
 
 def check_object(name, cells, points):
     """One object (its cells' node lists): a disc, its boundary on the outline about a copy
-    centre; returns (its centre, its area, its boundary length)."""
+    centre; returns (its centre, its area, its boundary's largest distance from the outline)."""
     corners, mids = set(), {}
     for nodes in cells:
         corners.update(nodes[:3])
         for a, b, m in EDGES:
-            ends, uses = mids.setdefault(nodes[m], [frozenset((nodes[a], nodes[b])), 0])
+            ends, _ = mids.setdefault(nodes[m], [frozenset((nodes[a], nodes[b])), 0])
             check(ends == frozenset((nodes[a], nodes[b])),
                   f"{name}: mid-edge node {nodes[m]} on two different edges")
             mids[nodes[m]][1] += 1
@@ -172,11 +171,11 @@ def check_object(name, cells, points):
                 boundary[nodes[a]] = (nodes[b], nodes[m])
     start = next(iter(boundary))
     loop, vertex = [], start
-    while True:
+    while vertex in boundary and len(loop) < len(boundary):
         following, mid = boundary[vertex]
         loop.append((vertex, mid, following))
         vertex = following
-        if vertex == start or len(loop) > len(boundary):
+        if vertex == start:
             break
     check(vertex == start and len(loop) == len(boundary),
           f"{name}: {len(boundary)} boundary edges, not one closed loop")
@@ -208,12 +207,13 @@ def check_grid(grid):
     check(None not in (objects, valid, min_jacobian, min_angle), "quality arrays missing")
 
     from vtkmodules.vtkCommonCore import vtkIdList
+    from vtkmodules.vtkCommonDataModel import VTK_QUADRATIC_TRIANGLE
 
     ids = vtkIdList()
     by_object = {}
     smallest_angle = math.inf
     for i in range(grid.GetNumberOfCells()):
-        check(grid.GetCellType(i) == QUADRATIC_TRIANGLE, f"cell {i} is not a quadratic triangle")
+        check(grid.GetCellType(i) == VTK_QUADRATIC_TRIANGLE, f"cell {i}: not a quadratic triangle")
         grid.GetCellPoints(i, ids)
         nodes = [ids.GetId(k) for k in range(6)]
         by_object.setdefault(int(objects.GetValue(i)), []).append(nodes)
