@@ -5,6 +5,7 @@
 #include "Mesh/LawsonFlips.h"
 #include "Mesh/PointLocation.h"
 #include "Operations/BoundaryDeletion.h"
+#include "Operations/DelaunayRefinement.h"
 #include "Operations/FieldTransfer.h"
 #include "Operations/KnotSliding.h"
 #include "Operations/Refinement.h"
@@ -114,14 +115,14 @@ std::pair<VertexId, VertexId> sortedEnds(const MeshEdge& e)
 }
 
 // A point inserted into a triangle with a barycentric coordinate below this splits the
-// edge it is near instead (insertCircumcentre).
+// edge it is near instead (insertAt).
 constexpr double nearEdgeCoordinate = 0.05;
 
 // A triangle with an angle above this (90 degrees) counts as a cap: its circumcentre lies
 // beyond its long edge, so while that edge cannot be flipped no insertion removes it.
 constexpr double capAngle = 1.5707963267948966;
 // Most places one maintenance call avoids after deleting a cap's apex it had inserted, and
-// how near (times the clearance of insertCircumcentre) a point must be to one to be refused:
+// how near (times the clearance of insertAt) a point must be to one to be refused:
 // near enough to be the same insertion again, not a neighbour's.
 constexpr std::size_t maxAvoidedPoints = 256;
 constexpr double avoidedFraction = 0.1;
@@ -386,30 +387,120 @@ public:
     this->KnotRemovalsLeft = static_cast<int>(this->Pieces.size());
     const std::vector<TriangleId> all = this->Mesh.triangleIds();
     this->Triangles.assign(all.begin(), all.end());
-    while (this->Report.status.isOk())
+    refineDelaunay(*this);
+  }
+
+  // --- The curved mesh's side of refineDelaunay (Operations/DelaunayRefinement.h) ---------
+  using Piece = EdgeId;
+
+  bool keepGoing() const { return this->Report.status.isOk(); }
+
+  std::optional<EdgeId> nextPiece()
+  {
+    if (this->Pieces.empty())
     {
-      if (!this->Pieces.empty())
-      {
-        const EdgeId e = this->Pieces.front();
-        this->Pieces.pop_front();
-        if (this->Mesh.isEdgeAlive(e) && this->Mesh.edge(e).boundary.isTagged() &&
-          this->pieceNeedsSplit(e) && !(this->tooShortToSplit(e) && this->removeKnotOf(e)))
-        {
-          this->splitPiece(e);
-        }
-        continue;
-      }
-      if (this->Triangles.empty())
-      {
-        return;
-      }
-      const TriangleId t = this->Triangles.front();
-      this->Triangles.pop_front();
-      if (this->Mesh.isTriangleAlive(t))
-      {
-        this->refineTriangle(t);
-      }
+      return std::nullopt;
     }
+    const EdgeId e = this->Pieces.front();
+    this->Pieces.pop_front();
+    return e;
+  }
+
+  // A piece too short to split loses a knot instead (removeKnotOf).
+  void refinePiece(EdgeId e)
+  {
+    if (this->Mesh.isEdgeAlive(e) && this->Mesh.edge(e).boundary.isTagged() &&
+      this->pieceNeedsSplit(e) && !(this->tooShortToSplit(e) && this->removeKnotOf(e)))
+    {
+      this->splitPiece(e);
+    }
+  }
+
+  std::optional<TriangleId> nextTriangle()
+  {
+    if (this->Triangles.empty())
+    {
+      return std::nullopt;
+    }
+    const TriangleId t = this->Triangles.front();
+    this->Triangles.pop_front();
+    return t;
+  }
+
+  // Skinny or large, not given up in this call, and not dealt with otherwise: a small
+  // angle between two boundary pieces (handledAsInputAngle) or a cap whose apex goes
+  // (removedCapApex).
+  bool needsCircumcentre(TriangleId t)
+  {
+    if (!this->Mesh.isTriangleAlive(t) ||
+      this->GivenUpTriangles.count(sortedCorners(this->Mesh.triangle(t))))
+    {
+      return false;
+    }
+    const std::array<Point2, 3> p = this->Mesh.logicalTriangle(t);
+    const double longest =
+      std::max({ (p[1] - p[0]).norm(), (p[2] - p[1]).norm(), (p[0] - p[2]).norm() });
+    if (longest <= this->sizeBound() && this->MinAngle.clearlyHolds(p[0], p[1], p[2]))
+    {
+      return false; // most triangles: neither skinny nor large, decided without atan2
+    }
+    const std::array<double, 3> angles = triangleAngles(p[0], p[1], p[2]);
+    const int apex =
+      static_cast<int>(std::min_element(angles.begin(), angles.end()) - angles.begin());
+    const bool skinny = angles[apex] < this->Settings.minAngle;
+    if (!skinny && longest <= this->sizeBound())
+    {
+      return false;
+    }
+    return !(skinny && (this->handledAsInputAngle(t, apex) || this->removedCapApex(t, angles)));
+  }
+
+  Point2 circumcentre(TriangleId t) const
+  {
+    const std::array<Point2, 3> p = this->Mesh.logicalTriangle(t);
+    return bezmesh::circumcentre(p[0], p[1], p[2]);
+  }
+
+  RefinementWalk<EdgeId> walkTowards(TriangleId t, const Point2& c) const
+  {
+    RefinementWalk<EdgeId> walk;
+    walk.host = this->walkTowards(t, c, walk.blocking);
+    return walk;
+  }
+
+  std::vector<EdgeId> encroachedPieces(TriangleId host, const Point2& c) const
+  {
+    const EdgeId encroached = this->encroachedPieceAround(host, c);
+    return encroached == NoId ? std::vector<EdgeId>() : std::vector<EdgeId>{ encroached };
+  }
+
+  void splitInstead(TriangleId t, const std::vector<EdgeId>& pieces)
+  {
+    this->splitPieceFor(t, pieces.front());
+  }
+
+  void noPlaceFor(TriangleId t) { this->giveUp(t); }
+
+  // The circumcentre, else points towards it (insertTowards), else the paper's fallback: a
+  // boundary piece of the triangle is split.
+  void insertCircumcentre(TriangleId t, TriangleId host, const Point2& c)
+  {
+    // Half the shortest edge s: a circumcentre is at least the circumradius R from the
+    // vertices of a Delaunay mesh, and R = s / (2 sin(smallest angle)) >= s / 2.
+    const std::array<Point2, 3> p = this->Mesh.logicalTriangle(t);
+    const double clearance = 0.5 *
+      std::min({ (p[1] - p[0]).norm(), (p[2] - p[1]).norm(), (p[0] - p[2]).norm() });
+    if (this->insertAt(c, host, clearance) || this->insertTowards(t, c, clearance))
+    {
+      return;
+    }
+    const EdgeId piece = this->boundaryPieceOf(t);
+    if (piece != NoId)
+    {
+      this->splitPieceFor(t, piece);
+      return;
+    }
+    this->giveUp(t);
   }
 
   bool changedTopology() const
@@ -920,73 +1011,6 @@ private:
     }
   }
 
-  void refineTriangle(TriangleId t)
-  {
-    const MeshTriangle& tri = this->Mesh.triangle(t);
-    if (this->GivenUpTriangles.count(sortedCorners(tri)))
-    {
-      return;
-    }
-    const std::array<Point2, 3> p = this->Mesh.logicalTriangle(t);
-    const double longest =
-      std::max({ (p[1] - p[0]).norm(), (p[2] - p[1]).norm(), (p[0] - p[2]).norm() });
-    if (longest <= this->sizeBound() && this->MinAngle.clearlyHolds(p[0], p[1], p[2]))
-    {
-      return; // most triangles: neither skinny nor large, decided without atan2
-    }
-    const std::array<double, 3> angles = triangleAngles(p[0], p[1], p[2]);
-    const int apex =
-      static_cast<int>(std::min_element(angles.begin(), angles.end()) - angles.begin());
-    const bool skinny = angles[apex] < this->Settings.minAngle;
-    if (!skinny && longest <= this->sizeBound())
-    {
-      return;
-    }
-    if (skinny && this->handledAsInputAngle(t, apex))
-    {
-      return;
-    }
-    if (skinny && this->removedCapApex(t, angles))
-    {
-      return;
-    }
-    const Point2 c = circumcentre(p[0], p[1], p[2]);
-    if (!isFinite(c))
-    {
-      this->giveUp(t);
-      return;
-    }
-    EdgeId blocking = NoId;
-    const TriangleId host = this->walkTowards(t, c, blocking);
-    if (blocking != NoId || host == NoId)
-    {
-      this->splitInstead(t, blocking);
-      return;
-    }
-    const EdgeId encroached = this->encroachedPieceAround(host, c);
-    if (encroached != NoId)
-    {
-      this->splitInstead(t, encroached);
-      return;
-    }
-    // Half the shortest edge s: a circumcentre is at least the circumradius R from the
-    // vertices of a Delaunay mesh, and R = s / (2 sin(smallest angle)) >= s / 2.
-    const double clearance = 0.5 *
-      std::min({ (p[1] - p[0]).norm(), (p[2] - p[1]).norm(), (p[0] - p[2]).norm() });
-    if (this->insertCircumcentre(c, host, clearance) || this->insertTowards(t, c, clearance))
-    {
-      return;
-    }
-    // Last, the paper's fallback: refine the boundary next to the triangle.
-    const EdgeId piece = this->boundaryPieceOf(t);
-    if (piece != NoId)
-    {
-      this->splitInstead(t, piece);
-      return;
-    }
-    this->giveUp(t);
-  }
-
   // A tagged boundary edge of t (its longest), or NoId.
   EdgeId boundaryPieceOf(TriangleId t) const
   {
@@ -1023,7 +1047,7 @@ private:
       {
         continue;
       }
-      if (this->insertCircumcentre(x, host, clearance))
+      if (this->insertAt(x, host, clearance))
       {
         return true;
       }
@@ -1035,7 +1059,7 @@ private:
   // curved flip was refused): no insertion removes it while that edge stays, so its apex is
   // deleted instead (deleteVertex, certified), when it is an interior vertex. An apex this
   // call inserted is deleted at most once there: no point is inserted again at its place
-  // (insertCircumcentre), else insertion and deletion could take turns. True when deleted;
+  // (insertAt), else insertion and deletion could take turns. True when deleted;
   // the triangles around are flipped and looked at again.
   bool removedCapApex(TriangleId t, const std::array<double, 3>& angles)
   {
@@ -1089,7 +1113,7 @@ private:
         (b.controlPoints().back() - b.controlPoints().front()).norm()
       ? first
       : second;
-    this->splitInstead(t, longer);
+    this->splitPieceFor(t, longer);
     return true;
   }
 
@@ -1139,7 +1163,9 @@ private:
     return true;
   }
 
-  void splitInstead(TriangleId t, EdgeId piece)
+  // Splits the piece for t (or, when too short, removes one of its knots) and visits t
+  // again; gives t up when the piece is not a boundary piece or cannot be split.
+  void splitPieceFor(TriangleId t, EdgeId piece)
   {
     if (piece == NoId || !this->Mesh.edge(piece).boundary.isTagged())
     {
@@ -1269,8 +1295,7 @@ private:
   // (c in a bulge of a curved edge, where a sub-triangle's corners turn clockwise), the
   // host's interior edges are straightened (each move certified) and the insertion tried
   // once more.
-  bool insertCircumcentre(
-    const Point2& c, TriangleId hint, double clearance, bool straighten = true)
+  bool insertAt(const Point2& c, TriangleId hint, double clearance, bool straighten = true)
   {
     if (!this->insertionBudgetLeft())
     {
@@ -1324,7 +1349,7 @@ private:
       if (inserted.refusal != Refusal::OnEdge)
       {
         return straighten && this->straightenSides(NoId, { t }) &&
-          this->insertCircumcentre(c, t, clearance, false);
+          this->insertAt(c, t, clearance, false);
       }
     }
     const EdgeId e = tri.e[(low + 1) % 3];

@@ -14,8 +14,9 @@
 //    point smoothed (smoothEdge: NLopt minimax, patch-local, certified); when a triangle
 //    of the star is still near inversion (certified det J below 5% of its straight value)
 //    the edge is straightened instead, if that is certified (counted in straightenings).
-// 3. Refinement (5.2.1, 7), Ruppert style on the logical mesh, with the curved elements
-//    split by de Casteljau:
+// 3. Refinement (5.2.1, 7), Ruppert style on the logical mesh (the loop of
+//    Operations/DelaunayRefinement.h, which the triangulator runs too), with the curved
+//    elements split by de Casteljau:
 //    Before them, a boundary vertex whose shorter piece is below 1/16 of its longer one
 //    (the flow brought it next to another) loses its knot (within boundaryTolerance / 2)
 //    when the merged piece would not be split again, as coarsening's candidates below.

@@ -3,12 +3,14 @@
 #include "Geometry/Constants.h"
 #include "Geometry/TriangleGeometry.h"
 #include "Mesh/IdMarks.h"
+#include "Operations/DelaunayRefinement.h"
 #include "Predicates/ExactPredicates.h"
 
 #include <algorithm>
 #include <cmath>
 #include <deque>
 #include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -299,136 +301,208 @@ void RefinementSettings::setInsertionBudget(long insertions)
     insertions > most / IterationsPerInsertion ? most : IterationsPerInsertion * insertions;
 }
 
-RefinementReport refine(LogicalTriangulation& lt, const RefinementSettings& settings)
+namespace
 {
-  RefinementReport report;
-  const auto& triangles = lt.triangles();
-  const auto& vertices = lt.vertices();
-  std::deque<SegmentId> segmentQueue;
-  for (std::size_t s = 0; s < lt.segments().size(); ++s)
+// The working triangulation's side of refineDelaunay: segments are the pieces; bad
+// triangles are queued with their corners, so that a queued id whose triangle was since
+// replaced is recognised as stale; every visit counts against the iteration budget, every
+// split or insertion against the insertion budget.
+class WorkingTriangulationRefiner
+{
+public:
+  using Piece = SegmentId;
+
+  WorkingTriangulationRefiner(LogicalTriangulation& lt, const RefinementSettings& settings)
+    : Lt(lt)
+    , Settings(settings)
   {
-    if (lt.segments()[s].alive)
+    for (std::size_t s = 0; s < lt.segments().size(); ++s)
     {
-      segmentQueue.push_back(static_cast<SegmentId>(s));
+      if (lt.segments()[s].alive)
+      {
+        this->Segments.push_back(static_cast<SegmentId>(s));
+      }
+    }
+    for (std::size_t t = 0; t < lt.triangles().size(); ++t)
+    {
+      this->enqueue(static_cast<TriangleId>(t));
     }
   }
-  // Bad triangles are queued with their corners, so a queued id whose triangle was since
-  // replaced is recognised as stale.
-  std::deque<std::pair<TriangleId, std::array<VertexId, 3>>> triangleQueue;
-  auto enqueue = [&](TriangleId t)
+
+  RefinementReport Report;
+  long Insertions = 0;
+
+  bool keepGoing()
   {
+    if (!this->budgetLeft() || (this->Segments.empty() && this->Triangles.empty()))
+    {
+      return false;
+    }
+    ++this->Report.iterations;
+    return true;
+  }
+
+  std::optional<SegmentId> nextPiece()
+  {
+    if (this->Segments.empty())
+    {
+      return std::nullopt;
+    }
+    const SegmentId s = this->Segments.front();
+    this->Segments.pop_front();
+    return s;
+  }
+
+  void refinePiece(SegmentId s)
+  {
+    if (!this->Lt.segments()[s].alive || !segmentNeedsSplit(this->Lt, s, this->Settings, true))
+    {
+      return;
+    }
+    Touched touched;
+    if (splitAndQueue(this->Lt, s, this->Segments, &touched, this->Report.boundarySplits) != NoId)
+    {
+      ++this->Insertions;
+      this->enqueueTouched(touched);
+    }
+  }
+
+  std::optional<TriangleId> nextTriangle()
+  {
+    if (this->Triangles.empty())
+    {
+      return std::nullopt;
+    }
+    const auto [t, corners] = this->Triangles.front();
+    this->Triangles.pop_front();
+    this->Corners = corners;
+    return t;
+  }
+
+  bool needsCircumcentre(TriangleId t) const
+  {
+    const Triangle& tri = this->Lt.triangles()[t];
     bool inputAngle = false;
-    if (triangles[t].alive && isBad(lt, t, settings, inputAngle))
-    {
-      triangleQueue.push_back({ t, triangles[t].v });
-    }
-  };
-  for (std::size_t t = 0; t < triangles.size(); ++t)
-  {
-    enqueue(static_cast<TriangleId>(t));
+    return tri.alive && tri.v == this->Corners && isBad(this->Lt, t, this->Settings, inputAngle);
   }
-  long insertions = 0;
-  auto budgetLeft = [&]()
+
+  Point2 circumcentre(TriangleId t) const
   {
-    if (insertions >= settings.maxInsertions || report.iterations >= settings.maxIterations)
+    const Triangle& tri = this->Lt.triangles()[t];
+    const auto& vertices = this->Lt.vertices();
+    return bezmesh::circumcentre(vertices[tri.v[0]].position, vertices[tri.v[1]].position,
+      vertices[tri.v[2]].position);
+  }
+
+  RefinementWalk<SegmentId> walkTowards(TriangleId t, const Point2& c) const
+  {
+    RefinementWalk<SegmentId> walk;
+    const Located where = this->Lt.walkTowards(t, c, walk.blocking);
+    if (walk.blocking == NoId &&
+      (where.where == Location::InTriangle || where.where == Location::OnEdge))
     {
-      report.budgetHit = true;
+      walk.host = where.triangle;
+    }
+    return walk;
+  }
+
+  std::vector<SegmentId> encroachedPieces(TriangleId host, const Point2& c) const
+  {
+    std::vector<SegmentId> encroached;
+    for (const SegmentId s : cavitySegments(this->Lt, host, c))
+    {
+      if (this->Lt.encroaches(s, c))
+      {
+        encroached.push_back(s);
+      }
+    }
+    return encroached;
+  }
+
+  // Splits the segments (within the budget), and visits t again if it is still there.
+  void splitInstead(TriangleId t, const std::vector<SegmentId>& segments)
+  {
+    Touched touched;
+    for (const SegmentId s : segments)
+    {
+      if (this->Lt.segments()[s].alive && this->budgetLeft() &&
+        splitAndQueue(this->Lt, s, this->Segments, &touched, this->Report.boundarySplits) != NoId)
+      {
+        ++this->Insertions;
+      }
+    }
+    this->enqueueTouched(touched);
+    const Triangle& tri = this->Lt.triangles()[t];
+    if (tri.alive && tri.v == this->Corners)
+    {
+      this->Triangles.push_back({ t, this->Corners });
+    }
+  }
+
+  // After classifyRegions a walk always ends in a triangle or at a segment: nothing to do.
+  void noPlaceFor(TriangleId) {}
+
+  void insertCircumcentre(TriangleId, TriangleId host, const Point2& c)
+  {
+    Touched touched;
+    if (this->Lt.insertPoint(c, host, &touched) != NoId)
+    {
+      ++this->Insertions;
+      ++this->Report.circumcentres;
+      this->enqueueTouched(touched);
+    }
+  }
+
+private:
+  LogicalTriangulation& Lt;
+  const RefinementSettings& Settings;
+  std::deque<SegmentId> Segments;
+  std::deque<std::pair<TriangleId, std::array<VertexId, 3>>> Triangles;
+  std::array<VertexId, 3> Corners{ { NoId, NoId, NoId } }; // of the triangle visited
+
+  bool budgetLeft()
+  {
+    if (this->Insertions >= this->Settings.maxInsertions ||
+      this->Report.iterations >= this->Settings.maxIterations)
+    {
+      this->Report.budgetHit = true;
       return false;
     }
     return true;
-  };
-  auto touchedToQueue = [&](const Touched& touched)
+  }
+
+  void enqueue(TriangleId t)
+  {
+    const Triangle& tri = this->Lt.triangles()[t];
+    bool inputAngle = false;
+    if (tri.alive && isBad(this->Lt, t, this->Settings, inputAngle))
+    {
+      this->Triangles.push_back({ t, tri.v });
+    }
+  }
+
+  void enqueueTouched(const Touched& touched)
   {
     for (const TriangleId t : touched.triangles)
     {
-      enqueue(t);
-    }
-  };
-  while (budgetLeft() && (!segmentQueue.empty() || !triangleQueue.empty()))
-  {
-    ++report.iterations;
-    if (!segmentQueue.empty())
-    {
-      const SegmentId s = segmentQueue.front();
-      segmentQueue.pop_front();
-      if (!lt.segments()[s].alive || !segmentNeedsSplit(lt, s, settings, true))
-      {
-        continue;
-      }
-      Touched touched;
-      if (splitAndQueue(lt, s, segmentQueue, &touched, report.boundarySplits) != NoId)
-      {
-        ++insertions;
-        touchedToQueue(touched);
-      }
-      continue;
-    }
-    const auto [t, corners] = triangleQueue.front();
-    triangleQueue.pop_front();
-    const Triangle& tri = triangles[t];
-    bool inputAngle = false;
-    if (!tri.alive || tri.v != corners || !isBad(lt, t, settings, inputAngle))
-    {
-      continue;
-    }
-    const Point2 c = circumcentre(vertices[tri.v[0]].position, vertices[tri.v[1]].position,
-      vertices[tri.v[2]].position);
-    SegmentId hit = NoId;
-    const Located where = lt.walkTowards(t, c, hit);
-    std::vector<SegmentId> encroached;
-    if (hit != NoId)
-    {
-      encroached.push_back(hit);
-    }
-    else if (where.where == Location::InTriangle || where.where == Location::OnEdge)
-    {
-      for (const SegmentId s : cavitySegments(lt, where.triangle, c))
-      {
-        if (lt.encroaches(s, c))
-        {
-          encroached.push_back(s);
-        }
-      }
-    }
-    else
-    {
-      continue; // outside without a segment (cannot happen after classifyRegions) or on a vertex
-    }
-    if (!encroached.empty())
-    {
-      Touched touched;
-      for (const SegmentId s : encroached)
-      {
-        if (lt.segments()[s].alive && budgetLeft())
-        {
-          if (splitAndQueue(lt, s, segmentQueue, &touched, report.boundarySplits) != NoId)
-          {
-            ++insertions;
-          }
-        }
-      }
-      touchedToQueue(touched);
-      if (triangles[t].alive && triangles[t].v == corners)
-      {
-        triangleQueue.push_back({ t, corners });
-      }
-      continue;
-    }
-    Touched touched;
-    if (lt.insertPoint(c, where.triangle, &touched) != NoId)
-    {
-      ++insertions;
-      ++report.circumcentres;
-      touchedToQueue(touched);
+      this->enqueue(t);
     }
   }
+};
+} // namespace
+
+RefinementReport refine(LogicalTriangulation& lt, const RefinementSettings& settings)
+{
+  WorkingTriangulationRefiner refiner(lt, settings);
+  refineDelaunay(refiner);
+  RefinementReport report = refiner.Report;
   report.skippedInputAngle = inputAngleTriangles(lt, settings);
   if (report.budgetHit)
   {
     report.status = Status::error(StatusCode::BudgetExhausted,
-      "refine: budget exhausted after " + std::to_string(insertions) + " insertions and " +
-        std::to_string(report.iterations) + " iterations; the mesh is consistent but may "
-        "keep triangles below the quality bound");
+      "refine: budget exhausted after " + std::to_string(refiner.Insertions) +
+        " insertions and " + std::to_string(report.iterations) +
+        " iterations; the mesh is consistent but may keep triangles below the quality bound");
   }
   return report;
 }
