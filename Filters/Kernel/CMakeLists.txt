@@ -35,6 +35,7 @@ set(bezmesh_kernel_sources
   Operations/VertexDeletion.cxx
   Operations/Coarsening.cxx
   Operations/Maintenance.cxx
+  Operations/MaintenanceRefinement.cxx
   Simulation/ThreadPool.cxx
   Simulation/Simulation.cxx
   Operations/BoundaryDeletion.cxx

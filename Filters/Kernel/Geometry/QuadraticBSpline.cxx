@@ -1,5 +1,7 @@
 #include "Geometry/QuadraticBSpline.h"
 
+#include "Geometry/Constants.h"
+
 #include <Eigen/Geometry>
 #include <Eigen/SparseCore>
 #include <Eigen/SparseCholesky>
@@ -70,12 +72,12 @@ Eigen::AlignedBox2d boundsOf(const Quad& c)
 bool edgeSeparates(const Quad& own, int e, const Quad& other)
 {
   const Point2& p = own[e];
-  const Point2& q = own[(e + 1) % 3];
+  const Point2& q = own[nextSlot(e)];
   if (p == q)
   {
     return false;
   }
-  const Sign ownSide = orient2d(p, q, own[(e + 2) % 3]);
+  const Sign ownSide = orient2d(p, q, own[previousSlot(e)]);
   const Sign first = orient2d(p, q, other[0]);
   if (first == Sign::Zero || first == ownSide)
   {

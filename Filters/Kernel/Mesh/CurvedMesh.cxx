@@ -10,8 +10,6 @@
 namespace bezmesh
 {
 
-using detail::next3;
-using detail::prev3;
 
 // --- Records and ids ---------------------------------------------------------------------
 
@@ -166,7 +164,7 @@ void CurvedMesh::linkTriangle(TriangleId t, const std::array<VertexId, 3>& v, in
   record.objectId = objectId;
   for (int i = 0; i < 3; ++i)
   {
-    record.e[i] = this->edgeBetween(v[i], v[next3(i)]);
+    record.e[i] = this->edgeBetween(v[i], v[nextSlot(i)]);
   }
   for (int i = 0; i < 3; ++i)
   {
@@ -232,7 +230,7 @@ VertexId CurvedMesh::oppositeVertex(TriangleId t, int slot) const
   {
     throw InputError("CurvedMesh::oppositeVertex: slot must be 0, 1 or 2");
   }
-  return this->triangle(t).v[prev3(slot)];
+  return this->triangle(t).v[previousSlot(slot)];
 }
 
 std::vector<TriangleId> CurvedMesh::trianglesAround(VertexId v) const
@@ -265,7 +263,7 @@ std::vector<TriangleId> CurvedMesh::trianglesAround(VertexId v) const
   for (int step = 0; step < limit; ++step)
   {
     fan.push_back(t);
-    const TriangleId nextTriangle = this->Triangles[t].n[prev3(slotOf(t))];
+    const TriangleId nextTriangle = this->Triangles[t].n[previousSlot(slotOf(t))];
     if (nextTriangle == NoId || nextTriangle == first)
     {
       break;
@@ -283,15 +281,15 @@ std::vector<VertexId> CurvedMesh::verticesAround(VertexId v) const
   {
     const MeshTriangle& tri = this->Triangles[t];
     const int k = this->vertexSlot(t, v);
-    around.push_back(tri.v[next3(k)]);
+    around.push_back(tri.v[nextSlot(k)]);
   }
   if (!fan.empty())
   {
     const MeshTriangle& last = this->Triangles[fan.back()];
     const int k = this->vertexSlot(fan.back(), v);
-    if (last.n[prev3(k)] == NoId)
+    if (last.n[previousSlot(k)] == NoId)
     {
-      around.push_back(last.v[prev3(k)]);
+      around.push_back(last.v[previousSlot(k)]);
     }
   }
   return around;
@@ -310,9 +308,9 @@ std::vector<EdgeId> CurvedMesh::edgesAround(VertexId v) const
   {
     const MeshTriangle& last = this->Triangles[fan.back()];
     const int k = this->vertexSlot(fan.back(), v);
-    if (last.n[prev3(k)] == NoId)
+    if (last.n[previousSlot(k)] == NoId)
     {
-      around.push_back(last.e[prev3(k)]);
+      around.push_back(last.e[previousSlot(k)]);
     }
   }
   return around;

@@ -15,8 +15,6 @@ namespace bezmesh
 {
 
 using detail::midpoint;
-using detail::next3;
-using detail::prev3;
 using detail::requireTag;
 
 namespace
@@ -130,7 +128,7 @@ CurvedMesh CurvedMesh::fromTriangles(const MeshInput& input)
     for (int i = 0; i < 3; ++i)
     {
       const VertexId a = v[i];
-      const VertexId b = v[next3(i)];
+      const VertexId b = v[nextSlot(i)];
       const Point2& control = input.edgeControlPoints[t][i];
       const EdgeId existing = mesh.edgeBetween(a, b);
       if (existing == NoId)
@@ -287,7 +285,7 @@ void CurvedMesh::renumberRecords(const std::vector<VertexId>& vertices,
     {
       const EdgeId e = old.e[i];
       const VertexId a = old.v[i];
-      const VertexId b = old.v[next3(i)];
+      const VertexId b = old.v[nextSlot(i)];
       if (!this->isEdgeAlive(e) ||
         edgeKey(a, b) != edgeKey(this->Edges[e].vertices[0], this->Edges[e].vertices[1]))
       {
@@ -298,11 +296,11 @@ void CurvedMesh::renumberRecords(const std::vector<VertexId>& vertices,
       {
         maps.edges[e] = static_cast<EdgeId>(into.Edges.size());
         MeshEdge edge;
-        edge.vertices = { { record.v[i], record.v[next3(i)] } };
+        edge.vertices = { { record.v[i], record.v[nextSlot(i)] } };
         edge.controlPoint = this->Edges[e].controlPoint;
         edge.alive = true;
         into.Edges.push_back(edge);
-        into.EdgeMap.assign(edgeKey(record.v[i], record.v[next3(i)]), maps.edges[e]);
+        into.EdgeMap.assign(edgeKey(record.v[i], record.v[nextSlot(i)]), maps.edges[e]);
       }
       record.e[i] = maps.edges[e];
       MeshEdge& edge = into.Edges[record.e[i]];
@@ -530,23 +528,23 @@ TriangleId CurvedMesh::addTriangle(VertexId a, VertexId b, VertexId c, int objec
   }
   for (int i = 0; i < 3; ++i)
   {
-    const EdgeId e = this->edgeBetween(v[i], v[next3(i)]);
+    const EdgeId e = this->edgeBetween(v[i], v[nextSlot(i)]);
     if (e != NoId)
     {
       const MeshEdge& record = this->Edges[e];
       if (record.triangles[record.vertices[0] == v[i] ? 0 : 1] != NoId)
       {
         throw InputError("CurvedMesh::addTriangle: edge (" + std::to_string(v[i]) + ", " +
-          std::to_string(v[next3(i)]) + ") already has a triangle on that side");
+          std::to_string(v[nextSlot(i)]) + ") already has a triangle on that side");
       }
     }
   }
   for (int i = 0; i < 3; ++i)
   {
-    if (this->edgeBetween(v[i], v[next3(i)]) == NoId)
+    if (this->edgeBetween(v[i], v[nextSlot(i)]) == NoId)
     {
-      this->newEdge(v[i], v[next3(i)],
-        midpoint(this->Vertices[v[i]].position, this->Vertices[v[next3(i)]].position));
+      this->newEdge(v[i], v[nextSlot(i)],
+        midpoint(this->Vertices[v[i]].position, this->Vertices[v[nextSlot(i)]].position));
     }
   }
   const TriangleId t = this->newTriangle();
@@ -610,7 +608,7 @@ void CurvedMesh::removeTriangleKnowing(TriangleId t, VertexId leaving)
     // A neighbour across one of the vertex's two edges, else (a bowtie, or the last
     // triangle) any triangle that still has it.
     v.triangle = NoId;
-    for (const TriangleId candidate : { tri.n[i], tri.n[prev3(i)] })
+    for (const TriangleId candidate : { tri.n[i], tri.n[previousSlot(i)] })
     {
       if (candidate != NoId && this->Triangles[candidate].alive)
       {

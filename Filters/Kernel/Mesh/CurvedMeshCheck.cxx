@@ -11,7 +11,6 @@
 namespace bezmesh
 {
 
-using detail::next3;
 
 namespace
 {
@@ -150,7 +149,7 @@ void CurvedMesh::checkTopology(MeshCheckReport& report) const
       ++incidence[tri.v[i]];
       const MeshEdge& e = this->Edges[tri.e[i]];
       const VertexId from = tri.v[i];
-      const VertexId to = tri.v[next3(i)];
+      const VertexId to = tri.v[nextSlot(i)];
       int side = -1;
       if (e.vertices[0] == from && e.vertices[1] == to)
       {

@@ -3,6 +3,7 @@
 #ifndef bezmesh_CurvedMeshInternal_h
 #define bezmesh_CurvedMeshInternal_h
 
+#include "Geometry/Constants.h"
 #include "Mesh/CurvedMesh.h"
 
 #include <cmath>
@@ -13,16 +14,6 @@ namespace bezmesh
 {
 namespace detail
 {
-
-inline int next3(int i)
-{
-  return (i + 1) % 3;
-}
-
-inline int prev3(int i)
-{
-  return (i + 2) % 3;
-}
 
 inline Point2 midpoint(const Point2& a, const Point2& b)
 {

@@ -18,8 +18,6 @@ namespace bezmesh
 {
 
 using detail::midpoint;
-using detail::next3;
-using detail::prev3;
 
 namespace
 {
@@ -530,12 +528,12 @@ SplitEdgeResult CurvedMesh::splitEdgeImpl(EdgeId e, double s, const Point2* exac
     const int slot = this->edgeSlot(side.t, e);
     const MeshTriangle& tri = this->Triangles[side.t];
     side.x = tri.v[slot];
-    side.y = tri.v[next3(slot)];
-    side.o = tri.v[prev3(slot)];
+    side.y = tri.v[nextSlot(slot)];
+    side.o = tri.v[previousSlot(slot)];
     const QuadraticTriangle q = this->bezierTriangle(side.t);
     // Rotate q so that the edge is slot 0.
-    const QuadraticTriangle r = makeTriangle(q[slot], q[next3(slot)], q[prev3(slot)],
-      q[3 + slot], q[3 + next3(slot)], q[3 + prev3(slot)]);
+    const QuadraticTriangle r = makeTriangle(q[slot], q[nextSlot(slot)], q[previousSlot(slot)],
+      q[3 + slot], q[3 + nextSlot(slot)], q[3 + previousSlot(slot)]);
     const double along = side.x == a ? s : 1.0 - s;
     Barycentric at;
     at.u = 1.0 - along;

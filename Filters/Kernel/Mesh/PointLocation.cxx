@@ -1,6 +1,7 @@
 #include "Mesh/PointLocation.h"
 
 #include "Geometry/BezierCurve.h"
+#include "Geometry/Constants.h"
 #include "Predicates/CurveSide.h"
 #include "Predicates/ExactPredicates.h"
 #include "Predicates/PointInCurvedTriangle.h"
@@ -158,7 +159,7 @@ WalkResult walkLogical(
       }
       // Zero (p on the edge's line) is no reason to cross: p is then in the closed triangle
       // as far as this edge is concerned.
-      if (orient2d(mesh.position(tri.v[slot]), mesh.position(tri.v[(slot + 1) % 3]), p) ==
+      if (orient2d(mesh.position(tri.v[slot]), mesh.position(tri.v[nextSlot(slot)]), p) ==
         Sign::Negative)
       {
         if (cross < 0 || tri.n[slot] != NoId)

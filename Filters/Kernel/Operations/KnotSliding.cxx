@@ -307,8 +307,8 @@ double angleAtVertex(const CurvedMesh& mesh, TriangleId t, VertexId v)
   const MeshTriangle& record = mesh.triangle(t);
   const int s = mesh.vertexSlot(t, v);
   const Point2& p = mesh.position(v);
-  const Point2 u = mesh.position(record.v[(s + 1) % 3]) - p;
-  const Point2 w = mesh.position(record.v[(s + 2) % 3]) - p;
+  const Point2 u = mesh.position(record.v[nextSlot(s)]) - p;
+  const Point2 w = mesh.position(record.v[previousSlot(s)]) - p;
   return std::atan2(std::abs(cross(u, w)), u.dot(w));
 }
 

@@ -322,7 +322,7 @@ QuadraticTriangle controlTriangle(const LogicalTriangulation& lt, int t)
   for (int k = 0; k < 3; ++k)
   {
     const SegmentId s = tri.segment[k];
-    q[3 + k] = s != NoId ? lt.segmentControlPoint(s) : 0.5 * (q[k] + q[(k + 1) % 3]);
+    q[3 + k] = s != NoId ? lt.segmentControlPoint(s) : 0.5 * (q[k] + q[nextSlot(k)]);
   }
   return q;
 }
