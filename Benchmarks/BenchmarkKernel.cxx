@@ -1,4 +1,4 @@
-// Micro-benchmarks of the geometry kernel (issue 6): the exact predicates, validity
+// Micro-benchmarks of the geometry kernel: the exact predicates, validity
 // certification, point location and curved flips. They show where the time of a step can
 // go, call by call; the per-step figures are BenchmarkStep's.
 //

@@ -55,7 +55,7 @@
 //   gmsh_threads, bezmesh_threads       threads each side used (Bezmesh: its objects in
 //                                       parallel through threadedFor; one disc is one object)
 // BEZMESH_BENCH_QUICK=1 in the environment skips the 1e5-triangle cases; BEZMESH_BENCH_LARGE=1
-// adds 1e6 (Gmsh took 323 s to remesh the 1e6 cells on 1 thread, the case 8 min in all).
+// adds 1e6 (Gmsh takes minutes a remesh there; Benchmarks/RESULTS.md has the figures).
 #include "Geometry/Shapes.h"
 #include "Operations/Triangulate.h"
 #include "Simulation/Simulation.h"
@@ -173,13 +173,12 @@ Scenario disc(int wantedTriangles)
 
 // Gmsh's settings for every remesh: quiet (its warnings and errors logged, for
 // gmshTrouble), and curves meshed with a looser integration of the size field
-// (Mesh.LcIntegrationPrecision 1e-5 instead of 1e-9: the same curve nodes to the eye and
-// the same counts, but 20x faster, 0.7 instead of 15 ms per cell outline; the faster
-// setting keeps the comparison from being inflated by Gmsh's default). Gmsh 4.8's logger
-// is not thread-safe, and at its default verbosity the curves meshed on 2 threads log
-// an Info line each: BenchmarkRemesh crashed in 3 of 30 runs of its 2-thread case of 1e4
-// cells (AddressSanitizer: a double free in the logger's vector of strings, from
-// meshGEdge in an OpenMP region). Verbosity 2 keeps warnings and errors only.
+// (Mesh.LcIntegrationPrecision 1e-5 rather than the default 1e-9: the same curve nodes to
+// the eye and the same counts at a small fraction of the cost, so that Gmsh's default does
+// not inflate the comparison). Gmsh 4.8's logger is not thread-safe: at its default
+// verbosity the curves meshed on 2 threads log an Info line each, and concurrent lines
+// corrupt the logger's vector of strings (a double free, from meshGEdge in an OpenMP
+// region). Verbosity 2 keeps warnings and errors only.
 void configureGmsh()
 {
   gmsh::option::setNumber("General.Terminal", 0);

@@ -18,10 +18,10 @@
 // BM_ThreadSpeedup: the thread target (2 threads over 1, many objects) and what this
 // machine gives two threads for this very work, whatever our code does, measured in the
 // same rounds, at 1e3 to 1e6 triangles of cells (in the caches, in the last-level cache,
-// beyond it). Our benchmark machine's two vCPUs do not run like two equal cores: at times
-// one ran the 1-thread step 1.45x slower than the other (a plain Python loop 1.5x), at
-// times both ran alike, and each one's speed drifts by tens of percent over minutes, even
-// between the repetitions of one benchmark. Each round steps the cells on 1 thread alone on
+// beyond it). A virtual machine's two vCPUs need not run like two equal cores: one may run
+// the same 1-thread step markedly slower than the other at times and alike at others, and
+// each one's speed may drift over minutes, even between the repetitions of one benchmark
+// (Benchmarks/RESULTS.md). Each round steps the cells on 1 thread alone on
 // each vCPU in turn, then two copies at once, one pinned to each vCPU, then one simulation
 // on 2 threads (the caller on the vCPU that was faster alone, the worker on the other),
 // every one a fresh simulation making the same steps. Counters (medians of the rounds):
@@ -504,10 +504,9 @@ int fastestCpuNow()
 // and the held memory, the third follows the memory's release), then
 // times steps. The step count starts so that the last timed step coarsens: 3 timed steps
 // at 1e6 triangles include one, as 20 do at every size. The calling thread is pinned to
-// the vCPU that is fastest now (counter vcpu), the workers of 2 threads to the others: on
-// our machine a run would otherwise take the speed of whichever vCPU it landed on, and a
-// worker left free was woken onto the caller's vCPU, which then started its share 0.1 ms
-// late.
+// the vCPU that is fastest now (counter vcpu), the workers of 2 threads to the others:
+// otherwise a run takes the speed of whichever vCPU it lands on, and a worker left free
+// can be woken onto the caller's vCPU and start its share late.
 template <typename MakeMesh>
 void benchmarkSteps(
   benchmark::State& state, MakeMesh makeMesh, double maxSize, double rate, double dt)
@@ -782,8 +781,8 @@ void registerSteps(const char* name, void (*function)(benchmark::State&), int n)
 }
 
 // The thread target and the machine's two copies for the cells of size n. Rounds: 5 at
-// 1e3 and 1e4, 3 at 1e5, 1 at 1e6 (20-22 s a round there; scripts/run-benchmarks.sh repeats
-// every benchmark three times and takes the medians).
+// 1e3 and 1e4, 3 at 1e5, 1 at 1e6 (a round there lasts seconds; scripts/run-benchmarks.sh
+// repeats every benchmark three times and takes the medians).
 void registerThreadSpeedup(int n)
 {
   benchmark::RegisterBenchmark("BM_ThreadSpeedup", BM_ThreadSpeedup)

@@ -1,4 +1,4 @@
-# Google Benchmark programs (DESIGN.md section 6): speed and memory, measured and printed,
+# Google Benchmark programs (Documentation/Design.md, Benchmarks): speed and memory, measured and printed,
 # never asserted. scripts/run-benchmarks.sh builds them in build-bench/ and prints the table.
 # They use the kernel; BenchmarkStep also uses the VTK module when it is built (the formula
 # flow of BM_StepVortex). Gmsh (Debian's libgmsh-dev) is optional and enables the

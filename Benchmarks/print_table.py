@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Prints the Google Benchmark JSON results of a folder as readable tables (issue 6).
+"""Prints the Google Benchmark JSON results of a folder as readable tables.
 
 Usage: print_table.py RESULTS_DIR
 

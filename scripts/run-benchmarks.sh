@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Sets up everything, builds the Google Benchmark programs of Benchmarks/ and runs them,
-# then prints one table (issue 6): times, counters and the targets met or missed. Safe to
+# then prints one table: times, counters and the targets met or missed. Safe to
 # rerun: installs only what is missing, rebuilds incrementally, and overwrites the results.
 #
 #   bash scripts/run-benchmarks.sh [--quick | --large] [--filter REGEX]

@@ -211,7 +211,7 @@ bool testFormulaVortexIsBuiltIn()
   return ok;
 }
 
-// u(x, y, t) by the parser itself, as the field's formulas were before they were compiled.
+// u(x, y, t) by the parser itself, the reference that the compiled formulas must match.
 double parserValue(vtkExprTkFunctionParser* parser, double x, double y, double t)
 {
   parser->SetScalarVariableValue("x", x);

@@ -13,11 +13,9 @@
 //
 // Sixteen slots per vertex id are more than a table has (4.3-8.6), so the homes wrap
 // around the array, and two threads filling the keys of two ranges of vertices (the parts
-// of CurvedMesh::sideBySide) write the same cache lines: at 1e3 triangles of four cells,
-// the two threads together copied for 57-61 us against 36-39 us for one. A table cleared
-// with a bound on its low vertex ids spreads them over the whole array instead (slots /
-// bound per id, no wrap), and the threads write apart: at 1e5 cells the copy took 4.5-4.7
-// ms a step on 2 threads instead of 5.8-6.4, and 6.2-6.7 on 1 instead of 7.5-8.6.
+// of CurvedMesh::sideBySide) would write the same cache lines. A table cleared with a
+// bound on its low vertex ids spreads them over the whole array instead (slots / bound per
+// id, no wrap), so that such threads write apart.
 #ifndef bezmesh_EdgeTable_h
 #define bezmesh_EdgeTable_h
 

@@ -1,4 +1,4 @@
-// Point location in a CurvedMesh (paper section 5.1.1, issue 3).
+// Point location in a CurvedMesh (paper section 5.1.1).
 //
 // A remembering stochastic walk (Devillers, Pion, Teillaud, "Walking in a triangulation",
 // 2002) on the logical mesh with exact orient2d: from the current triangle, cross an edge

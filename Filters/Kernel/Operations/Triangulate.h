@@ -1,4 +1,4 @@
-// The curved triangulator (issue 3, paper sections 5.2.1 and 7): from boundary loops of
+// The curved triangulator (paper sections 5.2.1 and 7): from boundary loops of
 // quadratic B-splines to a quality mesh of quadratic Bezier triangles.
 //
 // Steps:

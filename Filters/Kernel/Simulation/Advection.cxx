@@ -376,8 +376,8 @@ AdvectionResult advect(const CurvedMesh& from, CurvedMesh& to, const VelocityFie
     const double remaining = end - result.timeReached;
     ++result.attempts;
     // Straight into `to` while it is not the mesh moved from: a caller's `to` that holds
-    // an earlier step's storage is then overwritten in place (at 1e6 triangles, copying
-    // the mesh into fresh memory faulted in some 250 MB a step).
+    // an earlier step's storage is then overwritten in place (copying the mesh into fresh
+    // memory would fault in new pages for the whole mesh every step).
     CurvedMesh& target = current != &to ? to : candidate;
     MoveOutcome outcome =
       moveMesh(*current, field, result.timeReached, remaining, options, cache, target);

@@ -7,16 +7,14 @@
 // Items: thread k (the caller is thread 0) owns the k-th of equal consecutive blocks of
 // the items and takes its own first; a thread whose block is done takes the items left
 // in the others'. An object kept from step to step is then stepped by the same thread
-// each step, its memory in that core's cache. Taken by whichever thread came first, the
-// objects of 1e3 cells took 12% longer on 2 threads than on 1 (two independent copies of
-// the whole step, one per core: 4%); owned blocks took 3% off the 2-thread step
-// (alternated runs: 0.88 against 0.915 ms per 1000 triangles).
+// each step, its memory in that core's cache, where items taken by whichever thread comes
+// first would move between cores from step to step.
 //
 // Waiting: a worker done with a job, and a caller waiting for the workers, spin for a
-// while (SpinBeforeSleeping) before they sleep. On our benchmark machine (a VM) a thread
-// woken from a condition variable after 0.5-2 ms asleep started 40-110 us later; a step
-// runs two jobs (its objects, then their join) with some microseconds between, and its
-// next step's objects follow the join as closely.
+// while (SpinBeforeSleeping) before they sleep. A thread woken from a condition variable
+// can start tens of microseconds late, and a step runs two jobs (its objects, then their
+// join) with some microseconds between, its next step's objects following the join as
+// closely.
 #ifndef bezmesh_ThreadPool_h
 #define bezmesh_ThreadPool_h
 

@@ -199,8 +199,8 @@ TEST(Triangulate, GridOfCirclesGetsObjectIds)
 
 // The default budgets are enough for a mesh of a million triangles: 25000 red blood cells
 // (about 40 triangles each) need 275000 insertions, and their first triangulation alone
-// gives more than a million triangles to visit (the iteration budget used to equal the
-// insertion budget, and this grid failed with "the budget ran out twice").
+// gives more than a million triangles to visit, more than an iteration budget equal to the
+// insertion budget would allow.
 TEST(Triangulate, MillionTrianglesOfCellsWithinTheDefaultBudgets)
 {
   const RedBloodCellFit fit = redBloodCell();
