@@ -2,8 +2,8 @@
 //
 // At 1e6 triangles each record array of a mesh is tens of MB, and a step copies the mesh
 // (the working copy, the advected candidate, the canonical renumbering). Through 4 KiB
-// pages every copy faults each 4 KiB and then misses the TLB at nearly every record: page
-// faults alone were 18% of a 1e6-triangle step on our machine. Huge pages (2 MiB), which
+// pages every copy faults each 4 KiB and then misses the TLB at nearly every record, a
+// large share of a step at that size. Huge pages (2 MiB), which
 // the kernel grants to memory that asks for them (Debian's transparent_hugepage default
 // is "madvise"), cut both. Elsewhere, or for small arrays, this is std::allocator.
 #ifndef bezmesh_LargePages_h

@@ -136,8 +136,8 @@ MoveOutcome moveMesh(const CurvedMesh& from, const VelocityField& field, double 
     }
   }
 
-  // Sized once: grown by doubling, the batch of a 1e6-triangle mesh (tens of MB) moved and
-  // faulted in fresh pages some twenty times a sub-step.
+  // Sized once: grown by doubling, the batch of a 1e6-triangle mesh (tens of MB) would move
+  // and fault in fresh pages some twenty times a sub-step.
   std::size_t samples = 0;
   for (const CurvePlan& plan : plans)
   {

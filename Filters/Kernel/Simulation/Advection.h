@@ -126,8 +126,8 @@ AdvectionResult advect(const CurvedMesh& from, CurvedMesh& to, const VelocityFie
 // - the refit factorisations of its boundary curves (ControlPointFitter): a curve refitted
 //   at the knots and sample parameters of its last refit reuses its factorisation, with
 //   the same result bit for bit;
-// - the memory of its batch of points (at 1e6 triangles, tens of MB that fresh pages
-//   made 7.7% of a step).
+// - the memory of its batch of points (at 1e6 triangles, tens of MB, which fresh pages
+//   would fault in again every step).
 // Any mesh may be advected with any cache (a curve whose knots changed gets a new
 // fitter); one object is used by one thread at a time.
 class AdvectionCache
