@@ -7,8 +7,8 @@
 // Items: thread k (the caller is thread 0) owns the k-th of equal consecutive blocks of
 // the items and takes its own first; a thread whose block is done takes the items left
 // in the others'. An object kept from step to step is then stepped by the same thread
-// each step, its memory in that core's cache, where items taken by whichever thread comes
-// first would move between cores from step to step.
+// each step, its memory in that core's cache; items taken by whichever thread comes first
+// would move between cores from step to step.
 //
 // Waiting: a worker done with a job, and a caller waiting for the workers, spin for a
 // while (SpinBeforeSleeping) before they sleep. A thread woken from a condition variable

@@ -199,8 +199,8 @@ TEST(Triangulate, GridOfCirclesGetsObjectIds)
 
 // The default budgets are enough for a mesh of a million triangles: 25000 red blood cells
 // (about 40 triangles each) need 275000 insertions, and their first triangulation alone
-// gives more than a million triangles to visit, more than an iteration budget equal to the
-// insertion budget would allow.
+// gives more than a million triangles to visit, so the default iteration budget must
+// exceed the insertion budget.
 TEST(Triangulate, MillionTrianglesOfCellsWithinTheDefaultBudgets)
 {
   const RedBloodCellFit fit = redBloodCell();
