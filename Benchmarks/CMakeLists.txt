@@ -1,5 +1,6 @@
 # Google Benchmark programs: speed and memory, measured and printed, never asserted
-# (their figures go to Benchmarks/RESULTS.md). scripts/run-benchmarks.sh builds them in build-bench/ and prints the table.
+# (their figures go to Benchmarks/RESULTS.md). scripts/run-benchmarks.sh builds them in
+# build-bench/ and prints the table.
 # They use the kernel; BenchmarkStep also uses the VTK module when it is built (the formula
 # flow of BM_StepVortex). Gmsh (Debian's libgmsh-dev) is optional and enables the
 # remesh-from-scratch comparison.
