@@ -14,7 +14,7 @@ target_compile_options(MeshCells PRIVATE ${bezmesh_warning_flags})
 
 # The paper's experiment: red blood cells carried past a cylinder (the main job).
 add_executable(RedBloodCells RedBloodCells/RedBloodCells.cxx)
-target_link_libraries(RedBloodCells PRIVATE Bezmesh::Filters bezmesh_example_render VTK::IOXML)
+target_link_libraries(RedBloodCells PRIVATE Bezmesh::Filters bezmesh_example_render bezmesh_outputs)
 target_compile_options(RedBloodCells PRIVATE ${bezmesh_warning_flags})
 
 # The triangulator's figures (kernel only).

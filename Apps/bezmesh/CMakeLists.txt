@@ -1,7 +1,8 @@
 # bezmesh: a simulation from the shell (see bezmesh.cxx and --help).
 find_package(VTK REQUIRED COMPONENTS IOXML IOLegacy)
-add_executable(bezmesh bezmesh.cxx)
-target_link_libraries(bezmesh PRIVATE Bezmesh::Filters bezmesh_kernel VTK::IOXML VTK::IOLegacy)
+add_executable(bezmesh bezmesh.cxx Options.cxx Progress.cxx Setup.cxx)
+target_link_libraries(bezmesh
+  PRIVATE bezmesh_outputs Bezmesh::Filters bezmesh_kernel VTK::IOXML VTK::IOLegacy)
 target_compile_options(bezmesh PRIVATE ${bezmesh_warning_flags})
 
 # Installed in <prefix>/bin; its RPATH finds the module's library in <prefix>/<libdir>
@@ -14,10 +15,10 @@ install(TARGETS bezmesh RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}" COMPONENT 
 if(BUILD_TESTING)
   set(out "${CMAKE_CURRENT_BINARY_DIR}/Testing")
   set(check "${CMAKE_CURRENT_SOURCE_DIR}/Testing")
-  # --help exits 0 and documents every option of the table in bezmesh.cxx with its default.
+  # --help exits 0 and documents every option of the table in Options.cxx with its default.
   add_test(NAME App.bezmesh.Help
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bezmesh>
-            -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/bezmesh.cxx -P ${check}/CheckHelp.cmake)
+            -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/Options.cxx -P ${check}/CheckHelp.cmake)
   # A short run: the frames, a valid .pvd listing them, the CSV header and rows.
   add_test(NAME App.bezmesh.ShortRun
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bezmesh> -DOUTPUT=${out}/short

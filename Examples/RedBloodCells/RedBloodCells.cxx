@@ -12,31 +12,28 @@
 // Output folder:
 //   cells.pvd + frames/cells_NNNN.vtu   the time series (open cells.pvd in ParaView, Play)
 //   cells_tNN.png                       snapshots at 0, 1/3, 2/3 and the end of the run
-//   statistics.csv                      one row per step: time, triangles, vertices, min
-//                                       angle, certified min |J|, area of each cell, and
-//                                       the counts of flips, insertions, deletions and
-//                                       smoothings
+//   statistics.csv                      one row per step from step 1: time, triangles,
+//                                       vertices, min angle, certified min |J|, area of
+//                                       each cell, the counts of flips, insertions,
+//                                       deletions and smoothings (bezmesh's stats.csv
+//                                       columns, Apps/Outputs/StatisticsTable.h)
+// written by the run-folder outputs that bezmesh uses (Apps/Outputs).
 //
 // Usage: RedBloodCells [output-folder] [end-time] [frame-every]
 //   defaults: output/red-blood-cells 48 5 (time in units of cell radius / speed; dt = 0.1)
-#include "vtkBezmeshArrays.h"
-
 #include "RedBloodCellsPipeline.h"
 #include "RenderCurvedMesh.h"
+#include "RunOutputs.h"
 
-#include "vtkDataArray.h"
 #include "vtkFieldData.h"
-#include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkUnstructuredGrid.h"
-#include "vtkXMLUnstructuredGridWriter.h"
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -45,8 +42,6 @@
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
-
 using red_blood_cells::Columns;
 using red_blood_cells::ObstacleRadius;
 using red_blood_cells::Rows;
@@ -70,113 +65,6 @@ double positiveNumber(const char* text, const char* what)
     fail(std::string(what) + " must be a positive number, got '" + text + "'\n" + usage);
   }
   return value;
-}
-
-double fieldValue(vtkFieldData* data, const char* name, int component = 0)
-{
-  vtkDataArray* array = data ? data->GetArray(name) : nullptr;
-  if (!array || component >= array->GetNumberOfTuples() * array->GetNumberOfComponents())
-  {
-    return std::nan("");
-  }
-  return array->GetComponent(component / array->GetNumberOfComponents(),
-    component % array->GetNumberOfComponents());
-}
-
-vtkIdType fieldSize(vtkFieldData* data, const char* name)
-{
-  vtkDataArray* array = data ? data->GetArray(name) : nullptr;
-  return array ? array->GetNumberOfTuples() * array->GetNumberOfComponents() : 0;
-}
-
-class StatisticsFile
-{
-public:
-  StatisticsFile(const std::filesystem::path& path, int cells)
-    : Out(path)
-  {
-    if (!this->Out)
-    {
-      fail("could not write " + path.string());
-    }
-    this->Out << "step,time,triangles,vertices,min_angle_deg,min_jacobian";
-    for (int k = 0; k < cells; ++k)
-    {
-      this->Out << ",area_cell_" << k;
-    }
-    this->Out << ",flips,insertions,deletions,smoothings,sub_steps,refused_flips,"
-                 "refused_insertions,boundary_residual";
-    for (int k = 0; k < cells; ++k)
-    {
-      this->Out << ",markers_cell_" << k;
-    }
-    this->Out << "\n" << std::setprecision(10);
-  }
-
-  void add(vtkFieldData* data)
-  {
-    this->Out << fieldValue(data, vtkBezmeshArrays::Step) << ","
-              << fieldValue(data, vtkBezmeshArrays::Time) << ","
-              << fieldValue(data, vtkBezmeshArrays::NumberOfTriangles) << ","
-              << fieldValue(data, vtkBezmeshArrays::NumberOfVertices) << ","
-              << fieldValue(data, vtkBezmeshArrays::MinimumAngle) * 180.0 / Pi << ","
-              << fieldValue(data, vtkBezmeshArrays::MinimumJacobian);
-    const vtkIdType cells = fieldSize(data, vtkBezmeshArrays::ObjectAreas);
-    for (vtkIdType k = 0; k < cells; ++k)
-    {
-      this->Out << "," << fieldValue(data, vtkBezmeshArrays::ObjectAreas, static_cast<int>(k));
-    }
-    const double insertions = fieldValue(data, vtkBezmeshArrays::Circumcentres) +
-      fieldValue(data, vtkBezmeshArrays::BoundarySplits);
-    this->Out << "," << fieldValue(data, vtkBezmeshArrays::Flips) << "," << insertions << ","
-              << fieldValue(data, vtkBezmeshArrays::Deletions) << ","
-              << fieldValue(data, vtkBezmeshArrays::Smoothings) << ","
-              << fieldValue(data, vtkBezmeshArrays::SubSteps) << ","
-              << fieldValue(data, vtkBezmeshArrays::RefusedFlips) << ","
-              << fieldValue(data, vtkBezmeshArrays::RefusedInsertions) << ","
-              << fieldValue(data, vtkBezmeshArrays::BoundaryResidual);
-    for (vtkIdType k = 0; k < fieldSize(data, vtkBezmeshArrays::ObjectMarkers); ++k)
-    {
-      this->Out << "," << fieldValue(data, vtkBezmeshArrays::ObjectMarkers, static_cast<int>(k));
-    }
-    this->Out << "\n";
-  }
-
-private:
-  std::ofstream Out;
-};
-
-// A ParaView data collection: one DataSet per frame, with its time.
-void writeSeries(const std::filesystem::path& path,
-  const std::vector<std::pair<double, std::string>>& frames)
-{
-  std::ofstream out(path);
-  out << "<?xml version=\"1.0\"?>\n"
-         "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-         "  <Collection>\n";
-  out << std::setprecision(17);
-  for (const auto& [time, file] : frames)
-  {
-    out << "    <DataSet timestep=\"" << time << "\" group=\"\" part=\"0\" file=\"" << file
-        << "\"/>\n";
-  }
-  out << "  </Collection>\n</VTKFile>\n";
-  if (!out)
-  {
-    fail("could not write " + path.string());
-  }
-}
-
-void writeFrame(vtkUnstructuredGrid* grid, const std::filesystem::path& path)
-{
-  vtkNew<vtkXMLUnstructuredGridWriter> writer;
-  writer->SetFileName(path.string().c_str());
-  writer->SetInputData(grid);
-  writer->SetDataModeToBinary();
-  if (writer->Write() == 0)
-  {
-    fail("could not write " + path.string());
-  }
 }
 
 void writeSnapshot(vtkUnstructuredGrid* grid, vtkPolyData* obstacle, double time,
@@ -216,55 +104,66 @@ int main(int argc, char* argv[])
   red_blood_cells::Experiment experiment(steps);
   vtkBezierMeshSimulation* simulation = experiment.simulation;
   vtkPolyData* obstacle = experiment.obstacle;
-  StatisticsFile statistics(out / "statistics.csv", Columns * Rows);
-  std::vector<std::pair<double, std::string>> frames;
+  bezmesh_outputs::RunLayout layout;
+  layout.directory = out.string();
+  layout.seriesFile = "cells.pvd";
+  layout.statisticsFile = "statistics.csv";
+  layout.framePrefix = "frames/cells_";
+  layout.frameDigits = 4;
+  bezmesh_outputs::RunOutputs outputs(layout, Columns * Rows);
+  int frames = 0;
   const std::vector<int> snapshots = { 0, steps / 3, (2 * steps) / 3, steps };
   std::cout << "Carrying " << Columns * Rows << " red blood cells past a cylinder of radius "
             << ObstacleRadius << " um: " << steps << " steps of " << TimeStep << "\n";
-  for (int k = 0; k <= steps; ++k)
+  try
   {
-    const double time = k == steps ? steps * TimeStep : k * TimeStep;
-    simulation->UpdateTimeStep(time);
-    vtkUnstructuredGrid* grid = simulation->GetOutput();
-    if (grid->GetNumberOfCells() == 0)
+    outputs.start();
+    for (int k = 0; k <= steps; ++k)
     {
-      writeSeries(out / "cells.pvd", frames);
-      fail("the simulation failed at t = " + std::to_string(time) +
-        " (see the error above); the frames so far are in " + out.string());
-    }
-    if (k > 0)
-    {
-      statistics.add(grid->GetFieldData());
-    }
-    if (k % frameEvery == 0 || k == steps)
-    {
-      char name[64];
-      std::snprintf(name, sizeof(name), "frames/cells_%04d.vtu", k);
-      writeFrame(grid, out / name);
-      frames.emplace_back(time, name);
-    }
-    for (std::size_t s = 0; s < snapshots.size(); ++s)
-    {
-      if (snapshots[s] == k)
+      const double time = k == steps ? steps * TimeStep : k * TimeStep;
+      simulation->UpdateTimeStep(time);
+      vtkUnstructuredGrid* grid = simulation->GetOutput();
+      if (grid->GetNumberOfCells() == 0)
       {
-        char name[32];
-        std::snprintf(name, sizeof(name), "cells_t%d.png", static_cast<int>(s));
-        writeSnapshot(grid, obstacle, time, out / name);
+        fail("the simulation failed at t = " + std::to_string(time) +
+          " (see the error above); the frames so far are in " + out.string());
+      }
+      const bezmesh_outputs::StatisticsRow row =
+        bezmesh_outputs::statisticsRow(grid->GetFieldData());
+      if (k > 0)
+      {
+        outputs.addRow(row);
+      }
+      if (k % frameEvery == 0 || k == steps)
+      {
+        outputs.addFrame(grid, time, k);
+        ++frames;
+      }
+      for (std::size_t s = 0; s < snapshots.size(); ++s)
+      {
+        if (snapshots[s] == k)
+        {
+          char name[32];
+          std::snprintf(name, sizeof(name), "cells_t%d.png", static_cast<int>(s));
+          writeSnapshot(grid, obstacle, time, out / name);
+        }
+      }
+      if (k > 0 && (k % std::max(1, steps / 10) == 0 || k == steps))
+      {
+        std::cout << "  t = " << std::setw(5) << std::fixed << std::setprecision(1) << time
+                  << std::defaultfloat << ": " << grid->GetNumberOfCells()
+                  << " triangles, min angle " << std::setprecision(3) << row.minAngleDegrees
+                  << " deg" << std::setprecision(6) << "\n";
       }
     }
-    if (k > 0 && (k % std::max(1, steps / 10) == 0 || k == steps))
-    {
-      std::cout << "  t = " << std::setw(5) << std::fixed << std::setprecision(1) << time
-                << std::defaultfloat << ": " << grid->GetNumberOfCells()
-                << " triangles, min angle " << std::setprecision(3)
-                << fieldValue(grid->GetFieldData(), vtkBezmeshArrays::MinimumAngle) * 180.0 / Pi
-                << " deg" << std::setprecision(6) << "\n";
-    }
   }
-  writeSeries(out / "cells.pvd", frames);
+  catch (const bezmesh_outputs::OutputError& error)
+  {
+    fail(error.what());
+  }
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::cout << "Wrote " << (out / "cells.pvd").string() << " (" << frames.size()
+  std::cout << "Wrote " << (out / "cells.pvd").string() << " (" << frames
             << " frames) and " << (out / "statistics.csv").string() << " in " << seconds
             << " s\nDone: every step certified valid.\n";
   return EXIT_SUCCESS;

@@ -1,4 +1,4 @@
-# --help exits 0 and documents every option of the table in bezmesh.cxx with its default.
+# --help exits 0 and documents every option of the table in Options.cxx with its default.
 execute_process(COMMAND "${PROGRAM}" --help RESULT_VARIABLE rc OUTPUT_VARIABLE help ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "bezmesh --help exited with ${rc}: ${err}")
