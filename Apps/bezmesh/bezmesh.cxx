@@ -195,7 +195,8 @@ int run(int argc, char* argv[])
   Progress progress(time, endTime);
   while (simulation->time() < endTime)
   {
-    // One step (runTo lands the last one exactly on endTime), then the canonical state.
+    // One step (runTo lands the last one exactly on endTime); it ends with the canonical
+    // state, which a frame gives back.
     const bezmesh::MeshSimulation::RunReport run =
       simulation->runTo(*field, endTime, [](const bezmesh::StepReport&) { return false; });
     if (!run.status.isOk())
@@ -203,10 +204,9 @@ int run(int argc, char* argv[])
       progress.finish();
       throw Failure(run.status.message());
     }
-    simulation = std::make_unique<bezmesh::MeshSimulation>(bezmesh::canonicalMesh(simulation->mesh()),
-      settings, simulation->time(), simulation->step());
     const long done = simulation->step();
-    const bezmesh::MeshStatistics statistics = bezmesh::meshStatistics(simulation->mesh());
+    // The step's own statistics of the state (its check certified every triangle).
+    const bezmesh::MeshStatistics& statistics = run.last.statistics;
     outputs.addRow(bezmesh_outputs::statisticsRow(done, simulation->time(), statistics, &run.last));
     if (done % every == 0 || simulation->time() >= endTime)
     {
