@@ -2,6 +2,9 @@
 
 #include "ExactText.h"
 
+#include <cinttypes>
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 
@@ -24,6 +27,18 @@ std::string attribute(const std::string& element, const std::string& name)
 }
 } // namespace
 
+std::string frameChecksum(const std::string& bytes)
+{
+  std::uint64_t hash = 14695981039346656037ULL; // the FNV-1a offset basis and prime
+  for (const char byte : bytes)
+  {
+    hash = (hash ^ static_cast<unsigned char>(byte)) * 1099511628211ULL;
+  }
+  char text[32];
+  std::snprintf(text, sizeof text, "fnv1a64:%016" PRIx64, hash);
+  return text;
+}
+
 std::string seriesText(const std::vector<FrameEntry>& entries)
 {
   std::ostringstream pvd;
@@ -33,7 +48,16 @@ std::string seriesText(const std::vector<FrameEntry>& entries)
   for (const FrameEntry& entry : entries)
   {
     pvd << "    <DataSet timestep=\"" << exactText(entry.time) << "\" part=\"0\" file=\""
-        << entry.file << "\"/>\n";
+        << entry.file << "\"";
+    if (entry.bytes >= 0)
+    {
+      pvd << " bytes=\"" << entry.bytes << "\"";
+    }
+    if (!entry.checksum.empty())
+    {
+      pvd << " checksum=\"" << entry.checksum << "\"";
+    }
+    pvd << "/>\n";
   }
   pvd << "  </Collection>\n</VTKFile>\n";
   return pvd.str();
@@ -53,6 +77,9 @@ std::vector<FrameEntry> parseSeries(const std::string& text)
     FrameEntry entry;
     entry.time = std::strtod(attribute(line, "timestep").c_str(), nullptr);
     entry.file = attribute(line, "file");
+    const std::string bytes = attribute(line, "bytes");
+    entry.bytes = bytes.empty() ? -1 : std::strtoll(bytes.c_str(), nullptr, 10);
+    entry.checksum = attribute(line, "checksum");
     entries.push_back(entry);
   }
   return entries;

@@ -1,6 +1,6 @@
 # bezmesh: a simulation from the shell (see bezmesh.cxx and --help).
 find_package(VTK REQUIRED COMPONENTS IOXML IOLegacy)
-add_executable(bezmesh bezmesh.cxx Options.cxx Progress.cxx Setup.cxx)
+add_executable(bezmesh bezmesh.cxx Options.cxx Progress.cxx Restart.cxx Setup.cxx)
 target_link_libraries(bezmesh
   PRIVATE bezmesh_outputs Bezmesh::Filters bezmesh_kernel VTK::IOXML VTK::IOLegacy)
 target_compile_options(bezmesh PRIVATE ${bezmesh_warning_flags})
@@ -33,8 +33,16 @@ if(BUILD_TESTING)
       COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bezmesh> -DOUTPUT=${out}/refuses${case}
               -DCASE=${case} -P ${check}/CheckRefusal.cmake)
   endforeach()
-  # A restart from a middle frame ends with the same files, byte for byte.
+  # A restart from a middle frame or from the folder ends with the same files, byte for
+  # byte; frames that are incomplete, edited or not listed are refused.
   add_test(NAME App.bezmesh.Restart
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bezmesh> -DOUTPUT=${out}/restart
             -P ${check}/CheckRestart.cmake)
+  # Killed (SIGKILL) at 20 random instants of a run with a frame every step and continued
+  # with --restart DIR each time: whole, consistent files after every kill, and the
+  # uninterrupted run's files at the end (see kill_and_restart.py).
+  if(BEZMESH_PYTHON3)
+    add_test(NAME App.bezmesh.KillAndRestart
+      COMMAND ${BEZMESH_PYTHON3} ${check}/kill_and_restart.py $<TARGET_FILE:bezmesh> ${out}/kill 20)
+  endif()
 endif()

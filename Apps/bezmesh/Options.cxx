@@ -1,6 +1,7 @@
 #include "Options.h"
 
 #include "Failure.h"
+#include "Files.h"
 
 #include <getopt.h>
 
@@ -9,6 +10,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iomanip>
+#include <sstream>
 
 namespace bezmesh_cli
 {
@@ -80,7 +82,7 @@ const std::vector<OptionSpec>& optionSpecs()
     // Output
     { "output", "DIR", "bezmesh-output", "output folder (created); ignored with --restart" },
     { "every", "N", "1", "write a frame every N steps (and the last one)" },
-    { "restart", "FRAME", "", "continue from DIR/frame_<step>.vtu written by bezmesh (settings from DIR/settings.txt, overridden by the command line)" },
+    { "restart", "DIR|FRAME", "", "continue the run in folder DIR from its last complete frame, or from its frame DIR/frame_<step>.vtu (settings from DIR/settings.txt, overridden by the command line; see Restart below)" },
   };
   return specs;
 }
@@ -100,11 +102,30 @@ void printHelp(std::ostream& os)
     os << std::left << std::setw(34) << left << " " << spec.help << " [" << spec.defaultValue << "]\n";
   }
   os << std::left << std::setw(34) << "  --help" << " this text\n\n"
+     << "Outputs (in DIR): each file is written aside and renamed into place, so a run killed\n"
+        "at any instant leaves only whole files, and they agree:\n"
+        "  frame_<step>.vtu  the mesh after the step, with Time and Step in its field data\n"
+        "  bezmesh.pvd       the frames on disk, with their times; each entry records the\n"
+        "                    frame's size and checksum, bytes=\"N\" checksum=\"fnv1a64:H\" (H:\n"
+        "                    the 16 hex digits of the 64-bit FNV-1a hash of its bytes)\n"
+        "  stats.csv         one row per step, rewritten with each frame: up to the last\n"
+        "                    frame's row (the next frame's, if the run was killed between\n"
+        "                    writing the frame and listing it)\n"
+        "  settings.txt      every setting but --output and --restart, name=value\n"
+        "Restart:\n"
+        "  --restart DIR     continues from the last frame bezmesh.pvd lists; one that is\n"
+        "                    missing or incomplete is passed over for the one before it,\n"
+        "                    with a line on stderr\n"
+        "  --restart FRAME   continues from that frame, which bezmesh.pvd must list\n"
+        "  A frame whose size or checksum differs from its entry (incomplete or edited) is\n"
+        "  refused with a message naming it. stats.csv and bezmesh.pvd are cut at the frame;\n"
+        "  with the same settings the continuation equals the uninterrupted run bit for bit.\n\n"
      << "Exit status (every failure is one line on stderr):\n"
         "  0  success\n"
         "  1  bad input: a boundary, dataset or restart frame that cannot be used (a dataset\n"
-        "     with a NaN or infinite vector names the point), a failed triangulation, or a\n"
-        "     failed step (the frames written so far stay)\n"
+        "     with a NaN or infinite vector names the point; a frame that is not listed,\n"
+        "     incomplete or edited is named), a failed triangulation, an output that cannot\n"
+        "     be written, or a failed step (the outputs end with the last good step's frame)\n"
         "  2  bad command line: an unknown option or value, an --end-time before the start\n"
         "     time (0, or the frame's time with --restart), or a --max-size that needs more\n"
         "     vertex insertions than --triangulation-insertions allows (said before meshing,\n"
@@ -232,7 +253,7 @@ const char* const SettingsFile = "settings.txt";
 
 void writeSettings(const std::string& directory, const Values& values)
 {
-  std::ofstream out(directory + "/" + SettingsFile);
+  std::ostringstream out;
   out << "# bezmesh settings of the run in this folder; --restart reads them.\n";
   for (const auto& [name, value] : values)
   {
@@ -241,10 +262,7 @@ void writeSettings(const std::string& directory, const Values& values)
       out << name << "=" << value << "\n";
     }
   }
-  if (!out)
-  {
-    throw Failure("cannot write " + directory + "/" + SettingsFile);
-  }
+  bezmesh_outputs::writeFileAtomically(directory + "/" + SettingsFile, out.str());
 }
 
 void readSettings(const std::string& path, Values& values)

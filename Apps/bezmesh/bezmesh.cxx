@@ -1,29 +1,33 @@
 // bezmesh: a Bezmesh simulation from the shell, without ParaView.
 //
 //   bezmesh --shape cell --copies 6 --rows 2 --flow cylinder --radius 6 --end-time 2 --output run
-//   bezmesh --restart run/frame_000040.vtu --end-time 4
+//   bezmesh --restart run --end-time 4
 //
 // A boundary (built-in shape or file, possibly copied on a grid) is triangulated with
 // curved elements, then carried by a flow with maintenance at every step
 // (bezmesh::MeshSimulation). Output folder: frame_<step>.vtu frames (GridFromMesh, Time
-// and Step in field data), bezmesh.pvd (the series, for ParaView), stats.csv (one row per
-// step) and settings.txt (every setting, one "name=value" line each). --help lists every
-// option with its default.
+// and Step in field data), bezmesh.pvd (the series, for ParaView, with each frame's size
+// and checksum), stats.csv (one row per step) and settings.txt (every setting, one
+// "name=value" line each), each written aside and renamed, a frame with its rows and its
+// entry (Apps/Outputs/RunOutputs.h): a run killed at any instant leaves whole files that
+// agree. --help lists every option with its default.
 //
-// Restart: --restart DIR/frame_<step>.vtu reads DIR/settings.txt, applies the command line
-// on top of it, reads the frame (mesh, Time, Step), truncates stats.csv and bezmesh.pvd to
-// the steps up to the frame's and continues in DIR. The state after every step is
-// canonical (bezmesh::canonicalMesh: the mesh exactly as a frame gives it back), so the
-// continuation equals an uninterrupted run bit for bit. One MeshSimulation makes every
-// step of a run: what it keeps between steps does not change them.
+// Restart: --restart DIR or DIR/frame_<step>.vtu reads DIR/settings.txt, applies the
+// command line on top of it, reads the frame (the folder's last complete one, or the one
+// named; Restart.h), cuts stats.csv and bezmesh.pvd after it and continues in DIR. The
+// state after every step is canonical (bezmesh::canonicalMesh: the mesh exactly as a
+// frame gives it back), so the continuation equals an uninterrupted run bit for bit. One
+// MeshSimulation makes every step of a run: what it keeps between steps does not change
+// them.
 //
 // The program's parts: Options (the option table, --help, the settings file), Setup (the
-// boundary, flow and simulation settings), Progress, and the run folder's outputs
-// (Apps/Outputs, shared with the examples); this file is the run.
+// boundary, flow and simulation settings), Restart, Progress, and the run folder's
+// outputs (Apps/Outputs, shared with the examples); this file is the run.
 #include "Failure.h"
 #include "Files.h"
 #include "Options.h"
 #include "Progress.h"
+#include "Restart.h"
 #include "RunOutputs.h"
 #include "Setup.h"
 
@@ -34,12 +38,10 @@
 #include "Simulation/Simulation.h"
 
 #include "vtkDataSet.h"
-#include "vtkNew.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVersionMacros.h"
-#include "vtkXMLUnstructuredGridReader.h"
 
 #include <cstdlib>
 #include <iostream>
@@ -49,30 +51,7 @@
 namespace
 {
 using namespace bezmesh_cli;
-using bezmesh_outputs::directoryOf;
-using bezmesh_outputs::exists;
 using bezmesh_outputs::makeDirectory;
-
-bezmesh::CurvedMesh readFrame(const std::string& path, double& time, long& step)
-{
-  if (!exists(path))
-  {
-    throw Failure("--restart: no such frame '" + path + "'");
-  }
-  vtkNew<vtkXMLUnstructuredGridReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  bezmesh::CurvedMesh mesh;
-  std::string error;
-  vtkIdType frameStep = 0;
-  if (!vtkBezmeshConversion::MeshFromGrid(reader->GetOutput(), mesh, error) ||
-    !vtkBezmeshFlow::GetTimeAndStep(reader->GetOutput(), time, frameStep, error))
-  {
-    throw Failure("--restart: '" + path + "' is not a bezmesh frame: " + error);
-  }
-  step = static_cast<long>(frameStep);
-  return mesh;
-}
 
 int run(int argc, char* argv[])
 {
@@ -93,13 +72,11 @@ int run(int argc, char* argv[])
     }
   }
   std::string directory;
+  std::unique_ptr<RestartFrame> from;
   if (!restart.empty())
   {
-    if (!exists(restart))
-    {
-      throw Failure("--restart: no such frame '" + restart + "'");
-    }
-    directory = directoryOf(restart);
+    from = std::make_unique<RestartFrame>(readRestartFrame(restart));
+    directory = from->directory;
     readSettings(directory + "/" + SettingsFile, values);
   }
   for (const auto& [name, value] : given)
@@ -134,8 +111,10 @@ int run(int argc, char* argv[])
   }
   else
   {
-    mesh = readFrame(restart, time, step);
-    requireEndNotBeforeStart(endTime, time, restart);
+    mesh = std::move(from->mesh);
+    time = from->time;
+    step = from->step;
+    requireEndNotBeforeStart(endTime, time, from->path);
   }
   vtkSmartPointer<vtkDataSet> data;
   if (flow.FlowType == vtkBezmeshFlowTypes::DATA_SET)
@@ -179,17 +158,30 @@ int run(int argc, char* argv[])
     vtkBezmeshFlow::SetTimeAndStep(grid, at, number);
     outputs.addFrame(grid, at, number);
   };
-  writeSettings(directory, values);
+  // A fresh run removes an earlier run's series before its settings replace that run's,
+  // and a restart cuts the series at its frame before the settings change: whenever the
+  // run is killed, the folder's series and settings belong together.
   if (restart.empty())
   {
     outputs.start();
+    writeSettings(directory, values);
     outputs.addRow(bezmesh_outputs::statisticsRow(
       0, time, bezmesh::meshStatistics(simulation->mesh()), nullptr));
     writeFrame(simulation->mesh(), time, 0);
   }
   else
   {
-    outputs.resume(step);
+    try
+    {
+      outputs.resume(step);
+    }
+    catch (const bezmesh_outputs::OutputError& error)
+    {
+      throw Failure(std::string("--restart: ") + error.what());
+    }
+    writeSettings(directory, values);
+    std::cerr << "bezmesh: continuing from '" << from->path << "' (step " << step
+              << ", t = " << readable(time) << ")\n";
   }
 
   Progress progress(time, endTime);
@@ -201,7 +193,13 @@ int run(int argc, char* argv[])
       simulation->runTo(*field, endTime, [](const bezmesh::StepReport&) { return false; });
     if (!run.status.isOk())
     {
+      // A failed step leaves the state as it was: the last good step, whose frame ends
+      // the outputs so that a restart continues from it.
       progress.finish();
+      if (outputs.lastFrameStep() != simulation->step())
+      {
+        writeFrame(simulation->mesh(), simulation->time(), simulation->step());
+      }
       throw Failure(run.status.message());
     }
     const long done = simulation->step();

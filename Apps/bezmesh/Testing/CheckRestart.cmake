@@ -44,3 +44,56 @@ foreach(from 000010 000005)
   endforeach()
   message(STATUS "restart from frame ${from}: identical (${maintained} maintenance operations in the run)")
 endforeach()
+
+# The folder form: the last frame cut short (as a frame written in place by a killed run
+# would be) is passed over for the one before it, and the run ends as the uninterrupted one.
+set(dir "${OUTPUT}/folder")
+file(COPY "${OUTPUT}/whole/" DESTINATION "${dir}")
+file(READ "${dir}/frame_000025.vtu" text LIMIT 5000)
+file(WRITE "${dir}/frame_000025.vtu" "${text}")
+execute_process(COMMAND "${PROGRAM}" --restart "${dir}" RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "restart from the folder exited with ${rc}: ${err}")
+endif()
+if(NOT err MATCHES "^bezmesh: frame '${dir}/frame_000025\\.vtu' is incomplete \\([0-9]+ of [0-9]+ bytes\\); trying the frame before it\nbezmesh: continuing from '${dir}/frame_000020\\.vtu' \\(step 20, t = 0\\.4[0-9]*\\)\n")
+  message(FATAL_ERROR "restart from the folder: unexpected stderr '${err}'")
+endif()
+foreach(file frame_000025.vtu frame_000020.vtu stats.csv bezmesh.pvd settings.txt)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${OUTPUT}/whole/${file}" "${dir}/${file}"
+    RESULT_VARIABLE differ)
+  if(differ)
+    message(FATAL_ERROR "restart from the folder: ${file} differs from the uninterrupted run's")
+  endif()
+endforeach()
+message(STATUS "restart from the folder past an incomplete last frame: identical")
+
+# Refused, with one line naming the frame: an edited frame (one letter changed), named or
+# the folder's last; an incomplete frame named; a file the series does not list.
+function(expect_refusal name message)
+  execute_process(COMMAND "${PROGRAM}" ${ARGN} RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 1 OR NOT err MATCHES "^bezmesh: --restart: ${message}\n$")
+    message(FATAL_ERROR "${name}: exit ${rc}, stderr '${err}'; expected status 1 and 'bezmesh: --restart: ${message}'")
+  endif()
+  message(STATUS "${name}: ${err}")
+endfunction()
+set(dir "${OUTPUT}/refused")
+file(COPY "${OUTPUT}/whole/" DESTINATION "${dir}")
+foreach(frame frame_000020.vtu frame_000025.vtu)
+  file(READ "${dir}/${frame}" text)
+  string(REPLACE "Name=\"Time\"" "Name=\"Tame\"" edited "${text}")
+  if(edited STREQUAL text)
+    message(FATAL_ERROR "${frame} has no Time array to edit")
+  endif()
+  file(WRITE "${dir}/${frame}" "${edited}")
+endforeach()
+set(changed "was changed after it was written \\(its checksum is not the one '${dir}/bezmesh\\.pvd' records\\)")
+expect_refusal("edited frame" "frame '${dir}/frame_000020\\.vtu' ${changed}"
+  --restart "${dir}/frame_000020.vtu")
+expect_refusal("edited last frame of the folder" "frame '${dir}/frame_000025\\.vtu' ${changed}"
+  --restart "${dir}")
+file(READ "${OUTPUT}/whole/frame_000015.vtu" text LIMIT 1000)
+file(WRITE "${dir}/frame_000015.vtu" "${text}")
+expect_refusal("incomplete frame" "frame '${dir}/frame_000015\\.vtu' is incomplete \\([0-9]+ of [0-9]+ bytes\\)"
+  --restart "${dir}/frame_000015.vtu")
+expect_refusal("unlisted file" "'${dir}/stats\\.csv' is not a frame that '${dir}/bezmesh\\.pvd' lists"
+  --restart "${dir}/stats.csv")
