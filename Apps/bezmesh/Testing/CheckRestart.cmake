@@ -1,8 +1,19 @@
 # A run restarted from a middle frame ends with the same last frame, CSV and .pvd as the
 # uninterrupted run, byte for byte (the .vtu is binary: points, connectivity and every
 # array bit for bit). Twice: from the settings file, and from an earlier frame with
-# coarsening steps in between.
+# coarsening steps in between; then from the folder past an incomplete last frame, and
+# the refusals of frames that are edited, incomplete or not listed.
 file(REMOVE_RECURSE "${OUTPUT}")
+# The continued run's last frames, table, series and settings are the uninterrupted run's.
+function(expect_whole_run what dir)
+  foreach(file frame_000025.vtu frame_000020.vtu stats.csv bezmesh.pvd settings.txt)
+    execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${OUTPUT}/whole/${file}" "${dir}/${file}"
+      RESULT_VARIABLE differ)
+    if(differ)
+      message(FATAL_ERROR "${what}: ${file} differs from the uninterrupted run's")
+    endif()
+  endforeach()
+endfunction()
 execute_process(COMMAND "${PROGRAM}" --shape circle --control-points 12 --max-size 0.3
     --flow shear --rate 1 --end-time 0.5 --dt 0.02 --every 5 --coarsen-every 5 --output "${OUTPUT}/whole"
   RESULT_VARIABLE rc ERROR_VARIABLE err)
@@ -35,13 +46,7 @@ foreach(from 000010 000005)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "restart from ${from} exited with ${rc}: ${err}")
   endif()
-  foreach(file frame_000025.vtu frame_000020.vtu stats.csv bezmesh.pvd settings.txt)
-    execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${OUTPUT}/whole/${file}" "${dir}/${file}"
-      RESULT_VARIABLE differ)
-    if(differ)
-      message(FATAL_ERROR "restart from frame ${from}: ${file} differs from the uninterrupted run's")
-    endif()
-  endforeach()
+  expect_whole_run("restart from frame ${from}" "${dir}")
   message(STATUS "restart from frame ${from}: identical (${maintained} maintenance operations in the run)")
 endforeach()
 
@@ -58,13 +63,7 @@ endif()
 if(NOT err MATCHES "^bezmesh: frame '${dir}/frame_000025\\.vtu' is incomplete \\([0-9]+ of [0-9]+ bytes\\); trying the frame before it\nbezmesh: continuing from '${dir}/frame_000020\\.vtu' \\(step 20, t = 0\\.4[0-9]*\\)\n")
   message(FATAL_ERROR "restart from the folder: unexpected stderr '${err}'")
 endif()
-foreach(file frame_000025.vtu frame_000020.vtu stats.csv bezmesh.pvd settings.txt)
-  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${OUTPUT}/whole/${file}" "${dir}/${file}"
-    RESULT_VARIABLE differ)
-  if(differ)
-    message(FATAL_ERROR "restart from the folder: ${file} differs from the uninterrupted run's")
-  endif()
-endforeach()
+expect_whole_run("restart from the folder" "${dir}")
 message(STATUS "restart from the folder past an incomplete last frame: identical")
 
 # Refused, with one line naming the frame: an edited frame (one letter changed), named or
