@@ -6,7 +6,6 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <sstream>
 
 namespace bezmesh_outputs
 {
@@ -28,6 +27,7 @@ void RunOutputs::start()
 {
   removeFile(this->Layout.path(this->Layout.seriesFile));
   removeFile(this->Layout.path(this->Layout.statisticsFile));
+  this->removePartialFiles();
   this->Series.clear();
   this->Table = statisticsHeader(this->Objects);
   this->LastFrameStep = -1;
@@ -74,7 +74,8 @@ void RunOutputs::resume(long step)
   this->Series.clear();
   for (const FrameEntry& entry : readSeries(this->Layout))
   {
-    if (frameStep(this->Layout, entry.file) <= step)
+    const long listed = frameStep(this->Layout, entry.file);
+    if (listed >= 0 && listed <= step)
     {
       this->Series.push_back(entry);
     }
@@ -83,8 +84,13 @@ void RunOutputs::resume(long step)
   // The series first: the table never lacks a row of a listed frame.
   writeFileAtomically(this->Layout.path(this->Layout.seriesFile), seriesText(this->Series));
   writeFileAtomically(tablePath, this->Table);
-  removePartialFiles(this->Layout.directory);
-  removePartialFiles(directoryOf(this->Layout.path(this->Layout.frameName(0))));
+  this->removePartialFiles();
+}
+
+void RunOutputs::removePartialFiles() const
+{
+  bezmesh_outputs::removePartialFiles(this->Layout.directory);
+  bezmesh_outputs::removePartialFiles(directoryOf(this->Layout.path(this->Layout.frameName(0))));
 }
 
 void RunOutputs::addRow(const StatisticsRow& row)

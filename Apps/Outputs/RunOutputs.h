@@ -5,7 +5,8 @@
 // Crash safety. Each file is written aside and renamed (Files.h), and a frame is
 // committed in this order: the frame file, the table with every row so far, the series
 // with the frame's entry (its size and checksum). Rows between two frames wait in memory
-// for the next frame. So a process killed at any instant leaves whole files, of which
+// for the next frame. So a process killed at any instant leaves whole files (and at most
+// one partial file, ".NAME.partial", which the next start or resume removes), of which
 // - the series lists only frames that are on disk exactly as written (checkFrame
 //   verifies one against its entry);
 // - the table ends with the row of the series' last frame or, killed between the last
@@ -50,7 +51,8 @@ public:
 
   // A fresh run: the series and then the table of an earlier run in the folder are
   // removed (a run killed before its first frame leaves no series to restart from), and
-  // the table starts with its header. Nothing is written until the first frame.
+  // so are partial files; the table starts with its header. Nothing is written until the
+  // first frame.
   void start();
   // A restart from the frame of `step`, which the folder's series lists: the series and
   // then the table are cut after that step and written again, and partial files are
@@ -65,9 +67,11 @@ public:
 
   // The step of the last committed frame (-1: none yet).
   long lastFrameStep() const { return this->LastFrameStep; }
-  const RunLayout& layout() const { return this->Layout; }
 
 private:
+  // Those of the folder and of the frames' folder.
+  void removePartialFiles() const;
+
   RunLayout Layout;
   int Objects;
   std::vector<FrameEntry> Series;

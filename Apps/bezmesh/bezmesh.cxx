@@ -203,7 +203,7 @@ int run(int argc, char* argv[])
       throw Failure(run.status.message());
     }
     const long done = simulation->step();
-    // The step's own statistics of the state (its check certified every triangle).
+    // The statistics the step made of the state it ends with (meshStatistics of it).
     const bezmesh::MeshStatistics& statistics = run.last.statistics;
     outputs.addRow(bezmesh_outputs::statisticsRow(done, simulation->time(), statistics, &run.last));
     if (done % every == 0 || simulation->time() >= endTime)

@@ -17,7 +17,9 @@
 //                                       each cell, the counts of flips, insertions,
 //                                       deletions and smoothings (bezmesh's stats.csv
 //                                       columns, Apps/Outputs/StatisticsTable.h)
-// written by the run-folder outputs that bezmesh uses (Apps/Outputs).
+// The series, frames and statistics are written by the run-folder outputs that bezmesh
+// uses (Apps/Outputs/RunOutputs.h): a run killed at any instant leaves them whole and in
+// agreement (the snapshots are written in place).
 //
 // Usage: RedBloodCells [output-folder] [end-time] [frame-every]
 //   defaults: output/red-blood-cells 48 5 (time in units of cell radius / speed; dt = 0.1)
