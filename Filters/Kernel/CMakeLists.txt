@@ -38,6 +38,9 @@ set(bezmesh_kernel_sources
   Operations/MaintenanceRefinement.cxx
   Simulation/ThreadPool.cxx
   Simulation/Simulation.cxx
+  Simulation/ObjectParts.cxx
+  Simulation/Collisions.cxx
+  Simulation/MeshStatistics.cxx
   Operations/BoundaryDeletion.cxx
   Operations/FieldTransfer.cxx
   Operations/KnotSliding.cxx

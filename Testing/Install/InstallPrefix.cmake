@@ -21,6 +21,8 @@ set(expected
   "${INCLUDEDIR}/bezmesh/BezmeshFiltersModule.h"
   "${INCLUDEDIR}/bezmesh/Kernel/Status.h"
   "${INCLUDEDIR}/bezmesh/Kernel/Simulation/Simulation.h"
+  "${INCLUDEDIR}/bezmesh/Kernel/Simulation/Collisions.h"
+  "${INCLUDEDIR}/bezmesh/Kernel/Simulation/MeshStatistics.h"
   "${INCLUDEDIR}/bezmesh/Kernel/Geometry/BezierTriangle.txx"
   "${LIBDIR}/${MODULE_LIBRARY}"
   "${LIBDIR}/${KERNEL_LIBRARY}"
@@ -52,6 +54,11 @@ foreach(file IN LISTS expected)
 endforeach()
 if(missing)
   message(FATAL_ERROR "missing under ${PREFIX}:${missing}\ncmake --install said:\n${output}")
+endif()
+# The *Internal.h headers are private to a few kernel sources.
+file(GLOB_RECURSE private_headers "${PREFIX}/${INCLUDEDIR}/*Internal.h")
+if(private_headers)
+  message(FATAL_ERROR "private headers installed under ${PREFIX}: ${private_headers}")
 endif()
 
 # Where the dynamic loader finds the module's library for `binary`: in the prefix.

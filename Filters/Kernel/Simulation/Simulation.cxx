@@ -1,14 +1,12 @@
 #include "Simulation/Simulation.h"
 
-#include "Geometry/Shapes.h"
 #include "Mesh/CanonicalMesh.h"
+#include "Simulation/SimulationInternal.h"
 #include "Simulation/ThreadPool.h"
 
 #include <algorithm>
 #include <cmath>
 #include <exception>
-#include <limits>
-#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -16,6 +14,23 @@
 
 namespace bezmesh
 {
+using detail::buildPart;
+using detail::canonicalize;
+using detail::checkObjectLoops;
+using detail::collisionsOfParts;
+using detail::failureNamingContact;
+using detail::JoinedIds;
+using detail::joinedStatistics;
+using detail::joinParts;
+using detail::loopCountOfParts;
+using detail::loopsInVertexOrder;
+using detail::ObjectPart;
+using detail::partInput;
+using detail::partOfTriangles;
+using detail::prepareKeptPart;
+using detail::splitIntoParts;
+using detail::stepStatistics;
+
 namespace
 {
 void validateSimulationSettings(const SimulationSettings& settings)
@@ -29,54 +44,6 @@ void validateSimulationSettings(const SimulationSettings& settings)
     throw InputError("MeshSimulation: coarsenEvery must be >= 0");
   }
   validateMaintenanceSettings(settings.maintenance);
-}
-
-// Markers per loop (Geometry/BoundaryMarkers.h): one per tagged boundary edge, and one
-// per corner (the end shared by two open curves).
-std::vector<int> loopMarkers(const CurvedMesh& mesh)
-{
-  std::vector<int> markers(mesh.loopCount(), 0);
-  for (const EdgeId e : mesh.edgeIds())
-  {
-    const EdgeBoundaryTag& tag = mesh.edge(e).boundary;
-    if (tag.isTagged())
-    {
-      ++markers[tag.loop];
-    }
-  }
-  for (const VertexId v : mesh.vertexIds())
-  {
-    const MeshVertex& vertex = mesh.vertex(v);
-    if (vertex.corner && vertex.boundary.isBoundary())
-    {
-      ++markers[vertex.boundary.loop];
-    }
-  }
-  return markers;
-}
-
-// Area enclosed by the tagged boundary edges of one loop: per piece (a, d, b) its chord fan
-// cross(a, b) / 2 plus 2/3 of its signed control triangle (exact for quadratic pieces).
-std::vector<double> loopAreas(const CurvedMesh& mesh)
-{
-  std::vector<double> areas(mesh.loopCount(), 0.0);
-  for (const EdgeId e : mesh.edgeIds())
-  {
-    const MeshEdge& edge = mesh.edge(e);
-    if (!edge.boundary.isTagged())
-    {
-      continue;
-    }
-    const Point2& a = mesh.position(edge.vertices[0]);
-    const Point2& b = mesh.position(edge.vertices[1]);
-    const Point2& d = edge.controlPoint;
-    areas[edge.boundary.loop] += 0.5 * cross(a, b) + (1.0 / 3.0) * cross(d - a, b - a);
-  }
-  for (double& area : areas)
-  {
-    area = std::abs(area);
-  }
-  return areas;
 }
 
 Status stepFailure(const Status& why, int step, double time)
@@ -149,107 +116,6 @@ Status checkAfterStep(const CurvedMesh& mesh, double* minJacobian)
       (checked.messages.empty() ? std::string() : ": " + checked.messages.front()));
 }
 
-// The mesh renumbered as a written frame gives it back, its fields following. After a
-// coarsening, which scatters the numbering over the whole mesh (at 1e5 triangles, 95% of
-// neighbouring triangles were within 256 ids of each other before the first coarsening,
-// 27% after it and 5% after the second), the triangles are renumbered along a Morton
-// curve: the canonical form of the spatially ordered mesh, so a frame still gives it back.
-// With `storage`, the canonical mesh is built in its memory, and the mesh's own is left in
-// it (its records stale).
-void canonicalize(CurvedMesh& mesh, NodeFields& fields, bool coarsened = false,
-  CurvedMesh* storage = nullptr)
-{
-  CompactionMaps maps;
-  if (coarsened)
-  {
-    mesh = spatiallyOrderedMesh(mesh, &maps);
-  }
-  else
-  {
-    CurvedMesh fresh;
-    CurvedMesh& into = storage ? *storage : fresh;
-    canonicalMeshInto(mesh, into, &maps);
-    std::swap(mesh, into);
-  }
-  fields.remap(maps);
-}
-
-// The statistics of a stepped mesh: its check, when it ran, certified every triangle and
-// gave minJacobian (a canonical mesh's certificates are those of the mesh it renumbers).
-MeshStatistics stepStatistics(
-  const CurvedMesh& mesh, const SimulationSettings& settings, double minJacobian)
-{
-  return settings.checkEveryStep ? meshStatistics(mesh, minJacobian) : meshStatistics(mesh);
-}
-
-// --- Objects: the connected parts of a mesh, stepped apart -------------------------------
-
-// The connected part of every alive triangle, in ascending id order (the order of
-// canonicalMeshInput's triangles): triangles sharing a vertex are in one part, parts
-// numbered in the order of their first triangle.
-std::vector<int> partOfTriangles(const CurvedMesh& mesh, int& parts)
-{
-  std::vector<VertexId> root(mesh.vertexIdEnd());
-  for (std::size_t v = 0; v < root.size(); ++v)
-  {
-    root[v] = static_cast<VertexId>(v);
-  }
-  auto find = [&root](VertexId v)
-  {
-    while (root[v] != v)
-    {
-      root[v] = root[root[v]];
-      v = root[v];
-    }
-    return v;
-  };
-  const std::vector<TriangleId> triangles = mesh.triangleIds();
-  for (const TriangleId t : triangles)
-  {
-    const std::array<VertexId, 3>& v = mesh.triangle(t).v;
-    root[find(v[1])] = find(v[0]);
-    root[find(v[2])] = find(v[0]);
-  }
-  std::vector<int> partOfRoot(root.size(), -1);
-  std::vector<int> part(triangles.size());
-  parts = 0;
-  for (std::size_t j = 0; j < part.size(); ++j)
-  {
-    int& p = partOfRoot[find(mesh.triangle(triangles[j]).v[0])];
-    if (p < 0)
-    {
-      p = parts++;
-    }
-    part[j] = p;
-  }
-  return part;
-}
-
-struct ObjectPart
-{
-  std::vector<VertexId> vertices;    // the whole mesh's vertex of each input vertex
-  std::vector<TriangleId> triangles; // the whole mesh's triangle of each input triangle
-  MeshInput input;                   // the part as canonicalMeshInput numbers it
-  CurvedMesh mesh;
-  NodeFields fields;
-  AdvectionCache cache;   // kept with the part from step to step
-  std::vector<int> loops; // loop l of the part is loop loops[l] of the whole mesh
-  StepReport report;      // with the statistics of the part after its step
-  Status status;
-  // With settings.detectCollisions, after a successful step: the control boxes of the
-  // part's loops and the first failure of their own checks (by whole-mesh loop number;
-  // see checkObjectLoops).
-  std::vector<Eigen::AlignedBox2d> boxes;
-  Status ownLoops;
-  int failingLoop = -1;
-  // After a successful step: the part's mesh is what partInput and buildPart would build
-  // from the joined mesh (its loops are numbered in the order its vertices reach them).
-  bool keepable = false;
-};
-
-void checkObjectLoops(ObjectPart& part);
-bool loopsInVertexOrder(const CurvedMesh& mesh);
-
 // One part's share of a step, all that needs only the part (its mesh built): steps 1-3,
 // the check, the canonical numbering and the statistics.
 void stepPart(ObjectPart& part, const VelocityField& field, double time, double dt, int step,
@@ -278,360 +144,6 @@ void stepPart(ObjectPart& part, const VelocityField& field, double time, double 
   part.keepable = loopsInVertexOrder(part.mesh);
 }
 
-// The first vertex of each loop comes in loop order, as partInput numbers them.
-bool loopsInVertexOrder(const CurvedMesh& mesh)
-{
-  int next = 0;
-  for (VertexId v = 0; v < mesh.vertexIdEnd(); ++v)
-  {
-    const VertexBoundaryTag& tag = mesh.vertex(v).boundary;
-    if (tag.isBoundary() && tag.loop >= next)
-    {
-      if (tag.loop != next)
-      {
-        return false;
-      }
-      ++next;
-    }
-  }
-  return true;
-}
-
-// The collision check's per-loop half on the part's own thread: a pinch shows in one
-// loop, so only the check of loops against each other needs the whole mesh.
-void checkObjectLoops(ObjectPart& part)
-{
-  const Boundary boundary = part.mesh.boundary();
-  part.boxes = controlBoxes(boundary);
-  for (std::size_t l = 0; l < boundary.size(); ++l)
-  {
-    const int whole = part.loops.at(l);
-    if (part.failingLoop >= 0 && whole > part.failingLoop)
-    {
-      continue; // the first failure in the whole mesh's loop order is the one reported
-    }
-    const Status own = checkBoundaryLoop(boundary[l], static_cast<std::size_t>(whole));
-    if (!own.isOk())
-    {
-      part.ownLoops = own;
-      part.failingLoop = whole;
-    }
-  }
-}
-
-// The number of loops of the mesh the parts were split from (CurvedMesh::loopCount), from
-// the parts' loop maps: every loop is some part's. Read off the mesh instead, it cost a
-// scan of all its edges on one thread every step, and at 1e3 triangles of four cells on 2
-// threads that scan, by the caller, of edges the worker then overwrote in the join made
-// the worker's copy of its part take 9 us instead of 3 (the 2-thread step: 632-638 us
-// against 648-665).
-int loopCountOfParts(const std::vector<ObjectPart>& parts)
-{
-  int count = 0;
-  for (const ObjectPart& part : parts)
-  {
-    for (const int loop : part.loops)
-    {
-      count = std::max(count, loop + 1);
-    }
-  }
-  return count;
-}
-
-// The statistics of the joined mesh from those of its parts (loop areas back in the whole
-// mesh's numbering).
-MeshStatistics joinedStatistics(const std::vector<ObjectPart>& parts, int loops)
-{
-  MeshStatistics total;
-  total.minAngle = std::numeric_limits<double>::infinity();
-  total.minJacobian = std::numeric_limits<double>::infinity();
-  total.objectAreas.assign(loops, 0.0);
-  total.objectMarkers.assign(loops, 0);
-  for (const ObjectPart& part : parts)
-  {
-    const MeshStatistics& s = part.report.statistics;
-    total.triangles += s.triangles;
-    total.vertices += s.vertices;
-    total.edges += s.edges;
-    total.minAngle = std::min(total.minAngle, s.minAngle);
-    total.minJacobian = std::min(total.minJacobian, s.minJacobian);
-    total.area += s.area;
-    for (std::size_t l = 0; l < s.objectAreas.size(); ++l)
-    {
-      total.objectAreas.at(part.loops.at(l)) = s.objectAreas[l];
-      total.objectMarkers.at(part.loops.at(l)) = s.objectMarkers[l];
-    }
-  }
-  return total;
-}
-
-// A NodeFields with the fields of `like` and no values.
-NodeFields emptyFieldsLike(const NodeFields& like)
-{
-  NodeFields fields;
-  for (int f = 0; f < like.fieldCount(); ++f)
-  {
-    fields.addField(like.name(f), like.components(f));
-  }
-  return fields;
-}
-
-void copyVertexValues(const NodeFields& from, VertexId a, NodeFields& to, VertexId b)
-{
-  for (int f = 0; f < from.fieldCount(); ++f)
-  {
-    std::copy_n(from.vertexValues(f, a), from.components(f), to.vertexValues(f, b));
-  }
-}
-
-void copyEdgeValues(const NodeFields& from, EdgeId a, NodeFields& to, EdgeId b)
-{
-  for (int f = 0; f < from.fieldCount(); ++f)
-  {
-    std::copy_n(from.edgeValues(f, a), from.components(f), to.edgeValues(f, b));
-  }
-}
-
-// The edges' values of triangle `from` of one mesh to triangle `to` of another with the
-// same vertices in the same order (so slot i holds the same edge in both).
-void copyTriangleEdgeValues(const CurvedMesh& fromMesh, TriangleId from, const NodeFields& fromFields,
-  const CurvedMesh& toMesh, TriangleId to, NodeFields& toFields)
-{
-  for (int i = 0; i < 3; ++i)
-  {
-    copyEdgeValues(fromFields, fromMesh.triangle(from).e[i], toFields, toMesh.triangle(to).e[i]);
-  }
-}
-
-// The parts of the mesh (see Simulation.h): the vertices and triangles of each, their
-// inputs and meshes left to buildPart (which runs part by part, in parallel). *local
-// receives each vertex's number in its part.
-std::vector<ObjectPart> splitIntoParts(
-  const CurvedMesh& mesh, const std::vector<int>& partOf, int parts, std::vector<VertexId>& local)
-{
-  std::vector<ObjectPart> result(parts);
-  const std::vector<TriangleId> ids = mesh.triangleIds(); // partOf[j] is triangle ids[j]'s
-  std::vector<int> partOfVertex(mesh.vertexIdEnd(), -1);
-  for (std::size_t j = 0; j < ids.size(); ++j)
-  {
-    result[partOf[j]].triangles.push_back(ids[j]);
-    for (const VertexId v : mesh.triangle(ids[j]).v)
-    {
-      partOfVertex[v] = partOf[j];
-    }
-  }
-  // Vertices numbered in each part in ascending order, as canonicalMeshInput numbers them:
-  // an object is then stepped the same whether it is alone in its mesh or not.
-  local.assign(mesh.vertexIdEnd(), NoId);
-  for (VertexId v = 0; v < mesh.vertexIdEnd(); ++v)
-  {
-    const int p = partOfVertex[v];
-    if (p >= 0)
-    {
-      local[v] = static_cast<VertexId>(result[p].vertices.size());
-      result[p].vertices.push_back(v);
-    }
-  }
-  return result;
-}
-
-// Where a part's records begin in the joined mesh (sideBySide lists the parts in order).
-struct JoinedIds
-{
-  VertexId vertex = 0;
-  EdgeId edge = 0;
-  JoinedIds after(const CurvedMesh& part) const
-  {
-    return { this->vertex + part.vertexIdEnd(), this->edge + part.edgeIdEnd() };
-  }
-};
-
-// The values of the vertices and edges of `part`, from `from` at ids from `fromFirst` on
-// to `to` at ids from `toFirst` on (a part's share of the joined mesh, or back).
-void copyFieldRanges(const CurvedMesh& part, const NodeFields& from, const JoinedIds& fromFirst,
-  NodeFields& to, const JoinedIds& toFirst)
-{
-  if (from.fieldCount() == 0)
-  {
-    return;
-  }
-  for (VertexId v = 0; v < part.vertexIdEnd(); ++v)
-  {
-    copyVertexValues(from, fromFirst.vertex + v, to, toFirst.vertex + v);
-  }
-  for (EdgeId e = 0; e < part.edgeIdEnd(); ++e)
-  {
-    copyEdgeValues(from, fromFirst.edge + e, to, toFirst.edge + e);
-  }
-}
-
-// The part's canonical input, its loops numbered in the order its vertices reach them.
-void partInput(ObjectPart& part, const CurvedMesh& whole, const std::vector<VertexId>& local)
-{
-  part.input = meshInputOf(whole, part.vertices, part.triangles, local);
-  for (VertexBoundaryTag& tag : part.input.vertexBoundary)
-  {
-    if (tag.isBoundary())
-    {
-      const auto known = std::find(part.loops.begin(), part.loops.end(), tag.loop);
-      const int loop = static_cast<int>(known - part.loops.begin());
-      if (known == part.loops.end())
-      {
-        part.loops.push_back(tag.loop);
-      }
-      tag.loop = loop;
-    }
-  }
-}
-
-// The part's mesh from its input, with its share of the whole mesh's fields.
-void buildPart(ObjectPart& part, const CurvedMesh& whole, const NodeFields& fields)
-{
-  part.mesh = CurvedMesh::fromTriangles(part.input);
-  part.mesh.setValidityOptions(whole.validityOptions());
-  part.input = MeshInput();
-  if (fields.fieldCount() == 0)
-  {
-    return;
-  }
-  part.fields = emptyFieldsLike(fields);
-  for (std::size_t k = 0; k < part.triangles.size(); ++k)
-  {
-    const TriangleId from = part.triangles[k];
-    const TriangleId t = static_cast<TriangleId>(k); // fromTriangles numbers in order
-    for (int i = 0; i < 3; ++i)
-    {
-      copyVertexValues(fields, whole.triangle(from).v[i], part.fields, part.mesh.triangle(t).v[i]);
-    }
-    copyTriangleEdgeValues(whole, from, fields, part.mesh, t, part.fields);
-  }
-}
-
-// The canonical parts joined again, in order, as one canonical mesh (what canonicalMesh
-// would give: part by part, the canonical input of each), by CurvedMesh::sideBySide on
-// parallelFor.
-void joinParts(std::vector<ObjectPart>& parts, CurvedMesh& mesh, NodeFields& fields,
-  const ParallelFor& parallelFor)
-{
-  std::vector<const CurvedMesh*> meshes;
-  std::vector<std::vector<int>> loops;
-  for (ObjectPart& part : parts)
-  {
-    if (!part.status.isOk()) // a failed part stops before its canonical numbering
-    {
-      canonicalize(part.mesh, part.fields);
-    }
-    meshes.push_back(&part.mesh);
-    loops.push_back(part.loops);
-  }
-  CurvedMesh::sideBySide(meshes, loops, mesh, parallelFor);
-  fields = emptyFieldsLike(parts.empty() ? NodeFields() : parts.front().fields);
-  if (fields.fieldCount() == 0)
-  {
-    return;
-  }
-  JoinedIds first;
-  for (const ObjectPart& part : parts)
-  {
-    copyFieldRanges(part.mesh, part.fields, JoinedIds(), fields, first);
-    first = first.after(part.mesh);
-  }
-}
-
-// A part the last step kept, ready for this one: its last step's results cleared, and
-// its share of the state's fields (the caller may have changed them since).
-void prepareKeptPart(ObjectPart& part, const NodeFields& fields, const JoinedIds& first)
-{
-  part.report = StepReport();
-  part.status = Status::ok();
-  part.boxes.clear();
-  part.ownLoops = Status::ok();
-  part.failingLoop = -1;
-  part.keepable = false;
-  part.fields = emptyFieldsLike(fields);
-  copyFieldRanges(part.mesh, fields, first, part.fields, JoinedIds());
-}
-
-Status asCollision(const Status& boundary)
-{
-  if (boundary.isOk())
-  {
-    return boundary;
-  }
-  return Status::error(StatusCode::Degenerate,
-    "objects collide or pinch (tearing and merging are not supported): " + boundary.message());
-}
-
-// detectCollisions of the joined mesh, from its parts' own checks (checkObjectLoops) and
-// the check of loops against each other: the same first failure, as the parts' loops are
-// the joined mesh's (no value if a loop of the whole mesh is missing from every part).
-std::optional<Status> collisionsOfParts(const std::vector<ObjectPart>& parts, int loops)
-{
-  const ObjectPart* first = nullptr;
-  for (const ObjectPart& part : parts)
-  {
-    if (part.failingLoop >= 0 && (!first || part.failingLoop < first->failingLoop))
-    {
-      first = &part;
-    }
-  }
-  if (first)
-  {
-    return asCollision(first->ownLoops);
-  }
-  // Each loop's box, and where it is: its part and its number there.
-  std::vector<Eigen::AlignedBox2d> boxes(static_cast<std::size_t>(loops));
-  std::vector<std::pair<const ObjectPart*, std::size_t>> where(static_cast<std::size_t>(loops));
-  for (const ObjectPart& part : parts)
-  {
-    for (std::size_t l = 0; l < part.boxes.size(); ++l)
-    {
-      const auto whole = static_cast<std::size_t>(part.loops.at(l));
-      boxes.at(whole) = part.boxes[l];
-      where.at(whole) = { &part, l };
-    }
-  }
-  if (where.empty() ||
-    std::any_of(where.begin(), where.end(), [](const auto& at) { return at.first == nullptr; }))
-  {
-    return std::nullopt;
-  }
-  // The curves of the parts whose loops' boxes meet (few of them), extracted once each.
-  std::map<const ObjectPart*, Boundary> curves;
-  auto loopAt = [&](std::size_t l) -> const BoundaryLoop&
-  {
-    const auto& [part, local] = where[l];
-    auto known = curves.find(part);
-    if (known == curves.end())
-    {
-      known = curves.emplace(part, part->mesh.boundary()).first;
-    }
-    return known->second.at(local);
-  };
-  return asCollision(checkLoopsApart(boxes, loopAt));
-}
-
-// A step that could not keep its elements valid is often the squeeze of a contact: the
-// contact, named, when the last valid sub-step of a failed advection already shows it;
-// else why the step failed.
-Status failureNamingContact(const Status& moved, const CurvedMesh& lastValid,
-  const AdvectionResult& advection, const SimulationSettings& settings)
-{
-  if (advection.status.isOk() || moved.code() != StatusCode::Degenerate ||
-    !settings.detectCollisions)
-  {
-    return moved;
-  }
-  const Status contact = detectCollisions(lastValid);
-  if (contact.isOk())
-  {
-    return moved;
-  }
-  return Status::error(contact.code(),
-    contact.message() + " (at t = " + std::to_string(advection.timeReached) +
-      ", where the step could not be continued: " + moved.message() + ")");
-}
-
 // The advection figures of the parts as one: every part moved over the whole dt.
 void addAdvection(AdvectionResult& total, const AdvectionResult& part, bool first)
 {
@@ -650,6 +162,26 @@ void addAdvection(AdvectionResult& total, const AdvectionResult& part, bool firs
 }
 } // namespace
 
+namespace detail
+{
+void canonicalize(CurvedMesh& mesh, NodeFields& fields, bool coarsened, CurvedMesh* storage)
+{
+  CompactionMaps maps;
+  if (coarsened)
+  {
+    mesh = spatiallyOrderedMesh(mesh, &maps);
+  }
+  else
+  {
+    CurvedMesh fresh;
+    CurvedMesh& into = storage ? *storage : fresh;
+    canonicalMeshInto(mesh, into, &maps);
+    std::swap(mesh, into);
+  }
+  fields.remap(maps);
+}
+} // namespace detail
+
 ParallelFor threadedFor(int threads)
 {
   if (threads < 1)
@@ -659,35 +191,6 @@ ParallelFor threadedFor(int threads)
   // Shared by the copies of the returned function (settings are copied by value).
   auto pool = std::make_shared<ThreadPool>(threads);
   return [pool](int count, const std::function<void(int)>& body) { pool->run(count, body); };
-}
-
-MeshStatistics meshStatistics(const CurvedMesh& mesh)
-{
-  double minJacobian = std::numeric_limits<double>::infinity();
-  for (const TriangleId t : mesh.triangleIds())
-  {
-    minJacobian = std::min(minJacobian, mesh.certifiedLowerBound(t).lowerBound);
-  }
-  return meshStatistics(mesh, minJacobian);
-}
-
-MeshStatistics meshStatistics(const CurvedMesh& mesh, double minJacobian)
-{
-  MeshStatistics statistics;
-  statistics.triangles = mesh.triangleCount();
-  statistics.vertices = mesh.vertexCount();
-  statistics.edges = mesh.edgeCount();
-  statistics.minAngle = smallestLogicalAngle(mesh);
-  statistics.minJacobian = mesh.triangleCount() > 0 ? minJacobian : 0.0;
-  statistics.area = mesh.totalArea();
-  statistics.objectAreas = loopAreas(mesh);
-  statistics.objectMarkers = loopMarkers(mesh);
-  return statistics;
-}
-
-Status detectCollisions(const CurvedMesh& mesh, double relativeResolution)
-{
-  return asCollision(checkBoundary(mesh.boundary(), relativeResolution));
 }
 
 MeshSimulation::MeshSimulation(

@@ -52,6 +52,8 @@
 #include "Operations/Maintenance.h"
 #include "Parallel.h"
 #include "Simulation/Advection.h"
+#include "Simulation/Collisions.h"
+#include "Simulation/MeshStatistics.h"
 #include "Simulation/VelocityField.h"
 #include "Status.h"
 
@@ -83,30 +85,6 @@ struct SimulationSettings
   // one after the other.
   ParallelFor parallelFor;
 };
-
-// Figures of a mesh, the columns of the experiment's statistics.
-struct MeshStatistics
-{
-  int triangles = 0;
-  int vertices = 0;
-  int edges = 0;
-  double minAngle = 0.0;       // smallest logical angle, radians
-  double minJacobian = 0.0;    // certified lower bound of min det J over the triangles
-  double area = 0.0;           // of all curved triangles
-  std::vector<double> objectAreas; // area enclosed by each boundary loop (by loop index)
-  // Boundary markers of each loop (Geometry/BoundaryMarkers.h): its tagged boundary edges
-  // and its corners.
-  std::vector<int> objectMarkers;
-};
-MeshStatistics meshStatistics(const CurvedMesh& mesh);
-// The same with minJacobian given (a check of the same triangles has certified them: the
-// certificates of the canonical mesh are those of the mesh it renumbers, bit for bit).
-MeshStatistics meshStatistics(const CurvedMesh& mesh, double minJacobian);
-
-// Ok, or Degenerate with a message naming the objects (boundary loops) that meet and
-// where: two loops that meet or touch (collision), or a loop that meets itself (pinch).
-// relativeResolution as in findCurveIntersection.
-Status detectCollisions(const CurvedMesh& mesh, double relativeResolution = 1e-10);
 
 struct StepReport
 {
