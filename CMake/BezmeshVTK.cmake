@@ -4,7 +4,8 @@ if(NOT VTK_DIR AND EXISTS "/usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk/vtk
   set(VTK_DIR "/usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk" CACHE PATH "VTK's CMake folder")
 endif()
 
-set(bezmesh_vtk_components CommonCore CommonDataModel CommonExecutionModel CommonMisc)
+set(bezmesh_vtk_components CommonCore CommonDataModel CommonExecutionModel CommonMisc
+  ParallelCore)
 if(BUILD_TESTING)
   list(APPEND bezmesh_vtk_components IOXML TestingCore TestingRendering RenderingCore
     RenderingOpenGL2 InteractionStyle FiltersGeometry)
@@ -12,7 +13,10 @@ endif()
 list(APPEND bezmesh_vtk_components IOXML RenderingCore RenderingOpenGL2 InteractionStyle
   FiltersGeometry IOImage CommonColor RenderingAnnotation)
 list(REMOVE_DUPLICATES bezmesh_vtk_components)
-find_package(VTK 9.1 REQUIRED COMPONENTS ${bezmesh_vtk_components})
+# ParallelMPI: the test of the simulation on the processes of an MPI controller, built
+# when VTK has it.
+find_package(VTK 9.1 REQUIRED COMPONENTS ${bezmesh_vtk_components}
+  OPTIONAL_COMPONENTS ParallelMPI)
 message(STATUS "Bezmesh: VTK ${VTK_VERSION} from ${VTK_DIR}")
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")

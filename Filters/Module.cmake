@@ -14,6 +14,7 @@ set(headers
 )
 # The conversion speaks the kernel's types, which the module keeps private.
 set(private_classes
+  Filters/vtkBezmeshControllerExchange
   Filters/vtkBezmeshConversion
   Filters/vtkBezmeshFlow
   Filters/vtkBezmeshInputValidity

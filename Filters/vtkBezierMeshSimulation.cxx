@@ -1,6 +1,7 @@
 #include "vtkBezierMeshSimulation.h"
 
 #include "vtkBezmeshArrays.h"
+#include "vtkBezmeshControllerExchange.h"
 #include "vtkBezmeshConversion.h"
 #include "vtkBezmeshFlow.h"
 #include "vtkBezmeshMaintenanceSettings.h"
@@ -8,12 +9,14 @@
 #include "Operations/FieldTransfer.h"
 #include "Simulation/Simulation.h"
 
+#include "vtkCommunicator.h"
 #include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -24,6 +27,7 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkBezierMeshSimulation);
+vtkCxxSetObjectMacro(vtkBezierMeshSimulation, Controller, vtkMultiProcessController);
 
 // The cached state: the simulation on the time grid StartTime + k TimeStep.
 struct vtkBezierMeshSimulation::vtkInternals
@@ -99,9 +103,25 @@ vtkBezierMeshSimulation::vtkBezierMeshSimulation()
   : Internals(new vtkInternals)
 {
   this->SetNumberOfInputPorts(2);
+  this->SetController(vtkMultiProcessController::GetGlobalController());
 }
 
-vtkBezierMeshSimulation::~vtkBezierMeshSimulation() = default;
+vtkBezierMeshSimulation::~vtkBezierMeshSimulation()
+{
+  this->SetController(nullptr);
+}
+
+bool vtkBezierMeshSimulation::EveryProcess(bool mine)
+{
+  if (!this->Controller || this->Controller->GetNumberOfProcesses() < 2)
+  {
+    return mine;
+  }
+  const int local = mine ? 1 : 0;
+  int all = 0;
+  this->Controller->AllReduce(&local, &all, 1, vtkCommunicator::MIN_OP);
+  return all == 1;
+}
 
 int vtkBezierMeshSimulation::FillInputPortInformation(int port, vtkInformation* info)
 {
@@ -166,32 +186,47 @@ int vtkBezierMeshSimulation::RequestData(
   this->NumberOfStepsTaken = 0;
   this->Restarted = false;
 
-  const double dt = this->TimeStep;
-  if (!(dt > 0.0) || !std::isfinite(dt) || !std::isfinite(this->StartTime))
+  // With several processes, every process steps with the others (see the class comment):
+  // each decision below that could differ between them is agreed by all.
+  vtkMultiProcessController* controller = this->Controller;
+  const bool together = controller && controller->GetNumberOfProcesses() > 1;
+  auto everyProcess = [&](bool mine, const char* what)
   {
-    vtkErrorMacro("TimeStep must be > 0 and finite (not " << dt << "), StartTime finite");
-    return 0;
-  }
+    const bool all = this->EveryProcess(mine);
+    if (mine && !all)
+    {
+      vtkErrorMacro("Another process " << what << " (see its error)");
+    }
+    return all;
+  };
+
+  const double dt = this->TimeStep;
   double t = this->StartTime;
   if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
   {
     t = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
   }
-  if (!std::isfinite(t))
+  const vtkBezmeshFlow::Parameters flow = vtkBezmeshFlow::ParametersOf(this);
+  std::string error;
+  std::unique_ptr<bezmesh::VelocityField> field;
+  if (!(dt > 0.0) || !std::isfinite(dt) || !std::isfinite(this->StartTime))
+  {
+    vtkErrorMacro("TimeStep must be > 0 and finite (not " << dt << "), StartTime finite");
+  }
+  else if (!std::isfinite(t))
   {
     vtkErrorMacro("The requested time is not finite");
+  }
+  else if (!(field = vtkBezmeshFlow::CreateField(flow, flowData, error)))
+  {
+    vtkErrorMacro("The flow: " << error);
+  }
+  if (!everyProcess(bool(field), "could not set up the simulation"))
+  {
     return 0;
   }
   t = std::max(t, this->StartTime);
 
-  const vtkBezmeshFlow::Parameters flow = vtkBezmeshFlow::ParametersOf(this);
-  std::string error;
-  std::unique_ptr<bezmesh::VelocityField> field = vtkBezmeshFlow::CreateField(flow, flowData, error);
-  if (!field)
-  {
-    vtkErrorMacro("The flow: " << error);
-    return 0;
-  }
   bezmesh::SimulationSettings settings;
   settings.dt = dt;
   settings.advection = vtkBezmeshFlow::AdvectionOptions(flow);
@@ -201,6 +236,10 @@ int vtkBezierMeshSimulation::RequestData(
   settings.detectCollisions = this->DetectCollisions;
   settings.checkEveryStep = this->CheckEveryStep;
   settings.parallelFor = vtkBezmeshFlow::SMPParallelFor(); // the same result on any backend
+  if (together)
+  {
+    settings.exchange = std::make_shared<vtkBezmeshControllerExchange>(controller);
+  }
 
   // What the results depend on, to 17 digits: every setting but the advertised times.
   std::ostringstream signature;
@@ -208,14 +247,15 @@ int vtkBezierMeshSimulation::RequestData(
   vtkBezmeshFlow::Print(flow, signature, vtkIndent());
   vtkBezmeshMaintenanceSettings::Print(settings.maintenance, signature, vtkIndent());
   signature << dt << " " << this->StartTime << " " << this->CoarsenEvery << " "
-            << this->MaintainBetweenSubSteps << this->DetectCollisions << this->CheckEveryStep;
+            << this->MaintainBetweenSubSteps << this->DetectCollisions << this->CheckEveryStep
+            << " " << (together ? controller : nullptr);
   const vtkMTimeType inputTime = inputsTime(input, flowData);
 
   // Grid steps to reach t; a time within 1e-9 dt of a grid time is that grid time.
   const long target = static_cast<long>(std::floor((t - this->StartTime) / dt + 1e-9));
   vtkInternals& cache = *this->Internals;
-  const bool reuse = cache.State && cache.Settings == signature.str() &&
-    cache.InputTime == inputTime && cache.State->step() - cache.FirstStep <= target;
+  const bool reuse = this->EveryProcess(cache.State && cache.Settings == signature.str() &&
+    cache.InputTime == inputTime && cache.State->step() - cache.FirstStep <= target);
   if (!reuse)
   {
     cache.State.reset();
@@ -223,21 +263,29 @@ int vtkBezierMeshSimulation::RequestData(
     vtkIdType firstStep = 0;
     bezmesh::CurvedMesh mesh;
     bezmesh::NodeFields fields;
+    // A process whose piece holds no object steps with the others, without objects.
+    const bool noObjects = together && input && input->GetNumberOfCells() == 0;
     if (!vtkBezmeshFlow::GetTimeAndStep(input, inputTimeValue, firstStep, error) ||
-      !vtkBezmeshConversion::MeshFromGrid(input, mesh, fields, error))
+      (!noObjects && !vtkBezmeshConversion::MeshFromGrid(input, mesh, fields, error)))
     {
       vtkErrorMacro("The input is not a Bezmesh mesh: " << error);
-      return 0;
     }
-    try
+    else
     {
-      cache.State = std::make_unique<bezmesh::MeshSimulation>(
-        std::move(mesh), settings, this->StartTime, static_cast<int>(firstStep));
-      cache.State->fields() = std::move(fields);
+      try
+      {
+        cache.State = std::make_unique<bezmesh::MeshSimulation>(
+          std::move(mesh), settings, this->StartTime, static_cast<int>(firstStep));
+        cache.State->fields() = std::move(fields);
+      }
+      catch (const bezmesh::InputError& e)
+      {
+        vtkErrorMacro("The simulation refused its settings or input: " << e.what());
+      }
     }
-    catch (const bezmesh::InputError& e)
+    if (!everyProcess(bool(cache.State), "could not start the simulation"))
     {
-      vtkErrorMacro("The simulation refused its settings or input: " << e.what());
+      cache.State.reset();
       return 0;
     }
     cache.FirstStep = firstStep;
@@ -282,7 +330,7 @@ int vtkBezierMeshSimulation::RequestData(
     {
       return 0;
     }
-    if (this->GetAbortExecute())
+    if (!this->EveryProcess(!this->GetAbortExecute()))
     {
       return 1;
     }
@@ -327,6 +375,7 @@ void vtkBezierMeshSimulation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaintainBetweenSubSteps: " << (this->MaintainBetweenSubSteps ? "On" : "Off") << "\n";
   os << indent << "DetectCollisions: " << (this->DetectCollisions ? "On" : "Off") << "\n";
   os << indent << "CheckEveryStep: " << (this->CheckEveryStep ? "On" : "Off") << "\n";
+  os << indent << "Controller: " << this->Controller << "\n";
   os << indent << "NumberOfStepsTaken: " << this->NumberOfStepsTaken << "\n";
   os << indent << "Restarted: " << (this->Restarted ? "yes" : "no") << "\n";
 }

@@ -36,6 +36,23 @@
  * velocity, the flow's domain left, a collision, a step that cannot be made valid): a
  * vtkErrorMacro with the kernel's message, an empty output, and the cache kept at the last
  * valid state.
+ *
+ * Parallel (Controller with several processes, e.g. pvbatch or pvserver under mpirun): each
+ * process steps the objects of its piece of the input (vtkBSplineBoundarySource gives
+ * process p of n whole loops, [p L / n, (p + 1) L / n)), and the processes step together,
+ * as one simulation of every object would (bezmesh::SimulationSettings::exchange, through
+ * the controller): the loops are numbered process after process (the source's global
+ * numbering), and after every step the processes agree on its outcome. Collisions across
+ * processes are detected: the control boxes of every process's loops are gathered by all
+ * (AllGatherV), then the curves of the loops whose boxes meet, and the curves are tested
+ * exactly where boxes meet, so boxes that overlap fail nothing unless the curves meet. A
+ * step that fails on one process (a collision, or a failure of its own objects: then that
+ * of the lowest such process) fails on every process, with the same message; the cache
+ * stays at the last valid state everywhere. A process whose piece holds no object steps
+ * with the others without objects (an empty output). The processes also agree on whether
+ * to restart from the input and on AbortExecute, so that they take the same steps; an input
+ * or a setting that one process cannot use fails every process. Every process must execute
+ * the filter for every request (as ParaView's data-parallel pipelines do).
  */
 #ifndef vtkBezierMeshSimulation_h
 #define vtkBezierMeshSimulation_h
@@ -46,6 +63,8 @@
 
 #include <memory> // For the cached state
 #include <string> // For the formula members
+
+class vtkMultiProcessController;
 
 class BEZMESHFILTERS_EXPORT vtkBezierMeshSimulation : public vtkUnstructuredGridAlgorithm
 {
@@ -340,6 +359,15 @@ public:
   vtkBooleanMacro(CheckEveryStep, bool);
   ///@}
 
+  ///@{
+  /**
+   * The processes that step the objects between them (see the class comment). Default: the
+   * global controller; none, or one of a single process: this process steps alone.
+   */
+  virtual void SetController(vtkMultiProcessController*);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
   /**
    * Of the last execution: the steps advanced (grid steps plus a partial one), and whether
    * it restarted from the input (rather than stepping on from the cache).
@@ -403,10 +431,15 @@ protected:
 
   int NumberOfStepsTaken = 0;
   bool Restarted = false;
+  vtkMultiProcessController* Controller = nullptr;
 
 private:
   vtkBezierMeshSimulation(const vtkBezierMeshSimulation&) = delete;
   void operator=(const vtkBezierMeshSimulation&) = delete;
+
+  // `mine` and that of every other process of the Controller (an AllReduce); `mine` alone
+  // without one.
+  bool EveryProcess(bool mine);
 
   struct vtkInternals;
   std::unique_ptr<vtkInternals> Internals;

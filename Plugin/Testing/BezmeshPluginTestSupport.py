@@ -1,5 +1,7 @@
 """Shared by the plugin's pvbatch tests: the pipeline Source -> Triangulator -> Simulation
 with the plugin's defaults, and checks that raise (pvbatch 5.11 crashes on sys.exit)."""
+import json
+
 from paraview import servermanager, simple
 
 
@@ -20,6 +22,18 @@ def build_pipeline(copies=(1, 1)):
     simulation = simple.BezierMeshSimulation(Input=triangulator)
     quality = simple.BezierMeshQuality(Input=simulation)
     return source, triangulator, simulation, quality
+
+
+def serial_reference(mode, path, results, test):
+    """The reference of a parallel test: in mode "write" (one process) `results` are written
+    to path and None is returned; in mode "check", the results the serial run wrote."""
+    if mode == "write":
+        with open(path, "w") as f:
+            json.dump(results, f, indent=1)
+        print("%s: reference written" % test)
+        return None
+    with open(path) as f:
+        return json.load(f)
 
 
 def field_value(data, name):

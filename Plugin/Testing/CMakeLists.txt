@@ -11,23 +11,31 @@ add_test(NAME Bezmesh::Plugin-TestBezmeshPlugin
     "${CMAKE_CURRENT_SOURCE_DIR}/TestBezmeshPlugin.py" "${bezmesh_plugin_file}"
     "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline" "${bezmesh_plugin_output}")
 
-# The parallel run is checked against a serial run of the same script.
-set(bezmesh_parallel_reference "${bezmesh_plugin_output}/TestBezmeshPluginParallel-serial.json")
-add_test(NAME Bezmesh::Plugin-TestBezmeshPluginSerialReference
-  COMMAND ${bezmesh_xvfb} ${BEZMESH_PVBATCH}
-    "${CMAKE_CURRENT_SOURCE_DIR}/TestBezmeshPluginParallel.py" "${bezmesh_plugin_file}"
-    "${bezmesh_parallel_reference}" write)
-set_tests_properties(Bezmesh::Plugin-TestBezmeshPluginSerialReference PROPERTIES
-  FIXTURES_SETUP BezmeshPluginSerialReference)
-
 find_program(BEZMESH_MPIRUN mpirun)
-if(BEZMESH_MPIRUN)
-  add_test(NAME Bezmesh::Plugin-TestBezmeshPluginParallel
-    COMMAND ${bezmesh_xvfb} ${BEZMESH_MPIRUN} --allow-run-as-root --oversubscribe -np 2
-      ${BEZMESH_PVBATCH} "${CMAKE_CURRENT_SOURCE_DIR}/TestBezmeshPluginParallel.py"
-      "${bezmesh_plugin_file}" "${bezmesh_parallel_reference}" check)
-  set_tests_properties(Bezmesh::Plugin-TestBezmeshPluginParallel PROPERTIES
-    FIXTURES_REQUIRED BezmeshPluginSerialReference)
-endif()
-set_tests_properties(Bezmesh::Plugin-TestBezmeshPlugin Bezmesh::Plugin-TestBezmeshPluginSerialReference
-  PROPERTIES TIMEOUT 120)
+
+# Bezmesh::Plugin-<name>: Plugin/Testing/<name>.py on 2 MPI processes (pvbatch with the
+# extra arguments, e.g. --symmetric), checked against the reference the same script writes
+# on one process (Bezmesh::Plugin-<name>SerialReference, a fixture).
+function(bezmesh_add_parallel_plugin_test name)
+  set(script "${CMAKE_CURRENT_SOURCE_DIR}/${name}.py")
+  set(reference "${bezmesh_plugin_output}/${name}-serial.json")
+  add_test(NAME Bezmesh::Plugin-${name}SerialReference
+    COMMAND ${bezmesh_xvfb} ${BEZMESH_PVBATCH}
+      "${script}" "${bezmesh_plugin_file}" "${reference}" write)
+  set_tests_properties(Bezmesh::Plugin-${name}SerialReference PROPERTIES
+    FIXTURES_SETUP ${name}Reference TIMEOUT 120)
+  if(BEZMESH_MPIRUN)
+    add_test(NAME Bezmesh::Plugin-${name}
+      COMMAND ${bezmesh_xvfb} ${BEZMESH_MPIRUN} --allow-run-as-root --oversubscribe -np 2
+        ${BEZMESH_PVBATCH} ${ARGN} "${script}" "${bezmesh_plugin_file}" "${reference}" check)
+    set_tests_properties(Bezmesh::Plugin-${name} PROPERTIES
+      FIXTURES_REQUIRED ${name}Reference)
+  endif()
+endfunction()
+
+# The objects split over the processes by pieces.
+bezmesh_add_parallel_plugin_test(TestBezmeshPluginParallel)
+# Collisions across processes; symmetric: every process runs the script and checks its own
+# filter's messages.
+bezmesh_add_parallel_plugin_test(TestBezmeshPluginCollisions --symmetric)
+set_tests_properties(Bezmesh::Plugin-TestBezmeshPlugin PROPERTIES TIMEOUT 120)

@@ -7,7 +7,6 @@ source's 2 x 2 copies) through Source -> Triangulator -> Simulation, played to a
       each rank meshes and moves whole objects (piece p of n gets loops [p L / n, (p + 1) L / n));
       the gathered result is checked against the serial one
 """
-import json
 import os
 import sys
 
@@ -19,7 +18,8 @@ LoadPlugin(plugin)
 sys.dont_write_bytecode = True  # keep the source tree clean
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from BezmeshPluginTestSupport import (TestFailure, build_pipeline, check_every_cell_valid,
-                                      check_time_honored, fetch, object_summary, require)
+                                      check_time_honored, fetch, object_summary, require,
+                                      serial_reference)
 
 ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
 require((mode == "write" and ranks == 1) or (mode == "check" and ranks == 2),
@@ -55,13 +55,8 @@ for t in (0.0, 0.01, 0.02, 0.05):
     results["%g" % t] = {"cells": counts, "areas": areas}
     print("t = %g: cells per object %s, areas %s" % (t, counts, ["%.15f" % a for a in areas]))
 
-if mode == "write":
-    with open(referencePath, "w") as f:
-        json.dump(results, f, indent=1)
-    print("TestBezmeshPluginParallel: reference written")
-else:
-    with open(referencePath) as f:
-        reference = json.load(f)
+reference = serial_reference(mode, referencePath, results, "TestBezmeshPluginParallel")
+if reference is not None:
     for key, expected in reference.items():
         got = results[key]
         require(got["cells"] == expected["cells"],

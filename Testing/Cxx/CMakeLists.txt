@@ -34,3 +34,20 @@ foreach(source IN LISTS imageTests)
   get_filename_component(test "${source}" NAME_WE)
   bezmesh_mark_opengl_test(Bezmesh::FiltersCxx-${test})
 endforeach()
+
+# The simulation on the processes of an MPI controller, without ParaView: run on 2
+# processes, each checks its outcome against a run of one process.
+if(TARGET VTK::ParallelMPI)
+  add_executable(TestBezierMeshSimulationProcesses TestBezierMeshSimulationProcesses.cxx)
+  target_link_libraries(TestBezierMeshSimulationProcesses
+    PRIVATE Bezmesh::Filters bezmesh_kernel VTK::ParallelMPI)
+  target_compile_options(TestBezierMeshSimulationProcesses PRIVATE ${bezmesh_warning_flags})
+  find_program(BEZMESH_MPIRUN mpirun)
+  if(BEZMESH_MPIRUN)
+    add_test(NAME Bezmesh::FiltersCxx-TestBezierMeshSimulationProcesses
+      COMMAND ${BEZMESH_MPIRUN} --allow-run-as-root --oversubscribe -np 2
+        $<TARGET_FILE:TestBezierMeshSimulationProcesses>)
+    set_tests_properties(Bezmesh::FiltersCxx-TestBezierMeshSimulationProcesses
+      PROPERTIES TIMEOUT 300)
+  endif()
+endif()

@@ -718,9 +718,27 @@ void requireResolution(const char* where, double relativeResolution)
   }
 }
 
-// The pairs (l, k), l < k, of loops whose control boxes meet, in lexicographic order: a
-// sweep over the boxes sorted by their left sides, instead of testing all pairs.
-std::vector<std::pair<std::size_t, std::size_t>> loopsWithMeetingBoxes(
+} // namespace
+
+Status checkBoundaryLoop(const BoundaryLoop& loop, std::size_t index, double relativeResolution)
+{
+  requireResolution("checkBoundaryLoop", relativeResolution);
+  return checkLoop(loop, index, relativeResolution);
+}
+
+std::vector<Eigen::AlignedBox2d> controlBoxes(const Boundary& boundary)
+{
+  std::vector<Eigen::AlignedBox2d> boxes;
+  boxes.reserve(boundary.size());
+  for (const BoundaryLoop& loop : boundary)
+  {
+    boxes.push_back(controlBox(loop));
+  }
+  return boxes;
+}
+
+// A sweep over the boxes sorted by their left sides, instead of testing all pairs.
+std::vector<std::pair<std::size_t, std::size_t>> pairsOfMeetingBoxes(
   const std::vector<Eigen::AlignedBox2d>& boxes)
 {
   std::vector<std::size_t> byLeft(boxes.size());
@@ -746,25 +764,6 @@ std::vector<std::pair<std::size_t, std::size_t>> loopsWithMeetingBoxes(
   std::sort(pairs.begin(), pairs.end());
   return pairs;
 }
-} // namespace
-
-Status checkBoundaryLoop(const BoundaryLoop& loop, std::size_t index, double relativeResolution)
-{
-  requireResolution("checkBoundaryLoop", relativeResolution);
-  return checkLoop(loop, index, relativeResolution);
-}
-
-std::vector<Eigen::AlignedBox2d> controlBoxes(const Boundary& boundary)
-{
-  std::vector<Eigen::AlignedBox2d> boxes;
-  boxes.reserve(boundary.size());
-  for (const BoundaryLoop& loop : boundary)
-  {
-    boxes.push_back(controlBox(loop));
-  }
-  return boxes;
-}
-
 Status checkLoopsApart(const Boundary& boundary, double relativeResolution)
 {
   return checkLoopsApart(controlBoxes(boundary),
@@ -776,7 +775,7 @@ Status checkLoopsApart(const std::vector<Eigen::AlignedBox2d>& boxes,
 {
   requireResolution("checkLoopsApart", relativeResolution);
   // Loops whose control boxes are disjoint cannot meet; touching boxes are still tested.
-  for (const auto& [l, k] : loopsWithMeetingBoxes(boxes))
+  for (const auto& [l, k] : pairsOfMeetingBoxes(boxes))
   {
     const BoundaryLoop& first = loop(l);
     const BoundaryLoop& second = loop(k);

@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <functional>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace bezmesh
@@ -166,6 +167,11 @@ Status checkLoopsApart(const Boundary& boundary, double relativeResolution = 1e-
 // The box of each loop's de Boor points, which holds its curves (each lies in the convex
 // hull of its de Boor points).
 std::vector<Eigen::AlignedBox2d> controlBoxes(const Boundary& boundary);
+
+// The pairs (l, k), l < k, of boxes that meet (touching counts), in lexicographic order: the
+// pairs of loops that checkLoopsApart tests.
+std::vector<std::pair<std::size_t, std::size_t>> pairsOfMeetingBoxes(
+  const std::vector<Eigen::AlignedBox2d>& boxes);
 
 // checkLoopsApart for loops given by their control boxes (boxes[l] is loop l's), and by
 // loop(l) for the loops whose boxes meet: a caller holding its loops apart (a simulation's

@@ -14,6 +14,7 @@
 
 namespace bezmesh
 {
+using detail::agreedStepOutcome;
 using detail::buildPart;
 using detail::canonicalize;
 using detail::checkObjectLoops;
@@ -137,11 +138,29 @@ void stepPart(ObjectPart& part, const VelocityField& field, double time, double 
   }
   canonicalize(part.mesh, part.fields, part.report.coarsened);
   part.report.statistics = stepStatistics(part.mesh, settings, minJacobian);
-  if (settings.detectCollisions)
+  if (settings.detectCollisions && !settings.exchange)
   {
-    checkObjectLoops(part);
+    checkObjectLoops(part); // a set's members check their loops with every member's
   }
   part.keepable = loopsInVertexOrder(part.mesh);
+}
+
+// What a member of a set (settings.exchange) tells the others when its step threw: the
+// step fails on every member, and the member that threw rethrows after the agreement.
+Status thrownStatus(const std::exception_ptr& thrown)
+{
+  try
+  {
+    std::rethrow_exception(thrown);
+  }
+  catch (const std::exception& e)
+  {
+    return Status::error(StatusCode::InvalidInput, std::string("the step threw: ") + e.what());
+  }
+  catch (...)
+  {
+    return Status::error(StatusCode::InvalidInput, "the step threw");
+  }
 }
 
 // The advection figures of the parts as one: every part moved over the whole dt.
@@ -201,9 +220,9 @@ MeshSimulation::MeshSimulation(
   , Step(step)
 {
   validateSimulationSettings(settings);
-  if (this->Mesh.triangleCount() == 0)
+  if (this->Mesh.triangleCount() == 0 && !settings.exchange)
   {
-    throw InputError("MeshSimulation: the mesh is empty");
+    throw InputError("MeshSimulation: the mesh is empty (allowed only for a member of a set)");
   }
   if (!std::isfinite(time) || step < 0)
   {
@@ -251,6 +270,10 @@ MeshSimulation::~MeshSimulation() = default;
 void MeshSimulation::setSettings(const SimulationSettings& settings)
 {
   validateSimulationSettings(settings);
+  if (this->Mesh.triangleCount() == 0 && !settings.exchange)
+  {
+    throw InputError("MeshSimulation::setSettings: the mesh is empty, and no exchange is given");
+  }
   this->Settings = settings;
 }
 
@@ -279,6 +302,22 @@ StepReport MeshSimulation::advanceTo(const VelocityField& field, double dt, doub
     report.statistics = meshStatistics(this->Mesh);
     return report;
   };
+  ObjectExchange* const exchange = this->Settings.exchange.get();
+  if (this->Mesh.triangleCount() == 0)
+  {
+    // A member of a set without objects: it takes part in the agreement with no loops.
+    const Status agreed = agreedStepOutcome(
+      *exchange, Status::ok(), report.advection, [] { return Boundary(); }, this->Settings);
+    if (!agreed.isOk())
+    {
+      return fail(agreed);
+    }
+    report.statistics = meshStatistics(this->Mesh);
+    this->Time = endTime;
+    ++this->Step;
+    report.time = this->Time;
+    return report;
+  }
   Objects objects = this->objectsForStep();
   if (objects.parts.size() > 1)
   {
@@ -292,28 +331,63 @@ StepReport MeshSimulation::advanceTo(const VelocityField& field, double dt, doub
   {
     CurvedMesh& mesh = this->Moved; // an earlier step's memory, overwritten
     NodeFields fields = this->Fields;
-    // Advected from the state itself, which the step leaves as it is (kept on failure).
-    const Status moved = moveAndMaintain(this->Mesh, mesh, fields, this->Cache, field,
-      this->Time, dt, this->Step, this->Settings, report);
-    if (!moved.isOk())
+    double minJacobian = 0.0;
+    if (exchange)
     {
-      return fail(failureNamingContact(moved, mesh, report.advection, this->Settings));
-    }
-    if (this->Settings.detectCollisions)
-    {
-      const Status collision = detectCollisions(mesh);
-      if (!collision.isOk())
+      // A member's own outcome (the move, then the check; a throw is a failure the set
+      // hears of), then the set's.
+      Status moved;
+      std::exception_ptr thrown;
+      try
       {
-        return fail(collision);
+        moved = moveAndMaintain(this->Mesh, mesh, fields, this->Cache, field, this->Time, dt,
+          this->Step, this->Settings, report);
+        if (moved.isOk() && this->Settings.checkEveryStep)
+        {
+          moved = checkAfterStep(mesh, &minJacobian);
+        }
+      }
+      catch (...)
+      {
+        thrown = std::current_exception();
+        moved = thrownStatus(thrown);
+      }
+      const Status agreed = agreedStepOutcome(
+        *exchange, moved, report.advection, [&] { return thrown ? Boundary() : mesh.boundary(); },
+        this->Settings);
+      if (thrown)
+      {
+        std::rethrow_exception(thrown);
+      }
+      if (!agreed.isOk())
+      {
+        return fail(agreed);
       }
     }
-    double minJacobian = 0.0;
-    if (this->Settings.checkEveryStep)
+    else
     {
-      const Status checked = checkAfterStep(mesh, &minJacobian);
-      if (!checked.isOk())
+      // Advected from the state itself, which the step leaves as it is (kept on failure).
+      const Status moved = moveAndMaintain(this->Mesh, mesh, fields, this->Cache, field,
+        this->Time, dt, this->Step, this->Settings, report);
+      if (!moved.isOk())
       {
-        return fail(checked);
+        return fail(failureNamingContact(moved, mesh, report.advection, this->Settings));
+      }
+      if (this->Settings.detectCollisions)
+      {
+        const Status collision = detectCollisions(mesh);
+        if (!collision.isOk())
+        {
+          return fail(collision);
+        }
+      }
+      if (this->Settings.checkEveryStep)
+      {
+        const Status checked = checkAfterStep(mesh, &minJacobian);
+        if (!checked.isOk())
+        {
+          return fail(checked);
+        }
       }
     }
     // Canonical ids (the mesh exactly as a written frame gives it back), so that a restart
@@ -380,12 +454,12 @@ Status MeshSimulation::stepObjects(
     }
   };
   forEachIndex(field.isThreadSafe() ? this->Settings.parallelFor : ParallelFor(), parts, stepOne);
-  for (const std::exception_ptr& error : thrown)
+  const auto error =
+    std::find_if(thrown.begin(), thrown.end(), [](const std::exception_ptr& e) { return bool(e); });
+  ObjectExchange* const exchange = this->Settings.exchange.get();
+  if (error != thrown.end() && !exchange)
   {
-    if (error)
-    {
-      std::rethrow_exception(error);
-    }
+    std::rethrow_exception(*error);
   }
   Status moved;
   for (int p = 0; p < parts; ++p)
@@ -398,6 +472,11 @@ Status MeshSimulation::stepObjects(
       moved = pieces[p].status;
       report.advection.status = pieces[p].report.advection.status;
     }
+  }
+  if (exchange)
+  {
+    return this->agreeOnObjects(
+      *exchange, objects, moved, error == thrown.end() ? std::exception_ptr() : *error, report);
   }
   if (!moved.isOk())
   {
@@ -439,13 +518,60 @@ Status MeshSimulation::stepObjects(
   }
   this->Fields = std::move(fields);
   report.statistics = joinedStatistics(pieces, loops);
-  if (std::all_of(pieces.begin(), pieces.end(), [](const ObjectPart& part) { return part.keepable; }))
+  this->keepObjects(objects);
+  return Status::ok();
+}
+
+Status MeshSimulation::agreeOnObjects(ObjectExchange& exchange, Objects& objects,
+  const Status& moved, const std::exception_ptr& thrown, StepReport& report)
+{
+  std::vector<ObjectPart>& pieces = objects.parts;
+  // The join is the step's loops (those of the last valid sub-steps after a failed
+  // advection), made when the agreement needs them, else after it; a successful step keeps
+  // it, and the state's old memory is the next step's.
+  CurvedMesh& joined = this->Moved;
+  NodeFields fields;
+  bool isJoined = false;
+  auto loops = [&]
+  {
+    if (thrown)
+    {
+      return Boundary();
+    }
+    joinParts(pieces, joined, fields, this->Settings.parallelFor);
+    isJoined = true;
+    return joined.boundary();
+  };
+  const Status agreed = agreedStepOutcome(
+    exchange, thrown ? thrownStatus(thrown) : moved, report.advection, loops, this->Settings);
+  if (thrown)
+  {
+    std::rethrow_exception(thrown);
+  }
+  if (!agreed.isOk())
+  {
+    return agreed;
+  }
+  if (!isJoined)
+  {
+    joinParts(pieces, joined, fields, this->Settings.parallelFor);
+  }
+  std::swap(this->Mesh, joined);
+  this->Fields = std::move(fields);
+  report.statistics = joinedStatistics(pieces, loopCountOfParts(pieces));
+  this->keepObjects(objects);
+  return Status::ok();
+}
+
+void MeshSimulation::keepObjects(Objects& objects)
+{
+  if (std::all_of(objects.parts.begin(), objects.parts.end(),
+        [](const ObjectPart& part) { return part.keepable; }))
   {
     objects.local.clear();
     objects.firstIds.clear();
     this->Kept = std::make_unique<Objects>(std::move(objects));
   }
-  return Status::ok();
 }
 
 void MeshSimulation::releaseStepMemory()

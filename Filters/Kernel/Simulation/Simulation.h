@@ -25,6 +25,18 @@
 // (settings.parallelFor, for a field that isThreadSafe); the result does not depend on
 // how the parts were run, and an object steps as it would alone in its mesh.
 //
+// A set of simulations (settings.exchange, Simulation/Collisions.h): the objects of one
+// flow may be stepped by several simulations, one per process say, each holding some of
+// them (or none: a member's mesh may be empty). Every step is then collective (every member
+// makes the same steps, with the same dt), and ends with the outcome the set agrees on,
+// the same on every member: that of one simulation of the mesh holding every member's
+// objects member after member (its objects and loops in that order), which is the failure
+// of the first member whose own objects failed (its move, then its check; a failed
+// advection names the contact that every member's loops show, as in step 4), else the
+// collisions and pinches of every member's loops (detectCollisionsAcross), else success. A
+// member fails, keeping its state, exactly when every member does, with the same message.
+// A member whose step throws makes the step fail on the others, and rethrows.
+//
 // Point fields (fields()) ride with the material (a node keeps its values as it moves)
 // and are carried through every maintenance operation by interpolation.
 //
@@ -57,6 +69,7 @@
 #include "Simulation/VelocityField.h"
 #include "Status.h"
 
+#include <exception>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -84,6 +97,9 @@ struct SimulationSettings
   // How the objects of a mesh of several parts are stepped (see the file comment); empty:
   // one after the other.
   ParallelFor parallelFor;
+  // The set this simulation is a member of (see the file comment), shared with its copies;
+  // empty: none.
+  std::shared_ptr<ObjectExchange> exchange;
 };
 
 struct StepReport
@@ -158,6 +174,13 @@ private:
   // fields are the joined objects, and the objects are kept for the next step.
   Status stepObjects(
     Objects& objects, const VelocityField& field, double dt, StepReport& report);
+  // stepObjects' end for a member of a set: the set's agreement on the step whose outcome
+  // here is `moved` (or `thrown`, rethrown after the agreement), then the join.
+  Status agreeOnObjects(ObjectExchange& exchange, Objects& objects, const Status& moved,
+    const std::exception_ptr& thrown, StepReport& report);
+  // Keeps the objects of a successful step for the next, when they are what a split of the
+  // joined mesh would give.
+  void keepObjects(Objects& objects);
   // The objects for a step: those the last step kept, or the mesh split (none for a mesh
   // of one object).
   Objects objectsForStep();

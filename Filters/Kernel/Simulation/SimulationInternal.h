@@ -7,6 +7,7 @@
 
 #include "Simulation/Simulation.h"
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -26,9 +27,9 @@ struct ObjectPart
   std::vector<int> loops; // loop l of the part is loop loops[l] of the whole mesh
   StepReport report;      // with the statistics of the part after its step
   Status status;
-  // With settings.detectCollisions, after a successful step: the control boxes of the
-  // part's loops and the first failure of their own checks (by whole-mesh loop number;
-  // see checkObjectLoops).
+  // With settings.detectCollisions (and no exchange), after a successful step: the control
+  // boxes of the part's loops and the first failure of their own checks (by whole-mesh loop
+  // number; see checkObjectLoops).
   std::vector<Eigen::AlignedBox2d> boxes;
   Status ownLoops;
   int failingLoop = -1;
@@ -112,6 +113,18 @@ std::optional<Status> collisionsOfParts(const std::vector<ObjectPart>& parts, in
 // else why the step failed.
 Status failureNamingContact(const Status& moved, const CurvedMesh& lastValid,
   const AdvectionResult& advection, const SimulationSettings& settings);
+
+// The outcome a set of simulations (SimulationSettings::exchange) agrees on for a step
+// whose outcome here is `moved` (Ok, or why this member's objects failed: the move, then
+// the check), with the step's advection report: the failure of the first member that
+// failed, its failed advection naming a contact of every member's loops as
+// failureNamingContact does; else, with settings.detectCollisions, detectCollisionsAcross
+// every member's loops; else Ok. `loops` gives this member's loops (those of the last valid
+// sub-step after a failed advection) and is called only when a check needs them.
+// Collective.
+Status agreedStepOutcome(ObjectExchange& exchange, const Status& moved,
+  const AdvectionResult& advection, const std::function<Boundary()>& loops,
+  const SimulationSettings& settings);
 
 // --- Statistics (Simulation/MeshStatistics.cxx) -----------------------------------------
 

@@ -5,6 +5,7 @@
 #include "Geometry/Shapes.h"
 #include "Mesh/CanonicalMesh.h"
 #include "Simulation/Integrators.h"
+#include "SimulationTestSupport.h"
 
 #include <gtest/gtest.h>
 
@@ -21,8 +22,10 @@ namespace bezmesh
 {
 namespace
 {
+using test::ApproachField;
 using test::expectSound;
 using test::meshOf;
+using test::sideBySide;
 
 // Bit for bit, every record (a failed step must leave the state exactly as it was).
 void expectSameMesh(const CurvedMesh& a, const CurvedMesh& b)
@@ -38,17 +41,6 @@ CurvedMesh discMesh(const Point2& centre, double radius, double maxSize, int con
   return meshOf(Boundary{ BoundaryLoop{ { circleSpline(centre, radius, controlPoints) } } },
     maxSize);
 }
-
-// Objects left of x = 0 move right, those right of it move left, rigidly at speed 1.
-class ApproachField : public VelocityField
-{
-public:
-  Point2 velocity(const Point2& x, double) const override
-  {
-    return Point2(x.x() > 0.0 ? -1.0 : 1.0, 0.0);
-  }
-  bool isSteady() const override { return true; }
-};
 
 class NaNField : public VelocityField
 {
@@ -766,24 +758,6 @@ TEST(Simulation, FieldsSetBetweenStepsAreCarried)
     worst = std::max(worst, std::abs(*run.fields().edgeValues(g, e) + 3.0));
   }
   EXPECT_LT(worst, 1e-12);
-}
-
-// Two meshes as one (b's vertices after a's, b's loops and objects numbered after a's).
-CurvedMesh sideBySide(const CurvedMesh& a, const CurvedMesh& b)
-{
-  MeshInput joined = canonicalMeshInput(a);
-  const std::size_t first = joined.triangles.size();
-  std::vector<int> loops;
-  for (int l = 0; l < b.loopCount(); ++l)
-  {
-    loops.push_back(a.loopCount() + l);
-  }
-  appendMeshInput(joined, canonicalMeshInput(b), loops);
-  for (std::size_t j = first; j < joined.objectIds.size(); ++j)
-  {
-    joined.objectIds[j] += a.loopCount();
-  }
-  return CurvedMesh::fromTriangles(joined);
 }
 
 // A part's step is its object's step alone: the lower disc stepped beside the upper one
