@@ -106,11 +106,33 @@ std::array<Corners, 4> childCorners(const Corners& c)
   return { { { c[0], m01, m20 }, { m01, c[1], m12 }, { m20, m12, c[2] }, { m12, m20, m01 } } };
 }
 
+// How far a floating-point value of the search may be from the exact value it stands for:
+// atRoot for the root's coefficients and an attained value computed from them, plus
+// perLevel for each midpoint subdivision, plus an allowance for underflow. Each sub-triangle
+// is judged against the margin of its own depth.
+struct RoundingModel
+{
+  double atRoot = 0.0;
+  double perLevel = 0.0;
+
+  double margin(int depth) const
+  {
+    if (this->atRoot == 0.0 && this->perLevel == 0.0)
+    {
+      return 0.0;
+    }
+    // Below the normal range every rounding may add half the smallest subnormal; the
+    // search makes fewer than 32 roundings at the root and 4 per level.
+    const double underflow = (32.0 + 4.0 * depth) * std::numeric_limits<double>::denorm_min();
+    return this->atRoot + this->perLevel * depth + underflow;
+  }
+};
+
 struct SubTriangle
 {
   BezierTriangle<double> Patch;
-  Corners Where; // its corners in the root's barycentric coordinates
-  double Lowest; // its smallest coefficient: a lower bound of the patch on it
+  Corners Where;   // its corners in the root's barycentric coordinates
+  double Lowest;   // its smallest coefficient less the margin of its depth: a lower bound
   int Depth;
 };
 
@@ -123,23 +145,24 @@ struct LowestOnTop
 };
 
 // Worst-first refinement of the minimum of a scalar Bezier triangle. The lower bound is
-// the smallest coefficient of the unrefined sub-triangles (convex hull property), the
-// upper bound the smallest value seen at a sub-triangle corner or centroid.
+// the smallest over the unrefined sub-triangles of their smallest coefficient (convex hull
+// property) less their margin, the upper bound the smallest value seen at a sub-triangle
+// corner or centroid plus its margin. With a zero RoundingModel the bounds are those of
+// the floating-point values themselves.
 class WorstFirstSearch
 {
 public:
-  explicit WorstFirstSearch(const BezierTriangle<double>& f)
+  WorstFirstSearch(const BezierTriangle<double>& f, const RoundingModel& rounding)
+    : Rounding(rounding)
   {
     const Corners root = { { { 1.0, 0.0, 0.0 }, { 0.0, 1.0, 0.0 }, { 0.0, 0.0, 1.0 } } };
-    this->push(SubTriangle{ f, root, lowestCoefficient(f), 0 });
+    this->push(f, root, 0);
     this->Examined = 1;
   }
 
   double lowerBound() const { return this->Queue.top().Lowest; }
-  int worstDepth() const { return this->Queue.top().Depth; }
   double upperBound() const { return this->BestValue; }
   const Barycentric& bestCoords() const { return this->BestCoords; }
-  int bestDepth() const { return this->BestDepth; }
   int deepest() const { return this->Deepest; }
   int subdivisions() const { return this->Subdivisions; }
   int examined() const { return this->Examined; }
@@ -153,8 +176,7 @@ public:
     const std::array<Corners, 4> where = childCorners(worst.Where);
     for (int k = 0; k < 4; ++k)
     {
-      this->push(SubTriangle{ children[k], where[k], lowestCoefficient(children[k]),
-        worst.Depth + 1 });
+      this->push(children[k], where[k], worst.Depth + 1);
     }
     ++this->Subdivisions;
     this->Examined += 4;
@@ -167,33 +189,33 @@ private:
     return *std::min_element(c.begin(), c.end());
   }
 
-  void push(SubTriangle t)
+  void push(const BezierTriangle<double>& patch, const Corners& where, int depth)
   {
-    const int n = t.Patch.degree();
-    this->recordAttained(t.Patch.at(n, 0), t.Where[0], t.Depth);
-    this->recordAttained(t.Patch.at(0, n), t.Where[1], t.Depth);
-    this->recordAttained(t.Patch.at(0, 0), t.Where[2], t.Depth);
+    const double margin = this->Rounding.margin(depth);
+    const int n = patch.degree();
+    this->recordAttained(patch.at(n, 0) + margin, where[0]);
+    this->recordAttained(patch.at(0, n) + margin, where[1]);
+    this->recordAttained(patch.at(0, 0) + margin, where[2]);
     const double third = 1.0 / 3.0;
     this->recordAttained(
-      t.Patch.evaluate(Barycentric{ third, third, third }), centroid(t.Where), t.Depth);
-    this->Deepest = std::max(this->Deepest, t.Depth);
-    this->Queue.push(std::move(t));
+      patch.evaluate(Barycentric{ third, third, third }) + margin, centroid(where));
+    this->Deepest = std::max(this->Deepest, depth);
+    this->Queue.push(SubTriangle{ patch, where, lowestCoefficient(patch) - margin, depth });
   }
 
-  void recordAttained(double value, const Barycentric& where, int depth)
+  void recordAttained(double value, const Barycentric& where)
   {
     if (value < this->BestValue)
     {
       this->BestValue = value;
       this->BestCoords = where;
-      this->BestDepth = depth;
     }
   }
 
+  RoundingModel Rounding;
   std::priority_queue<SubTriangle, std::vector<SubTriangle>, LowestOnTop> Queue;
   double BestValue = std::numeric_limits<double>::infinity();
   Barycentric BestCoords;
-  int BestDepth = 0;
   int Deepest = 0;
   int Subdivisions = 0;
   int Examined = 0;
@@ -209,14 +231,7 @@ BezierTriangle<double> negated(const BezierTriangle<double>& f)
   return BezierTriangle<double>(f.degree(), std::move(c));
 }
 
-// Bound on the floating-point error of a det J value at a sub-triangle of this depth:
-// the root coefficients are cross products of rounded differences (a few ulps of
-// |A_l| |B_m|), and each midpoint subdivision adds a few ulps of the largest coefficient.
-double roundingMargin(double errorScale, int depth)
-{
-  return (8.0 + 8.0 * depth) * std::numeric_limits<double>::epsilon() * errorScale;
-}
-
+// S = max over l, m of |A_l| |B_m|, the scale of det J's rounding errors.
 double jacobianErrorScale(const JacobianFactors& f)
 {
   double scale = 0.0;
@@ -228,6 +243,23 @@ double jacobianErrorScale(const JacobianFactors& f)
     }
   }
   return scale;
+}
+
+// The rounding of det J's values in the search, u = DBL_EPSILON / 2 the unit roundoff.
+// Root: A_l and B_m are rounded differences (relative error u each coordinate), a cross
+// product adds three roundings, so |C_lm error| <= 4u |A_l| |B_m| (1 + O(u)); the edge
+// coefficients add one rounding of the sum: at most 5u S. Centroid value: the weights
+// (1/3 rounded, squared) are off by 3u, the products and the five sums add 6 roundings,
+// and (t, t, t) with t = fl(1/3) is the centroid scaled by (3t)^2 = 1 + 2u: at most
+// 11u times the largest coefficient, itself <= S (1 + 5u). Each midpoint subdivision: two
+// de Casteljau levels with weights 0, 1/2 and 1, one rounding each, of convex
+// combinations bounded by S (1 + O(u)): at most 2u S. Total at depth d: (16 + 2d) u S
+// (1 + O(u)); the margin doubles the per-level term and rounds the root term up.
+RoundingModel jacobianRounding(const JacobianFactors& f)
+{
+  const double epsilon = std::numeric_limits<double>::epsilon(); // 2u
+  const double scale = jacobianErrorScale(f);
+  return RoundingModel{ 12.0 * epsilon * scale, 2.0 * epsilon * scale };
 }
 
 double twiceSignedArea(const Point2& a, const Point2& b, const Point2& c)
@@ -288,7 +320,7 @@ ExtremumBounds boundMinimum(const BezierTriangle<double>& f, const SubdivisionOp
   requireValidOptions(options, "boundMinimum");
   requireFiniteCoefficients(f.controlPoints(), "boundMinimum");
   const double tolerance = options.relativeTolerance * largestMagnitude(f.controlPoints());
-  WorstFirstSearch search(f);
+  WorstFirstSearch search(f, RoundingModel{});
   while (search.upperBound() - search.lowerBound() > tolerance &&
     search.canRefine(options.maxSubTriangles))
   {
@@ -322,10 +354,10 @@ ExtremumBounds boundMaximum(const BezierTriangle<double>& f, const SubdivisionOp
 
 namespace
 {
-// certifyValidity's first test, on the element itself: when det J's coefficients all
-// exceed the rounding margin of depth 0, the three corners are positive and no tolerance
-// asks for more, the certificate is Valid with the lowest coefficient as its lower bound.
-// That coefficient, or nothing when the test does not decide.
+// certifyValidity's first test, on the element itself: when det J's lowest coefficient
+// less the rounding margin of depth 0 is positive, the three corners are positive and no
+// tolerance asks for more, the certificate is Valid with that difference as its lower
+// bound. That bound, or nothing when the test does not decide.
 std::optional<double> lowerBoundWhenValidAtDepthZero(
   const QuadraticTriangle& controlPoints, const SubdivisionOptions& options)
 {
@@ -340,12 +372,13 @@ std::optional<double> lowerBoundWhenValidAtDepthZero(
   {
     finite = finite && std::isfinite(c);
   }
-  const double lowest = *std::min_element(coefficients.begin(), coefficients.end());
+  const double lower = *std::min_element(coefficients.begin(), coefficients.end()) -
+    jacobianRounding(f).margin(0);
   const std::array<Sign, 3> corners = cornerSigns(controlPoints);
-  if (finite && lowest > roundingMargin(jacobianErrorScale(f), 0) &&
+  if (finite && lower > 0.0 &&
     std::all_of(corners.begin(), corners.end(), [](Sign s) { return s == Sign::Positive; }))
   {
-    return lowest;
+    return lower;
   }
   return std::nullopt;
 }
@@ -379,7 +412,7 @@ ValidityCertificate certifyValidity(
   requireValidOptions(options, "certifyValidity");
   const QuadraticTriangle& p = controlPoints;
   const BezierTriangle<double> detJ = jacobianDeterminant(p);
-  const double errorScale = jacobianErrorScale(jacobianFactors(p));
+  const RoundingModel rounding = jacobianRounding(jacobianFactors(p));
   const double tolerance = options.relativeTolerance * largestMagnitude(detJ.controlPoints());
 
   // The corner values have the exact sign of their control-net corner triangles, so a
@@ -394,15 +427,17 @@ ValidityCertificate certifyValidity(
     }
   }
 
-  WorstFirstSearch search(detJ);
+  // The search's bounds hold for the exact det J: each sub-triangle carries the margin of
+  // its own depth.
+  WorstFirstSearch search(detJ, rounding);
   bool valid = false;
   bool invalid = false;
   while (true)
   {
     const double lower = search.lowerBound();
     const double upper = search.upperBound();
-    valid = badCorner < 0 && lower > roundingMargin(errorScale, search.worstDepth());
-    invalid = badCorner >= 0 || upper < -roundingMargin(errorScale, search.bestDepth());
+    valid = badCorner < 0 && lower > 0.0;
+    invalid = badCorner >= 0 || upper <= 0.0;
     const bool located = options.relativeTolerance == 0.0 || upper - lower <= tolerance;
     if (((valid || invalid) && located) || !search.canRefine(options.maxSubTriangles))
     {
@@ -424,7 +459,8 @@ ValidityCertificate certifyValidity(
   result.minimumCoords = search.bestCoords();
   if (badCorner >= 0 && result.upperBound > 0.0)
   {
-    // Rounding made the zero corner look positive: report the exact witness instead.
+    // The corner's exact sign is not positive though its margin left the bound above
+    // zero: report the exact witness instead.
     const Barycentric corner[3] = { { 1.0, 0.0, 0.0 }, { 0.0, 1.0, 0.0 }, { 0.0, 0.0, 1.0 } };
     result.minimumCoords = corner[badCorner];
     result.upperBound = 0.0;
@@ -432,7 +468,7 @@ ValidityCertificate certifyValidity(
   result.minimumPoint = toBezierTriangle(p).evaluate(result.minimumCoords);
   result.subdivisions = search.subdivisions();
   result.subTrianglesExamined = search.examined();
-  result.roundingMargin = roundingMargin(errorScale, search.deepest());
+  result.roundingMargin = rounding.margin(search.deepest());
   return result;
 }
 
@@ -473,8 +509,9 @@ CurvatureQuality curvatureQuality(
 namespace
 {
 // The bounds on the minimum of sign f (f quadratic, its coefficients in controlPoints()
-// order; sign = 1 or -1, an exact negation) that WorstFirstSearch starts from: the lowest
-// coefficient, and the lowest of the values at the corners and the centroid.
+// order; sign = 1 or -1, an exact negation) that WorstFirstSearch starts from without a
+// rounding allowance: the lowest coefficient, and the lowest of the values at the corners
+// and the centroid.
 std::pair<double, double> unrefinedBounds(const std::array<double, 6>& f, double sign)
 {
   double lowest = std::numeric_limits<double>::infinity();
@@ -505,7 +542,7 @@ std::pair<double, double> searchMinimumUntil(const std::array<double, 6>& coeffi
     return unrefined;
   }
   const BezierTriangle<double> f(2, std::vector<double>(coefficients.begin(), coefficients.end()));
-  WorstFirstSearch search(sign > 0.0 ? f : negated(f));
+  WorstFirstSearch search(sign > 0.0 ? f : negated(f), RoundingModel{});
   while (!decided(search.lowerBound(), search.upperBound()) &&
     search.upperBound() - search.lowerBound() > tolerance &&
     search.canRefine(options.maxSubTriangles))

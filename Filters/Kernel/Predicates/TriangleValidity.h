@@ -57,7 +57,9 @@ struct SubdivisionOptions
 // sub-triangle, upper = smallest attained value found (sub-triangle corners and centroids),
 // reached at coords. status is Ok when upper - lower <= tolerance (with tolerance 0 that
 // means the minimum was found exactly, at a sub-triangle corner), BudgetExhausted otherwise;
-// the bounds hold in both cases. Throws InputError on non-finite coefficients or bad options.
+// the bounds hold in both cases, up to the rounding of the subdivision (a few ulps of the
+// largest coefficient per level: no allowance is made for it, unlike certifyValidity).
+// Throws InputError on non-finite coefficients or bad options.
 struct ExtremumBounds
 {
   Status status;
@@ -84,22 +86,31 @@ struct ValidityCertificate
   // Ok when decided (even if the budget ran out before relativeTolerance was reached:
   // compare upperBound - lowerBound), BudgetExhausted when Undecided.
   Status status;
-  // Bounds on m = min of det J over the element: lowerBound <= m <= upperBound, where
-  // upperBound is det J at minimumCoords, the lowest value found. Both are floating-point
-  // numbers, correct up to roundingMargin; the decision allows for that margin.
+  // Certified bounds on m = min of the exact det J over the element (exact for the given
+  // double control points): lowerBound <= m <= upperBound. lowerBound is the smallest over
+  // the unrefined sub-triangles of their lowest computed coefficient less the rounding
+  // margin of their depth; upperBound is the lowest computed value found, at (or, for a
+  // centroid, within rounding of) minimumCoords, plus its margin, or 0 at a corner whose
+  // exact orientation is not positive. Valid iff lowerBound > 0 and Invalid iff
+  // upperBound <= 0, so the decision is the bounds'.
   double lowerBound = 0.0;
   double upperBound = 0.0;
   Barycentric minimumCoords;
   Point2 minimumPoint = Point2::Zero(); // B(minimumCoords), in the plane
   int subdivisions = 0;
   int subTrianglesExamined = 0;
+  // The margin of the deepest sub-triangle examined: (12 + 2 depth) DBL_EPSILON S, with
+  // S = max |A_l| |B_m| (see the header's factors), plus an underflow allowance.
   double roundingMargin = 0.0;
 };
 
 // Certifies the validity of a quadratic triangle (Bezier control points, VTK order).
-// Valid when the lower bound exceeds the rounding margin; Invalid when a corner's exact
-// orientation (orient2d of its control-net corner triangle) is not positive, or an attained
-// value is below minus the rounding margin; Undecided when the budget runs out first.
+// Valid when the certified lower bound is positive; Invalid when a corner's exact
+// orientation (orient2d of its control-net corner triangle) is not positive, or the
+// certified upper bound is not positive; Undecided when the budget runs out first (an
+// element whose minimum is within the rounding margin of zero stays Undecided).
+// With relativeTolerance > 0 the search also refines until the certified bounds are within
+// the tolerance, which then has to exceed twice the rounding margin (a few 1e-15 relative).
 // A degenerate element (all points collinear) has det J == 0 and is Invalid.
 // Throws InputError on NaN or infinite coordinates or bad options.
 ValidityCertificate certifyValidity(
@@ -110,8 +121,9 @@ ValidityCertificate certifyValidity(
 bool isCertifiedValid(
   const QuadraticTriangle& controlPoints, const SubdivisionOptions& options = SubdivisionOptions());
 
-// certifyValidity's validity and lowerBound, without the rest of the certificate, for
-// callers that need the smallest bound over a mesh: decided like isCertifiedValid.
+// certifyValidity's validity and (certified) lowerBound, bit for bit, without the rest of
+// the certificate, for callers that need the smallest bound over a mesh: decided like
+// isCertifiedValid.
 struct ValidityBound
 {
   Validity validity = Validity::Undecided;

@@ -240,8 +240,12 @@ TEST(CertifyValidity, StraightTriangleIsValidWithoutSubdivision)
   EXPECT_TRUE(c.status.isOk());
   EXPECT_EQ(c.subdivisions, 0);
   EXPECT_EQ(c.subTrianglesExamined, 1);
-  EXPECT_EQ(c.lowerBound, 2.0 * 30.5); // twice the area, exactly (integer data)
-  EXPECT_EQ(c.upperBound, 2.0 * 30.5);
+  // det J is twice the area, 61, computed exactly (integer data); the certified bounds are
+  // that value less and plus the rounding margin of the root.
+  EXPECT_GT(c.roundingMargin, 0.0);
+  EXPECT_LT(c.roundingMargin, 1e-12);
+  EXPECT_EQ(c.lowerBound, 2.0 * 30.5 - c.roundingMargin);
+  EXPECT_EQ(c.upperBound, 2.0 * 30.5 + c.roundingMargin);
 }
 
 TEST(CertifyValidity, MildlyCurvedElementsAreValid)
@@ -341,8 +345,8 @@ TEST(CertifyValidity, MinimumExactlyZeroAtACornerIsInvalid)
   EXPECT_GE(sampleMinimum(p, 50).value, 0.0);
   const bezmesh::ValidityCertificate c = bezmesh::certifyValidity(p);
   EXPECT_EQ(c.validity, Validity::Invalid);
-  EXPECT_EQ(c.upperBound, 0.0);
-  EXPECT_EQ(c.lowerBound, 0.0);
+  EXPECT_EQ(c.upperBound, 0.0);                 // the exact corner value
+  EXPECT_EQ(c.lowerBound, -c.roundingMargin);  // the computed 0 less its margin
   EXPECT_EQ(c.minimumCoords.u, 1.0);
   EXPECT_EQ(c.subdivisions, 0);
   EXPECT_EQ(c.minimumPoint, Point2(0, 0));
