@@ -1,76 +1,22 @@
 #include "Predicates/CurveSide.h"
 
+#include "ExactQuadraticCurve.h"
+
 #include <gtest/gtest.h>
 #include <gmpxx.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <random>
 
 using namespace bezmesh;
+using namespace bezmesh::testing_exact;
 
 namespace
 {
-// Exact determinant cross(b - a, c - a) of double coordinates.
-mpq_class exactOrient(const Point2& a, const Point2& b, const Point2& c)
-{
-  const mpq_class ax(a.x()), ay(a.y()), bx(b.x()), by(b.y()), cx(c.x()), cy(c.y());
-  return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
-}
-
-enum class Truth
-{
-  Left,
-  Right,
-  OnCurve // exactly on the curve: only On is an acceptable answer
-};
-
-// Exact side for a non-degenerate quadratic. With barycentric coordinates (l0, l1, l2) of p
-// in the control triangle, C(t) has l0 = (1-t)^2, l1 = 2t(1-t), l2 = t^2, so the curve's
-// parabola is l1^2 = 4 l0 l2, the arc is its part with l1 >= 0, and the region between
-// arc and chord (l1 = 0) is {l1 > 0, l1^2 < 4 l0 l2}. With D = det(P0, P1, P2) and
-// A_i = D l_i the tests become sign(A1 D) > 0 and A1^2 < 4 A0 A2.
-struct QuadraticTruth
-{
-  Truth side;
-  bool inCarrier;
-  bool onChord; // exactly on the closed chord segment
-};
-
-QuadraticTruth exactQuadraticTruth(const BezierCurve& c, const Point2& p)
-{
-  const Point2 &p0 = c.controlPoint(0), &p1 = c.controlPoint(1), &p2 = c.controlPoint(2);
-  const mpq_class d = exactOrient(p0, p1, p2);
-  const mpq_class a0 = exactOrient(p, p1, p2);
-  const mpq_class a1 = exactOrient(p0, p, p2);
-  const mpq_class a2 = exactOrient(p0, p1, p);
-  const mpq_class conic = a1 * a1 - 4 * a0 * a2;
-  const int towardP1 = sgn(a1) * sgn(d); // sign of l1
-  QuadraticTruth truth;
-  truth.inCarrier = towardP1 > 0 && conic < 0;
-  const int chord = sgn(exactOrient(p0, p2, p));
-  truth.onChord = chord == 0 && std::min(p0.x(), p2.x()) <= p.x() && p.x() <= std::max(p0.x(), p2.x()) &&
-    std::min(p0.y(), p2.y()) <= p.y() && p.y() <= std::max(p0.y(), p2.y());
-  if (conic == 0 && towardP1 >= 0)
-  {
-    truth.side = Truth::OnCurve;
-  }
-  else if (truth.onChord)
-  {
-    // Points on the chord take the side of their left neighbours: outside the carrier
-    // (Left) when the curve bulges to the right of the chord, inside (Right) otherwise.
-    truth.side = sgn(exactOrient(p0, p2, p1)) < 0 ? Truth::Left : Truth::Right;
-  }
-  else
-  {
-    const bool left = chord >= 0; // the chord line beyond the chord counts as left
-    truth.side = (left != truth.inCarrier) ? Truth::Left : Truth::Right;
-  }
-  return truth;
-}
-
 struct Tally
 {
   long checked = 0;
@@ -230,6 +176,146 @@ TEST(CurveSide, QuadraticGuaranteeAgainstExactTruth)
   report("quadratic carrierRegionMembership", membershipTally);
   EXPECT_GT(tally.decided, 0);
   EXPECT_GT(tally.on, 0);
+}
+
+// x moved by `ulps` units in its last place (the unit of x's binade).
+double nudgeUlps(double x, double ulps)
+{
+  return x + ulps * (std::nextafter(x, std::numeric_limits<double>::infinity()) - x);
+}
+
+// +-2^k for a random k in [0, maxPower].
+double randomUlps(std::mt19937& rng, int maxPower)
+{
+  std::uniform_int_distribution<int> power(0, maxPower);
+  std::uniform_int_distribution<int> sign(0, 1);
+  return std::ldexp(sign(rng) ? 1.0 : -1.0, power(rng));
+}
+
+// A parameter where the quadratic's x (axis 0) or y (axis 1) is extreme, where the curve
+// touches the bounding boxes of its pieces; t if there is none inside (0, 1).
+double extremeParameter(const BezierCurve& c, int axis, double t)
+{
+  const double a = c.controlPoint(0)[axis], b = c.controlPoint(1)[axis], d = c.controlPoint(2)[axis];
+  const double curvature = a - 2.0 * b + d;
+  const double extreme = curvature != 0.0 ? (a - b) / curvature : -1.0;
+  return extreme > 0.0 && extreme < 1.0 ? extreme : t;
+}
+
+// Points where curveSide's answer changes, within a few ulps: rounded curve points moved by
+// 1 to 2^16 ulps (from on the curve to just beyond eps of it), points 1/4 to 4 eps from
+// the curve along its normal, chord points and end and control points moved by 1 to 64
+// ulps, the curve's extreme points in x and y (where it touches its pieces' boxes, whose
+// rounding the walk allows for) moved by 1 to 1024 ulps across the extreme; eps from just above the resolution to 1e-9 of the coordinates; curves at scales
+// 2^-30, 1 and 2^30. Every decided answer is checked against the exact side and carrier
+// membership, every On witness against the exact distance (no tolerance anywhere).
+TEST(CurveSide, QuadraticNearLimitAgainstExactTruth)
+{
+  const auto start = std::chrono::steady_clock::now();
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::uniform_int_distribution<int> pick(0, 4);
+  long queries = 0, decided = 0, on = 0, wrong = 0;
+  const auto fail = [&](const char* what, const Point2& p, double eps) {
+    if (++wrong <= 5)
+    {
+      ADD_FAILURE() << what << std::hexfloat << " p=(" << p.x() << "," << p.y() << ") eps=" << eps;
+    }
+  };
+  while (queries < 100000)
+  {
+    const double scale = std::ldexp(1.0, 30 * (pick(rng) % 3 - 1));
+    const BezierCurve c({ scale * Point2(u(rng), u(rng)), scale * Point2(u(rng), u(rng)),
+      scale * Point2(u(rng), u(rng)) });
+    if (sgn(exactOrient(c.controlPoint(0), c.controlPoint(1), c.controlPoint(2))) == 0)
+    {
+      continue;
+    }
+    const double resolution = curveSideResolution(c);
+    const double epsValues[] = { 1.01 * resolution, 4.0 * resolution, 64.0 * resolution,
+      1e-12 * scale, 1e-9 * scale };
+    for (int i = 0; i < 40; ++i)
+    {
+      const double t = unit(rng);
+      Point2 p;
+      switch (i % 5)
+      {
+        case 0:
+          p = c.evaluate(t);
+          p = Point2(nudgeUlps(p.x(), randomUlps(rng, 16)), nudgeUlps(p.y(), randomUlps(rng, 16)));
+          break;
+        case 1:
+          p = c.evaluate(t) +
+            (0.25 + 3.75 * unit(rng)) * epsValues[pick(rng)] * randomUlps(rng, 0) * leftNormal(c, t);
+          break;
+        case 2:
+          p = c.startPoint() + t * (c.endPoint() - c.startPoint());
+          p = Point2(nudgeUlps(p.x(), randomUlps(rng, 6)), p.y());
+          break;
+        case 3:
+        {
+          const int axis = pick(rng) % 2;
+          p = c.evaluate(extremeParameter(c, axis, t));
+          p[axis] = nudgeUlps(p[axis], randomUlps(rng, 10));
+          break;
+        }
+        default:
+          p = c.controlPoint(pick(rng) % 3);
+          p = Point2(nudgeUlps(p.x(), randomUlps(rng, 6)), nudgeUlps(p.y(), randomUlps(rng, 6)));
+          break;
+      }
+      const QuadraticTruth truth = exactQuadraticTruth(c, p);
+      for (const double eps : epsValues)
+      {
+        if (!(eps > resolution))
+        {
+          continue;
+        }
+        ++queries;
+        const CurveSideResult side = curveSide(c, p, eps);
+        if (side.side == CurveSide::On)
+        {
+          ++on;
+          if (!(side.t0 >= 0.0 && side.t0 <= 1.0 && exactlyWithin(c, side.t0, p, eps)))
+          {
+            fail("curveSide: On without a witness within eps", p, eps);
+          }
+        }
+        else
+        {
+          ++decided;
+          const Truth answer = side.side == CurveSide::Left ? Truth::Left : Truth::Right;
+          if (answer != truth.side)
+          {
+            fail("curveSide: wrong side", p, eps);
+          }
+        }
+        const CarrierRegionResult m = carrierRegionMembership(c, p, eps);
+        if (m.membership == RegionMembership::On)
+        {
+          if (m.t0 == -1.0 ? !truth.onChord : !exactlyWithin(c, m.t0, p, eps))
+          {
+            fail("carrierRegionMembership: On without a witness", p, eps);
+          }
+        }
+        else if (truth.side == Truth::OnCurve || truth.onChord ||
+          (m.membership == RegionMembership::Inside) != truth.inCarrier)
+        {
+          fail("carrierRegionMembership: wrong membership", p, eps);
+        }
+      }
+    }
+  }
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("[ figures  ] quadratic near the limit: %ld queries (each with curveSide and "
+              "carrierRegionMembership), %ld decided, %ld On, %ld disagreements with exact "
+              "arithmetic; %.2f s\n",
+    queries, decided, on, wrong, seconds);
+  EXPECT_EQ(wrong, 0);
+  EXPECT_GT(decided, queries / 4);
+  EXPECT_GT(on, queries / 10);
 }
 
 TEST(CurveSide, ExactChordPointsOfQuadratics)

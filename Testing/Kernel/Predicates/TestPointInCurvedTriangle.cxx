@@ -1,10 +1,15 @@
 #include "Predicates/PointInCurvedTriangle.h"
 
 #include "Geometry/BezierCurve.h"
+#include "Predicates/CurveSide.h"
 #include "Predicates/ExactPredicates.h"
+#include "Predicates/TriangleValidity.h"
+
+#include "ExactQuadraticCurve.h"
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -39,9 +44,14 @@ QuadraticTriangle reversed(const QuadraticTriangle& q)
   return QuadraticTriangle{ q[0], q[2], q[1], q[5], q[4], q[3] };
 }
 
+BezierCurve edgeCurve(const QuadraticTriangle& q, int e)
+{
+  return BezierCurve(PointList{ q[kEdgeStart[e]], q[3 + e], q[kEdgeEnd[e]] });
+}
+
 Point2 edgePoint(const QuadraticTriangle& q, int e, double t)
 {
-  return BezierCurve(PointList{ q[kEdgeStart[e]], q[3 + e], q[kEdgeEnd[e]] }).evaluate(t);
+  return edgeCurve(q, e).evaluate(t);
 }
 
 // Dense polyline of the boundary (3 x 2000 segments): an independent ground truth. Its
@@ -433,4 +443,185 @@ TEST(PointInCurvedTriangle, DegenerateInputGivesAnAnswerNotACrash)
     TriangleMembership::Outside);
   EXPECT_EQ(pointInCurvedTriangle(point, Point2(1, 1), kEps).membership,
     TriangleMembership::OnBoundary);
+}
+
+namespace
+{
+// x moved by `ulps` units in its last place (the unit of x's binade).
+Point2 nudgedUlps(const Point2& p, double ulpsX, double ulpsY)
+{
+  const double inf = std::numeric_limits<double>::infinity();
+  return Point2(p.x() + ulpsX * (std::nextafter(p.x(), inf) - p.x()),
+    p.y() + ulpsY * (std::nextafter(p.y(), inf) - p.y()));
+}
+
+// +-2^k for a random k in [0, maxPower].
+double randomUlps(std::mt19937_64& engine, int maxPower)
+{
+  std::uniform_int_distribution<int> power(0, maxPower);
+  std::uniform_int_distribution<int> sign(0, 1);
+  return std::ldexp(sign(engine) ? 1.0 : -1.0, power(engine));
+}
+
+enum class ExactMembership
+{
+  Inside,
+  Outside,
+  OnCurve,    // only OnBoundary is right
+  OnChordLine // on a chord's line and no curve: the perturbation rule decides, not judged
+};
+
+// The parity formula of the header in exact arithmetic, for points on no chord line.
+ExactMembership exactMembership(const QuadraticTriangle& q, const Point2& p)
+{
+  using bezmesh::testing_exact::exactOrient;
+  using bezmesh::testing_exact::exactQuadraticTruth;
+  using bezmesh::testing_exact::Truth;
+  const int orientation = sgn(exactOrient(q[0], q[1], q[2]));
+  bool inside = orientation != 0;
+  bool onChordLine = false;
+  for (int e = 0; e < 3; ++e)
+  {
+    const bezmesh::testing_exact::QuadraticTruth truth = exactQuadraticTruth(edgeCurve(q, e), p);
+    if (truth.side == Truth::OnCurve)
+    {
+      return ExactMembership::OnCurve;
+    }
+    onChordLine = onChordLine || truth.chordSide == 0;
+    inside = inside && truth.chordSide == orientation;
+  }
+  if (onChordLine)
+  {
+    return ExactMembership::OnChordLine;
+  }
+  for (int e = 0; e < 3; ++e)
+  {
+    inside = inside != exactQuadraticTruth(edgeCurve(q, e), p).inCarrier;
+  }
+  return inside ? ExactMembership::Inside : ExactMembership::Outside;
+}
+} // namespace
+
+// Points where the answer changes, within a few ulps: rounded points of the edges moved by
+// 1 to 2^16 ulps, points 1/4 to 4 eps from an edge along its normal, corners moved by 1 to
+// 256 ulps, chord points moved by 0 to 64 ulps (on or next to a chord's line), the edges'
+// extreme points in x and y moved by 1 to 1024 ulps across the extreme, and random points;
+// on random certified-valid triangles of both orientations, with eps from just above the
+// resolution to 1e-9. Every Inside / Outside answer is checked against the exact parity
+// formula, every OnBoundary witness against the exact distance.
+TEST(PointInCurvedTriangle, NearLimitAgainstExactTruth)
+{
+  const auto start = std::chrono::steady_clock::now();
+  std::mt19937_64 engine(70);
+  std::uniform_real_distribution<double> coordinate(-2, 2);
+  std::uniform_real_distribution<double> bulge(-0.25, 0.25);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::uniform_int_distribution<int> pick(0, 2);
+  long queries = 0, decided = 0, onBoundary = 0, unjudged = 0, wrong = 0;
+  while (queries < 100000)
+  {
+    const Point2 a(coordinate(engine), coordinate(engine));
+    const Point2 b(coordinate(engine), coordinate(engine));
+    const Point2 c(coordinate(engine), coordinate(engine));
+    if (cross(b - a, c - a) < 0.5)
+    {
+      continue;
+    }
+    QuadraticTriangle q = bulgedTriangle(a, b, c, { bulge(engine), bulge(engine), bulge(engine) });
+    if (bezmesh::certifyValidity(q).validity != bezmesh::Validity::Valid)
+    {
+      continue;
+    }
+    if (pick(engine) == 0)
+    {
+      q = reversed(q);
+    }
+    double resolution = 0.0;
+    for (int e = 0; e < 3; ++e)
+    {
+      resolution = std::max(resolution, bezmesh::curveSideResolution(edgeCurve(q, e)));
+    }
+    const double epsValues[] = { 1.01 * resolution, 64.0 * resolution, 1e-9 };
+    for (int i = 0; i < 60; ++i)
+    {
+      const int e = pick(engine);
+      const double t = unit(engine);
+      Point2 p;
+      switch (i % 6)
+      {
+        case 0:
+          p = nudgedUlps(edgePoint(q, e, t), randomUlps(engine, 16), randomUlps(engine, 16));
+          break;
+        case 1:
+        {
+          const Point2 d = edgeCurve(q, e).derivativeAt(t).normalized();
+          p = edgePoint(q, e, t) +
+            (0.25 + 3.75 * unit(engine)) * epsValues[pick(engine)] * randomUlps(engine, 0) *
+              Point2(-d.y(), d.x());
+          break;
+        }
+        case 2:
+          p = nudgedUlps(q[e], randomUlps(engine, 8), randomUlps(engine, 8));
+          break;
+        case 3:
+          p = q[kEdgeStart[e]] + t * (q[kEdgeEnd[e]] - q[kEdgeStart[e]]);
+          p = nudgedUlps(p, pick(engine) == 0 ? 0.0 : randomUlps(engine, 6), 0.0);
+          break;
+        case 4:
+        {
+          // Where the edge's x or y is extreme (it touches its pieces' boxes there), moved
+          // across the extreme.
+          const int axis = pick(engine) % 2;
+          const double p0 = q[kEdgeStart[e]][axis], p1 = q[3 + e][axis], p2 = q[kEdgeEnd[e]][axis];
+          const double curvature = p0 - 2.0 * p1 + p2;
+          const double extreme = curvature != 0.0 ? (p0 - p1) / curvature : -1.0;
+          p = edgePoint(q, e, extreme > 0.0 && extreme < 1.0 ? extreme : t);
+          p = axis == 0 ? nudgedUlps(p, randomUlps(engine, 10), 0.0)
+                        : nudgedUlps(p, 0.0, randomUlps(engine, 10));
+          break;
+        }
+        default:
+          p = Point2(coordinate(engine), coordinate(engine));
+          break;
+      }
+      const ExactMembership truth = exactMembership(q, p);
+      for (const double eps : epsValues)
+      {
+        ++queries;
+        const PointInTriangleResult r = pointInCurvedTriangle(q, p, eps);
+        bool right = true;
+        if (r.membership == TriangleMembership::OnBoundary)
+        {
+          ++onBoundary;
+          right = r.edge >= 0 && r.edge < 3 && r.t0 >= 0.0 && r.t0 <= 1.0 &&
+            bezmesh::testing_exact::exactlyWithin(edgeCurve(q, r.edge), r.t0, p, eps);
+        }
+        else if (truth == ExactMembership::OnChordLine)
+        {
+          ++unjudged;
+        }
+        else
+        {
+          ++decided;
+          right = truth != ExactMembership::OnCurve &&
+            (r.membership == TriangleMembership::Inside) == (truth == ExactMembership::Inside);
+        }
+        if (!right && ++wrong <= 5)
+        {
+          ADD_FAILURE() << std::hexfloat << "p=(" << p.x() << "," << p.y() << ") eps=" << eps
+                        << " answer " << static_cast<int>(r.membership) << " truth "
+                        << static_cast<int>(truth);
+        }
+      }
+    }
+  }
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("[ figures  ] curved triangles near the limit: %ld queries, %ld decided, %ld "
+              "OnBoundary, %ld decided on a chord's line (not judged), %ld disagreements with "
+              "exact arithmetic; %.2f s\n",
+    queries, decided, onBoundary, unjudged, wrong, seconds);
+  EXPECT_EQ(wrong, 0);
+  EXPECT_GT(decided, queries / 4);
+  EXPECT_GT(onBoundary, queries / 10);
 }
