@@ -90,9 +90,9 @@ struct ValidityCertificate
   // double control points): lowerBound <= m <= upperBound. lowerBound is the smallest over
   // the unrefined sub-triangles of their lowest computed coefficient less the rounding
   // margin of their depth; upperBound is the lowest computed value found, at (or, for a
-  // centroid, within rounding of) minimumCoords, plus its margin, or 0 at a corner whose
-  // exact orientation is not positive. Valid iff lowerBound > 0 and Invalid iff
-  // upperBound <= 0, so the decision is the bounds'.
+  // centroid, within rounding of) minimumCoords, plus its margin, and at most 0 when a
+  // corner's exact orientation is not positive (minimumCoords is then that corner unless a
+  // lower value was found). Valid iff lowerBound > 0 and Invalid iff upperBound <= 0.
   double lowerBound = 0.0;
   double upperBound = 0.0;
   Barycentric minimumCoords;
@@ -107,8 +107,8 @@ struct ValidityCertificate
 // Certifies the validity of a quadratic triangle (Bezier control points, VTK order).
 // Valid when the certified lower bound is positive; Invalid when a corner's exact
 // orientation (orient2d of its control-net corner triangle) is not positive, or the
-// certified upper bound is not positive; Undecided when the budget runs out first (an
-// element whose minimum is within the rounding margin of zero stays Undecided).
+// certified upper bound is not positive; Undecided when the budget runs out first (as it
+// does, unless a corner decides, when the minimum is within the rounding margin of zero).
 // With relativeTolerance > 0 the search also refines until the certified bounds are within
 // the tolerance, which then has to exceed twice the rounding margin (a few 1e-15 relative).
 // A degenerate element (all points collinear) has det J == 0 and is Invalid.
