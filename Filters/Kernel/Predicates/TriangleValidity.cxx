@@ -122,8 +122,10 @@ struct RoundingModel
       return 0.0;
     }
     // Below the normal range every rounding may add half the smallest subnormal; the
-    // search makes fewer than 32 roundings at the root and 4 per level.
-    const double underflow = (32.0 + 4.0 * depth) * std::numeric_limits<double>::denorm_min();
+    // search makes fewer than 32 roundings at the root and 4 per level. The allowance
+    // counts each as the smallest normal number instead, which keeps subnormal operands
+    // (slow on common hardware) out of the margin's arithmetic.
+    const double underflow = (32.0 + 4.0 * depth) * std::numeric_limits<double>::min();
     return this->atRoot + this->perLevel * depth + underflow;
   }
 };

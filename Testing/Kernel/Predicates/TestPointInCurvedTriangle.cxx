@@ -38,6 +38,24 @@ QuadraticTriangle bulgedTriangle(const Point2& a, const Point2& b, const Point2&
   return q;
 }
 
+// bulgedTriangle with random corners in [-2, 2]^2, counter-clockwise with twice the area
+// at least 0.5, and bulges uniform in [-maxBulge, maxBulge].
+QuadraticTriangle randomBulgedTriangle(std::mt19937_64& engine, double maxBulge)
+{
+  std::uniform_real_distribution<double> coordinate(-2, 2);
+  std::uniform_real_distribution<double> bulge(-maxBulge, maxBulge);
+  while (true)
+  {
+    const Point2 a(coordinate(engine), coordinate(engine));
+    const Point2 b(coordinate(engine), coordinate(engine));
+    const Point2 c(coordinate(engine), coordinate(engine));
+    if (cross(b - a, c - a) >= 0.5)
+    {
+      return bulgedTriangle(a, b, c, { bulge(engine), bulge(engine), bulge(engine) });
+    }
+  }
+}
+
 // The same triangle traversed the other way (corners 0, 2, 1): clockwise when q is not.
 QuadraticTriangle reversed(const QuadraticTriangle& q)
 {
@@ -364,20 +382,11 @@ TEST(PointInCurvedTriangle, AgreesWithInversionOnBulgingTriangles)
 TEST(PointInCurvedTriangle, AgreesWithInversionOnRandomValidTriangles)
 {
   std::mt19937_64 engine(50);
-  std::uniform_real_distribution<double> coordinate(-2, 2);
-  std::uniform_real_distribution<double> bulge(-0.2, 0.2);
   Tally total;
   int triangles = 0;
   while (triangles < 20)
   {
-    const Point2 a(coordinate(engine), coordinate(engine));
-    const Point2 b(coordinate(engine), coordinate(engine));
-    const Point2 c(coordinate(engine), coordinate(engine));
-    if (cross(b - a, c - a) < 0.5)
-    {
-      continue;
-    }
-    const QuadraticTriangle q = bulgedTriangle(a, b, c, { bulge(engine), bulge(engine), bulge(engine) });
+    const QuadraticTriangle q = randomBulgedTriangle(engine, 0.2);
     // Keep clearly valid triangles: Jacobian positive on a fine grid.
     const BezierTriangle<Point2> patch = toBezierTriangle(q);
     bool valid = true;
@@ -514,20 +523,12 @@ TEST(PointInCurvedTriangle, NearLimitAgainstExactTruth)
   const auto start = std::chrono::steady_clock::now();
   std::mt19937_64 engine(70);
   std::uniform_real_distribution<double> coordinate(-2, 2);
-  std::uniform_real_distribution<double> bulge(-0.25, 0.25);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::uniform_int_distribution<int> pick(0, 2);
   long queries = 0, decided = 0, onBoundary = 0, unjudged = 0, wrong = 0;
   while (queries < 100000)
   {
-    const Point2 a(coordinate(engine), coordinate(engine));
-    const Point2 b(coordinate(engine), coordinate(engine));
-    const Point2 c(coordinate(engine), coordinate(engine));
-    if (cross(b - a, c - a) < 0.5)
-    {
-      continue;
-    }
-    QuadraticTriangle q = bulgedTriangle(a, b, c, { bulge(engine), bulge(engine), bulge(engine) });
+    QuadraticTriangle q = randomBulgedTriangle(engine, 0.25);
     if (bezmesh::certifyValidity(q).validity != bezmesh::Validity::Valid)
     {
       continue;
