@@ -20,7 +20,7 @@ bool vtkBezmeshInputValidity::CertifyEveryCell(const bezmesh::CurvedMesh& mesh, 
     message << "cell " << cell;
     if (certificate.validity == bezmesh::Validity::Invalid)
     {
-      message << " is invalid: det J = " << certificate.upperBound << " <= 0 at ("
+      message << " is invalid: det J <= " << certificate.upperBound << " at ("
               << certificate.minimumPoint.x() << ", " << certificate.minimumPoint.y()
               << "), certified";
     }

@@ -139,7 +139,7 @@ bool refusesInvalidCells(vtkUnstructuredGrid* mesh, NewFilter newFilter)
               << ") and the mesh none\n";
   }
   ok &= refusesInput(newFilter(), folded,
-    "cell " + std::to_string(firstFolded) + " is invalid: det J = ", "folded cell");
+    "cell " + std::to_string(firstFolded) + " is invalid: det J <= ", "folded cell");
   ok &= refusesInput(newFilter(), withClockwiseCell(mesh, middle),
     "cell " + std::to_string(middle) + " is inverted", "clockwise cell");
   return ok;

@@ -206,9 +206,10 @@ double extremeParameter(const BezierCurve& c, int axis, double t)
 // 1 to 2^16 ulps (from on the curve to just beyond eps of it), points 1/4 to 4 eps from
 // the curve along its normal, chord points and end and control points moved by 1 to 64
 // ulps, the curve's extreme points in x and y (where it touches its pieces' boxes, whose
-// rounding the walk allows for) moved by 1 to 1024 ulps across the extreme; eps from just above the resolution to 1e-9 of the coordinates; curves at scales
-// 2^-30, 1 and 2^30. Every decided answer is checked against the exact side and carrier
-// membership, every On witness against the exact distance (no tolerance anywhere).
+// rounding the walk allows for) moved by 1 to 1024 ulps across the extreme; eps from just
+// above the resolution to 1e-9 of the coordinates; curves at scales 2^-30, 1 and 2^30.
+// Every decided answer is checked against the exact side and carrier membership, every On
+// witness against the exact distance (no tolerance anywhere).
 TEST(CurveSide, QuadraticNearLimitAgainstExactTruth)
 {
   const auto start = std::chrono::steady_clock::now();

@@ -513,7 +513,7 @@ ExactMembership exactMembership(const QuadraticTriangle& q, const Point2& p)
 
 // Points where the answer changes, within a few ulps: rounded points of the edges moved by
 // 1 to 2^16 ulps, points 1/4 to 4 eps from an edge along its normal, corners moved by 1 to
-// 256 ulps, chord points moved by 0 to 64 ulps (on or next to a chord's line), the edges'
+// 256 ulps, rounded chord points moved by 0 to 64 ulps (next to a chord's line), the edges'
 // extreme points in x and y moved by 1 to 1024 ulps across the extreme, and random points;
 // on random certified-valid triangles of both orientations, with eps from just above the
 // resolution to 1e-9. Every Inside / Outside answer is checked against the exact parity
