@@ -1,6 +1,6 @@
 // Exact references for curve-side tests (GMP): every double converts exactly to an
 // mpq_class, so orientations, a quadratic's side and carrier region, and distances to a
-// curve point are decided without rounding.
+// curve point are decided without rounding. Also the near-limit inputs those tests share.
 #ifndef bezmesh_Testing_ExactQuadraticCurve_h
 #define bezmesh_Testing_ExactQuadraticCurve_h
 
@@ -9,6 +9,9 @@
 #include <gmpxx.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
 #include <vector>
 
 namespace bezmesh
@@ -99,6 +102,32 @@ inline bool exactlyWithin(const BezierCurve& c, double t, const Point2& p, doubl
   const mpq_class dy = mpq_class(p.y()) - y[0];
   const mpq_class e(eps);
   return dx * dx + dy * dy < e * e;
+}
+
+// x moved by `ulps` units in its last place (the unit of x's binade).
+inline double nudgeUlps(double x, double ulps)
+{
+  return x + ulps * (std::nextafter(x, std::numeric_limits<double>::infinity()) - x);
+}
+
+// +-2^k for a random k in [0, maxPower].
+template <typename Engine>
+double randomUlps(Engine& rng, int maxPower)
+{
+  std::uniform_int_distribution<int> power(0, maxPower);
+  std::uniform_int_distribution<int> sign(0, 1);
+  return std::ldexp(sign(rng) ? 1.0 : -1.0, power(rng));
+}
+
+// A parameter where the quadratic's x (axis 0) or y (axis 1) is extreme, where the curve
+// touches the bounding boxes of its pieces; t if there is none inside (0, 1).
+inline double extremeParameter(const BezierCurve& c, int axis, double t)
+{
+  const double a = c.controlPoint(0)[axis], b = c.controlPoint(1)[axis],
+               d = c.controlPoint(2)[axis];
+  const double curvature = a - 2.0 * b + d;
+  const double extreme = curvature != 0.0 ? (a - b) / curvature : -1.0;
+  return extreme > 0.0 && extreme < 1.0 ? extreme : t;
 }
 
 } // namespace testing_exact

@@ -178,30 +178,6 @@ TEST(CurveSide, QuadraticGuaranteeAgainstExactTruth)
   EXPECT_GT(tally.on, 0);
 }
 
-// x moved by `ulps` units in its last place (the unit of x's binade).
-double nudgeUlps(double x, double ulps)
-{
-  return x + ulps * (std::nextafter(x, std::numeric_limits<double>::infinity()) - x);
-}
-
-// +-2^k for a random k in [0, maxPower].
-double randomUlps(std::mt19937& rng, int maxPower)
-{
-  std::uniform_int_distribution<int> power(0, maxPower);
-  std::uniform_int_distribution<int> sign(0, 1);
-  return std::ldexp(sign(rng) ? 1.0 : -1.0, power(rng));
-}
-
-// A parameter where the quadratic's x (axis 0) or y (axis 1) is extreme, where the curve
-// touches the bounding boxes of its pieces; t if there is none inside (0, 1).
-double extremeParameter(const BezierCurve& c, int axis, double t)
-{
-  const double a = c.controlPoint(0)[axis], b = c.controlPoint(1)[axis], d = c.controlPoint(2)[axis];
-  const double curvature = a - 2.0 * b + d;
-  const double extreme = curvature != 0.0 ? (a - b) / curvature : -1.0;
-  return extreme > 0.0 && extreme < 1.0 ? extreme : t;
-}
-
 // Points where curveSide's answer changes, within a few ulps: rounded curve points moved by
 // 1 to 2^16 ulps (from on the curve to just beyond eps of it), points 1/4 to 4 eps from
 // the curve along its normal, chord points and end and control points moved by 1 to 64

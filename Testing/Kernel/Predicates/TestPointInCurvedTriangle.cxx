@@ -456,20 +456,11 @@ TEST(PointInCurvedTriangle, DegenerateInputGivesAnAnswerNotACrash)
 
 namespace
 {
-// x moved by `ulps` units in its last place (the unit of x's binade).
+// p moved by ulpsX and ulpsY units in the last place of its coordinates.
 Point2 nudgedUlps(const Point2& p, double ulpsX, double ulpsY)
 {
-  const double inf = std::numeric_limits<double>::infinity();
-  return Point2(p.x() + ulpsX * (std::nextafter(p.x(), inf) - p.x()),
-    p.y() + ulpsY * (std::nextafter(p.y(), inf) - p.y()));
-}
-
-// +-2^k for a random k in [0, maxPower].
-double randomUlps(std::mt19937_64& engine, int maxPower)
-{
-  std::uniform_int_distribution<int> power(0, maxPower);
-  std::uniform_int_distribution<int> sign(0, 1);
-  return std::ldexp(sign(engine) ? 1.0 : -1.0, power(engine));
+  return Point2(bezmesh::testing_exact::nudgeUlps(p.x(), ulpsX),
+    bezmesh::testing_exact::nudgeUlps(p.y(), ulpsY));
 }
 
 enum class ExactMembership
@@ -551,34 +542,31 @@ TEST(PointInCurvedTriangle, NearLimitAgainstExactTruth)
       switch (i % 6)
       {
         case 0:
-          p = nudgedUlps(edgePoint(q, e, t), randomUlps(engine, 16), randomUlps(engine, 16));
+          p = nudgedUlps(edgePoint(q, e, t), bezmesh::testing_exact::randomUlps(engine, 16), bezmesh::testing_exact::randomUlps(engine, 16));
           break;
         case 1:
         {
           const Point2 d = edgeCurve(q, e).derivativeAt(t).normalized();
           p = edgePoint(q, e, t) +
-            (0.25 + 3.75 * unit(engine)) * epsValues[pick(engine)] * randomUlps(engine, 0) *
+            (0.25 + 3.75 * unit(engine)) * epsValues[pick(engine)] * bezmesh::testing_exact::randomUlps(engine, 0) *
               Point2(-d.y(), d.x());
           break;
         }
         case 2:
-          p = nudgedUlps(q[e], randomUlps(engine, 8), randomUlps(engine, 8));
+          p = nudgedUlps(q[e], bezmesh::testing_exact::randomUlps(engine, 8), bezmesh::testing_exact::randomUlps(engine, 8));
           break;
         case 3:
           p = q[kEdgeStart[e]] + t * (q[kEdgeEnd[e]] - q[kEdgeStart[e]]);
-          p = nudgedUlps(p, pick(engine) == 0 ? 0.0 : randomUlps(engine, 6), 0.0);
+          p = nudgedUlps(p, pick(engine) == 0 ? 0.0 : bezmesh::testing_exact::randomUlps(engine, 6), 0.0);
           break;
         case 4:
         {
           // Where the edge's x or y is extreme (it touches its pieces' boxes there), moved
           // across the extreme.
           const int axis = pick(engine) % 2;
-          const double p0 = q[kEdgeStart[e]][axis], p1 = q[3 + e][axis], p2 = q[kEdgeEnd[e]][axis];
-          const double curvature = p0 - 2.0 * p1 + p2;
-          const double extreme = curvature != 0.0 ? (p0 - p1) / curvature : -1.0;
-          p = edgePoint(q, e, extreme > 0.0 && extreme < 1.0 ? extreme : t);
-          p = axis == 0 ? nudgedUlps(p, randomUlps(engine, 10), 0.0)
-                        : nudgedUlps(p, 0.0, randomUlps(engine, 10));
+          p = edgePoint(q, e, bezmesh::testing_exact::extremeParameter(edgeCurve(q, e), axis, t));
+          p = axis == 0 ? nudgedUlps(p, bezmesh::testing_exact::randomUlps(engine, 10), 0.0)
+                        : nudgedUlps(p, 0.0, bezmesh::testing_exact::randomUlps(engine, 10));
           break;
         }
         default:
