@@ -19,6 +19,12 @@ std::array<double, 3> triangleAngles(const Point2& a, const Point2& b, const Poi
     angleBetween(a - c, b - c) } };
 }
 
+double smallestAngle(const Point2& a, const Point2& b, const Point2& c)
+{
+  const std::array<double, 3> angles = triangleAngles(a, b, c);
+  return std::min({ angles[0], angles[1], angles[2] });
+}
+
 AngleLowerBound::AngleLowerBound(double angle)
 {
   if (angle > 0.0 && angle < 0.5 * Pi)

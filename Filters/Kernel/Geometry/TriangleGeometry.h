@@ -15,6 +15,8 @@ namespace bezmesh
 double angleBetween(const Point2& u, const Point2& v);
 // Interior angles at a, b, c.
 std::array<double, 3> triangleAngles(const Point2& a, const Point2& b, const Point2& c);
+// The smallest of them.
+double smallestAngle(const Point2& a, const Point2& b, const Point2& c);
 // A test, without atan2, that every angle triangleAngles computes is at least a bound in
 // (0, pi/2): true only when each is, by a relative margin (1e-9 on its tangent) far above
 // the rounding of atan2 and tan; false decides nothing. For loops over whole meshes, where

@@ -1,5 +1,6 @@
 #include "Operations/BoundaryDeletion.h"
 
+#include "Geometry/Constants.h"
 #include "Predicates/ExactPredicates.h"
 #include "Predicates/TriangleValidity.h"
 
@@ -286,6 +287,8 @@ DeletionRefusal baseRefusal(BoundaryRefusal refusal)
     case BoundaryRefusal::Deviation:
     case BoundaryRefusal::Blocked:
       return DeletionRefusal::Blocked;
+    case BoundaryRefusal::AngleBound:
+      return DeletionRefusal::AngleBound;
     case BoundaryRefusal::None:
       break;
   }
@@ -321,6 +324,8 @@ const char* boundaryRefusalName(BoundaryRefusal refusal)
       return "InvalidElement";
     case BoundaryRefusal::Crossing:
       return "Crossing";
+    case BoundaryRefusal::AngleBound:
+      return "AngleBound";
   }
   return "Unknown";
 }
@@ -365,6 +370,10 @@ BoundaryDeletionResult removeBoundaryVertex(CurvedMesh& mesh, VertexId v,
   if (!std::isfinite(options.maxDeviation) || options.maxDeviation < 0.0)
   {
     throw InputError("removeBoundaryVertex: maxDeviation must be finite and >= 0");
+  }
+  if (!(options.minAngle >= 0.0 && options.minAngle <= Pi / 3.0))
+  {
+    throw InputError("removeBoundaryVertex: minAngle must be in [0, pi / 3]");
   }
   const MeshVertex& record = mesh.vertex(v);
   if (!record.boundary.isBoundary() || record.triangle == NoId)
@@ -471,6 +480,17 @@ BoundaryDeletionResult removeBoundaryVertex(CurvedMesh& mesh, VertexId v,
       saved.push_back(saveEdge(mesh, link[j], link[j + 1]));
     }
   }
+  double angleFloor = 0.0; // the smallest angle the changed triangles may have
+  if (options.minAngle > 0.0)
+  {
+    std::vector<TriangleId> around = star;
+    for (const VertexId w : { a, b })
+    {
+      const std::vector<TriangleId> more = mesh.trianglesAround(w);
+      around.insert(around.end(), more.begin(), more.end());
+    }
+    angleFloor = std::min(options.minAngle, smallestLogicalAngle(mesh, around));
+  }
   // From here the mesh changes; a refusal rolls it back (a copy of the whole mesh would
   // cost what the mesh costs, for every boundary vertex coarsening tries).
   const CurvedMesh::Checkpoint before = mesh.checkpointStar(v, lists.vertices, edges);
@@ -541,6 +561,15 @@ BoundaryDeletionResult removeBoundaryVertex(CurvedMesh& mesh, VertexId v,
       return refuseAndRollBack(BoundaryRefusal::InvalidElement,
         "triangle " + std::to_string(t) + " would not be certified valid after removing " + name);
     }
+  }
+  const double changedAngle = angleFloor > 0.0
+    ? smallestLogicalAngle(mesh, std::vector<TriangleId>(changed.begin(), changed.end()))
+    : 0.0;
+  if (changedAngle < angleFloor)
+  {
+    return refuseAndRollBack(BoundaryRefusal::AngleBound,
+      "removing " + name + " would leave an angle of " + std::to_string(changedAngle) +
+        " rad, below " + std::to_string(angleFloor));
   }
   if (curveCrosses(mesh, fresh, result.loop, result.curve, free, curves))
   {

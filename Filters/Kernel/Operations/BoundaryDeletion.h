@@ -34,6 +34,10 @@
 // - a triangle created or changed (the new ones and every triangle around a and b) is not
 //   certified Valid (certifyValidity with the mesh's options) or its logical triangle is
 //   not counter-clockwise;
+// - with options.minAngle > 0, a triangle created or changed has a logical angle below
+//   min(minAngle, the smallest logical angle of the triangles around v, a and b before),
+//   tested before the Lawson flips (a removal is then skipped rather than left to the
+//   flips and the refinement after it);
 // - the new curve meets itself or another boundary curve (exact-predicate subdivision
 //   search). Together with certified elements this makes the new mesh an embedding: with
 //   a positive Jacobian everywhere and simple, disjoint boundary curves, the number of
@@ -64,7 +68,8 @@ enum class BoundaryRefusal
   Deviation,      // the new curve is farther than maxDeviation from the old one
   Blocked,        // the star could not be re-triangulated, or (a, b) is already an edge
   InvalidElement, // a created or changed triangle is not certified valid
-  Crossing        // the new curve meets itself or another boundary curve
+  Crossing,       // the new curve meets itself or another boundary curve
+  AngleBound      // a created or changed triangle would have an angle below the bound
 };
 const char* boundaryRefusalName(BoundaryRefusal refusal);
 
@@ -79,12 +84,15 @@ struct BoundaryDeletionOptions
   // off for a caller that flips itself (one that carries point fields through the flips).
   bool restoreDelaunay = true;
   FlipPolicy policy = FlipPolicy::Straighten;
+  // Radians: refuse a removal that leaves an angle below min(minAngle, the smallest angle
+  // around v, a and b before) (see above). 0: no angle test. Finite, in [0, pi / 3].
+  double minAngle = 0.0;
 };
 
 struct BoundaryDeletionResult : VertexDeletionResult
 {
   // refusal (base) is BoundaryVertex for Corner and TooFewPieces, Blocked for Deviation
-  // and Blocked, InvalidElement for InvalidElement and Crossing.
+  // and Blocked, InvalidElement for InvalidElement and Crossing, AngleBound for AngleBound.
   BoundaryRefusal boundaryRefusal = BoundaryRefusal::None;
   int loop = -1;
   int curve = -1;
@@ -114,7 +122,7 @@ struct BoundaryCurveIndex
 };
 
 // Throws InputError for a dead or out-of-range id, a vertex that is not tagged on a
-// boundary curve, or a bad maxDeviation. Without an index, one is built for the call.
+// boundary curve, or a bad maxDeviation or minAngle. Without an index, one is built for the call.
 BoundaryDeletionResult removeBoundaryVertex(CurvedMesh& mesh, VertexId v,
   const BoundaryDeletionOptions& options = BoundaryDeletionOptions());
 BoundaryDeletionResult removeBoundaryVertex(CurvedMesh& mesh, VertexId v,

@@ -470,6 +470,7 @@ CoarseningResult coarsen(CurvedMesh& mesh, const CoarseningOptions& options)
     }
     ++attempts;
     bool done = false;
+    DeletionRefusal refusal = DeletionRefusal::None;
     if (options.remove)
     {
       done = options.remove(mesh, v);
@@ -479,13 +480,17 @@ CoarseningResult coarsen(CurvedMesh& mesh, const CoarseningOptions& options)
       const BoundaryDeletionResult removal =
         removeBoundaryVertex(mesh, v, options.boundaryDeletion, *curves);
       done = removal.done();
+      refusal = removal.refusal;
       result.maxDeviation = done ? std::max(result.maxDeviation, removal.relativeDeviation)
                                  : result.maxDeviation;
     }
     else
     {
-      done = deleteVertex(mesh, v, options.deletion).done();
+      const VertexDeletionResult deletion = deleteVertex(mesh, v, options.deletion);
+      done = deletion.done();
+      refusal = deletion.refusal;
     }
+    result.angleRefused += refusal == DeletionRefusal::AngleBound ? 1 : 0;
     result.removed += done ? 1 : 0;
     result.refused += done ? 0 : 1;
     result.boundaryRemoved += done && onBoundary ? 1 : 0;

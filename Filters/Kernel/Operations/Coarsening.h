@@ -36,6 +36,9 @@
 // 4. The vertices not selected are removed one by one (boundary ones first, then interior,
 //    each by ascending id) with removeVertex (interior: deleteVertex; boundary:
 //    removeBoundaryVertex), or with options.remove when set; refused ones stay, counted.
+//    With deletion.minAngle and boundaryDeletion.minAngle set, a deletion that would leave
+//    an angle below the bound that no flip can repair is refused (skipped), so that the
+//    refinement after the coarsening does not have to put a vertex back.
 #ifndef bezmesh_Coarsening_h
 #define bezmesh_Coarsening_h
 
@@ -90,6 +93,8 @@ struct CoarseningResult
   int selected = 0; // vertices kept by the ball selection (boundary ones included)
   int removed = 0;
   int refused = 0;  // selected for removal, refused by deleteVertex
+  // Of refused: refused for the angle bound (deletion.minAngle, boundaryDeletion.minAngle).
+  int angleRefused = 0;
   // Of removed / refused: boundary vertices (knot removals).
   int boundaryRemoved = 0;
   int boundaryRefused = 0;

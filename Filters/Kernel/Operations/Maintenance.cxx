@@ -415,6 +415,7 @@ void MaintenanceReport::add(const MaintenanceReport& other)
   this->straightenings += other.straightenings;
   this->deletions += other.deletions;
   this->boundaryDeletions += other.boundaryDeletions;
+  this->skippedDeletions += other.skippedDeletions;
   this->fieldNodesInterpolated += other.fieldNodesInterpolated;
 }
 
@@ -482,6 +483,13 @@ CoarseningOptions coarseningWithinSizeBound(
     options.maxSpacing = 0.5 * settings.maxSize;
   }
   options.boundaryDeletion.maxDeviation = removalDeviation(settings.boundaryTolerance);
+  // A deletion may leave angles down to half the bound, which the refinement after the
+  // coarsening repairs with circumcentres near the triangles (the circumradius of such a
+  // triangle is at most 1 / (2 sin(minAngle / 2)), about 2.2, of its shortest edge for
+  // the default bound); not below, where the repair would insert far from the triangle
+  // and put back what coarsening removed.
+  options.deletion.minAngle = 0.5 * settings.minAngle;
+  options.boundaryDeletion.minAngle = options.deletion.minAngle;
   if (settings.boundaryTolerance == 0.0)
   {
     options.boundaryTolerance = 0.0; // every boundary vertex stays
@@ -510,6 +518,7 @@ MaintenanceReport coarsenMesh(CurvedMesh& mesh, const MaintenanceSettings& setti
   report.status = coarsened.status;
   report.deletions = coarsened.removed;
   report.boundaryDeletions = coarsened.boundaryRemoved;
+  report.skippedDeletions = coarsened.angleRefused;
   report.add(maintainMesh(mesh, settings, fields));
   return report;
 }
@@ -525,8 +534,7 @@ double smallestLogicalAngle(const CurvedMesh& mesh)
     {
       continue; // cannot lower the smallest angle
     }
-    const std::array<double, 3> angles = triangleAngles(p[0], p[1], p[2]);
-    const double lowest = *std::min_element(angles.begin(), angles.end());
+    const double lowest = smallestAngle(p[0], p[1], p[2]);
     if (lowest < smallest)
     {
       smallest = lowest;

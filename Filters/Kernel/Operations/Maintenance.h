@@ -149,6 +149,8 @@ struct MaintenanceReport
                              // and edges straightened near inversion (step 2)
   long deletions = 0;        // interior and boundary vertices removed (coarsenMesh)
   long boundaryDeletions = 0;
+  // Deletions coarsenMesh skipped: they would have left an angle below minAngle.
+  long skippedDeletions = 0;
   long fieldNodesInterpolated = 0; // field values recomputed by interpolation
 
   // Adds the counts of other (status: the first failure wins).

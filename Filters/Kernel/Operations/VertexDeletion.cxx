@@ -1,5 +1,7 @@
 #include "Operations/VertexDeletion.h"
 
+#include "Geometry/Constants.h"
+#include "Geometry/TriangleGeometry.h"
 #include "Predicates/ExactPredicates.h"
 #include "Predicates/TriangleValidity.h"
 
@@ -223,7 +225,23 @@ VertexDeletionResult refuse(VertexDeletionResult result, DeletionRefusal refusal
   return result;
 }
 
+double smallestAngleOf(const CurvedMesh& mesh, const Triple& t)
+{
+  return smallestAngle(mesh.position(t[0]), mesh.position(t[1]), mesh.position(t[2]));
+}
+
 } // namespace
+
+double smallestLogicalAngle(const CurvedMesh& mesh, const std::vector<TriangleId>& triangles)
+{
+  double smallest = Pi;
+  for (const TriangleId t : triangles)
+  {
+    const std::array<Point2, 3> p = mesh.logicalTriangle(t);
+    smallest = std::min(smallest, smallestAngle(p[0], p[1], p[2]));
+  }
+  return smallest;
+}
 
 const char* deletionRefusalName(DeletionRefusal refusal)
 {
@@ -239,6 +257,8 @@ const char* deletionRefusalName(DeletionRefusal refusal)
       return "Blocked";
     case DeletionRefusal::InvalidElement:
       return "InvalidElement";
+    case DeletionRefusal::AngleBound:
+      return "AngleBound";
   }
   return "Unknown";
 }
@@ -270,6 +290,11 @@ VertexDeletionResult deleteVertex(CurvedMesh& mesh, VertexId v, const VertexDele
   {
     throw InputError("deleteVertex: vertex " + std::to_string(v) + " is dead or out of range");
   }
+  if (!(options.minAngle >= 0.0 && options.minAngle <= Pi / 3.0))
+  {
+    throw InputError("deleteVertex: minAngle " + std::to_string(options.minAngle) +
+      " is not in [0, pi / 3]");
+  }
   VertexDeletionResult result;
   if (mesh.vertex(v).triangle == NoId)
   {
@@ -291,6 +316,10 @@ VertexDeletionResult deleteVertex(CurvedMesh& mesh, VertexId v, const VertexDele
     }
   }
   result.degree = static_cast<int>(mesh.verticesAround(v).size());
+  // The smallest angle the hole's triangles may have; holeAngle is theirs so far.
+  const double angleFloor =
+    options.minAngle > 0.0 ? std::min(options.minAngle, smallestLogicalAngle(mesh, mesh.trianglesAround(v))) : 0.0;
+  double holeAngle = Pi;
 
   // Until the hole is filled only flips of v's spokes change the mesh: a refusal rolls
   // them back (a copy of the whole mesh would cost what the mesh costs).
@@ -307,6 +336,9 @@ VertexDeletionResult deleteVertex(CurvedMesh& mesh, VertexId v, const VertexDele
     bool flipped = false;
     for (const Ear& ear : flippableEars(mesh, v, link))
     {
+      const std::size_t n = link.size();
+      const Triple earTriangle{ { link[(ear.index + n - 1) % n], link[ear.index],
+        link[(ear.index + 1) % n] } };
       const EdgeId spoke = mesh.edgeBetween(v, link[ear.index]);
       FlipResult flip = mesh.flipEdge(spoke, options.policy);
       if (!flip.done())
@@ -320,6 +352,10 @@ VertexDeletionResult deleteVertex(CurvedMesh& mesh, VertexId v, const VertexDele
       }
       ++result.flips;
       result.delaunay = result.delaunay && ear.delaunay;
+      if (angleFloor > 0.0)
+      {
+        holeAngle = std::min(holeAngle, smallestAngleOf(mesh, earTriangle));
+      }
       flipped = true;
       break;
     }
@@ -346,6 +382,16 @@ VertexDeletionResult deleteVertex(CurvedMesh& mesh, VertexId v, const VertexDele
           ") could not be triangulated");
     }
     result.delaunay = result.delaunay && allDelaunay;
+  }
+  for (const Triple& triple : triangles)
+  {
+    holeAngle = angleFloor > 0.0 ? std::min(holeAngle, smallestAngleOf(mesh, triple)) : holeAngle;
+  }
+  if (holeAngle < angleFloor)
+  {
+    return refuseAndRestore(DeletionRefusal::AngleBound, StatusCode::Degenerate,
+      "the hole left by vertex " + std::to_string(v) + " would have an angle of " +
+        std::to_string(holeAngle) + " rad, below " + std::to_string(angleFloor));
   }
   std::vector<SavedEdge> outer;
   for (std::size_t i = 0; i < link.size(); ++i)

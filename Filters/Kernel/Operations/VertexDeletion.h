@@ -28,19 +28,30 @@
 // constrained mesh, next to boundary edges, a Delaunay ear of the whole link may not be
 // flippable although the constrained Delaunay triangulation of the hole exists).
 //
-// Rollback: the work is done on a copy of the mesh, moved back on success, so a refused
-// deletion leaves the mesh exactly as it was (every record and id). The copy costs O(mesh
-// size) per call.
+// With options.minAngle > 0, the deletion is refused as well when a triangle filling the
+// hole (the ears and the last triangle, before the Lawson flips) has a logical angle below
+// min(minAngle, the smallest logical angle of v's star). When every ear was a Delaunay ear,
+// the hole holds the Delaunay triangulation of the link polygon, which has the largest
+// smallest angle of all its triangulations, and its outer edges stay Delaunay: no flip can
+// repair it, only an insertion, which would undo the deletion. After a non-Delaunay ear
+// the test is the same, before the flips that might have repaired it (a deletion is then
+// skipped rather than left to chance).
+//
+// Rollback: a refusal after the first flip rolls the mesh back from a checkpoint of v's
+// star and its neighbours (CurvedMesh::checkpointStar), so a refused deletion leaves the
+// mesh exactly as it was (every record and id) at a cost of the star's size.
 //
 // Boundary vertices (tagged on a loop, or on an edge with a single triangle) are not
-// deleted: removing a knot would change the boundary curve (knot removal with a
-// least-squares refit is not implemented). Vertices with an incident constraint edge are
-// refused as well (the spoke could not be flipped).
+// deleted here: removing one is a knot removal, which changes the boundary curve
+// (removeBoundaryVertex, Operations/BoundaryDeletion.h). Vertices with an incident
+// constraint edge are refused as well (the spoke could not be flipped).
 #ifndef bezmesh_VertexDeletion_h
 #define bezmesh_VertexDeletion_h
 
 #include "Mesh/CurvedMesh.h"
 #include "Status.h"
+
+#include <vector>
 
 namespace bezmesh
 {
@@ -51,7 +62,8 @@ enum class DeletionRefusal
   BoundaryVertex, // on the domain's boundary or tagged on a loop: knot removal unsupported
   ConstraintEdge, // an incident edge is a constraint
   Blocked,        // no ear of the link could be flipped (not convex, or refused curved flips)
-  InvalidElement  // the last triangle (a, b, c) is not certified valid
+  InvalidElement, // the last triangle (a, b, c) is not certified valid
+  AngleBound      // a triangle of the hole would have an angle below the bound (see above)
 };
 const char* deletionRefusalName(DeletionRefusal refusal);
 
@@ -60,6 +72,9 @@ struct VertexDeletionOptions
   // Control point of each new diagonal; when the certificate refuses the flip, the other
   // policy is tried.
   FlipPolicy policy = FlipPolicy::Straighten;
+  // Radians: refuse a deletion whose hole would hold an angle below min(minAngle, the
+  // smallest angle of v's star) (see above). 0: no angle test. Finite, in [0, pi / 3].
+  double minAngle = 0.0;
 };
 
 struct VertexDeletionResult
@@ -82,9 +97,13 @@ struct VertexDeletionResult
   TriangleId triangle = NoId; // the last triangle (a, b, c)
 };
 
-// Deletes v. Throws InputError for a dead or out-of-range id.
+// Deletes v. Throws InputError for a dead or out-of-range id, or a minAngle outside
+// [0, pi / 3].
 VertexDeletionResult deleteVertex(
   CurvedMesh& mesh, VertexId v, const VertexDeletionOptions& options = VertexDeletionOptions());
+
+// The smallest logical angle of the given triangles (pi for none).
+double smallestLogicalAngle(const CurvedMesh& mesh, const std::vector<TriangleId>& triangles);
 
 // True when v is on the boundary of the meshed domain or tagged on a boundary loop.
 bool isBoundaryVertex(const CurvedMesh& mesh, VertexId v);

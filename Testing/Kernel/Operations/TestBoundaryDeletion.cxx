@@ -3,6 +3,7 @@
 #include "../Mesh/MeshTestSupport.h"
 #include "OperationsTestSupport.h"
 
+#include "Geometry/Constants.h"
 #include "Geometry/Shapes.h"
 #include "Mesh/CurvedMesh.h"
 #include "Operations/Triangulate.h"
@@ -438,4 +439,77 @@ TEST(BoundaryDeletion, InnerLoopOfAnAnnulus)
   EXPECT_GT(removed, 0);
   EXPECT_EQ(mesh.boundaryCurve(1, 0).pieceCount(), pieces - removed);
   expectValid(mesh);
+}
+
+// The angle test on every knot of a 16-piece ellipse (axes 1 and 0.5, size bound 0.3),
+// minAngle 0.6 (10 of its knots pass, 6 do not): a removal that is done leaves every
+// triangle around a and b at or above the floor (min(minAngle, the smallest angle around
+// v, a and b before)); one that is refused is refused for the angle, the mesh left as it
+// was, and the same removal without the test leaves an angle below the floor there.
+TEST(BoundaryDeletion, RemovalBelowTheAngleFloorIsRefused)
+{
+  BoundaryLoop loop;
+  loop.curves.push_back(ellipseSpline(Point2::Zero(), 1.0, 0.5, 0.0, 16));
+  const CurvedMesh mesh = test::meshOf(Boundary{ loop }, 0.3);
+  BoundaryDeletionOptions options;
+  options.maxDeviation = 1.0;
+  options.restoreDelaunay = false; // the triangles as the test sees them
+  options.minAngle = 0.6;
+  BoundaryDeletionOptions untested = options;
+  untested.minAngle = 0.0;
+  int refusals = 0;
+  int removals = 0;
+  for (int piece = 0; piece < 16; ++piece)
+  {
+    const VertexId v = pieceStart(mesh, 0, 0, piece);
+    const std::vector<VertexId> link = mesh.verticesAround(v);
+    std::vector<TriangleId> around = mesh.trianglesAround(v);
+    for (const VertexId w : { link.front(), link.back() })
+    {
+      const std::vector<TriangleId> more = mesh.trianglesAround(w);
+      around.insert(around.end(), more.begin(), more.end());
+    }
+    const double floor = std::min(options.minAngle, smallestLogicalAngle(mesh, around));
+    CurvedMesh work = mesh;
+    const BoundaryDeletionResult result = removeBoundaryVertex(work, v, options);
+    CurvedMesh without = mesh;
+    const BoundaryDeletionResult plain = removeBoundaryVertex(without, v, untested);
+    ASSERT_TRUE(plain.done()) << plain.status.message();
+    // The triangles around a and b after the removal, and those among v's old link (the
+    // hole): every triangle the removal creates or changes, and possibly a few more.
+    std::vector<TriangleId> changed = without.trianglesAround(plain.a);
+    const std::vector<TriangleId> atB = without.trianglesAround(plain.b);
+    changed.insert(changed.end(), atB.begin(), atB.end());
+    for (const TriangleId t : without.triangleIds())
+    {
+      const std::array<VertexId, 3>& corners = without.triangle(t).v;
+      if (std::all_of(corners.begin(), corners.end(), [&](VertexId c)
+            { return std::find(link.begin(), link.end(), c) != link.end(); }))
+      {
+        changed.push_back(t);
+      }
+    }
+    if (result.done())
+    {
+      ++removals;
+      std::vector<TriangleId> atAB = work.trianglesAround(result.a);
+      const std::vector<TriangleId> more = work.trianglesAround(result.b);
+      atAB.insert(atAB.end(), more.begin(), more.end());
+      EXPECT_GE(smallestLogicalAngle(work, atAB), floor) << "knot " << piece;
+      expectValid(work);
+    }
+    else
+    {
+      ++refusals;
+      EXPECT_EQ(result.boundaryRefusal, BoundaryRefusal::AngleBound)
+        << boundaryRefusalName(result.boundaryRefusal) << ": " << result.status.message();
+      EXPECT_EQ(result.refusal, DeletionRefusal::AngleBound);
+      expectSameRecords(mesh, work);
+      EXPECT_LT(smallestLogicalAngle(without, changed), floor) << "knot " << piece;
+    }
+  }
+  std::printf("16-piece ellipse, minAngle %g: %d knots removed, %d refused\n",
+    options.minAngle, removals, refusals);
+  EXPECT_GT(refusals, 0); // the test refused something
+  EXPECT_GT(removals, 0); // and let something through
 }

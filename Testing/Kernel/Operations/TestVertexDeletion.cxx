@@ -2,6 +2,7 @@
 
 #include "../Mesh/MeshTestSupport.h"
 #include "OperationsTestSupport.h"
+#include "Geometry/Constants.h"
 #include "Geometry/Shapes.h"
 #include "Mesh/CanonicalMesh.h"
 #include "Mesh/CurvedMesh.h"
@@ -451,3 +452,44 @@ TEST(VertexDeletion, StarCheckpointUndoesSpokeFlips)
 }
 } // namespace
 } // namespace bezmesh
+
+// The angle test: every triangulation of a regular hexagon has an angle of pi / 6, so
+// deleting its centre (a star of equilateral triangles) leaves pi / 6, up to rounding.
+// Below a minAngle of 0.55 the deletion is refused and the mesh left as it was; at 0.5 it
+// is done. With the centre off to one side the star's own smallest angle (0.409) is the
+// floor, so the same minAngle lets the deletion through.
+TEST(VertexDeletion, DeletionBelowTheAngleFloorIsRefused)
+{
+  PointList ring;
+  for (int k = 0; k < 6; ++k)
+  {
+    ring.push_back(Point2(std::cos(k * Pi / 3.0), std::sin(k * Pi / 3.0)));
+  }
+  VertexDeletionOptions strict;
+  strict.minAngle = 0.55;
+  CurvedMesh centred = fanMesh(Point2(0, 0), ring);
+  const CurvedMesh before = centred;
+  const VertexDeletionResult refused = deleteVertex(centred, 0, strict);
+  EXPECT_EQ(refused.refusal, DeletionRefusal::AngleBound) << deletionRefusalName(refused.refusal);
+  EXPECT_EQ(refused.status.code(), StatusCode::Degenerate);
+  EXPECT_NE(refused.status.message().find("0.52"), std::string::npos)
+    << refused.status.message(); // the angle the hole would have had
+  expectSameRecords(before, centred);
+
+  VertexDeletionOptions loose;
+  loose.minAngle = 0.5;
+  const VertexDeletionResult done = deleteVertex(centred, 0, loose);
+  ASSERT_TRUE(done.done()) << done.status.message();
+  EXPECT_NEAR(smallestLogicalAngle(centred, centred.triangleIds()), Pi / 6.0, 1e-12);
+  expectValid(centred);
+
+  CurvedMesh offCentre = fanMesh(Point2(0.6, 0), ring);
+  EXPECT_NEAR(smallestLogicalAngle(offCentre, offCentre.triangleIds()), 0.4086378551, 1e-9);
+  EXPECT_TRUE(deleteVertex(offCentre, 0, strict).done());
+
+  VertexDeletionOptions bad;
+  bad.minAngle = 1.1; // above pi / 3
+  EXPECT_THROW(deleteVertex(offCentre, 1, bad), InputError);
+  bad.minAngle = -0.1;
+  EXPECT_THROW(deleteVertex(offCentre, 1, bad), InputError);
+}
