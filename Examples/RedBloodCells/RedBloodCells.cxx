@@ -12,11 +12,14 @@
 // Output folder:
 //   cells.pvd + frames/cells_NNNN.vtu   the time series (open cells.pvd in ParaView, Play)
 //   cells_tNN.png                       snapshots at 0, 1/3, 2/3 and the end of the run
-//   statistics.csv                      one row per step from step 1: time, triangles,
+//   statistics.csv                      one row per step from step 0: time, triangles,
 //                                       vertices, min angle, certified min |J|, area of
 //                                       each cell, the counts of flips, insertions,
 //                                       deletions and smoothings (bezmesh's stats.csv
 //                                       columns, Apps/Outputs/StatisticsTable.h)
+// At the end it prints the largest relative change of a cell's area since t = 0 (the flow
+// is area-preserving: what changes is the tracking's error) and the smallest angle after
+// any step.
 // The series, frames and statistics are written by the run-folder outputs that bezmesh
 // uses (Apps/Outputs/RunOutputs.h): a run killed at any instant leaves them whole and in
 // agreement (the snapshots are written in place).
@@ -31,6 +34,7 @@
 #include "vtkPolyData.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -114,6 +118,14 @@ int main(int argc, char* argv[])
   layout.frameDigits = 4;
   bezmesh_outputs::RunOutputs outputs(layout, Columns * Rows);
   int frames = 0;
+  std::vector<double> startAreas;
+  struct
+  {
+    double change = 0.0;
+    int cell = 0;
+    int step = 0;
+  } largestAreaChange;
+  double smallestAngle = 180.0;
   const std::vector<int> snapshots = { 0, steps / 3, (2 * steps) / 3, steps };
   std::cout << "Carrying " << Columns * Rows << " red blood cells past a cylinder of radius "
             << ObstacleRadius << " um: " << steps << " steps of " << TimeStep << "\n";
@@ -132,10 +144,21 @@ int main(int argc, char* argv[])
       }
       const bezmesh_outputs::StatisticsRow row =
         bezmesh_outputs::statisticsRow(grid->GetFieldData());
-      if (k > 0)
+      outputs.addRow(row);
+      if (k == 0)
       {
-        outputs.addRow(row);
+        startAreas = row.objectAreas;
       }
+      for (std::size_t cell = 0; cell < startAreas.size() && cell < row.objectAreas.size(); ++cell)
+      {
+        const double change =
+          std::abs(row.objectAreas[cell] - startAreas[cell]) / std::abs(startAreas[cell]);
+        if (!(change <= largestAreaChange.change)) // NaN counts as the largest
+        {
+          largestAreaChange = { change, static_cast<int>(cell), k };
+        }
+      }
+      smallestAngle = std::min(smallestAngle, row.minAngleDegrees);
       if (k % frameEvery == 0 || k == steps)
       {
         outputs.addFrame(grid, time, k);
@@ -167,6 +190,10 @@ int main(int argc, char* argv[])
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << "Wrote " << (out / "cells.pvd").string() << " (" << frames
             << " frames) and " << (out / "statistics.csv").string() << " in " << seconds
-            << " s\nDone: every step certified valid.\n";
+            << " s\nLargest change of a cell's area since t = 0: " << std::setprecision(3)
+            << largestAreaChange.change << " (relative; cell " << largestAreaChange.cell
+            << ", step " << largestAreaChange.step << ")\nSmallest angle after any step: "
+            << std::setprecision(10) << smallestAngle
+            << " deg\nDone: every step certified valid.\n";
   return EXIT_SUCCESS;
 }
