@@ -3,6 +3,7 @@
 #include "vtkBezmeshConversion.h"
 #include "vtkBezmeshFlow.h"
 #include "vtkBezmeshInputValidity.h"
+#include "vtkBezmeshTemporalFlowInput.h"
 
 #include "Operations/FieldTransfer.h"
 #include "Simulation/Advection.h"
@@ -20,9 +21,12 @@
 vtkStandardNewMacro(vtkBezierFlowAdvector);
 
 vtkBezierFlowAdvector::vtkBezierFlowAdvector()
+  : TemporalFlow(new vtkBezmeshTemporalFlowInput)
 {
   this->SetNumberOfInputPorts(2);
 }
+
+vtkBezierFlowAdvector::~vtkBezierFlowAdvector() = default;
 
 int vtkBezierFlowAdvector::FillInputPortInformation(int port, vtkInformation* info)
 {
@@ -36,79 +40,11 @@ int vtkBezierFlowAdvector::FillInputPortInformation(int port, vtkInformation* in
   return 1;
 }
 
-namespace
-{
-// The flow input's advertised time steps when it has two or more, else empty.
-std::vector<double> advertisedTimes(vtkInformation* flowInfo)
-{
-  if (!flowInfo || !flowInfo->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS()) ||
-    flowInfo->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()) < 2)
-  {
-    return {};
-  }
-  const double* steps = flowInfo->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
-  return std::vector<double>(
-    steps, steps + flowInfo->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()));
-}
-}
-
 int vtkBezierFlowAdvector::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
-  vtkInformation* flowInfo = inputVector[1]->GetInformationObject(0);
-  if (flowInfo && this->TemporalPass > 0 &&
-    this->TemporalPass <= static_cast<int>(this->NeededTimes.size()))
-  {
-    flowInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(),
-      this->NeededTimes[this->TemporalPass - 1]);
-  }
+  this->TemporalFlow->RequestTime(inputVector[1]->GetInformationObject(0));
   return 1;
-}
-
-// Pass 0 finds the time steps [t, t + dt] needs and asks for the first; each later pass
-// keeps the step that arrived and asks for the next. Returns 1 while passes remain, 0 on
-// error, -1 when every step is there (FlowSteps, NeededTimes).
-int vtkBezierFlowAdvector::RequestTemporalFlow(vtkInformation* request,
-  vtkInformation* flowInfo, vtkUnstructuredGrid* input, vtkDataSet* flowData)
-{
-  auto stop = [&](int result) {
-    this->TemporalPass = 0;
-    request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
-    return result;
-  };
-  if (this->TemporalPass == 0)
-  {
-    double time = 0.0;
-    vtkIdType step = 0;
-    std::string error;
-    vtkBezmeshFlow::GetTimeAndStep(input, time, step, error);
-    const std::vector<double> times = advertisedTimes(flowInfo);
-    const double end = time + this->TimeStep;
-    if (time < times.front() || end > times.back())
-    {
-      vtkErrorMacro("The step [" << time << ", " << end << "] is outside the time steps ["
-                                 << times.front() << ", " << times.back()
-                                 << "] of the flow dataset");
-      return stop(0);
-    }
-    const auto first = std::upper_bound(times.begin(), times.end(), time) - 1;
-    const auto last = std::lower_bound(times.begin(), times.end(), end);
-    this->NeededTimes.assign(first, std::max(last, first + 1) + 1);
-    this->FlowSteps.clear();
-  }
-  else
-  {
-    auto copy = vtkSmartPointer<vtkDataSet>::Take(flowData->NewInstance());
-    copy->DeepCopy(flowData);
-    this->FlowSteps.push_back(copy);
-  }
-  if (this->TemporalPass < static_cast<int>(this->NeededTimes.size()))
-  {
-    ++this->TemporalPass;
-    request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
-    return 1;
-  }
-  return stop(-1);
 }
 
 int vtkBezierFlowAdvector::RequestData(
@@ -151,20 +87,20 @@ int vtkBezierFlowAdvector::RequestData(
   vtkInformation* flowInfo = inputVector[1]->GetInformationObject(0);
   std::unique_ptr<bezmesh::VelocityField> field;
   if (this->FlowType == vtkBezmeshFlowTypes::DATA_SET && flowData &&
-    !advertisedTimes(flowInfo).empty())
+    !vtkBezmeshTemporalFlowInput::AdvertisedTimes(flowInfo).empty())
   {
-    const int pass = this->RequestTemporalFlow(request, flowInfo, input, flowData);
-    if (pass >= 0)
+    switch (this->TemporalFlow->Gather(
+      request, flowInfo, flowData, time, time + this->TimeStep, error))
     {
-      return pass;
+      case vtkBezmeshTemporalFlowInput::Failed:
+        vtkErrorMacro("The flow: " << error);
+        return 0;
+      case vtkBezmeshTemporalFlowInput::Gathering:
+        return 1;
+      case vtkBezmeshTemporalFlowInput::Ready:
+        field = this->TemporalFlow->TakeSeries(parameters.VectorArrayName, error);
+        break;
     }
-    std::vector<vtkDataSet*> steps;
-    for (const auto& data : this->FlowSteps)
-    {
-      steps.push_back(data);
-    }
-    field = vtkBezmeshFlow::CreateTemporalDataSetField(parameters, steps, this->NeededTimes, error);
-    this->FlowSteps.clear();
   }
   else
   {

@@ -4,12 +4,14 @@
  *
  * Input 0: a Bezmesh mesh (vtkUnstructuredGrid of VTK_QUADRATIC_TRIANGLE cells with the
  * arrays of vtkBezmeshArrays.h, as vtkQuadraticBezierTriangulator emits). Optional input 1:
- * any vtkDataSet with a point vector array, the flow of FlowType DATA_SET. When its
- * pipeline advertises TIME_STEPS (two or more), the filter asks for every time step from
- * the last one at or before t to the first one at or after t + TimeStep (one upstream
- * update each, by CONTINUE_EXECUTING passes, as vtkTemporalStatistics does) and blends
- * them linearly in time; a step [t, t + TimeStep] outside the advertised times is an
- * error. Without TIME_STEPS the dataset is a steady field.
+ * any vtkDataSet with a point vector array, the flow of FlowType DATA_SET, interpolated
+ * with each cell's own shape functions (quadratic cells quadratically, curved ones
+ * isoparametrically). When its pipeline advertises TIME_STEPS (two or more: a .pvd, a file
+ * series, a solver's output), the filter asks for every time step from the last one at or
+ * before t to the first one at or after t + TimeStep (one upstream update each, by
+ * CONTINUE_EXECUTING passes, as vtkTemporalStatistics does) and blends them linearly in
+ * time (vtkBezmeshTemporalFlowInput); a step [t, t + TimeStep] outside the advertised
+ * times is an error. Without TIME_STEPS the dataset is a steady field.
  *
  * Output: the mesh moved from its time t to t + TimeStep (bezmesh::advect: vertices and
  * mid-edge nodes moved by the integrator, boundary B-splines refitted with the same knots,
@@ -39,11 +41,10 @@
 #include "vtkBezmeshFlowTypes.h" // For the flow and integrator values
 #include "vtkUnstructuredGridAlgorithm.h"
 
-#include "vtkSmartPointer.h" // For the gathered time steps
-
+#include <memory> // For the temporal flow input
 #include <string> // For the formula members
-#include <vector> // For the gathered time steps
 
+class vtkBezmeshTemporalFlowInput;
 class vtkDataSet;
 class vtkUnstructuredGrid;
 
@@ -64,7 +65,8 @@ public:
   /**
    * The flow (vtkBezmeshFlowTypes.h): UNIFORM, RIGID_ROTATION (default), SHEAR,
    * CYLINDER_FLOW, CHANNEL_CYLINDER_FLOW, REVERSED_VORTEX, FORMULA or DATA_SET (the point
-   * vectors of the dataset on input port 1, used as a steady field).
+   * vectors of the dataset on input port 1: steady, or time-dependent when that input
+   * advertises time steps, see the class comment).
    */
   vtkSetClampMacro(FlowType, int, vtkBezmeshFlowTypes::UNIFORM, vtkBezmeshFlowTypes::DATA_SET);
   vtkGetMacro(FlowType, int);
@@ -200,7 +202,7 @@ public:
 
 protected:
   vtkBezierFlowAdvector();
-  ~vtkBezierFlowAdvector() override = default;
+  ~vtkBezierFlowAdvector() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -229,13 +231,8 @@ protected:
   double MaximumBoundaryResidual = 0.0;
 
 private:
-  // Temporal dataset flow: the pass (0: find the time steps needed; k > 0: time step k - 1
-  // of NeededTimes arrives), and the time steps gathered so far.
-  int TemporalPass = 0;
-  std::vector<double> NeededTimes;
-  std::vector<vtkSmartPointer<vtkDataSet>> FlowSteps;
-  int RequestTemporalFlow(vtkInformation* request, vtkInformation* flowInfo,
-    vtkUnstructuredGrid* input, vtkDataSet* flowData);
+  // The time steps of a time-dependent flow input, gathered for a step.
+  std::unique_ptr<vtkBezmeshTemporalFlowInput> TemporalFlow;
 
   vtkBezierFlowAdvector(const vtkBezierFlowAdvector&) = delete;
   void operator=(const vtkBezierFlowAdvector&) = delete;

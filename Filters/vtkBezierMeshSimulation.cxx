@@ -5,12 +5,14 @@
 #include "vtkBezmeshConversion.h"
 #include "vtkBezmeshFlow.h"
 #include "vtkBezmeshMaintenanceSettings.h"
+#include "vtkBezmeshTemporalFlowInput.h"
 
 #include "Operations/FieldTransfer.h"
 #include "Simulation/Simulation.h"
 
 #include "vtkCommunicator.h"
 #include "vtkDataSet.h"
+#include "vtkDemandDrivenPipeline.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
@@ -37,6 +39,7 @@ struct vtkBezierMeshSimulation::vtkInternals
   std::string Settings;     // the settings the state was computed with
   vtkMTimeType InputTime = 0; // MTime of the inputs then
   bezmesh::StepReport LastReport; // of the step that led to State
+  vtkBezmeshTemporalFlowInput TemporalFlow; // the steps of a time-dependent flow input
 };
 
 namespace
@@ -88,10 +91,20 @@ void addStepReport(vtkFieldData* data, const bezmesh::StepReport& report)
   vtkBezmeshMaintenanceSettings::AddReport(data, report.maintenance);
 }
 
-vtkMTimeType inputsTime(vtkDataObject* mesh, vtkDataObject* flowData)
+// The time of the last change of the inputs: the mesh's MTime and the flow dataset's, or
+// for a time-dependent flow (whose dataset is new at every time step asked for) the
+// pipeline MTime of its producer.
+vtkMTimeType inputsTime(vtkAlgorithm* self, vtkDataObject* mesh, vtkDataObject* flowData, bool temporal)
 {
   vtkMTimeType time = mesh ? mesh->GetMTime() : 0;
-  if (flowData)
+  if (temporal)
+  {
+    if (auto* flow = vtkDemandDrivenPipeline::SafeDownCast(self->GetInputExecutive(1, 0)))
+    {
+      time = std::max(time, flow->GetPipelineMTime());
+    }
+  }
+  else if (flowData)
   {
     time = std::max(time, flowData->GetMTime());
   }
@@ -163,7 +176,8 @@ int vtkBezierMeshSimulation::RequestInformation(
 int vtkBezierMeshSimulation::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
-  // The initial mesh and the (steady) flow dataset are not asked for a time of ours.
+  // The initial mesh is not asked for a time of ours, nor a steady flow dataset; a
+  // time-dependent one is asked for the time step being gathered.
   for (int port = 0; port < 2; ++port)
   {
     for (int i = 0; i < inputVector[port]->GetNumberOfInformationObjects(); ++i)
@@ -172,11 +186,12 @@ int vtkBezierMeshSimulation::RequestUpdateExtent(
         vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
     }
   }
+  this->Internals->TemporalFlow.RequestTime(inputVector[1]->GetInformationObject(0));
   return 1;
 }
 
 int vtkBezierMeshSimulation::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0], 0);
   vtkDataSet* flowData = vtkDataSet::GetData(inputVector[1], 0);
@@ -207,8 +222,13 @@ int vtkBezierMeshSimulation::RequestData(
     t = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
   }
   const vtkBezmeshFlow::Parameters flow = vtkBezmeshFlow::ParametersOf(this);
+  // A time-dependent flow's field is made from the time steps gathered below.
+  vtkInformation* flowInfo = inputVector[1]->GetInformationObject(0);
+  const bool temporal = flow.FlowType == vtkBezmeshFlowTypes::DATA_SET && flowData &&
+    !vtkBezmeshTemporalFlowInput::AdvertisedTimes(flowInfo).empty();
   std::string error;
   std::unique_ptr<bezmesh::VelocityField> field;
+  bool ready = false;
   if (!(dt > 0.0) || !std::isfinite(dt) || !std::isfinite(this->StartTime))
   {
     vtkErrorMacro("TimeStep must be > 0 and finite (not " << dt << "), StartTime finite");
@@ -217,11 +237,15 @@ int vtkBezierMeshSimulation::RequestData(
   {
     vtkErrorMacro("The requested time is not finite");
   }
-  else if (!(field = vtkBezmeshFlow::CreateField(flow, flowData, error)))
+  else if (!temporal && !(field = vtkBezmeshFlow::CreateField(flow, flowData, error)))
   {
     vtkErrorMacro("The flow: " << error);
   }
-  if (!everyProcess(bool(field), "could not set up the simulation"))
+  else
+  {
+    ready = true;
+  }
+  if (!everyProcess(ready, "could not set up the simulation"))
   {
     return 0;
   }
@@ -249,13 +273,39 @@ int vtkBezierMeshSimulation::RequestData(
   signature << dt << " " << this->StartTime << " " << this->CoarsenEvery << " "
             << this->MaintainBetweenSubSteps << this->DetectCollisions << this->CheckEveryStep
             << " " << (together ? controller : nullptr);
-  const vtkMTimeType inputTime = inputsTime(input, flowData);
+  const vtkMTimeType inputTime = inputsTime(this, input, flowData, temporal);
 
   // Grid steps to reach t; a time within 1e-9 dt of a grid time is that grid time.
   const long target = static_cast<long>(std::floor((t - this->StartTime) / dt + 1e-9));
   vtkInternals& cache = *this->Internals;
   const bool reuse = this->EveryProcess(cache.State && cache.Settings == signature.str() &&
     cache.InputTime == inputTime && cache.State->step() - cache.FirstStep <= target);
+  if (temporal)
+  {
+    // The flow over [the state stepped from, t], gathered before anything is changed. Every
+    // process's flow input advertises the same times, so all gather in the same passes.
+    const double from = reuse ? cache.State->time() : this->StartTime;
+    const vtkBezmeshTemporalFlowInput::Result gathered =
+      cache.TemporalFlow.Gather(request, flowInfo, flowData, from, std::max(from, t), error);
+    if (gathered == vtkBezmeshTemporalFlowInput::Ready &&
+      !(field = cache.TemporalFlow.TakeSeries(flow.VectorArrayName, error)))
+    {
+      vtkErrorMacro("The flow: " << error);
+    }
+    else if (gathered == vtkBezmeshTemporalFlowInput::Failed)
+    {
+      vtkErrorMacro("The flow: " << error);
+    }
+    if (!everyProcess(gathered == vtkBezmeshTemporalFlowInput::Gathering || field,
+          "could not gather the flow's time steps"))
+    {
+      return 0;
+    }
+    if (gathered == vtkBezmeshTemporalFlowInput::Gathering)
+    {
+      return 1; // called again with the next time step
+    }
+  }
   if (!reuse)
   {
     cache.State.reset();

@@ -5,9 +5,17 @@
  *
  * Input 0: the initial mesh (a Bezmesh vtkUnstructuredGrid, e.g. from
  * vtkQuadraticBezierTriangulator), at time StartTime; its Step field data (0 when absent)
- * numbers the first step. Optional input 1: the dataset of the DATA_SET flow (steady: the
- * time step the pipeline delivers on port 1 is used for all times). Neither input is asked
- * for a time step.
+ * numbers the first step. Optional input 1: the dataset of the DATA_SET flow, interpolated
+ * with each cell's own shape functions (quadratic cells quadratically, curved ones
+ * isoparametrically). When input 1 advertises TIME_STEPS (two or more: a .pvd, a file
+ * series, a solver's output) the flow depends on time: to advance from the state it steps
+ * from to t, the filter asks input 1 for its time steps from the last at or before that
+ * state's time to the first at or after t (one upstream update each, by
+ * CONTINUE_EXECUTING passes), keeps them for the run and blends them linearly in time
+ * (vtkBezmeshTemporalFlowInput); a run that leaves the advertised times is an error. A
+ * change upstream of input 1 (its pipeline MTime) restarts the simulation; the new
+ * dataset of each time step does not. Without TIME_STEPS the dataset is steady, whatever
+ * time the pipeline delivers it for. The mesh input is not asked for a time step.
  *
  * Time: the output advertises TIME_STEPS StartTime + i (EndTime - StartTime) /
  * NumberOfTimeSteps, i = 0..NumberOfTimeSteps, and that TIME_RANGE. For an UPDATE_TIME_STEP
@@ -52,7 +60,9 @@
  * with the others without objects (an empty output). The processes also agree on whether
  * to restart from the input and on AbortExecute, so that they take the same steps; an input
  * or a setting that one process cannot use fails every process. Every process must execute
- * the filter for every request (as ParaView's data-parallel pipelines do).
+ * the filter for every request (as ParaView's data-parallel pipelines do). A time-dependent
+ * flow input must advertise the same TIME_STEPS on every process (the processes gather its
+ * steps in the same passes); a step one process cannot gather fails every process.
  */
 #ifndef vtkBezierMeshSimulation_h
 #define vtkBezierMeshSimulation_h
@@ -83,7 +93,8 @@ public:
   /**
    * The flow (vtkBezmeshFlowTypes.h): UNIFORM, RIGID_ROTATION (default), SHEAR,
    * CYLINDER_FLOW, CHANNEL_CYLINDER_FLOW, REVERSED_VORTEX, FORMULA or DATA_SET (the point
-   * vectors of the dataset on input port 1, used as a steady field).
+   * vectors of the dataset on input port 1: steady, or time-dependent when that input
+   * advertises time steps, see the class comment).
    */
   vtkSetClampMacro(FlowType, int, vtkBezmeshFlowTypes::UNIFORM, vtkBezmeshFlowTypes::DATA_SET);
   vtkGetMacro(FlowType, int);

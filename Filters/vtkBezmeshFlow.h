@@ -23,7 +23,6 @@
 #include <memory>
 #include <ostream>
 #include <string>
-#include <vector>
 
 class vtkDataObject;
 class vtkDataSet;
@@ -81,21 +80,13 @@ public:
 
   /**
    * The velocity field the parameters select. `flowData` is the dataset of input port 1
-   * (used by DATA_SET only, as a steady field). Returns nullptr with a message in `error`
+   * (used by DATA_SET only, as a steady field; a time-dependent one is a
+   * vtkBezmeshFlowSeries, see vtkBezmeshTemporalFlowInput). Returns nullptr with a message in `error`
    * for parameters the field refuses (a radius <= 0, a formula that does not parse, a
    * DATA_SET flow without a dataset or without its vector array, ...).
    */
   static std::unique_ptr<bezmesh::VelocityField> CreateField(
     const Parameters& parameters, vtkDataSet* flowData, std::string& error);
-
-  /**
-   * DATA_SET from time steps of a temporal dataset: steps[k] at times[k] (increasing, at
-   * least two), piecewise linear in time in between (vtkBezmeshTimeInterpolatedField per
-   * interval), OutOfDomain outside [times.front(), times.back()].
-   */
-  static std::unique_ptr<bezmesh::VelocityField> CreateTemporalDataSetField(
-    const Parameters& parameters, const std::vector<vtkDataSet*>& steps,
-    const std::vector<double>& times, std::string& error);
 
   // The kernel's advection options for the parameters (integrator, tolerance, sub-steps).
   static bezmesh::AdvectionOptions AdvectionOptions(const Parameters& parameters);

@@ -9,7 +9,6 @@
 #include "vtkGenericCell.h"
 #include "vtkIdList.h"
 #include "vtkPointData.h"
-#include "vtkStaticCellLocator.h"
 
 #include <algorithm>
 #include <cctype>
@@ -342,55 +341,42 @@ std::unique_ptr<vtkBezmeshFormulaField> vtkBezmeshFormulaField::Create(
   field->UFormula = uFormula;
   field->VFormula = vFormula;
   field->Steady = !u->GetScalarVariableNeeded("t") && !v->GetScalarVariableNeeded("t");
+  std::unique_ptr<Evaluator> first;
 #if BEZMESH_HAVE_EXPRTK
-  if (std::unique_ptr<CompiledFormulas> compiled = CompiledFormulas::Compile(uFormula, vFormula))
-  {
-    field->Compiled = true;
-    field->Idle.push_back(std::move(compiled));
-    return field;
-  }
+  first = CompiledFormulas::Compile(uFormula, vFormula);
+  field->Compiled = first != nullptr;
 #endif
-  field->Idle.push_back(std::make_unique<ParsedFormulas>(std::move(u), std::move(v)));
+  if (!first)
+  {
+    first = std::make_unique<ParsedFormulas>(std::move(u), std::move(v));
+  }
+  const bool compiled = field->Compiled;
+  field->Evaluators = std::make_unique<vtkBezmeshPool<Evaluator>>(
+    [uFormula, vFormula, compiled]() -> std::unique_ptr<Evaluator>
+    {
+#if BEZMESH_HAVE_EXPRTK
+      if (compiled)
+      {
+        return CompiledFormulas::Compile(uFormula, vFormula);
+      }
+#else
+      (void)compiled;
+#endif
+      std::string ignored; // the formulas parsed once already
+      return std::make_unique<ParsedFormulas>(
+        parseFormula(uFormula, "u", ignored), parseFormula(vFormula, "v", ignored));
+    });
+  field->Evaluators->Give(std::move(first));
   return field;
 }
 
 vtkBezmeshFormulaField::~vtkBezmeshFormulaField() = default;
 
-std::unique_ptr<vtkBezmeshFormulaField::Evaluator> vtkBezmeshFormulaField::Take() const
-{
-  {
-    std::lock_guard<std::mutex> lock(this->PoolMutex);
-    if (!this->Idle.empty())
-    {
-      std::unique_ptr<Evaluator> evaluator = std::move(this->Idle.back());
-      this->Idle.pop_back();
-      return evaluator;
-    }
-  }
-  // Every evaluator is busy on another thread: a new one, made as Create() made the first.
-#if BEZMESH_HAVE_EXPRTK
-  if (this->Compiled)
-  {
-    return CompiledFormulas::Compile(this->UFormula, this->VFormula);
-  }
-#endif
-  std::string error;
-  return std::make_unique<ParsedFormulas>(
-    parseFormula(this->UFormula, "u", error), parseFormula(this->VFormula, "v", error));
-}
-
-void vtkBezmeshFormulaField::Give(std::unique_ptr<Evaluator> evaluator) const
-{
-  std::lock_guard<std::mutex> lock(this->PoolMutex);
-  this->Idle.push_back(std::move(evaluator));
-}
-
 void vtkBezmeshFormulaField::Evaluate(
   const bezmesh::Point2* x, std::size_t n, double t, bezmesh::FieldSample* out) const
 {
-  std::unique_ptr<Evaluator> evaluator = this->Take();
+  vtkBezmeshPool<Evaluator>::Lease evaluator(*this->Evaluators);
   evaluator->Evaluate(x, n, t, out);
-  this->Give(std::move(evaluator));
 }
 
 bezmesh::Point2 vtkBezmeshFormulaField::velocity(const bezmesh::Point2& x, double t) const
@@ -456,11 +442,10 @@ std::unique_ptr<vtkBezmeshDataSetField> vtkBezmeshDataSetField::Create(
   std::unique_ptr<vtkBezmeshDataSetField> field(new vtkBezmeshDataSetField);
   field->Data = data;
   field->Vectors = vectors;
-  field->Locator = vtkSmartPointer<vtkStaticCellLocator>::New();
-  field->Locator->SetDataSet(data);
-  field->Locator->BuildLocator();
-  field->Cell = vtkSmartPointer<vtkGenericCell>::New();
-  field->Weights.resize(std::max(1, data->GetMaxCellSize()));
+  field->Location = std::make_unique<vtkBezmeshCellLocation>(data);
+  const vtkBezmeshCellLocation* location = field->Location.get();
+  field->Scratches = std::make_unique<vtkBezmeshPool<vtkBezmeshCellLocation::Scratch>>(
+    [location]() { return location->NewScratch(); });
   double bounds[6];
   data->GetBounds(bounds);
   field->Z = 0.5 * (bounds[4] + bounds[5]);
@@ -469,7 +454,8 @@ std::unique_ptr<vtkBezmeshDataSetField> vtkBezmeshDataSetField::Create(
 
 vtkBezmeshDataSetField::~vtkBezmeshDataSetField() = default;
 
-bezmesh::FieldSample vtkBezmeshDataSetField::sample(const bezmesh::Point2& x, double) const
+bezmesh::FieldSample vtkBezmeshDataSetField::SampleWith(
+  const bezmesh::Point2& x, vtkBezmeshCellLocation::Scratch& scratch) const
 {
   bezmesh::FieldSample s;
   if (!bezmesh::isFinite(x))
@@ -478,23 +464,19 @@ bezmesh::FieldSample vtkBezmeshDataSetField::sample(const bezmesh::Point2& x, do
     s.status = bezmesh::SampleStatus::NonFinite;
     return s;
   }
-  double position[3] = { x.x(), x.y(), this->Z };
-  double pcoords[3];
-  int subId = 0;
-  const vtkIdType cellId =
-    this->Locator->FindCell(position, 0.0, this->Cell, subId, pcoords, this->Weights.data());
-  if (cellId < 0)
+  const double position[3] = { x.x(), x.y(), this->Z };
+  if (this->Location->Locate(position, scratch) < 0)
   {
     s.velocity = notANumber();
     s.status = bezmesh::SampleStatus::OutOfDomain;
     return s;
   }
-  vtkIdList* ids = this->Cell->GetPointIds();
+  vtkIdList* ids = scratch.Cell->GetPointIds();
   bezmesh::Point2 u = bezmesh::Point2::Zero();
   for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i)
   {
     const vtkIdType p = ids->GetId(i);
-    u += this->Weights[i] *
+    u += scratch.Weights[i] *
       bezmesh::Point2(this->Vectors->GetComponent(p, 0), this->Vectors->GetComponent(p, 1));
   }
   s.velocity = u;
@@ -502,66 +484,23 @@ bezmesh::FieldSample vtkBezmeshDataSetField::sample(const bezmesh::Point2& x, do
   return s;
 }
 
+bezmesh::FieldSample vtkBezmeshDataSetField::sample(const bezmesh::Point2& x, double) const
+{
+  vtkBezmeshPool<vtkBezmeshCellLocation::Scratch>::Lease scratch(*this->Scratches);
+  return this->SampleWith(x, *scratch);
+}
+
+void vtkBezmeshDataSetField::sampleBatch(
+  const bezmesh::Point2* x, std::size_t n, double, bezmesh::FieldSample* out) const
+{
+  vtkBezmeshPool<vtkBezmeshCellLocation::Scratch>::Lease scratch(*this->Scratches);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    out[i] = this->SampleWith(x[i], *scratch);
+  }
+}
+
 bezmesh::Point2 vtkBezmeshDataSetField::velocity(const bezmesh::Point2& x, double t) const
-{
-  return this->sample(x, t).velocity;
-}
-
-//------------------------------------------------------------------------------
-std::unique_ptr<vtkBezmeshTimeInterpolatedField> vtkBezmeshTimeInterpolatedField::Create(
-  std::unique_ptr<bezmesh::VelocityField> at0, double t0,
-  std::unique_ptr<bezmesh::VelocityField> at1, double t1, std::string& error)
-{
-  if (!at0 || !at1)
-  {
-    error = "time-interpolated velocity field: a field is missing";
-    return nullptr;
-  }
-  if (!std::isfinite(t0) || !std::isfinite(t1) || !(t0 < t1))
-  {
-    error = "time-interpolated velocity field: needs finite times t0 < t1";
-    return nullptr;
-  }
-  if (!at0->isSteady() || !at1->isSteady())
-  {
-    error = "time-interpolated velocity field: both fields must be steady";
-    return nullptr;
-  }
-  std::unique_ptr<vtkBezmeshTimeInterpolatedField> field(new vtkBezmeshTimeInterpolatedField);
-  field->At0 = std::move(at0);
-  field->At1 = std::move(at1);
-  field->T0 = t0;
-  field->T1 = t1;
-  return field;
-}
-
-bezmesh::FieldSample vtkBezmeshTimeInterpolatedField::sample(
-  const bezmesh::Point2& x, double t) const
-{
-  bezmesh::FieldSample s;
-  if (!(t >= this->T0 && t <= this->T1))
-  {
-    s.velocity = notANumber();
-    s.status = std::isfinite(t) ? bezmesh::SampleStatus::OutOfDomain
-                                : bezmesh::SampleStatus::NonFinite;
-    return s;
-  }
-  const bezmesh::FieldSample s0 = this->At0->sample(x, this->T0);
-  if (s0.status != bezmesh::SampleStatus::Ok)
-  {
-    return s0;
-  }
-  const bezmesh::FieldSample s1 = this->At1->sample(x, this->T1);
-  if (s1.status != bezmesh::SampleStatus::Ok)
-  {
-    return s1;
-  }
-  const double w = (t - this->T0) / (this->T1 - this->T0);
-  s.velocity = (1.0 - w) * s0.velocity + w * s1.velocity;
-  return s;
-}
-
-bezmesh::Point2 vtkBezmeshTimeInterpolatedField::velocity(const bezmesh::Point2& x, double t) const
 {
   return this->sample(x, t).velocity;
 }

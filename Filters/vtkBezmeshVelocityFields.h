@@ -11,32 +11,30 @@
  *   parser's own additions (vectors: iHat, mag, cross, norm, dot, ...), or a VTK that does
  *   not install ExprTk's header, are evaluated by parsers, one pair per thread.
  * - vtkBezmeshDataSetField: the point vector array of any vtkDataSet, interpolated in the
- *   cell that contains the point (vtkStaticCellLocator, the cell's interpolation weights);
+ *   cell that contains the point with that cell's own shape functions
+ *   (vtkBezmeshCellLocation: exact isoparametric weights on curved quadratic cells too);
  *   steady; a point in no cell is OutOfDomain ("the field does not cover it").
- * - vtkBezmeshTimeInterpolatedField: two steady fields at times t0 < t1, linear in time in
- *   between, OutOfDomain for t outside [t0, t1]: the building block of a temporal input.
+ * A time series of datasets is vtkBezmeshFlowSeries.
  *
- * Thread safety: the formula field may be sampled from several threads at once (each call
- * takes an evaluator of its own from the field's pool). The others may not (the cached cell
- * is mutable state); use one field per thread.
+ * Thread safety: both fields may be sampled from several threads at once: each call takes
+ * the scratch state it needs (an evaluator, a cell) from the field's vtkBezmeshPool.
  */
 #ifndef vtkBezmeshVelocityFields_h
 #define vtkBezmeshVelocityFields_h
 
 #include "Simulation/VelocityField.h"
+#include "vtkBezmeshCellLocation.h"
+#include "vtkBezmeshPool.h"
 
 #include "vtkSmartPointer.h"
 
 #include <cstddef>
 #include <memory>
-#include <mutex>
 #include <string>
 #include <vector>
 
 class vtkDataArray;
 class vtkDataSet;
-class vtkGenericCell;
-class vtkStaticCellLocator;
 
 class vtkBezmeshFormulaField : public bezmesh::VelocityField
 {
@@ -85,10 +83,6 @@ public:
 
 private:
   vtkBezmeshFormulaField();
-  // An idle evaluator from the pool, or a new one.
-  std::unique_ptr<Evaluator> Take() const;
-  // Back into the pool.
-  void Give(std::unique_ptr<Evaluator> evaluator) const;
   // The samples at x[i], t (i < n), by an evaluator taken for the call.
   void Evaluate(const bezmesh::Point2* x, std::size_t n, double t, bezmesh::FieldSample* out) const;
 
@@ -96,8 +90,8 @@ private:
   std::string VFormula;
   bool Compiled = false;
   bool Steady = false;
-  mutable std::mutex PoolMutex;
-  mutable std::vector<std::unique_ptr<Evaluator>> Idle;
+  // Evaluators, made as Create() made the first.
+  std::unique_ptr<vtkBezmeshPool<Evaluator>> Evaluators;
 };
 
 class vtkBezmeshDataSetField : public bezmesh::VelocityField
@@ -124,41 +118,30 @@ public:
    */
   bezmesh::FieldSample sample(const bezmesh::Point2& x, double t) const override;
 
+  /**
+   * The samples sample() gives, bit for bit, with one scratch for the whole batch.
+   */
+  void sampleBatch(
+    const bezmesh::Point2* x, std::size_t n, double t, bezmesh::FieldSample* out) const override;
+
   bool isSteady() const override { return true; }
+
+  /**
+   * True: every call locates its points with a scratch that no other thread holds meanwhile.
+   */
+  bool isThreadSafe() const override { return true; }
 
 private:
   vtkBezmeshDataSetField() = default;
+  // The sample at x, located with `scratch`.
+  bezmesh::FieldSample SampleWith(
+    const bezmesh::Point2& x, vtkBezmeshCellLocation::Scratch& scratch) const;
+
   vtkSmartPointer<vtkDataSet> Data;
   vtkSmartPointer<vtkDataArray> Vectors;
-  vtkSmartPointer<vtkStaticCellLocator> Locator;
-  vtkSmartPointer<vtkGenericCell> Cell; // cached, hence not thread safe
-  mutable std::vector<double> Weights;
+  std::unique_ptr<vtkBezmeshCellLocation> Location;
+  std::unique_ptr<vtkBezmeshPool<vtkBezmeshCellLocation::Scratch>> Scratches;
   double Z = 0.0;
-};
-
-class vtkBezmeshTimeInterpolatedField : public bezmesh::VelocityField
-{
-public:
-  /**
-   * u(x, t) = (1 - s) u0(x) + s u1(x), s = (t - t0) / (t1 - t0), for t in [t0, t1]
-   * (OutOfDomain outside). A point outside the domain of either field is OutOfDomain.
-   * Returns nullptr with a message in `error` unless t0 < t1, both finite, and both fields
-   * are given and steady.
-   */
-  static std::unique_ptr<vtkBezmeshTimeInterpolatedField> Create(
-    std::unique_ptr<bezmesh::VelocityField> at0, double t0,
-    std::unique_ptr<bezmesh::VelocityField> at1, double t1, std::string& error);
-
-  bezmesh::Point2 velocity(const bezmesh::Point2& x, double t) const override;
-  bezmesh::FieldSample sample(const bezmesh::Point2& x, double t) const override;
-  bool isSteady() const override { return false; }
-
-private:
-  vtkBezmeshTimeInterpolatedField() = default;
-  std::unique_ptr<bezmesh::VelocityField> At0;
-  std::unique_ptr<bezmesh::VelocityField> At1;
-  double T0 = 0.0;
-  double T1 = 1.0;
 };
 
 #endif

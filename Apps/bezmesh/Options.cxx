@@ -51,7 +51,8 @@ const std::vector<OptionSpec>& optionSpecs()
     { "period", "T", "8", "vortex: period of the reversed single vortex" },
     { "u", "EXPR", "-y", "formula: u(x, y, t), ParaView Calculator syntax" },
     { "v", "EXPR", "x", "formula: v(x, y, t)" },
-    { "dataset", "FILE", "", "dataset: a .vtu, .vti (any VTK XML dataset) or legacy .vtk file with point vectors" },
+    { "dataset", "FILE", "", "dataset: point vectors from a .vtu, .vti (any VTK XML dataset) or legacy .vtk file (steady), or a time series, linear in time between its steps and refused outside them: a .pvd or a pattern such as flow_%04d.vtu (files from 0 or 1 to the first gap); quadratic cells use their own shape functions" },
+    { "dataset-times", "T0,DT", "", "dataset: the times of a file pattern's steps, T0 + k DT (empty: each file's TimeValue)" },
     { "vectors", "NAME", "", "dataset: the point vector array (empty: the active vectors)" },
     // Time
     { "end-time", "T", "1", "the run ends at this time (the last step is shortened to land on it)" },

@@ -7,16 +7,14 @@
 #include "Geometry/Shapes.h"
 #include "Operations/TriangulationDemand.h"
 
-#include "vtkDataSet.h"
-#include "vtkDataSetReader.h"
-#include "vtkNew.h"
-#include "vtkXMLGenericDataObjectReader.h"
+#include "vtkBezmeshFlowSeries.h"
 
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <limits>
 #include <map>
+#include <vector>
 
 namespace bezmesh_cli
 {
@@ -206,38 +204,6 @@ void requireEndNotBeforeStart(double endTime, double startTime, const std::strin
 }
 
 // --- Flow -------------------------------------------------------------------------------
-vtkSmartPointer<vtkDataSet> readDataSet(const std::string& path)
-{
-  if (path.empty())
-  {
-    throw Failure("--flow dataset needs --dataset FILE", 2);
-  }
-  if (!exists(path))
-  {
-    throw Failure("--dataset: no such file '" + path + "'");
-  }
-  vtkSmartPointer<vtkDataSet> data;
-  if (path.size() > 4 && path.compare(path.size() - 4, 4, ".vtk") == 0)
-  {
-    vtkNew<vtkDataSetReader> reader;
-    reader->SetFileName(path.c_str());
-    reader->Update();
-    data = reader->GetOutput();
-  }
-  else
-  {
-    vtkNew<vtkXMLGenericDataObjectReader> reader;
-    reader->SetFileName(path.c_str());
-    reader->Update();
-    data = vtkDataSet::SafeDownCast(reader->GetOutput());
-  }
-  if (!data || data->GetNumberOfCells() == 0)
-  {
-    throw Failure("--dataset: '" + path + "' could not be read as a dataset with cells");
-  }
-  return data;
-}
-
 namespace
 {
 int flowType(const std::string& name)
@@ -287,6 +253,36 @@ vtkBezmeshFlow::Parameters flowParameters(const Values& values)
   p.AdaptiveTolerance = number(values, "tolerance");
   p.MaximumSubSteps = static_cast<int>(integer(values, "max-sub-steps"));
   return p;
+}
+
+// The flow of --flow dataset, defined over the run [startTime, endTime]: --dataset FILE is
+// a dataset (steady), a .pvd or a file pattern (a time series; see vtkBezmeshFlowSeries).
+std::unique_ptr<bezmesh::VelocityField> datasetFlow(
+  const Values& values, const vtkBezmeshFlow::Parameters& flow, double startTime, double endTime)
+{
+  const std::string& path = values.at("dataset");
+  if (path.empty())
+  {
+    throw Failure("--flow dataset needs --dataset FILE", 2);
+  }
+  std::vector<double> times;
+  if (!values.at("dataset-times").empty())
+  {
+    const bezmesh::Point2 t0dt = pair(values, "dataset-times");
+    times = { t0dt.x(), t0dt.y() };
+  }
+  std::string error;
+  std::unique_ptr<vtkBezmeshFlowSeries> series =
+    vtkBezmeshFlowSeries::FromFile(path, times, flow.VectorArrayName, error);
+  if (series)
+  {
+    error = series->CheckTimes(startTime, endTime);
+  }
+  if (!error.empty())
+  {
+    throw Failure("--dataset '" + path + "': " + error);
+  }
+  return series;
 }
 
 // --- Simulation settings ----------------------------------------------------------------

@@ -13,11 +13,8 @@
 #include "Operations/Triangulate.h"
 #include "Simulation/Simulation.h"
 
-#include "vtkSmartPointer.h"
-
+#include <memory>
 #include <string>
-
-class vtkDataSet;
 
 namespace bezmesh_cli
 {
@@ -37,9 +34,11 @@ bezmesh::CurvedMesh triangulateBoundary(
 void requireEndNotBeforeStart(double endTime, double startTime, const std::string& restart);
 
 // --- Flow -------------------------------------------------------------------------------
-// The --dataset of --flow dataset.
-vtkSmartPointer<vtkDataSet> readDataSet(const std::string& path);
 vtkBezmeshFlow::Parameters flowParameters(const Values& values);
+// The flow of --flow dataset, defined over the run [startTime, endTime]: --dataset FILE is
+// a dataset (steady), a .pvd or a file pattern (a time series; see vtkBezmeshFlowSeries).
+std::unique_ptr<bezmesh::VelocityField> datasetFlow(
+  const Values& values, const vtkBezmeshFlow::Parameters& flow, double startTime, double endTime);
 
 // --- Simulation settings ----------------------------------------------------------------
 bezmesh::SimulationSettings simulationSettings(

@@ -37,7 +37,6 @@
 #include "Mesh/CanonicalMesh.h"
 #include "Simulation/Simulation.h"
 
-#include "vtkDataSet.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
@@ -116,19 +115,13 @@ int run(int argc, char* argv[])
     step = from->step;
     requireEndNotBeforeStart(endTime, time, from->path);
   }
-  vtkSmartPointer<vtkDataSet> data;
-  if (flow.FlowType == vtkBezmeshFlowTypes::DATA_SET)
-  {
-    data = readDataSet(values.at("dataset"));
-  }
   std::string error;
-  const std::unique_ptr<bezmesh::VelocityField> field = vtkBezmeshFlow::CreateField(flow, data, error);
+  const std::unique_ptr<bezmesh::VelocityField> field = flow.FlowType == vtkBezmeshFlowTypes::DATA_SET
+    ? datasetFlow(values, flow, time, endTime)
+    : vtkBezmeshFlow::CreateField(flow, nullptr, error);
   if (!field)
   {
-    const bool dataset = flow.FlowType == vtkBezmeshFlowTypes::DATA_SET;
-    throw Failure(
-      (dataset ? "--dataset '" + values.at("dataset") + "'" : "--flow " + values.at("flow")) +
-      ": " + error);
+    throw Failure("--flow " + values.at("flow") + ": " + error);
   }
 
   if (restart.empty())
