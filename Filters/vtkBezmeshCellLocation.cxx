@@ -1,10 +1,11 @@
 #include "vtkBezmeshCellLocation.h"
 
-#include "vtkCellTypes.h"
+#include "vtkCellType.h"
 #include "vtkDataSet.h"
 #include "vtkGenericCell.h"
 #include "vtkIdList.h"
 #include "vtkPoints.h"
+#include "vtkPolyData.h"
 #include "vtkStaticCellLocator.h"
 #include "vtkStaticPointLocator.h"
 
@@ -26,6 +27,20 @@ bool isCurved(vtkCell* cell)
 {
   return !cell->IsLinear() && cell->GetCellDimension() == 2;
 }
+
+// How far (r, s) lies outside the parametric domain of a 2D cell: the triangle r, s >= 0,
+// r + s <= 1 for a cell of three edges, the square [0, 1]^2 for one of four. (vtkCell's
+// default GetParametricDistance, which some nonlinear triangles keep, takes the square.)
+double parametricDistance(vtkCell* cell, const double pcoords[3])
+{
+  const double r = pcoords[0], s = pcoords[1];
+  double outside = std::max({ 0.0, -r, -s });
+  if (cell->GetNumberOfEdges() == 3)
+  {
+    return std::max(outside, r + s - 1.0);
+  }
+  return std::max({ outside, r - 1.0, s - 1.0 });
+}
 }
 
 vtkBezmeshCellLocation::Scratch::Scratch()
@@ -42,22 +57,23 @@ vtkBezmeshCellLocation::vtkBezmeshCellLocation(vtkDataSet* data)
   this->Locator = vtkSmartPointer<vtkStaticCellLocator>::New();
   this->Locator->SetDataSet(data);
   this->Locator->BuildLocator();
-  vtkNew<vtkCellTypes> types;
-  data->GetCellTypes(types);
+  bool seen[VTK_NUMBER_OF_CELL_TYPES] = {};
   bool curved = false;
   vtkNew<vtkGenericCell> cell;
-  for (vtkIdType i = 0; i < types->GetNumberOfTypes(); ++i)
+  for (vtkIdType c = 0; c < data->GetNumberOfCells() && !curved; ++c)
   {
-    cell->SetCellType(types->GetCellType(i));
-    curved = curved || isCurved(cell);
+    const int type = data->GetCellType(c);
+    if (type >= 0 && type < VTK_NUMBER_OF_CELL_TYPES && !seen[type])
+    {
+      seen[type] = true;
+      cell->SetCellType(type);
+      curved = isCurved(cell);
+    }
   }
   if (!curved)
   {
     return;
   }
-  this->PointLocator = vtkSmartPointer<vtkStaticPointLocator>::New();
-  this->PointLocator->SetDataSet(data);
-  this->PointLocator->BuildLocator();
   const vtkIdType points = data->GetNumberOfPoints();
   this->CellsOfPointOffsets.assign(points + 1, 0);
   vtkNew<vtkIdList> ids;
@@ -83,6 +99,24 @@ vtkBezmeshCellLocation::vtkBezmeshCellLocation(vtkDataSet* data)
       this->CellsOfPoint[next[ids->GetId(i)]++] = c;
     }
   }
+  vtkNew<vtkPoints> used;
+  used->SetDataTypeToDouble();
+  for (vtkIdType p = 0; p < points; ++p)
+  {
+    if (this->CellsOfPointOffsets[p + 1] > this->CellsOfPointOffsets[p])
+    {
+      double x[3];
+      data->GetPoint(p, x);
+      used->InsertNextPoint(x);
+      this->UsedPointIds.push_back(p);
+    }
+  }
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(used);
+  this->UsedPoints = cloud;
+  this->PointLocator = vtkSmartPointer<vtkStaticPointLocator>::New();
+  this->PointLocator->SetDataSet(cloud);
+  this->PointLocator->BuildLocator();
 }
 
 vtkBezmeshCellLocation::~vtkBezmeshCellLocation() = default;
@@ -145,7 +179,7 @@ bool vtkBezmeshCellLocation::SolveInCell(
     }
     converged = std::abs(dr) + std::abs(ds) < newtonStepTolerance;
   }
-  if (!converged || cell->GetParametricDistance(pcoords) > parametricTolerance)
+  if (!converged || parametricDistance(cell, pcoords) > parametricTolerance)
   {
     return false;
   }
@@ -216,11 +250,12 @@ vtkIdType vtkBezmeshCellLocation::Locate(const double x[3], Scratch& scratch) co
   }
   else
   {
-    const vtkIdType nearest = this->PointLocator->FindClosestPoint(x);
-    if (nearest < 0)
+    const vtkIdType closest = this->PointLocator->FindClosestPoint(x);
+    if (closest < 0)
     {
       return -1;
     }
+    const vtkIdType nearest = this->UsedPointIds[closest];
     scratch.Candidates.assign(this->CellsOfPoint.begin() + this->CellsOfPointOffsets[nearest],
       this->CellsOfPoint.begin() + this->CellsOfPointOffsets[nearest + 1]);
     for (const vtkIdType c : scratch.Candidates)

@@ -18,7 +18,7 @@
  * and the weights are N_i(r, s): the isoparametric interpolation, which reproduces a
  * linear field exactly on curved cells and a quadratic one on straight-sided cells.
  * Candidates, in order: the cell FindCell gives (when it gives none, the cells of the
- * dataset point nearest x), then every cell that shares a point with those.
+ * cell point nearest x), then every cell that shares a point with those.
  *
  * Linear cells, and 3D cells (whose EvaluatePosition solves their own map), are taken as
  * FindCell gives them. Only the x and y of the points are used for a 2D cell: the dataset
@@ -89,7 +89,11 @@ private:
 
   vtkSmartPointer<vtkDataSet> Data;
   vtkSmartPointer<vtkStaticCellLocator> Locator;
-  vtkSmartPointer<vtkStaticPointLocator> PointLocator; // with curved cells only
+  // The points that belong to a cell (a dataset may have others), their dataset ids, and
+  // a locator over them: with curved cells only.
+  vtkSmartPointer<vtkDataSet> UsedPoints;
+  std::vector<vtkIdType> UsedPointIds;
+  vtkSmartPointer<vtkStaticPointLocator> PointLocator;
   // The cells of each point (point p: CellsOfPoint[CellsOfPointOffsets[p], ...[p + 1])),
   // with curved cells only.
   std::vector<vtkIdType> CellsOfPointOffsets;

@@ -2,6 +2,8 @@
 
 #include "vtkBezmeshVelocityFields.h"
 
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
 #include "vtkDataSetReader.h"
@@ -10,7 +12,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkXMLDataElement.h"
 #include "vtkXMLGenericDataObjectReader.h"
-#include "vtkXMLUtilities.h"
+#include "vtkXMLDataParser.h"
 
 #include <algorithm>
 #include <cctype>
@@ -101,8 +103,12 @@ bool stepsOfCollection(const std::string& path, std::vector<StepFile>& steps, st
     error = "no such file '" + path + "'";
     return false;
   }
-  vtkSmartPointer<vtkXMLDataElement> root =
-    vtkSmartPointer<vtkXMLDataElement>::Take(vtkXMLUtilities::ReadElementFromFile(path.c_str()));
+  // The parser's own messages are not printed: the one below says what went wrong.
+  vtkNew<vtkXMLDataParser> parser;
+  vtkNew<vtkCallbackCommand> quiet;
+  parser->AddObserver(vtkCommand::ErrorEvent, quiet);
+  parser->SetFileName(path.c_str());
+  vtkXMLDataElement* root = parser->Parse() ? parser->GetRootElement() : nullptr;
   vtkXMLDataElement* collection = root ? root->FindNestedElementWithName("Collection") : nullptr;
   if (!collection)
   {

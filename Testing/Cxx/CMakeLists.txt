@@ -4,6 +4,7 @@ vtk_add_test_cxx(BezmeshFiltersCxxTests tests
   TestBezmeshConversion.cxx
   TestCanonicalMeshRoundTrip.cxx
   TestBezmeshVelocityFields.cxx
+  TestBezmeshFlowSeries.cxx
   TestBezierFlowAdvector.cxx
   TestBezierMeshMaintenance.cxx
   TestBezierMeshQuality.cxx
@@ -13,7 +14,11 @@ vtk_add_test_cxx(BezmeshFiltersCxxTests tests
 )
 vtk_test_cxx_executable(BezmeshFiltersCxxTests tests)
 target_link_libraries(BezmeshFiltersCxxTests PRIVATE bezmesh_kernel)
-target_compile_definitions(BezmeshFiltersCxxTests PRIVATE "BEZMESH_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")
+target_compile_definitions(BezmeshFiltersCxxTests PRIVATE "BEZMESH_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\""
+  "BEZMESH_SERIES_DIR=\"${CMAKE_BINARY_DIR}/Testing/FlowSeries\"")
+# The flow series it writes are read by the bezmesh app's test App.bezmesh.DatasetSeries.
+set_tests_properties(Bezmesh::FiltersCxx-TestBezmeshFlowSeries PROPERTIES
+  FIXTURES_SETUP BezmeshFlowSeries)
 
 # Image-baseline tests (Xvfb): pictures compared with Testing/Data/Baseline/<Test>.png.
 # Mesa raises floating-point exceptions of its own, hence no FP exceptions in this driver.

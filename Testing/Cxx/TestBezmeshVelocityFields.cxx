@@ -1,5 +1,6 @@
-// The VTK velocity fields: formulas parsed like ParaView's Calculator, a field sampled from a
-// dataset (exact on a linear field), and the linear-in-time blend of two fields.
+// The VTK velocity fields: formulas parsed like ParaView's Calculator, and a field sampled
+// from a dataset (exact on a linear field). Quadratic cells and time series:
+// TestBezmeshFlowSeries.
 #include "vtkBezmeshVelocityFields.h"
 
 #include "Geometry/Shapes.h"
@@ -504,53 +505,6 @@ bool testDataSetField()
   return ok;
 }
 
-bool testTimeInterpolatedField()
-{
-  bool ok = true;
-  std::string error;
-  auto field = vtkBezmeshTimeInterpolatedField::Create(
-    vtkBezmeshFormulaField::Create("1", "0", error), 0.0,
-    vtkBezmeshFormulaField::Create("3", "x", error), 2.0, error);
-  if (!check(field != nullptr, "time-interpolated field"))
-  {
-    std::cerr << error << "\n";
-    return false;
-  }
-  ok &= check(!field->isSteady(), "time-interpolated is unsteady");
-  const bezmesh::Point2 u = field->velocity(bezmesh::Point2(2.0, 5.0), 0.5);
-  ok &= check(u == bezmesh::Point2(1.5, 0.5), "linear in time: (1.5, 0.25 x) at t = 0.5");
-  ok &= check(field->velocity(bezmesh::Point2(2.0, 5.0), 2.0) == bezmesh::Point2(3.0, 2.0), "t = t1");
-  ok &= check(field->sample(bezmesh::Point2(2.0, 5.0), 2.5).status == bezmesh::SampleStatus::OutOfDomain,
-    "after t1 is out of domain");
-  ok &= check(field->sample(bezmesh::Point2(2.0, 5.0), -0.1).status == bezmesh::SampleStatus::OutOfDomain,
-    "before t0 is out of domain");
-  // The x-component is 1 + t, linear in t and independent of x: RK4 (Simpson) is exact on
-  // it, x(1) = 1 + 1/2.
-  const bezmesh::PointAdvance r = bezmesh::rk4Step(*field, bezmesh::Point2(0.0, 0.0), 0.0, 1.0);
-  ok &= check(r.status.isOk() && std::abs(r.position.x() - 1.5) < 1e-15, "RK4 through the blend");
-  // Datasets at two times, the dataset's domain kept.
-  auto early = vtkBezmeshDataSetField::Create(linearImage(true), "", error);
-  auto late = vtkBezmeshDataSetField::Create(linearImage(true), "", error);
-  auto blended = vtkBezmeshTimeInterpolatedField::Create(std::move(early), 1.0, std::move(late), 3.0, error);
-  ok &= check(blended != nullptr, "two datasets in time");
-  if (blended)
-  {
-    const bezmesh::Point2 x(0.1, 0.5);
-    ok &= check((blended->velocity(x, 2.0) - linearField(x)).norm() < 1e-13, "same data: same field");
-    ok &= check(blended->sample(bezmesh::Point2(5.0, 0.5), 2.0).status == bezmesh::SampleStatus::OutOfDomain,
-      "outside the datasets");
-  }
-  ok &= check(vtkBezmeshTimeInterpolatedField::Create(vtkBezmeshFormulaField::Create("1", "0", error), 1.0,
-                vtkBezmeshFormulaField::Create("1", "0", error), 1.0, error) == nullptr,
-    "t0 = t1 is refused");
-  ok &= check(vtkBezmeshTimeInterpolatedField::Create(vtkBezmeshFormulaField::Create("t", "0", error), 0.0,
-                vtkBezmeshFormulaField::Create("1", "0", error), 1.0, error) == nullptr,
-    "an unsteady field is refused");
-  ok &= check(vtkBezmeshTimeInterpolatedField::Create(nullptr, 0.0,
-                vtkBezmeshFormulaField::Create("1", "0", error), 1.0, error) == nullptr,
-    "a missing field is refused");
-  return ok;
-}
 } // namespace
 
 int TestBezmeshVelocityFields(int, char*[])
@@ -561,6 +515,5 @@ int TestBezmeshVelocityFields(int, char*[])
   ok &= testFormulaFieldOnThreads();
   ok &= testFormulaFlowSteppedOnThreads();
   ok &= testDataSetField();
-  ok &= testTimeInterpolatedField();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
