@@ -17,8 +17,10 @@ namespace
 // Newton iterations for the parametric coordinates of a point in a curved cell: from the
 // linear guess they converge quadratically, in 3 to 5 iterations on a valid cell.
 constexpr int maxNewtonIterations = 30;
-// A step of the parametric coordinates (of size ~1) below this ends the iteration.
-constexpr double newtonStepTolerance = 1e-14;
+// A step of the parametric coordinates (of size ~1) below this ends the iteration: the
+// convergence is quadratic, so the coordinates are then right to rounding (a smaller
+// tolerance can be out of reach of rounding on a stretched cell).
+constexpr double newtonStepTolerance = 1e-12;
 // A point this close to a cell's parametric domain is in the cell (a point on an edge
 // shared by two cells is in both; the first found is taken, the values agree there).
 constexpr double parametricTolerance = 1e-10;
