@@ -8,6 +8,7 @@
 #include "vtkBezierFlowAdvector.h"
 #include "vtkBezmeshArrays.h"
 #include "InvalidCellTest.h"
+#include "TemporalFlowSource.h"
 #include "vtkQuadraticBezierTriangulator.h"
 
 #include "vtkCellType.h"
@@ -18,14 +19,12 @@
 #include "vtkFieldData.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
-#include "vtkImageAlgorithm.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
-#include "vtkObjectFactory.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTestErrorObserver.h"
@@ -38,53 +37,6 @@
 #include <string>
 #include <vector>
 
-// A temporal flow: time steps T = 0, 0.5, .., 2, the uniform velocity (T^2, 0) on
-// [-5, 5]^2 at step T. Records the times it was asked for.
-class TemporalFlowSource : public vtkImageAlgorithm
-{
-public:
-  static TemporalFlowSource* New();
-  vtkTypeMacro(TemporalFlowSource, vtkImageAlgorithm);
-  std::vector<double> Requested;
-
-protected:
-  TemporalFlowSource() { this->SetNumberOfInputPorts(0); }
-
-  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector* out) override
-  {
-    vtkInformation* info = out->GetInformationObject(0);
-    const double steps[5] = { 0.0, 0.5, 1.0, 1.5, 2.0 };
-    info->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), steps, 5);
-    const double range[2] = { 0.0, 2.0 };
-    info->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
-    const int extent[6] = { 0, 10, 0, 10, 0, 0 };
-    info->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
-    return 1;
-  }
-
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* out) override
-  {
-    vtkInformation* info = out->GetInformationObject(0);
-    const double t = info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
-    this->Requested.push_back(t);
-    vtkImageData* image = vtkImageData::GetData(out);
-    image->SetExtent(0, 10, 0, 10, 0, 0);
-    image->SetOrigin(-5, -5, 0);
-    image->SetSpacing(1, 1, 1);
-    vtkNew<vtkDoubleArray> v;
-    v->SetName("Flow");
-    v->SetNumberOfComponents(3);
-    v->SetNumberOfTuples(image->GetNumberOfPoints());
-    for (vtkIdType p = 0; p < image->GetNumberOfPoints(); ++p)
-    {
-      v->SetTuple3(p, t * t, 0.0, 0.0);
-    }
-    image->GetPointData()->AddArray(v);
-    image->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), t);
-    return 1;
-  }
-};
-vtkStandardNewMacro(TemporalFlowSource);
 
 namespace
 {

@@ -1,12 +1,14 @@
 // vtkBezierMeshSimulation: advertised time steps; requests at increasing times step on from
 // the cache, a request back in time or a changed property restarts, and every result equals
 // a fresh run bit for bit (also at times between grid steps); progress events, abort, a
-// failing step (error, empty output, cache kept), point fields carried.
+// failing step (error, empty output, cache kept), point fields carried; a time-dependent
+// flow input asked for the time steps each run needs.
 #include "vtkBSplineBoundarySource.h"
 #include "vtkBezierMeshQuality.h"
 #include "vtkBezierMeshSimulation.h"
 #include "vtkBezmeshArrays.h"
 #include "vtkQuadraticBezierTriangulator.h"
+#include "TemporalFlowSource.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCellData.h"
@@ -24,10 +26,12 @@
 #include "vtkTestErrorObserver.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -265,6 +269,68 @@ bool checkFailure(vtkUnstructuredGrid* mesh)
   ok &= check(bad->GetOutput()->GetNumberOfCells() == 0, "dt = 0: empty output");
   return ok;
 }
+
+// The flow of TemporalFlowSource, (g(t), 0) with g the piecewise linear interpolant of T^2
+// at T = 0, 0.5, .., 2: the mesh translates by the integral of g (RK4 is Simpson's rule,
+// exact on each linear piece: the grid 0.1 k has the kinks 0.5, 1 on it).
+bool checkTemporalFlow(vtkUnstructuredGrid* mesh)
+{
+  bool ok = true;
+  vtkNew<TemporalFlowSource> source;
+  auto simulation = newSimulation(mesh);
+  simulation->SetFlowTypeToDataSet();
+  simulation->SetVectorArrayName("Flow");
+  simulation->SetFlowDataConnection(source->GetOutputPort());
+  simulation->SetTimeStep(0.1);
+  simulation->SetEndTime(3.0);
+  simulation->SetNumberOfTimeSteps(30);
+  simulation->SetCoarsenEvery(0);
+  double before[6];
+  mesh->GetBounds(before);
+  auto shiftOf = [&](vtkUnstructuredGrid* grid) {
+    double after[6];
+    grid->GetBounds(after);
+    return std::max(after[0] - before[0], after[1] - before[1]);
+  };
+  auto dyeKept = [](vtkUnstructuredGrid* grid) {
+    return grid->GetPointData()->GetArray("Dye") && grid->GetPointData()->GetArray("Dye")->GetRange()[0] == 3.5;
+  };
+
+  // [0, 0.6]: the steps 0, 0.5, 1; the shift 0.5 (0 + 0.25) / 2 + 0.1 (0.25 + 0.4) / 2.
+  vtkSmartPointer<vtkUnstructuredGrid> at06 = at(simulation, 0.6);
+  ok &= check(source->Requested.size() >= 3 &&
+      std::vector<double>(source->Requested.end() - 3, source->Requested.end()) ==
+        std::vector<double>({ 0.0, 0.5, 1.0 }),
+    "t = 0.6: the flow's steps 0, 0.5, 1 asked for");
+  ok &= check(simulation->GetRestarted() && simulation->GetNumberOfStepsTaken() == 6, "t = 0.6: 6 steps");
+  ok &= check(std::abs(shiftOf(at06) - 0.095) < 1e-12, "t = 0.6: shifted by 0.095, not " + std::to_string(shiftOf(at06)));
+  ok &= check(dyeKept(at06), "the point field rides along");
+
+  // On to 1.2 from the cache: the steps 0.5, 1, 1.5; the shift 0.0625 + 0.3125 + 0.25.
+  source->Requested.clear();
+  vtkSmartPointer<vtkUnstructuredGrid> at12 = at(simulation, 1.2);
+  ok &= check(source->Requested == std::vector<double>({ 0.5, 1.0, 1.5 }),
+    "t = 1.2 from 0.6: the flow's steps 0.5, 1, 1.5 asked for, once each");
+  ok &= check(!simulation->GetRestarted() && simulation->GetNumberOfStepsTaken() == 6,
+    "t = 1.2: 6 steps on from the cache (the flow's new datasets do not restart it)");
+  ok &= check(std::abs(shiftOf(at12) - 0.625) < 1e-12, "t = 1.2: shifted by 0.625, not " + std::to_string(shiftOf(at12)));
+
+  // A change upstream of the flow restarts; the result is the same.
+  source->Modified();
+  vtkSmartPointer<vtkUnstructuredGrid> again = at(simulation, 1.2);
+  ok &= check(simulation->GetRestarted() && identical(again, at12), "a modified flow source restarts, same result");
+
+  // Past the flow's last time step: refused.
+  vtkNew<vtkTest::ErrorObserver> errors;
+  simulation->AddObserver(vtkCommand::ErrorEvent, errors);
+  simulation->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
+  simulation->UpdateTimeStep(2.5);
+  ok &= check(errors->GetError() &&
+      errors->GetErrorMessage().find("[1.2, 2.5], outside the time steps [0, 2]") != std::string::npos,
+    "a run past the flow's times: " + errors->GetErrorMessage());
+  ok &= check(simulation->GetOutput()->GetNumberOfCells() == 0, "past the times: empty output");
+  return ok;
+}
 }
 
 int TestBezierMeshSimulation(int, char*[])
@@ -275,5 +341,6 @@ int TestBezierMeshSimulation(int, char*[])
   ok &= checkCache(mesh);
   ok &= checkProgressAndAbort(mesh);
   ok &= checkFailure(mesh);
+  ok &= checkTemporalFlow(mesh);
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
