@@ -33,6 +33,11 @@ if(BUILD_TESTING)
       COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bezmesh> -DOUTPUT=${out}/refuses${case}
               -DCASE=${case} -P ${check}/CheckRefusal.cmake)
   endforeach()
+  # A time series as --dataset: .pvd, pattern and pattern with times alike; refusals.
+  add_test(NAME App.bezmesh.DatasetSeries
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bezmesh> -DOUTPUT=${out}/series
+            -DSERIES=${CMAKE_BINARY_DIR}/Testing/FlowSeries -P ${check}/CheckDatasetSeries.cmake)
+  set_tests_properties(App.bezmesh.DatasetSeries PROPERTIES FIXTURES_REQUIRED BezmeshFlowSeries)
   # A restart from a middle frame or from the folder ends with the same files, byte for
   # byte; frames that are incomplete, edited or not listed are refused.
   add_test(NAME App.bezmesh.Restart
