@@ -195,7 +195,7 @@
         <Hints>
           <Optional/>
         </Hints>
-        <Documentation>Optional second input: any dataset with a point vector array, the flow of the Flow Type Data Set (VectorArrayName, or the active point vectors). Default: none.</Documentation>
+        <Documentation>Optional second input: any dataset with a point vector array, the flow of the Flow Type Data Set (VectorArrayName, or the active point vectors), interpolated with each cell's own shape functions (quadratic cells quadratically). When it has time steps (a .pvd or a file series, a solver's output) the flow follows them, linear in time between steps; a run outside its times is an error. Default: none.</Documentation>
       </InputProperty>
       <IntVectorProperty name="FlowType" command="SetFlowType" number_of_elements="1" default_values="1" label="Flow Type">
         <EnumerationDomain name="enum">
@@ -429,7 +429,7 @@
         <Hints>
           <Optional/>
         </Hints>
-        <Documentation>Optional second input: any dataset with a point vector array, the flow of the Flow Type Data Set (VectorArrayName, or the active point vectors). Default: none.</Documentation>
+        <Documentation>Optional second input: any dataset with a point vector array, the flow of the Flow Type Data Set (VectorArrayName, or the active point vectors), interpolated with each cell's own shape functions (quadratic cells quadratically). When it has time steps (a .pvd or a file series, a solver's output) the flow follows them, linear in time between steps; a run outside its times is an error. Default: none.</Documentation>
       </InputProperty>
       <IntVectorProperty name="FlowType" command="SetFlowType" number_of_elements="1" default_values="2" label="Flow Type">
         <EnumerationDomain name="enum">
@@ -504,7 +504,7 @@
         </Hints>
       </StringVectorProperty>
       <StringVectorProperty name="VectorArrayName" command="SetVectorArrayName" number_of_elements="1" default_values="">
-        <Documentation>Data Set: the point vector array of the Flow Data input (2 or 3 components, z ignored), used as a steady field; empty: the active point vectors. Default: "".</Documentation>
+        <Documentation>Data Set: the point vector array of the Flow Data input (2 or 3 components, z ignored); empty: the active point vectors. Default: "".</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="FlowType" value="7"/>
         </Hints>
