@@ -13,16 +13,23 @@
  * between a curved edge and its two chords is given to the neighbouring cell, and one in
  * the bulge of a curved boundary edge is found in no cell. Here the parametric coordinates
  * of a nonlinear 2D cell are the solution of the cell's own map,
- *   x(r, s) = sum_i N_i(r, s) x_i = x   (Newton's method from the linear guess),
+ *   x(r, s) = sum_i N_i(r, s) x_i = x   (Newton's method),
  * the point is in the cell when they lie in the cell's parametric domain (within 1e-10),
  * and the weights are N_i(r, s): the isoparametric interpolation, which reproduces a
- * linear field exactly on curved cells and a quadratic one on straight-sided cells.
- * Candidates, in order: the cell FindCell gives (when it gives none, the cells of the
- * cell point nearest x), then every cell that shares a point with those.
+ * linear field exactly on curved cells and a quadratic one on straight-sided cells. Newton
+ * starts from the cell's parametric centre (exact after one step on a straight-sided cell),
+ * so that the weights depend on the cell and the point only.
  *
- * Linear cells, and 3D cells (whose EvaluatePosition solves their own map), are taken as
- * FindCell gives them. Only the x and y of the points are used for a 2D cell: the dataset
- * lies in a plane z = const.
+ * Candidates: a dataset of triangles and quadrilaterals (linear or not, at least one not)
+ * is binned here by boxes that contain its cells, curved edges included (a quadratic cell
+ * lies in the box of its Bezier control points, within the box of its nodes grown by 16
+ * times the largest distance of a node from the map of its corners); the cells of x's bin
+ * are tried in the order of their ids, the first that contains x taken. The cell found
+ * last is tried first: a point inside it by more than 1e-2 in parametric coordinates is
+ * given that cell, which is the one the search finds, with the same weights, so that the
+ * result does not depend on the order of the calls. Any other dataset (linear cells only,
+ * 3D cells) is located by vtkStaticCellLocator::FindCell, with VTK's weights. Only the x
+ * and y of the points are used for a 2D cell: the dataset lies in a plane z = const.
  *
  * Thread safety: Locate may be called from several threads at once, each with a Scratch of
  * its own (NewScratch).
@@ -30,7 +37,6 @@
 #ifndef vtkBezmeshCellLocation_h
 #define vtkBezmeshCellLocation_h
 
-#include "vtkNew.h"
 #include "vtkSmartPointer.h"
 #include "vtkType.h"
 
@@ -38,11 +44,9 @@
 #include <memory>
 #include <vector>
 
-class vtkCell;
 class vtkDataSet;
 class vtkGenericCell;
 class vtkStaticCellLocator;
-class vtkStaticPointLocator;
 
 class vtkBezmeshCellLocation
 {
@@ -56,8 +60,8 @@ public:
     std::vector<double> Weights;
     std::vector<double> Derivatives;
     std::vector<double> Nodes;             // x, y of the cell's points
-    std::vector<vtkIdType> Candidates;     // cells tried, seeds first
-    std::vector<vtkIdType> SeedPoints;     // the points of a seed
+    vtkIdType LastCell = -1;               // the cell found last (a 2D cell), tried first
+    vtkIdType LoadedCell = -1;             // the cell in Cell and Nodes, -1: unknown
   };
 
   /**
@@ -75,30 +79,34 @@ public:
    */
   vtkIdType Locate(const double x[3], Scratch& scratch) const;
 
-  // True when the dataset has a nonlinear 2D cell (located by its own map, see above).
-  bool HasCurvedCells() const { return !this->CellsOfPointOffsets.empty(); }
-
 private:
-  // True when x lies in the nonlinear 2D cell scratch.Cell, Newton started from the guess
-  // `pcoords`; the weights then in scratch.Weights.
+  // The cell `cellId` into scratch.Cell and its x, y into scratch.Nodes (once).
+  void Load(vtkIdType cellId, Scratch& scratch) const;
+  // Newton's method for the parametric coordinates of x in the cell scratch.Cell, from the
+  // guess `pcoords`: true when it converges, the weights then in scratch.Weights.
   bool SolveInCell(const double x[3], double pcoords[3], Scratch& scratch) const;
-  // True when x lies in the cell `cellId` (loaded into scratch.Cell), weights in scratch.
-  bool Contains(vtkIdType cellId, const double x[3], Scratch& scratch) const;
-  // Appends to scratch.Candidates the cells that share a point with its first `seeds`.
-  void AddNeighbours(std::size_t seeds, Scratch& scratch) const;
+  // x located in the 2D cell `cellId` (loaded into scratch, its weights in
+  // scratch.Weights): how far inside the cell's parametric domain x lies, negative outside,
+  // -1 when unknown. A nonlinear cell by its own map from its parametric centre, a linear
+  // one by its EvaluatePosition.
+  double Evaluate(vtkIdType cellId, const double x[3], Scratch& scratch) const;
+  // Locate without the last cell.
+  vtkIdType Search(const double x[3], Scratch& scratch) const;
+  // The bin of a coordinate along axis 0 (x) or 1 (y), clamped to the grid.
+  int BinOf(double coordinate, int axis) const;
 
   vtkSmartPointer<vtkDataSet> Data;
-  vtkSmartPointer<vtkStaticCellLocator> Locator;
-  // The points that belong to a cell (a dataset may have others), their dataset ids, and
-  // a locator over them: with curved cells only.
-  vtkSmartPointer<vtkDataSet> UsedPoints;
-  std::vector<vtkIdType> UsedPointIds;
-  vtkSmartPointer<vtkStaticPointLocator> PointLocator;
-  // The cells of each point (point p: CellsOfPoint[CellsOfPointOffsets[p], ...[p + 1])),
-  // with curved cells only.
-  std::vector<vtkIdType> CellsOfPointOffsets;
-  std::vector<vtkIdType> CellsOfPoint;
   int MaxCellSize = 1;
+  // Other datasets: VTK's locator.
+  vtkSmartPointer<vtkStaticCellLocator> Locator;
+  // Triangles and quadrilaterals, some nonlinear: each cell's box (xmin, xmax, ymin, ymax),
+  // the bins' grid over Bounds, and the cells of each bin (bin b:
+  // BinCells[BinOffsets[b], BinOffsets[b + 1]), in the order of their ids).
+  std::vector<double> Boxes;
+  double Bounds[4] = { 0.0, 0.0, 0.0, 0.0 };
+  int Bins[2] = { 1, 1 };
+  std::vector<vtkIdType> BinOffsets;
+  std::vector<vtkIdType> BinCells;
 };
 
 #endif
