@@ -102,7 +102,7 @@ void boxOf(vtkCell* cell, double box[4])
   box[2] -= grow;
   box[3] += grow;
 }
-}
+} // namespace
 
 vtkBezmeshCellLocation::Scratch::Scratch()
   : Cell(vtkSmartPointer<vtkGenericCell>::New())
@@ -153,7 +153,8 @@ vtkBezmeshCellLocation::vtkBezmeshCellLocation(vtkDataSet* data)
   this->Bins[0] = std::max(1, std::min(4096, static_cast<int>(std::ceil(width / side))));
   this->Bins[1] = std::max(1, std::min(4096, static_cast<int>(std::ceil(height / side))));
   const std::size_t binCount = static_cast<std::size_t>(this->Bins[0]) * this->Bins[1];
-  auto binRange = [&](const double* box, int range[4]) {
+  auto binRange = [&](const double* box, int range[4])
+  {
     range[0] = this->BinOf(box[0], 0);
     range[1] = this->BinOf(box[1], 0);
     range[2] = this->BinOf(box[2], 1);

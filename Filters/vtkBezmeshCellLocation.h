@@ -59,9 +59,9 @@ public:
     vtkSmartPointer<vtkGenericCell> Cell;
     std::vector<double> Weights;
     std::vector<double> Derivatives;
-    std::vector<double> Nodes;             // x, y of the cell's points
-    vtkIdType LastCell = -1;               // the cell found last (a 2D cell), tried first
-    vtkIdType LoadedCell = -1;             // the cell in Cell and Nodes, -1: unknown
+    std::vector<double> Nodes; // x, y of the cell's points
+    vtkIdType LastCell = -1;   // the cell found last (a 2D cell), tried first
+    vtkIdType LoadedCell = -1; // the cell in Cell and Nodes, -1: unknown
   };
 
   /**

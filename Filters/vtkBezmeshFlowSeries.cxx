@@ -11,8 +11,8 @@
 #include "vtkNew.h"
 #include "vtkSmartPointer.h"
 #include "vtkXMLDataElement.h"
-#include "vtkXMLGenericDataObjectReader.h"
 #include "vtkXMLDataParser.h"
+#include "vtkXMLGenericDataObjectReader.h"
 
 #include <algorithm>
 #include <cctype>
@@ -54,7 +54,8 @@ bool exists(const std::string& path)
 
 bool endsWith(const std::string& s, const std::string& suffix)
 {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+    s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 // The folder part of a path with its slash ("" for a bare name).
@@ -143,8 +144,8 @@ bool stepsOfCollection(const std::string& path, std::vector<StepFile>& steps, st
 
 // A pattern's one integer conversion "%d", "%4d" or "%04d": the text around it and the
 // zero-padded width; false when `pattern` has no '%' or is not such a pattern.
-bool splitPattern(const std::string& pattern, std::string& prefix, int& width, bool& zeros,
-  std::string& suffix)
+bool splitPattern(
+  const std::string& pattern, std::string& prefix, int& width, bool& zeros, std::string& suffix)
 {
   const std::size_t percent = pattern.find('%');
   if (percent == std::string::npos)
@@ -188,8 +189,8 @@ bool filesOfPattern(const std::string& pattern, std::vector<std::string>& files,
   bool zeros = false;
   if (!splitPattern(pattern, prefix, width, zeros, suffix))
   {
-    error = "'" + pattern +
-      "' is not a file pattern with one integer conversion such as %04d or %d";
+    error =
+      "'" + pattern + "' is not a file pattern with one integer conversion such as %04d or %d";
     return false;
   }
   long number = exists(numbered(prefix, width, zeros, suffix, 0)) ? 0 : 1;
@@ -210,7 +211,8 @@ bool filesOfPattern(const std::string& pattern, std::vector<std::string>& files,
 // The field data array TimeValue of a dataset, or false.
 bool timeValueOf(vtkDataSet* data, double& time)
 {
-  vtkDataArray* array = data->GetFieldData() ? data->GetFieldData()->GetArray("TimeValue") : nullptr;
+  vtkDataArray* array =
+    data->GetFieldData() ? data->GetFieldData()->GetArray("TimeValue") : nullptr;
   if (!array || array->GetNumberOfTuples() < 1 || array->GetNumberOfComponents() < 1)
   {
     return false;
@@ -218,7 +220,7 @@ bool timeValueOf(vtkDataSet* data, double& time)
   time = array->GetComponent(0, 0);
   return std::isfinite(time);
 }
-}
+} // namespace
 
 vtkBezmeshFlowSeries::vtkBezmeshFlowSeries() = default;
 vtkBezmeshFlowSeries::~vtkBezmeshFlowSeries() = default;
@@ -367,9 +369,8 @@ std::string vtkBezmeshFlowSeries::CheckTimes(double begin, double end) const
 void vtkBezmeshFlowSeries::Interval(double t, std::size_t& k, double& s) const
 {
   const std::size_t last = this->Times.size() - 1;
-  const std::size_t upper =
-    static_cast<std::size_t>(std::upper_bound(this->Times.begin(), this->Times.end(), t) -
-      this->Times.begin());
+  const std::size_t upper = static_cast<std::size_t>(
+    std::upper_bound(this->Times.begin(), this->Times.end(), t) - this->Times.begin());
   k = std::min(upper == 0 ? 0 : upper - 1, last - 1);
   s = (t - this->Times[k]) / (this->Times[k + 1] - this->Times[k]);
 }
@@ -400,7 +401,7 @@ bezmesh::FieldSample outsideTimes(double t)
     std::isfinite(t) ? bezmesh::SampleStatus::OutOfDomain : bezmesh::SampleStatus::NonFinite;
   return out;
 }
-}
+} // namespace
 
 bezmesh::FieldSample vtkBezmeshFlowSeries::sample(const bezmesh::Point2& x, double t) const
 {

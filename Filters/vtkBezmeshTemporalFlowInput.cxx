@@ -59,7 +59,8 @@ vtkBezmeshTemporalFlowInput::Result vtkBezmeshTemporalFlowInput::Gather(vtkInfor
   {
     if (!flowData)
     {
-      error = "the flow input gave no dataset for its time " + std::to_string(this->Times[this->Pass - 1]);
+      error = "the flow input gave no dataset for its time " +
+        std::to_string(this->Times[this->Pass - 1]);
       return stop(Failed);
     }
     auto copy = vtkSmartPointer<vtkDataSet>::Take(flowData->NewInstance());
@@ -79,7 +80,8 @@ void vtkBezmeshTemporalFlowInput::RequestTime(vtkInformation* flowInfo) const
 {
   if (flowInfo && this->Pass > 0 && this->Pass <= static_cast<int>(this->Times.size()))
   {
-    flowInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), this->Times[this->Pass - 1]);
+    flowInfo->Set(
+      vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), this->Times[this->Pass - 1]);
   }
 }
 

@@ -65,7 +65,8 @@ public:
    * The series of the gathered steps (see vtkBezmeshFlowSeries::FromDataSets); the steps
    * are then dropped.
    */
-  std::unique_ptr<vtkBezmeshFlowSeries> TakeSeries(const std::string& arrayName, std::string& error);
+  std::unique_ptr<vtkBezmeshFlowSeries> TakeSeries(
+    const std::string& arrayName, std::string& error);
 
 private:
   // 0: not gathering; k > 0: Times[k - 1] asked for.

@@ -32,7 +32,8 @@ public:
 protected:
   TemporalFlowSource() { this->SetNumberOfInputPorts(0); }
 
-  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector* out) override
+  int RequestInformation(
+    vtkInformation*, vtkInformationVector**, vtkInformationVector* out) override
   {
     vtkInformation* info = out->GetInformationObject(0);
     const double steps[5] = { 0.0, 0.5, 1.0, 1.5, 2.0 };

@@ -140,8 +140,8 @@ Point2 linearField(const Point2& x)
 
 Point2 quadraticField(const Point2& x)
 {
-  return Point2(x.x() * x.x() - x.x() * x.y() + 0.5 * x.y() * x.y(),
-    3 * x.x() * x.y() - x.y() * x.y() + x.x());
+  return Point2(
+    x.x() * x.x() - x.x() * x.y() + 0.5 * x.y() * x.y(), 3 * x.x() * x.y() - x.y() * x.y() + x.x());
 }
 
 // Points of the grid's cells, drawn uniformly in random cells' parametric domains (a
@@ -232,7 +232,8 @@ bool testQuadraticCells()
     { "straight square, quadratic field", identity, quadraticField, false } };
   for (const Case& c : cases)
   {
-    for (Cells cells : { Cells::QuadraticTriangles, Cells::QuadraticQuads, Cells::BiquadraticQuads })
+    for (Cells cells :
+      { Cells::QuadraticTriangles, Cells::QuadraticQuads, Cells::BiquadraticQuads })
     {
       vtkSmartPointer<vtkUnstructuredGrid> grid = quadraticGrid(6, 5, c.Geometry, cells, c.Field);
       std::string error;
@@ -278,8 +279,9 @@ bool testQuadraticCells()
   auto field = vtkBezmeshDataSetField::Create(annulus, "Velocity", error);
   const Point2 bulge(0.999 * std::cos(pi / 16), 0.999 * std::sin(pi / 16)); // mid-arc, inside
   const bezmesh::FieldSample s = field->sample(bulge, 0.0);
-  ok &= check(s.status == bezmesh::SampleStatus::Ok && (s.velocity - linearField(bulge)).norm() < 1e-12,
-    "a point in the bulge of a curved boundary edge is found and interpolated exactly");
+  ok &=
+    check(s.status == bezmesh::SampleStatus::Ok && (s.velocity - linearField(bulge)).norm() < 1e-12,
+      "a point in the bulge of a curved boundary edge is found and interpolated exactly");
   for (const Point2& outside : { Point2(1.01 * std::cos(pi / 16), 1.01 * std::sin(pi / 16)),
          Point2(0.0, 0.3), Point2(0.0, -0.8), Point2(0.7, -1e-3), Point2(5.0, 5.0) })
   {
@@ -328,7 +330,8 @@ void writeSeries(const std::string& stem, int steps, double t0, double dt, bool 
   {
     const double t = t0 + k * dt;
     writeGrid(gridAt(t), folder + "/" + numbered(stem, k), timeValue, t);
-    pvd << "    <DataSet timestep=\"" << t << "\" part=\"0\" file=\"" << numbered(stem, k) << "\"/>\n";
+    pvd << "    <DataSet timestep=\"" << t << "\" part=\"0\" file=\"" << numbered(stem, k)
+        << "\"/>\n";
   }
   pvd << "  </Collection>\n</VTKFile>\n";
 }
@@ -337,7 +340,8 @@ void writeSeries(const std::string& stem, int steps, double t0, double dt, bool 
 Point2 linearInTime(const Point2& x, double t)
 {
   const Point2 a(-(x.y() - 0.5), x.x() - 0.5);
-  const Point2 b(0.3 * (x.x() - 0.5) - 0.2 * (x.y() - 0.5), 0.1 * (x.x() - 0.5) - 0.3 * (x.y() - 0.5));
+  const Point2 b(
+    0.3 * (x.x() - 0.5) - 0.2 * (x.y() - 0.5), 0.1 * (x.x() - 0.5) - 0.3 * (x.y() - 0.5));
   return (1.0 + t) * a + t * b;
 }
 
@@ -347,18 +351,19 @@ Point2 linearInTime(const Point2& x, double t)
 bool testLinearInTimeSeries()
 {
   bool ok = true;
-  auto gridAt = [](double t) {
-    return quadraticGrid(5, 5, bent, Cells::QuadraticTriangles,
-      [t](const Point2& x) { return linearInTime(x, t); });
+  auto gridAt = [](double t)
+  {
+    return quadraticGrid(
+      5, 5, bent, Cells::QuadraticTriangles, [t](const Point2& x) { return linearInTime(x, t); });
   };
   writeSeries("linear", 4, 0.0, 0.25, true, gridAt);
   std::string error;
-  auto formula = vtkBezmeshFormulaField::Create(
-    "(1+t)*(-(y-0.5)) + t*(0.3*(x-0.5) - 0.2*(y-0.5))", "(1+t)*(x-0.5) + t*(0.1*(x-0.5) - 0.3*(y-0.5))", error);
+  auto formula = vtkBezmeshFormulaField::Create("(1+t)*(-(y-0.5)) + t*(0.3*(x-0.5) - 0.2*(y-0.5))",
+    "(1+t)*(x-0.5) + t*(0.1*(x-0.5) - 0.3*(y-0.5))", error);
   for (const std::string& source : { "linear.pvd", "linear_%02d.vtu", "linear_%2d.vtu" })
   {
-    const std::vector<double> times = source == "linear_%2d.vtu" ? std::vector<double>{ 0.0, 0.25 }
-                                                                 : std::vector<double>{};
+    const std::vector<double> times =
+      source == "linear_%2d.vtu" ? std::vector<double>{ 0.0, 0.25 } : std::vector<double>{};
     const std::string name = source == "linear_%2d.vtu" ? "linear_%02d.vtu" : source;
     auto series = vtkBezmeshFlowSeries::FromFile(folder + "/" + name, times, "", error);
     if (!check(series != nullptr, source + ": " + error))
@@ -403,7 +408,8 @@ bool testLinearInTimeSeries()
     ok &= check(trajectory < 1e-13, source + ": RK4 through the series = RK4 through the formula");
 
     // Refused, not clamped, outside [0, 1].
-    ok &= check(series->sample(Point2(0.5, 0.5), 1.0 + 1e-12).status == bezmesh::SampleStatus::OutOfDomain &&
+    ok &= check(
+      series->sample(Point2(0.5, 0.5), 1.0 + 1e-12).status == bezmesh::SampleStatus::OutOfDomain &&
         series->sample(Point2(0.5, 0.5), -1e-12).status == bezmesh::SampleStatus::OutOfDomain &&
         series->sample(Point2(0.5, 0.5), std::nan("")).status == bezmesh::SampleStatus::NonFinite &&
         series->sample(Point2(1.5, 0.5), 0.5).status == bezmesh::SampleStatus::OutOfDomain,
@@ -430,9 +436,10 @@ bool testRefusals()
 {
   bool ok = true;
   std::string error;
-  auto gridAt = [](double t) {
-    return quadraticGrid(2, 2, identity, Cells::QuadraticTriangles,
-      [t](const Point2& x) { return Point2(t, x.x()); });
+  auto gridAt = [](double t)
+  {
+    return quadraticGrid(
+      2, 2, identity, Cells::QuadraticTriangles, [t](const Point2& x) { return Point2(t, x.x()); });
   };
   writeSeries("plain", 1, 0.0, 1.0, false, gridAt);
   ok &= refused(folder + "/plain_%02d.vtu", {}, "no finite TimeValue field data");
@@ -468,8 +475,10 @@ bool testRefusals()
   }
   ok &= refused(folder + "/junk.pvd", {}, "is not a .pvd collection");
   // The steps are named by file and time when one is refused.
-  ok &= check(vtkBezmeshFlowSeries::FromFile(folder + "/plain_%02d.vtu", { 0.0, 1.0 }, "W", error) == nullptr &&
-      error.find("plain_00.vtu' (t = 0): dataset velocity field: the dataset has no point array \"W\"") !=
+  ok &= check(vtkBezmeshFlowSeries::FromFile(
+                folder + "/plain_%02d.vtu", { 0.0, 1.0 }, "W", error) == nullptr &&
+      error.find(
+        "plain_00.vtu' (t = 0): dataset velocity field: the dataset has no point array \"W\"") !=
         std::string::npos,
     "a step without the array is named: " + error);
   return ok;
@@ -534,15 +543,18 @@ bool testVortexSeries(int intervals, double& worst, double& worstHalf)
   const int n = 16;
   const double T = 1.0;
   const std::string stem = "vortex" + std::to_string(intervals);
-  writeSeries(stem, intervals, 0.0, T / intervals, true, [&](double t) {
-    return quadraticGrid(n, n, identity, Cells::QuadraticTriangles,
-      [t](const Point2& x) -> Point2 { return c(t) * g(x); });
-  });
+  writeSeries(stem, intervals, 0.0, T / intervals, true,
+    [&](double t)
+    {
+      return quadraticGrid(n, n, identity, Cells::QuadraticTriangles,
+        [t](const Point2& x) -> Point2 { return c(t) * g(x); });
+    });
   std::string error;
   auto series = vtkBezmeshFlowSeries::FromFile(folder + "/" + stem + ".pvd", {}, "Velocity", error);
   const std::string p = "3.141592653589793";
-  auto formula = vtkBezmeshFormulaField::Create("sin(" + p + "*x)^2*sin(2*" + p + "*y)*cos(" + p + "*t)",
-    "-sin(2*" + p + "*x)*sin(" + p + "*y)^2*cos(" + p + "*t)", error);
+  auto formula =
+    vtkBezmeshFormulaField::Create("sin(" + p + "*x)^2*sin(2*" + p + "*y)*cos(" + p + "*t)",
+      "-sin(2*" + p + "*x)*sin(" + p + "*y)^2*cos(" + p + "*t)", error);
   if (!check(series && formula, "vortex series and formula: " + error))
   {
     return false;
@@ -565,7 +577,8 @@ bool testVortexSeries(int intervals, double& worst, double& worstHalf)
   ok &= check(measured <= aPriori, "the space error is within its a-priori bound");
   const double epsG = 2.0 * measured;
   const double seriesDt = T / intervals;
-  auto cbar = [&](double t) {
+  auto cbar = [&](double t)
+  {
     const int k = std::min(intervals - 1, static_cast<int>(std::floor(t / seriesDt)));
     const double s = (t - k * seriesDt) / seriesDt;
     return (1 - s) * c(k * seriesDt) + s * c((k + 1) * seriesDt);
@@ -577,16 +590,16 @@ bool testVortexSeries(int intervals, double& worst, double& worstHalf)
   const double dt = T / steps;
   // The RK4 trajectory from x in steps of dt / substeps, at every multiple of dt; it ends
   // early when a step fails.
-  auto follow = [&](const bezmesh::VelocityField& field, Point2 x, int substeps,
-                  std::vector<Point2>* path) {
+  auto follow =
+    [&](const bezmesh::VelocityField& field, Point2 x, int substeps, std::vector<Point2>* path)
+  {
     for (int m = 0; m < steps * substeps; ++m)
     {
       if (m % substeps == 0)
       {
         path->push_back(x);
       }
-      const bezmesh::PointAdvance r =
-        bezmesh::rk4Step(field, x, m * dt / substeps, dt / substeps);
+      const bezmesh::PointAdvance r = bezmesh::rk4Step(field, x, m * dt / substeps, dt / substeps);
       if (!r.status.isOk())
       {
         return;
@@ -624,8 +637,8 @@ bool testVortexSeries(int intervals, double& worst, double& worstHalf)
           : stage == 2               ? path[m + 1]
                                      : Point2(0.5 * (path[m] + path[m + 1]));
         mu = std::max(mu, std::abs(c(t)) * (logNormOfJacobian(at) + Lmu * R));
-        eps = std::max(eps,
-          std::abs(cbar(t)) * epsG + std::abs(cbar(t) - c(t)) * (g(at).norm() + Lg * R));
+        eps = std::max(
+          eps, std::abs(cbar(t)) * epsG + std::abs(cbar(t) - c(t)) * (g(at).norm() + Lg * R));
       }
       // The exact solution of E' = mu E + eps over dt, mu and eps constant.
       E = E * std::exp(mu * dt) + eps * (mu > 0 ? std::expm1(mu * dt) / mu : dt);
@@ -678,19 +691,22 @@ bool testThreads()
     serial[i] = series->sample(points[i], t);
   }
   series->sampleBatch(points.data(), points.size(), t, batch.data());
-  std::vector<std::vector<bezmesh::FieldSample>> threaded(4, std::vector<bezmesh::FieldSample>(points.size()));
+  std::vector<std::vector<bezmesh::FieldSample>> threaded(
+    4, std::vector<bezmesh::FieldSample>(points.size()));
   std::vector<std::thread> threads;
   for (int k = 0; k < 4; ++k)
   {
-    threads.emplace_back([&, k]() {
-      for (int round = 0; round < 3; ++round)
+    threads.emplace_back(
+      [&, k]()
       {
-        for (std::size_t i = 0; i < points.size(); ++i)
+        for (int round = 0; round < 3; ++round)
         {
-          threaded[k][i] = series->sample(points[(i + 1000 * k) % points.size()], t);
+          for (std::size_t i = 0; i < points.size(); ++i)
+          {
+            threaded[k][i] = series->sample(points[(i + 1000 * k) % points.size()], t);
+          }
         }
-      }
-    });
+      });
   }
   for (std::thread& thread : threads)
   {
@@ -701,7 +717,8 @@ bool testThreads()
   for (std::size_t i = 0; i < points.size(); ++i)
   {
     outside += serial[i].status != bezmesh::SampleStatus::Ok;
-    auto equal = [](const bezmesh::FieldSample& a, const bezmesh::FieldSample& b) {
+    auto equal = [](const bezmesh::FieldSample& a, const bezmesh::FieldSample& b)
+    {
       return a.status == b.status &&
         (a.status != bezmesh::SampleStatus::Ok || a.velocity == b.velocity);
     };
