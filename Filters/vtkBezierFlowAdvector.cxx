@@ -89,17 +89,11 @@ int vtkBezierFlowAdvector::RequestData(
   if (this->FlowType == vtkBezmeshFlowTypes::DATA_SET && flowData &&
     !vtkBezmeshTemporalFlowInput::AdvertisedTimes(flowInfo).empty())
   {
-    switch (this->TemporalFlow->Gather(
-      request, flowInfo, flowData, time, time + this->TimeStep, error))
+    const int pass = this->TemporalFlow->Gather(this, request, flowInfo, flowData, time,
+      time + this->TimeStep, parameters.VectorArrayName, field);
+    if (pass >= 0)
     {
-      case vtkBezmeshTemporalFlowInput::Failed:
-        vtkErrorMacro("The flow: " << error);
-        return 0;
-      case vtkBezmeshTemporalFlowInput::Gathering:
-        return 1;
-      case vtkBezmeshTemporalFlowInput::Ready:
-        field = this->TemporalFlow->TakeSeries(parameters.VectorArrayName, error);
-        break;
+      return pass; // gathering the flow's steps, or failed
     }
   }
   else

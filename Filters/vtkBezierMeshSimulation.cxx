@@ -285,25 +285,15 @@ int vtkBezierMeshSimulation::RequestData(
     // The flow over [the state stepped from, t], gathered before anything is changed. Every
     // process's flow input advertises the same times, so all gather in the same passes.
     const double from = reuse ? cache.State->time() : this->StartTime;
-    const vtkBezmeshTemporalFlowInput::Result gathered =
-      cache.TemporalFlow.Gather(request, flowInfo, flowData, from, std::max(from, t), error);
-    if (gathered == vtkBezmeshTemporalFlowInput::Ready &&
-      !(field = cache.TemporalFlow.TakeSeries(flow.VectorArrayName, error)))
-    {
-      vtkErrorMacro("The flow: " << error);
-    }
-    else if (gathered == vtkBezmeshTemporalFlowInput::Failed)
-    {
-      vtkErrorMacro("The flow: " << error);
-    }
-    if (!everyProcess(gathered == vtkBezmeshTemporalFlowInput::Gathering || field,
-          "could not gather the flow's time steps"))
+    const int pass = cache.TemporalFlow.Gather(
+      this, request, flowInfo, flowData, from, std::max(from, t), flow.VectorArrayName, field);
+    if (!everyProcess(pass != 0, "could not gather the flow's time steps"))
     {
       return 0;
     }
-    if (gathered == vtkBezmeshTemporalFlowInput::Gathering)
+    if (pass > 0)
     {
-      return 1; // called again with the next time step
+      return pass; // called again with the next time step
     }
   }
   if (!reuse)

@@ -1,5 +1,6 @@
 #include "vtkBezmeshTemporalFlowInput.h"
 
+#include "vtkAlgorithm.h"
 #include "vtkDataSet.h"
 #include "vtkInformation.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -20,22 +21,24 @@ std::vector<double> vtkBezmeshTemporalFlowInput::AdvertisedTimes(vtkInformation*
     steps, steps + flowInfo->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()));
 }
 
-vtkBezmeshTemporalFlowInput::Result vtkBezmeshTemporalFlowInput::Gather(vtkInformation* request,
-  vtkInformation* flowInfo, vtkDataSet* flowData, double begin, double end, std::string& error)
+int vtkBezmeshTemporalFlowInput::Gather(vtkAlgorithm* filter, vtkInformation* request,
+  vtkInformation* flowInfo, vtkDataSet* flowData, double begin, double end,
+  const std::string& arrayName, std::unique_ptr<bezmesh::VelocityField>& field)
 {
-  auto stop = [&](Result result)
+  auto fail = [&](const std::string& error)
   {
     this->Pass = 0;
+    this->Steps.clear();
     request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
-    return result;
+    vtkErrorWithObjectMacro(filter, "The flow: " << error);
+    return 0;
   };
   if (this->Pass == 0)
   {
     const std::vector<double> times = AdvertisedTimes(flowInfo);
     if (times.empty())
     {
-      error = "the flow input advertises no time steps";
-      return stop(Failed);
+      return fail("the flow input advertises no time steps");
     }
     if (!(begin >= times.front()) || !(end <= times.back()))
     {
@@ -43,8 +46,7 @@ vtkBezmeshTemporalFlowInput::Result vtkBezmeshTemporalFlowInput::Gather(vtkInfor
       message << "the flow is needed over [" << begin << ", " << end
               << "], outside the time steps [" << times.front() << ", " << times.back()
               << "] of the flow input (a time-dependent flow is not extrapolated)";
-      error = message.str();
-      return stop(Failed);
+      return fail(message.str());
     }
     // Steps first..last: t_first <= begin, end <= t_last, at least two.
     const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(times.size());
@@ -59,9 +61,8 @@ vtkBezmeshTemporalFlowInput::Result vtkBezmeshTemporalFlowInput::Gather(vtkInfor
   {
     if (!flowData)
     {
-      error = "the flow input gave no dataset for its time " +
-        std::to_string(this->Times[this->Pass - 1]);
-      return stop(Failed);
+      return fail("the flow input gave no dataset for its time " +
+        std::to_string(this->Times[this->Pass - 1]));
     }
     auto copy = vtkSmartPointer<vtkDataSet>::Take(flowData->NewInstance());
     copy->DeepCopy(flowData);
@@ -71,9 +72,24 @@ vtkBezmeshTemporalFlowInput::Result vtkBezmeshTemporalFlowInput::Gather(vtkInfor
   {
     ++this->Pass;
     request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
-    return Gathering;
+    return 1;
   }
-  return stop(Ready);
+  // Every step is there. The series references the copies: they live as long as it does.
+  std::vector<vtkDataSet*> steps;
+  for (const auto& data : this->Steps)
+  {
+    steps.push_back(data);
+  }
+  std::string error;
+  field = vtkBezmeshFlowSeries::FromDataSets(steps, this->Times, arrayName, error);
+  if (!field)
+  {
+    return fail(error);
+  }
+  this->Pass = 0;
+  this->Steps.clear();
+  request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+  return -1;
 }
 
 void vtkBezmeshTemporalFlowInput::RequestTime(vtkInformation* flowInfo) const
@@ -83,19 +99,4 @@ void vtkBezmeshTemporalFlowInput::RequestTime(vtkInformation* flowInfo) const
     flowInfo->Set(
       vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), this->Times[this->Pass - 1]);
   }
-}
-
-std::unique_ptr<vtkBezmeshFlowSeries> vtkBezmeshTemporalFlowInput::TakeSeries(
-  const std::string& arrayName, std::string& error)
-{
-  std::vector<vtkDataSet*> steps;
-  for (const auto& data : this->Steps)
-  {
-    steps.push_back(data);
-  }
-  // The series references the copies: they live as long as it does.
-  std::unique_ptr<vtkBezmeshFlowSeries> series =
-    vtkBezmeshFlowSeries::FromDataSets(steps, this->Times, arrayName, error);
-  this->Steps.clear();
-  return series;
 }

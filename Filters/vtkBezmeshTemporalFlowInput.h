@@ -15,9 +15,10 @@
  *
  * Use, in the filter:
  *   RequestUpdateExtent: input.RequestTime(flowInfo);
- *   RequestData: switch (input.Gather(request, flowInfo, flowData, begin, end, error)):
- *     Failed: an error; Gathering: return 1 (the executive calls again with the next step);
- *     Ready: field = input.TakeSeries(arrayName, error).
+ *   RequestData: const int pass = input.Gather(this, request, flowInfo, flowData, begin, end,
+ *                  arrayName, field);
+ *                if (pass >= 0) return pass; // gathering (1) or failed (0, reported)
+ *                // field: the series over [begin, end]
  */
 #ifndef vtkBezmeshTemporalFlowInput_h
 #define vtkBezmeshTemporalFlowInput_h
@@ -30,6 +31,7 @@
 #include <string>
 #include <vector>
 
+class vtkAlgorithm;
 class vtkDataSet;
 class vtkInformation;
 
@@ -39,34 +41,20 @@ public:
   // The flow input's advertised TIME_STEPS when there are two or more, else empty.
   static std::vector<double> AdvertisedTimes(vtkInformation* flowInfo);
 
-  enum Result
-  {
-    Failed,    // the message in `error`
-    Gathering, // a step was asked for; return from RequestData
-    Ready      // every step is there: TakeSeries
-  };
-
   /**
-   * One pass (see the class comment). The first call chooses the steps that cover
-   * [begin, end] (later calls keep the dataset that arrived and ignore begin and end).
-   * Failed when [begin, end] is not within the advertised times, or the flow input has
-   * none.
+   * One pass (see the class comment): 1 when a step was asked for (RequestData returns 1
+   * and is called again with it), 0 on failure (reported on `filter` by vtkErrorMacro:
+   * [begin, end] not within the advertised times, or a step refused by the series), -1
+   * when every step is there and `field` is their series. The first call chooses the steps
+   * that cover [begin, end]; later calls keep the dataset that arrived and ignore begin
+   * and end. The steps are dropped once the series is made.
    */
-  Result Gather(vtkInformation* request, vtkInformation* flowInfo, vtkDataSet* flowData,
-    double begin, double end, std::string& error);
+  int Gather(vtkAlgorithm* filter, vtkInformation* request, vtkInformation* flowInfo,
+    vtkDataSet* flowData, double begin, double end, const std::string& arrayName,
+    std::unique_ptr<bezmesh::VelocityField>& field);
 
   // Sets the UPDATE_TIME_STEP of the flow input to the step asked for, while gathering.
   void RequestTime(vtkInformation* flowInfo) const;
-
-  // True between the first pass and Ready or Failed.
-  bool IsGathering() const { return this->Pass > 0; }
-
-  /**
-   * The series of the gathered steps (see vtkBezmeshFlowSeries::FromDataSets); the steps
-   * are then dropped.
-   */
-  std::unique_ptr<vtkBezmeshFlowSeries> TakeSeries(
-    const std::string& arrayName, std::string& error);
 
 private:
   // 0: not gathering; k > 0: Times[k - 1] asked for.
