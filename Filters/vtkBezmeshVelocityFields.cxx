@@ -338,8 +338,6 @@ std::unique_ptr<vtkBezmeshFormulaField> vtkBezmeshFormulaField::Create(
     return nullptr;
   }
   std::unique_ptr<vtkBezmeshFormulaField> field(new vtkBezmeshFormulaField);
-  field->UFormula = uFormula;
-  field->VFormula = vFormula;
   field->Steady = !u->GetScalarVariableNeeded("t") && !v->GetScalarVariableNeeded("t");
   std::unique_ptr<Evaluator> first;
 #if BEZMESH_HAVE_EXPRTK

@@ -31,7 +31,6 @@
 #include <cstddef>
 #include <memory>
 #include <string>
-#include <vector>
 
 class vtkDataArray;
 class vtkDataSet;
@@ -86,8 +85,6 @@ private:
   // The samples at x[i], t (i < n), by an evaluator taken for the call.
   void Evaluate(const bezmesh::Point2* x, std::size_t n, double t, bezmesh::FieldSample* out) const;
 
-  std::string UFormula;
-  std::string VFormula;
   bool Compiled = false;
   bool Steady = false;
   // Evaluators, made as Create() made the first.
