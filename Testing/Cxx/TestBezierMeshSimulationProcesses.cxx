@@ -5,8 +5,12 @@
 // (its Controller unset) on the mesh of both pieces joined: two circles driven into each
 // other fail on every process at the step and with the message of that run, the cache kept
 // at the last valid state; ellipses whose control boxes overlap but whose curves stay apart
-// do not fail; and a process whose piece is empty steps with the other. Exit status 0 when
-// every check passes on every process.
+// do not fail; a process whose piece is empty steps with the other; and in a
+// time-dependent flow input (TemporalFlowSource on every process) the processes gather its
+// steps together, step as the single process does and refuse a run past its times
+// together. Exit status 0 when every check passes on every process.
+#include "TemporalFlowSource.h"
+
 #include "vtkBSplineBoundarySource.h"
 #include "vtkBezierMeshSimulation.h"
 #include "vtkBezmeshConversion.h"
@@ -23,6 +27,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <cmath>
 #include <functional>
 #include <iostream>
 #include <string>
@@ -200,6 +205,50 @@ int main(int argc, char* argv[])
     require(vtkBezmeshConversion::MeshFromGrid(one->GetOutput(), end, error), error);
     const std::vector<Eigen::AlignedBox2d> boxes = bezmesh::controlBoxes(end.boundary());
     require(boxes.size() == 2 && boxes[0].intersects(boxes[1]), "the boxes overlap at the end");
+
+    // The two circles in TemporalFlowSource's flow (g(t), 0), g piecewise linear between
+    // T^2 at T = 0, 0.5, ..: to t = 0.6 each translates by 0.5 (0 + 0.25) / 2 + 0.1 (0.25 +
+    // 0.4) / 2 = 0.095 (RK4 is exact on each linear piece; the grid 0.02 k has the kink 0.5).
+    vtkNew<TemporalFlowSource> serialSource;
+    vtkNew<TemporalFlowSource> splitSource;
+    auto temporal = [](TemporalFlowSource* source) {
+      return [source](vtkBezierMeshSimulation* simulation) {
+        simulation->SetFlowTypeToDataSet();
+        simulation->SetVectorArrayName("Flow");
+        simulation->SetFlowDataConnection(source->GetOutputPort());
+      };
+    };
+    const Outcome serialFlow = simulate(both, nullptr, temporal(serialSource), 0.6);
+    vtkSmartPointer<vtkBezierMeshSimulation> split6;
+    vtkUnstructuredGrid* mine = Rank == 0 ? piece0 : piece1;
+    const Outcome splitFlow = simulate(mine, controller, temporal(splitSource), 0.6, &split6);
+    require(serialFlow.error.empty() && serialFlow.steps == 30,
+      "the single process in the temporal flow: " + serialFlow.error);
+    require(splitFlow.error.empty() && splitFlow.steps == 30,
+      "the processes in the temporal flow: " + splitFlow.error);
+    const std::vector<double>& asked = splitSource->Requested;
+    require(asked.size() >= 3 &&
+        std::vector<double>(asked.end() - 3, asked.end()) == std::vector<double>({ 0.0, 0.5, 1.0 }),
+      "each process gathers its flow input's steps 0, 0.5, 1");
+    vtkIdType cells[2] = { splitFlow.cells, 0 };
+    controller->AllReduce(cells, cells + 1, 1, vtkCommunicator::SUM_OP);
+    require(cells[1] == serialFlow.cells, "the processes' cells are the single process's");
+    double before[6];
+    double after[6];
+    mine->GetBounds(before);
+    split6->GetOutput()->GetBounds(after);
+    require(std::abs(after[0] - before[0] - 0.095) < 1e-12 &&
+        std::abs(after[1] - before[1] - 0.095) < 1e-12,
+      "each process's circle translates by 0.095, not " + std::to_string(after[0] - before[0]));
+    // Past the flow's last time step: refused by every process, none left waiting.
+    split6->SetEndTime(3.0);
+    vtkNew<ErrorCatcher> refusal;
+    split6->AddObserver(vtkCommand::ErrorEvent, refusal);
+    split6->UpdateTimeStep(2.5);
+    const std::string expected = "[0.6, 2.5], outside the time steps [0, 2]";
+    require(refusal->Message.find(expected) != std::string::npos &&
+        split6->GetOutput()->GetNumberOfCells() == 0,
+      "a run past the flow's times, refused: " + refusal->Message);
   }
   int all = 0;
   controller->AllReduce(&Failures, &all, 1, vtkCommunicator::SUM_OP);
