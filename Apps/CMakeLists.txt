@@ -4,7 +4,8 @@ add_subdirectory(Outputs)
 add_subdirectory(bezmesh)
 
 # scripts/soak.sh (64 cells for 5000 steps under the sanitizers, run by hand) on short runs
-# of this build's bezmesh: samples at their steps, its memory check and its exit statuses.
+# of this build's bezmesh: samples at their steps' frames, its memory check and its exit
+# statuses.
 if(BUILD_TESTING)
   add_test(NAME Scripts.Soak
     COMMAND ${CMAKE_COMMAND} -DSCRIPT=${PROJECT_SOURCE_DIR}/scripts/soak.sh

@@ -6,15 +6,25 @@
 # The flow's strength goes as cos(pi t / 50): by t = 25 it twists every cell (its centre
 # turns a full turn, its rims 1.6 rad less), by t = 50 (500 steps) it has untwisted it,
 # and then the other way; the maintenance refines, flips, smooths and coarsens (every 10
-# steps) all the way, and the cells are back in their shapes at every sample. Prints a table (step, triangles,
-# resident and peak memory) and exits 1 when a step fails, a sanitizer reports anything
-# (leaks are checked at exit), or the memory at the end exceeds 1.2 times the memory at
-# the first sample. Safe to rerun: sets up and builds only what is missing.
+# steps) all the way, and the cells are back in their shapes at every sample. Prints a
+# table (step, triangles, resident and peak memory) and exits 1 when a step fails, a
+# sanitizer reports anything (leaks are checked at exit), or the memory at the end exceeds
+# 1.2 times the memory at the first sample. Safe to rerun: sets up and builds only what is
+# missing.
+#
+# How exact a sample's step is: bezmesh writes a frame every --sample-every steps, and the
+# script polls (every 10 ms) for the frame of the next sampled step; once it is in place it
+# reads VmRSS and VmHWM from /proc/PID/status. So the sample of step s is taken while
+# bezmesh makes one of the steps after s: step s + 1 when a step takes longer than the poll
+# and the machine's scheduling delay (as at the defaults, under the sanitizers), a few
+# steps later on small runs of a Release build. The table's triangles are step s's row of
+# stats.csv. The run goes --sample-every / 10 steps (20 at least) past the last sample, so
+# that bezmesh still runs when that sample is taken, on small runs of a Release build too.
 #
 #   bash scripts/soak.sh [OPTION VALUE]...
 #     --copies N        cells, on a grid of --rows rows                     [64]
 #     --rows N          rows of the grid (must divide --copies)             [8]
-#     --steps N         steps of dt = 0.1                                   [5000]
+#     --steps N         steps of dt = 0.1 (a multiple of --sample-every)    [5000]
 #     --sample-every N  steps between memory samples                        [500]
 #     --max-ratio X     largest memory at the end over the first sample     [1.2]
 #     --output DIR      bezmesh's output folder, and soak.log (bezmesh's stderr)
@@ -38,7 +48,7 @@ usage_error() {
 }
 while [ $# -gt 0 ]; do
   case "$1" in
-    -h | --help) sed -n '2,23p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h | --help) sed -n '2,33p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     --copies | --rows | --steps | --sample-every | --max-ratio | --output | --program)
       [ $# -ge 2 ] || usage_error "$1 needs a value"
       case "$1" in
@@ -59,6 +69,8 @@ for value in "$copies" "$rows" "$steps" "$sample_every"; do
 done
 [[ $max_ratio =~ ^[0-9]*\.?[0-9]+$ ]] || usage_error "--max-ratio '$max_ratio' is not a number"
 [ $((copies % rows)) -eq 0 ] || usage_error "--rows $rows does not divide --copies $copies"
+[ $((steps % sample_every)) -eq 0 ] ||
+  usage_error "--steps $steps is not a multiple of --sample-every $sample_every"
 
 if [ -z "$program" ]; then
   build="$root/build-asan"
@@ -83,49 +95,55 @@ w=0.062831853071795865 # pi / 50
 a=$(awk -v k="$k" 'BEGIN { printf "%.17g", 2 * 144 / 50 * k }')
 u="$a*sin($k*x)*cos($k*y)*cos($w*t)"
 v="-$a*cos($k*x)*sin($k*y)*cos($w*t)"
-# Half a step past the last sample: the program is still running when that sample is taken.
-end_time=$(awk -v n="$steps" -v dt="$dt" 'BEGIN { printf "%.17g", (n + 0.5) * dt }')
+# Past the last sample: bezmesh is still running when that sample is taken.
+tail_steps=$((sample_every / 10 > 20 ? sample_every / 10 : 20))
+end_time=$(awk -v n="$((steps + tail_steps))" -v dt="$dt" 'BEGIN { printf "%.17g", n * dt }')
 
 mkdir -p "$out"
-rm -f "$out"/frame_*.vtu "$out"/bezmesh.pvd "$out"/settings.txt "$out"/stats.csv "$out"/soak.log
-# stats.csv is a pipe while bezmesh runs: bezmesh opens it once per step to append the
-# step's row, and that open waits until the sampler below reads again, so each sample is
-# taken at its step exactly. The rows go to $rows_file, which becomes stats.csv at the end.
-pipe="$out/stats.csv"
-rows_file="$out/stats.csv.rows"
-mkfifo "$pipe"
+rm -f "$out"/frame_*.vtu "$out"/bezmesh.pvd "$out"/settings.txt "$out"/stats.csv "$out"/soak.log \
+  "$out"/samples.txt
 
-# Reads the rows as they come until the line "end"; at each sampled step it prints
-# "step triangles rss_kib peak_kib seconds" (seconds since the start) and a progress
-# line on stderr.
+# Sets rss and peak (KiB) from bezmesh's /proc/PID/status; rss is empty once it has ended.
+read_memory() {
+  local key value unit
+  rss="" peak=""
+  while read -r key value unit; do
+    case "$key" in
+      VmRSS:) rss=$value ;;
+      VmHWM:) peak=$value ;;
+    esac
+  done < "/proc/$pid/status" 2>/dev/null
+}
+
+# Prints "step triangles rss_kib peak_kib seconds" (seconds since the start) for each
+# sampled step, and a progress line on stderr, as the frames come (see the header); returns
+# 1 when bezmesh ended before a sample. It pauses with read -t on a pipe that nothing
+# writes to, so that a poll starts no process.
 sample() {
   set +e
-  local line step triangles key value unit rss peak seconds missed=0
-  : > "$rows_file"
-  while :; do
-    while IFS= read -r line; do
-      [ "$line" = end ] && return "$missed"
-      printf '%s\n' "$line" >> "$rows_file"
-      step=${line%%,*}
-      [[ $step =~ ^[0-9]+$ ]] && [ "$step" -gt 0 ] && [ "$step" -le "$steps" ] || continue
-      [ $((step % sample_every)) -eq 0 ] || [ "$step" -eq "$steps" ] || continue
-      triangles=$(cut -d, -f3 <<< "$line")
-      rss="" peak=""
-      while read -r key value unit; do
-        case "$key" in
-          VmRSS:) rss=$value ;;
-          VmHWM:) peak=$value ;;
-        esac
-      done < "/proc/$pid/status" 2>/dev/null || true
-      if [ -z "$rss" ]; then
-        echo "soak: bezmesh ended before the sample at step $step" >&2
-        missed=1
-        continue
-      fi
-      seconds=$(($(date +%s) - start))
-      echo "$step $triangles $rss $peak $seconds"
-      echo "soak: step $step of $steps, $triangles triangles, resident $((rss / 1024)) MiB, $seconds s" >&2
-    done < "$pipe"
+  local step frame triangles rss peak seconds pause
+  exec {pause}<> <(:)
+  for ((step = sample_every; step <= steps; step += sample_every)); do
+    printf -v frame '%s/frame_%06d.vtu' "$out" "$step"
+    until [ -e "$frame" ]; do
+      kill -0 "$pid" 2>/dev/null || break
+      read -r -t 0.01 -u "$pause"
+    done
+    read_memory
+    # The table follows the frame into place at once (unless bezmesh ended in between).
+    triangles=""
+    while [ -n "$rss" ] && [ -z "$triangles" ]; do
+      triangles=$(awk -F, -v s="$step" '$1 == s { print $3; exit }' "$out/stats.csv" 2>/dev/null)
+      [ -n "$triangles" ] || kill -0 "$pid" 2>/dev/null || break
+      [ -n "$triangles" ] || read -r -t 0.01 -u "$pause"
+    done
+    if [ ! -e "$frame" ] || [ -z "$rss" ] || [ -z "$triangles" ]; then
+      echo "soak: bezmesh ended before the sample at step $step" >&2
+      return 1
+    fi
+    seconds=$(($(date +%s) - start))
+    echo "$step $triangles $rss $peak $seconds"
+    echo "soak: step $step of $steps, $triangles triangles, resident $((rss / 1024)) MiB, $seconds s" >&2
   done
 }
 
@@ -142,12 +160,8 @@ sampler=$!
 trap 'kill "$pid" "$sampler" 2>/dev/null || true' EXIT
 status=0
 wait "$pid" || status=1
-# Every row bezmesh wrote is in the pipe, ahead of this line.
-timeout 60 bash -c 'echo end > "$1"' _ "$pipe" || status=1
 wait "$sampler" || status=1
 trap - EXIT
-rm -f "$pipe"
-mv "$rows_file" "$out/stats.csv"
 seconds=$(($(date +%s) - start))
 
 printf '\n| step | triangles | resident MiB | peak MiB | s |\n|---|---|---|---|---|\n'

@@ -1,7 +1,7 @@
-# scripts/soak.sh on short runs of PROGRAM (a bezmesh): each memory sample is taken at its
-# step (the table's triangles are that step's row of stats.csv), stats.csv ends as a file
-# of every step's row, and a memory limit exceeded, a failing program or a bad command
-# line give the documented exit status.
+# scripts/soak.sh on short runs of PROGRAM (a bezmesh): a memory sample at each sampled
+# step's frame (the table's triangles are that step's row of stats.csv), bezmesh's outputs
+# as it writes them (stats.csv of every step's row), and a memory limit exceeded, a
+# failing program or a bad command line give the documented exit status.
 file(REMOVE_RECURSE "${OUTPUT}")
 
 execute_process(COMMAND bash "${SCRIPT}" --program "${PROGRAM}" --copies 4 --rows 2 --steps 60
@@ -15,11 +15,11 @@ list(LENGTH table count)
 if(NOT count EQUAL 3)
   message(FATAL_ERROR "${count} table rows, expected 3:\n${out}")
 endif()
-# Steps 0..60 and the half step that keeps the program running at the last sample.
+# Steps 0..60 and the 20 that keep the program running at the last sample.
 file(STRINGS "${OUTPUT}/pass/stats.csv" rows)
 list(LENGTH rows count)
-if(NOT count EQUAL 63)
-  message(FATAL_ERROR "stats.csv has ${count} lines, expected a header and 62 rows")
+if(NOT count EQUAL 82)
+  message(FATAL_ERROR "stats.csv has ${count} lines, expected a header and 81 rows")
 endif()
 foreach(i RANGE 2)
   math(EXPR step "20 * (${i} + 1)")
@@ -43,6 +43,13 @@ execute_process(COMMAND bash "${SCRIPT}" --program /bin/false --output "${OUTPUT
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 1 OR NOT err MATCHES "FAILED: bezmesh failed")
   message(FATAL_ERROR "a failing program: exit ${rc}, expected 1:\n${out}\n${err}")
+endif()
+
+execute_process(COMMAND bash "${SCRIPT}" --program "${PROGRAM}" --steps 50 --sample-every 20
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES
+    "^soak: --steps 50 is not a multiple of --sample-every 20 \\(try --help\\)\n$")
+  message(FATAL_ERROR "--steps 50 --sample-every 20: exit ${rc}, expected 2:\n${out}\n${err}")
 endif()
 
 execute_process(COMMAND bash "${SCRIPT}" --program "${PROGRAM}" --copies 5 --rows 2
