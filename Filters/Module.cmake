@@ -22,6 +22,7 @@ set(private_classes
   Filters/vtkBezmeshConversion
   Filters/vtkBezmeshFlow
   Filters/vtkBezmeshFlowSeries
+  Filters/vtkBezmeshGridTime
   Filters/vtkBezmeshInputValidity
   Filters/vtkBezmeshMaintenanceSettings
   Filters/vtkBezmeshTemporalFlowInput

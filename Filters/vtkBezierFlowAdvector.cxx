@@ -2,6 +2,7 @@
 
 #include "vtkBezmeshConversion.h"
 #include "vtkBezmeshFlow.h"
+#include "vtkBezmeshGridTime.h"
 #include "vtkBezmeshInputValidity.h"
 #include "vtkBezmeshTemporalFlowInput.h"
 
@@ -65,22 +66,16 @@ int vtkBezierFlowAdvector::RequestData(
   double time = 0.0;
   vtkIdType step = 0;
   std::string error;
-  if (!vtkBezmeshFlow::GetTimeAndStep(input, time, step, error))
+  if (!vtkBezmeshGridTime::GetTimeAndStep(input, time, step, error))
   {
     vtkErrorMacro("The input's time: " << error);
     return 0;
   }
   bezmesh::CurvedMesh mesh;
   bezmesh::NodeFields fields;
-  if (!vtkBezmeshConversion::MeshFromGrid(input, mesh, fields, error))
+  if (!vtkBezmeshInputValidity::ReadCertifiedMesh(input, "advected", mesh, &fields, error))
   {
-    vtkErrorMacro("The input is not a Bezmesh mesh: " << error);
-    return 0;
-  }
-  if (!vtkBezmeshInputValidity::CertifyEveryCell(mesh, error))
-  {
-    vtkErrorMacro(
-      "The input is refused: " << error << " (only a mesh of certified valid cells is advected)");
+    vtkErrorMacro("The input is " << error);
     return 0;
   }
   const vtkBezmeshFlow::Parameters parameters = vtkBezmeshFlow::ParametersOf(this);
@@ -129,7 +124,7 @@ int vtkBezierFlowAdvector::RequestData(
   // The nodes keep their ids and their values: the fields ride with the material.
   output->ShallowCopy(vtkBezmeshConversion::GridFromMesh(mesh, fields));
   vtkBezmeshConversion::AddBoundaryRefitResiduals(output, mesh, result.pieceResiduals);
-  vtkBezmeshFlow::SetTimeAndStep(output, time + this->TimeStep, step + 1);
+  vtkBezmeshGridTime::SetTimeAndStep(output, time + this->TimeStep, step + 1);
   return 1;
 }
 

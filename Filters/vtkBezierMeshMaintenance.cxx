@@ -1,7 +1,7 @@
 #include "vtkBezierMeshMaintenance.h"
 
 #include "vtkBezmeshConversion.h"
-#include "vtkBezmeshFlow.h"
+#include "vtkBezmeshGridTime.h"
 #include "vtkBezmeshInputValidity.h"
 #include "vtkBezmeshMaintenanceSettings.h"
 
@@ -30,22 +30,16 @@ int vtkBezierMeshMaintenance::RequestData(
   double time = 0.0;
   vtkIdType step = 0;
   std::string error;
-  if (!vtkBezmeshFlow::GetTimeAndStep(input, time, step, error))
+  if (!vtkBezmeshGridTime::GetTimeAndStep(input, time, step, error))
   {
     vtkErrorMacro("The input's time: " << error);
     return 0;
   }
   bezmesh::CurvedMesh mesh;
   bezmesh::NodeFields fields;
-  if (!vtkBezmeshConversion::MeshFromGrid(input, mesh, fields, error))
+  if (!vtkBezmeshInputValidity::ReadCertifiedMesh(input, "maintained", mesh, &fields, error))
   {
-    vtkErrorMacro("The input is not a Bezmesh mesh: " << error);
-    return 0;
-  }
-  if (!vtkBezmeshInputValidity::CertifyEveryCell(mesh, error))
-  {
-    vtkErrorMacro(
-      "The input is refused: " << error << " (only a mesh of certified valid cells is maintained)");
+    vtkErrorMacro("The input is " << error);
     return 0;
   }
   std::vector<bezmesh::PieceResidual> residuals;
@@ -83,7 +77,7 @@ int vtkBezierMeshMaintenance::RequestData(
   }
 
   output->ShallowCopy(vtkBezmeshConversion::GridFromMesh(mesh, fields));
-  vtkBezmeshFlow::SetTimeAndStep(output, time, step);
+  vtkBezmeshGridTime::SetTimeAndStep(output, time, step);
   vtkBezmeshMaintenanceSettings::AddReport(output->GetFieldData(), report);
   this->AchievedMinimumAngle = bezmesh::smallestLogicalAngle(mesh);
   return 1;

@@ -4,6 +4,8 @@
 #include "vtkBezmeshControllerExchange.h"
 #include "vtkBezmeshConversion.h"
 #include "vtkBezmeshFlow.h"
+#include "vtkBezmeshGridTime.h"
+#include "vtkBezmeshInputValidity.h"
 #include "vtkBezmeshMaintenanceSettings.h"
 #include "vtkBezmeshTemporalFlowInput.h"
 
@@ -305,10 +307,14 @@ int vtkBezierMeshSimulation::RequestData(
     bezmesh::NodeFields fields;
     // A process whose piece holds no object steps with the others, without objects.
     const bool noObjects = together && input && input->GetNumberOfCells() == 0;
-    if (!vtkBezmeshFlow::GetTimeAndStep(input, inputTimeValue, firstStep, error) ||
-      (!noObjects && !vtkBezmeshConversion::MeshFromGrid(input, mesh, fields, error)))
+    if (!vtkBezmeshGridTime::GetTimeAndStep(input, inputTimeValue, firstStep, error))
     {
       vtkErrorMacro("The input is not a Bezmesh mesh: " << error);
+    }
+    else if (!noObjects &&
+      !vtkBezmeshInputValidity::ReadCertifiedMesh(input, "simulated", mesh, &fields, error))
+    {
+      vtkErrorMacro("The input is " << error);
     }
     else
     {
@@ -394,7 +400,7 @@ int vtkBezierMeshSimulation::RequestData(
   }
 
   output->ShallowCopy(vtkBezmeshConversion::GridFromMesh(result->mesh(), result->fields()));
-  vtkBezmeshFlow::SetTimeAndStep(output, t, result->step());
+  vtkBezmeshGridTime::SetTimeAndStep(output, t, result->step());
   addStatistics(output->GetFieldData(), bezmesh::meshStatistics(result->mesh()));
   addStepReport(output->GetFieldData(), report);
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), t);

@@ -1,15 +1,8 @@
 #include "vtkBezmeshFlow.h"
 
-#include "vtkBezmeshArrays.h"
 #include "vtkBezmeshVelocityFields.h"
 
-#include "vtkDataArray.h"
-#include "vtkDataObject.h"
 #include "vtkDataSet.h"
-#include "vtkDoubleArray.h"
-#include "vtkFieldData.h"
-#include "vtkIdTypeArray.h"
-#include "vtkNew.h"
 #include "vtkSMPTools.h"
 
 #include <algorithm>
@@ -158,49 +151,6 @@ void vtkBezmeshFlow::Print(const Parameters& p, std::ostream& os, vtkIndent inde
   os << indent << "Integrator: " << (p.Integrator == vtkBezmeshFlowTypes::ADAPTIVE ? "Adaptive" : "RK4") << "\n";
   os << indent << "AdaptiveTolerance: " << p.AdaptiveTolerance << "\n";
   os << indent << "MaximumSubSteps: " << p.MaximumSubSteps << "\n";
-}
-
-bool vtkBezmeshFlow::GetTimeAndStep(
-  vtkDataObject* data, double& time, vtkIdType& step, std::string& error)
-{
-  time = 0.0;
-  step = 0;
-  vtkFieldData* fd = data ? data->GetFieldData() : nullptr;
-  if (!fd)
-  {
-    return true;
-  }
-  if (vtkDataArray* t = fd->GetArray(vtkBezmeshArrays::Time))
-  {
-    if (t->GetNumberOfTuples() < 1 || !std::isfinite(t->GetComponent(0, 0)))
-    {
-      error = "the field data array Time is empty or not finite";
-      return false;
-    }
-    time = t->GetComponent(0, 0);
-  }
-  if (vtkDataArray* s = fd->GetArray(vtkBezmeshArrays::Step))
-  {
-    if (s->GetNumberOfTuples() < 1 || !std::isfinite(s->GetComponent(0, 0)))
-    {
-      error = "the field data array Step is empty or not finite";
-      return false;
-    }
-    step = static_cast<vtkIdType>(s->GetComponent(0, 0));
-  }
-  return true;
-}
-
-void vtkBezmeshFlow::SetTimeAndStep(vtkDataObject* data, double time, vtkIdType step)
-{
-  vtkNew<vtkDoubleArray> t;
-  t->SetName(vtkBezmeshArrays::Time);
-  t->InsertNextValue(time);
-  vtkNew<vtkIdTypeArray> s;
-  s->SetName(vtkBezmeshArrays::Step);
-  s->InsertNextValue(step);
-  data->GetFieldData()->AddArray(t);
-  data->GetFieldData()->AddArray(s);
 }
 
 bezmesh::ParallelFor vtkBezmeshFlow::SMPParallelFor()

@@ -5,8 +5,8 @@
  * Private to the module (it speaks the kernel's types). The filters keep their flow
  * properties as members (so that ParaView's proxies see them); each gathers them into a
  * vtkBezmeshFlow::Parameters, and everything else is done here, once: the velocity field
- * (built-in, formula or dataset), the advection options, the printout of the settings, and
- * the Time / Step field data of a grid.
+ * (built-in, formula or dataset), the advection options and the printout of the settings
+ * (the Time / Step field data of a grid: vtkBezmeshGridTime).
  */
 #ifndef vtkBezmeshFlow_h
 #define vtkBezmeshFlow_h
@@ -96,16 +96,6 @@ public:
 
   // Prints every parameter, one per line, as PrintSelf does.
   static void Print(const Parameters& parameters, std::ostream& os, vtkIndent indent);
-
-  /**
-   * The simulation time and step of a grid: its field data arrays Time and Step
-   * (vtkBezmeshArrays.h), or 0 when absent. False with a message in `error` when present
-   * but not a finite number.
-   */
-  static bool GetTimeAndStep(vtkDataObject* data, double& time, vtkIdType& step, std::string& error);
-
-  // Writes the Time (vtkDoubleArray) and Step (vtkIdTypeArray) field data arrays.
-  static void SetTimeAndStep(vtkDataObject* data, double time, vtkIdType step);
 
   /**
    * The simulation's objects stepped through vtkSMPTools::For, one object per task: in

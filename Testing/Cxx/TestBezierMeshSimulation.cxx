@@ -2,11 +2,13 @@
 // the cache, a request back in time or a changed property restarts, and every result equals
 // a fresh run bit for bit (also at times between grid steps); progress events, abort, a
 // failing step (error, empty output, cache kept), point fields carried; a time-dependent
-// flow input asked for the time steps each run needs.
+// flow input asked for the time steps each run needs; an input with a folded or a
+// clockwise cell is refused, naming the cell.
 #include "vtkBSplineBoundarySource.h"
 #include "vtkBezierMeshQuality.h"
 #include "vtkBezierMeshSimulation.h"
 #include "vtkBezmeshArrays.h"
+#include "InvalidCellTest.h"
 #include "vtkQuadraticBezierTriangulator.h"
 #include "TemporalFlowSource.h"
 
@@ -342,5 +344,6 @@ int TestBezierMeshSimulation(int, char*[])
   ok &= checkProgressAndAbort(mesh);
   ok &= checkFailure(mesh);
   ok &= checkTemporalFlow(mesh);
+  ok &= refusesInvalidCells(mesh, [] { return vtkSmartPointer<vtkBezierMeshSimulation>::New(); });
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

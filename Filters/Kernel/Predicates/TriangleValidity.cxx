@@ -307,6 +307,11 @@ BezierTriangle<double> jacobianDeterminant(const QuadraticTriangle& controlPoint
 {
   requireFiniteControlPoints(controlPoints, "jacobianDeterminant");
   const std::array<double, 6> d = jacobianCoefficients(jacobianFactors(controlPoints));
+  if (!std::all_of(d.begin(), d.end(), [](double c) { return std::isfinite(c); }))
+  {
+    throw InputError("jacobianDeterminant: det J overflows (coordinates too far apart for "
+                     "double precision)");
+  }
   return BezierTriangle<double>(2, std::vector<double>(d.begin(), d.end()));
 }
 

@@ -29,7 +29,8 @@ namespace bezmesh
 
 // det J of the quadratic triangle with these Bezier control points (VTK order), as a
 // degree-2 scalar Bezier triangle in BezierTriangle's lexicographic order (see above).
-// Throws InputError on NaN or infinite coordinates.
+// Throws InputError on NaN or infinite coordinates, and when a coefficient of det J
+// overflows (coordinate differences beyond about 1e154).
 BezierTriangle<double> jacobianDeterminant(const QuadraticTriangle& controlPoints);
 
 // Convex-hull bounds: min and max coefficient of a scalar Bezier triangle bound its values
@@ -112,7 +113,8 @@ struct ValidityCertificate
 // With relativeTolerance > 0 the search also refines until the certified bounds are within
 // the tolerance, which then has to exceed twice the rounding margin (a few 1e-15 relative).
 // A degenerate element (all points collinear) has det J == 0 and is Invalid.
-// Throws InputError on NaN or infinite coordinates or bad options.
+// Throws InputError on NaN or infinite coordinates, an overflowing det J (see
+// jacobianDeterminant) or bad options.
 ValidityCertificate certifyValidity(
   const QuadraticTriangle& controlPoints, const SubdivisionOptions& options = SubdivisionOptions());
 // certifyValidity(controlPoints, options).validity == Validity::Valid, for callers that need
