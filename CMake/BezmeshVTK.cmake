@@ -68,6 +68,9 @@ endif()
 
 add_subdirectory(Examples)
 add_subdirectory(Apps)
+if(BUILD_TESTING)
+  add_subdirectory(Testing/Fuzz/Restart) # after Testing/Fuzz, which defines the fuzz targets
+endif()
 
 # The ParaView plugin (Plugin/): on by default when ParaView's development files are found,
 # except in sanitizer builds (pvbatch cannot load an AddressSanitizer-instrumented plugin).

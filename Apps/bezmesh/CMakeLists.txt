@@ -1,6 +1,6 @@
 # bezmesh: a simulation from the shell (see bezmesh.cxx and --help).
 find_package(VTK REQUIRED COMPONENTS IOXML IOLegacy)
-add_executable(bezmesh bezmesh.cxx Options.cxx Progress.cxx Restart.cxx Setup.cxx)
+add_executable(bezmesh bezmesh.cxx Options.cxx Progress.cxx Restart.cxx SavedState.cxx Setup.cxx)
 target_link_libraries(bezmesh
   PRIVATE bezmesh_outputs Bezmesh::Filters bezmesh_kernel VTK::IOXML VTK::IOLegacy)
 target_compile_options(bezmesh PRIVATE ${bezmesh_warning_flags})
@@ -19,6 +19,16 @@ if(BUILD_TESTING)
   add_test(NAME App.bezmesh.Help
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bezmesh>
             -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/Options.cxx -P ${check}/CheckHelp.cmake)
+  # The restart's reading of a frame: a frame of bezmesh read back, faulty ones refused.
+  add_executable(TestSavedState Testing/TestSavedState.cxx SavedState.cxx)
+  target_include_directories(TestSavedState PRIVATE
+    "${CMAKE_CURRENT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/Testing/Cxx")
+  target_link_libraries(TestSavedState
+    PRIVATE Bezmesh::Filters bezmesh_kernel VTK::IOXML VTK::TestingCore)
+  target_compile_options(TestSavedState PRIVATE ${bezmesh_warning_flags})
+  add_test(NAME App.bezmesh.SavedState
+    COMMAND TestSavedState "${PROJECT_SOURCE_DIR}/Testing/Fuzz/Restart/frames/circle_step3.vtu"
+            "${CMAKE_CURRENT_SOURCE_DIR}/Testing/frames")
   # A short run: the frames, a valid .pvd listing them, the CSV header and rows.
   add_test(NAME App.bezmesh.ShortRun
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bezmesh> -DOUTPUT=${out}/short

@@ -3,13 +3,6 @@
 #include "Failure.h"
 #include "RunOutputs.h"
 
-#include "vtkBezmeshConversion.h"
-#include "vtkBezmeshFlow.h"
-
-#include "vtkNew.h"
-#include "vtkUnstructuredGrid.h"
-#include "vtkXMLUnstructuredGridReader.h"
-
 #include <iostream>
 #include <vector>
 
@@ -85,21 +78,10 @@ RestartFrame readRestartFrame(const std::string& restart)
   }
   const CheckedFrame frame = chooseFrame(restart, layout, folder);
 
-  vtkNew<vtkXMLUnstructuredGridReader> reader;
-  reader->ReadFromInputStringOn();
-  reader->SetInputString(frame.bytes);
-  reader->Update();
   RestartFrame from;
+  static_cast<SavedState&>(from) = readSavedState(frame.bytes, frame.path);
   from.directory = layout.directory;
   from.path = frame.path;
-  std::string error;
-  vtkIdType frameStep = 0;
-  if (!vtkBezmeshConversion::MeshFromGrid(reader->GetOutput(), from.mesh, error) ||
-    !vtkBezmeshFlow::GetTimeAndStep(reader->GetOutput(), from.time, frameStep, error))
-  {
-    throw Failure("--restart: '" + frame.path + "' is not a bezmesh frame: " + error);
-  }
-  from.step = static_cast<long>(frameStep);
   return from;
 }
 

@@ -1,6 +1,6 @@
 // Where a bezmesh restart begins (--restart FRAME or --restart DIR): a frame of a run
 // folder that its series lists, checked against the size and checksum recorded there
-// (bezmesh_outputs::checkFrame) and read back as the simulation's state.
+// (bezmesh_outputs::checkFrame) and read back as the simulation's state (SavedState.h).
 //
 // - FRAME: that frame; one that is not listed, missing, incomplete or changed is refused.
 // - DIR: the last frame the folder's series lists. One that is missing or incomplete
@@ -11,20 +11,17 @@
 #ifndef bezmesh_cli_Restart_h
 #define bezmesh_cli_Restart_h
 
-#include "Mesh/CurvedMesh.h"
+#include "SavedState.h"
 
 #include <string>
 
 namespace bezmesh_cli
 {
 
-struct RestartFrame
+struct RestartFrame : SavedState
 {
   std::string directory; // the run folder
   std::string path;      // the frame
-  bezmesh::CurvedMesh mesh;
-  double time = 0.0;
-  long step = 0;
 };
 
 // `restart` is the value of --restart: a frame or a run folder.

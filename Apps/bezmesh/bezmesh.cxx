@@ -33,6 +33,7 @@
 
 #include "vtkBezmeshConversion.h"
 #include "vtkBezmeshFlow.h"
+#include "vtkBezmeshGridTime.h"
 
 #include "Mesh/CanonicalMesh.h"
 #include "Simulation/Simulation.h"
@@ -148,7 +149,7 @@ int run(int argc, char* argv[])
   auto writeFrame = [&outputs](const bezmesh::CurvedMesh& state, double at, long number)
   {
     vtkSmartPointer<vtkUnstructuredGrid> grid = vtkBezmeshConversion::GridFromMesh(state);
-    vtkBezmeshFlow::SetTimeAndStep(grid, at, number);
+    vtkBezmeshGridTime::SetTimeAndStep(grid, at, number);
     outputs.addFrame(grid, at, number);
   };
   // A fresh run removes an earlier run's series before its settings replace that run's,
