@@ -35,17 +35,19 @@ set(BEZMESH_FUZZ_ASAN_OPTIONS "quarantine_size_mb=64:malloc_context_size=8:max_m
   CACHE INTERNAL "ASAN_OPTIONS of the fuzz tests")
 
 # bezmesh_add_fuzz_target(NAME SOURCES s... [INCLUDE_DIRECTORIES d...] [DEFINITIONS x...]
-#   [LINK l...] [HEADERS h...] [SECONDS n] [LEAK_SUPPRESSIONS file] [ARGUMENTS a...])
+#   [LINK l...] [HEADERS h...] [SECONDS n] [LEAK_SUPPRESSIONS file] [ARGUMENTS a...]
+#   [SEED_CORPORA dir...])
 # The executable NAME in the current binary folder: each source compiled by clang++ with
 # BEZMESH_FUZZ_FLAGS (a custom command each, so that they build in parallel and again
 # only when it or one of HEADERS changes), linked with LINK. And the test NAME: a bounded
 # run of SECONDS seconds (the cache variable BEZMESH_FUZZ_SECONDS_<NAME>), new inputs
 # going to a corpus in the build tree, any crash, leak, UB report, timeout or broken
-# property failing it; ARGUMENTS follow libFuzzer's own (e.g. -dict=, seed corpus folders).
+# property failing it; ARGUMENTS follow libFuzzer's own (e.g. -dict=); SEED_CORPORA follow
+# the build tree's corpus, which comes first so that new inputs go there.
 # LEAK_SUPPRESSIONS: LeakSanitizer's suppressions, for leaks in libraries it only calls.
 function(bezmesh_add_fuzz_target name)
   cmake_parse_arguments(PARSE_ARGV 1 fuzz ""
-    "SECONDS;LEAK_SUPPRESSIONS" "SOURCES;INCLUDE_DIRECTORIES;DEFINITIONS;LINK;HEADERS;ARGUMENTS")
+    "SECONDS;LEAK_SUPPRESSIONS" "SOURCES;INCLUDE_DIRECTORIES;DEFINITIONS;LINK;HEADERS;ARGUMENTS;SEED_CORPORA")
   set(flags ${BEZMESH_FUZZ_FLAGS})
   foreach(dir IN LISTS fuzz_INCLUDE_DIRECTORIES)
     list(APPEND flags "-I${dir}")
@@ -81,7 +83,7 @@ function(bezmesh_add_fuzz_target name)
   add_test(NAME ${name}
     COMMAND "${fuzzer}" -max_total_time=${BEZMESH_FUZZ_SECONDS_${name}} -timeout=10
             -rss_limit_mb=2048 -seed=1 -print_final_stats=1 "-artifact_prefix=${artifacts}/"
-            ${fuzz_ARGUMENTS} "${corpus}")
+            ${fuzz_ARGUMENTS} "${corpus}" ${fuzz_SEED_CORPORA})
   set(environment "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1"
     "ASAN_OPTIONS=${BEZMESH_FUZZ_ASAN_OPTIONS}")
   if(fuzz_LEAK_SUPPRESSIONS)
@@ -108,4 +110,4 @@ bezmesh_add_fuzz_target(FuzzBoundaryFile
   HEADERS ${kernel_headers}
   SECONDS 20
   ARGUMENTS -max_len=8192 "-dict=${CMAKE_CURRENT_SOURCE_DIR}/boundary.dict"
-            "${PROJECT_SOURCE_DIR}/Data/Boundaries")
+  SEED_CORPORA "${PROJECT_SOURCE_DIR}/Data/Boundaries")
