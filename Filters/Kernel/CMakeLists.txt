@@ -22,6 +22,7 @@ set(bezmesh_kernel_sources
   Mesh/CurvedMeshBoundary.cxx
   Mesh/CurvedMeshOperations.cxx
   Mesh/CurvedMeshCheck.cxx
+  Mesh/CurvedMeshBuilder.cxx
   Mesh/PointLocation.cxx
   Mesh/CanonicalMesh.cxx
   Mesh/LogicalTriangulation.cxx

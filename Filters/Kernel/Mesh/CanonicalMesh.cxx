@@ -1,6 +1,7 @@
 #include "Mesh/CanonicalMesh.h"
 
 #include "Geometry/MortonOrder.h"
+#include "Mesh/CurvedMeshBuilder.h"
 
 #include <cstdint>
 #include <cstring>
@@ -200,7 +201,8 @@ void appendMeshInput(MeshInput& joined, const MeshInput& part, const std::vector
 void canonicalMeshInto(const CurvedMesh& mesh, CurvedMesh& into, CompactionMaps* maps)
 {
   CompactionMaps renumbering;
-  mesh.renumberInto(usedVertices(mesh), mesh.triangleIds(), into, maps ? *maps : renumbering);
+  CurvedMeshBuilder(into).renumberFrom(
+    mesh, usedVertices(mesh), mesh.triangleIds(), maps ? *maps : renumbering);
 }
 
 CurvedMesh spatiallyOrderedMesh(const CurvedMesh& mesh, CompactionMaps* maps)
@@ -230,7 +232,7 @@ CurvedMesh spatiallyOrderedMesh(const CurvedMesh& mesh, CompactionMaps* maps)
   }
   CurvedMesh ordered;
   CompactionMaps renumbering;
-  mesh.renumberInto(vertices, triangles, ordered, maps ? *maps : renumbering);
+  CurvedMeshBuilder(ordered).renumberFrom(mesh, vertices, triangles, maps ? *maps : renumbering);
   return ordered;
 }
 

@@ -36,9 +36,10 @@
 //
 // Invariant: no operation leaves the mesh worse. Every operation that changes geometry
 // certifies the triangles it would create (certifyValidity) and refuses, leaving the mesh
-// unchanged, when one of them is not certified Valid (Invalid or Undecided). Raw setters
-// (setEdgeControlPoint, addTriangle, ...) are building blocks for the triangulator and do
-// not check; isValid() checks everything afterwards.
+// unchanged, when one of them is not certified Valid (Invalid or Undecided). The unchecked
+// building blocks (addTriangle, setEdgeControlPoint, checkpoints, refilling a mesh in its
+// own storage, ...) are reached only through CurvedMeshBuilder (Mesh/CurvedMeshBuilder.h),
+// which construction code uses; isValid() checks everything afterwards.
 //
 // Misuse (a dead or out-of-range id, NaN coordinates, a parameter outside its range)
 // throws InputError; a refusal on well-formed input is reported in the result.
@@ -48,6 +49,7 @@
 // building blocks), Mesh/CurvedMeshBoundary.cxx (boundary tags and curves),
 // Mesh/CurvedMeshOperations.cxx (certified operations, checkpoints) and
 // Mesh/CurvedMeshCheck.cxx (checks); Mesh/CurvedMeshInternal.h holds their shared helpers.
+// Mesh/CurvedMeshBuilder.h is the interface of the building blocks.
 #ifndef bezmesh_CurvedMesh_h
 #define bezmesh_CurvedMesh_h
 
@@ -284,19 +286,6 @@ public:
   // that differ, or a loop that loops[p] does not map.
   static CurvedMesh sideBySide(
     const std::vector<const CurvedMesh*>& parts, const std::vector<std::vector<int>>& loops);
-  // The same into `into`, whose storage is reused (`into` must not be one of the parts),
-  // the parts copied on `parallelFor` when one is given (the result does not depend on
-  // it); on InputError `into` is left empty.
-  static void sideBySide(const std::vector<const CurvedMesh*>& parts,
-    const std::vector<std::vector<int>>& loops, CurvedMesh& into,
-    const ParallelFor& parallelFor = ParallelFor());
-
-  // *this = other, in this mesh's storage when it is large enough; an array too small is
-  // first given room for 1/8 more records than other's, so that a copy refined a little
-  // keeps its arrays (a simulation overwrites the memory of its last step's meshes). An
-  // exception (out of memory) leaves this mesh empty.
-  void copyFrom(const CurvedMesh& other);
-
   // --- Counts, ids, records ------------------------------------------------------------
   int vertexCount() const { return this->AliveVertices; }
   int edgeCount() const { return this->AliveEdges; }
@@ -428,28 +417,11 @@ public:
   // would create an element not certified valid are skipped and counted.
   DelaunayResult restoreDelaunay(const DelaunayOptions& options = DelaunayOptions());
 
-  // --- Building blocks (no validity checks; see isValid) --------------------------------
-  VertexId addVertex(const Point2& p);
-  // Adds the counter-clockwise triangle (a, b, c), creating missing edges (control point at
-  // the chord midpoint) and linking neighbours across existing ones. Throws InputError for
-  // dead ids, repeated vertices, or an edge already used in the same direction or by two
-  // triangles.
-  TriangleId addTriangle(VertexId a, VertexId b, VertexId c, int objectId = 0);
-  // Removes t; edges left without a triangle are removed, the others become boundary
-  // edges of the remaining domain; vertices left without a triangle become isolated.
-  void removeTriangle(TriangleId t);
-  // Removes every triangle around v (in trianglesAround order), leaving v isolated, as
-  // removeTriangle would one by one but without its search of the whole mesh for another
-  // triangle of v once v's last neighbour around it is gone.
-  void removeTrianglesAround(VertexId v);
-  // Removes a vertex without incident triangles. Throws InputError otherwise.
-  void removeIsolatedVertex(VertexId v);
+  // --- Renumbering -----------------------------------------------------------------------
+  // Renumbers ids densely (alive records in ascending old-id order).
+  CompactionMaps compact();
 
-  // A rollback point for an operation that changes the given records (and any it
-  // creates): rollBack restores them, record for record, with the free lists, the counts
-  // and the edge lookup, provided nothing else changed and the operation took no more
-  // records from the free lists than it gave back to them before (removals first); it
-  // throws std::logic_error when that proviso was broken.
+  // The records a checkpoint saves (CurvedMeshBuilder::checkpoint, rollBack).
   struct SavedRecords
   {
     std::vector<std::pair<VertexId, MeshVertex>> vertices;
@@ -463,44 +435,6 @@ public:
     std::array<std::size_t, 3> freeSizes{}; // the free lists' sizes
     std::array<int, 3> alive{};
   };
-  Checkpoint checkpoint(const std::vector<VertexId>& vertices, const std::vector<EdgeId>& edges,
-    const std::vector<TriangleId>& triangles);
-  void rollBack(const Checkpoint& point);
-  // The checkpoint of what flips of v's spokes, or removing v's star and filling the
-  // hole, can change: the triangles around v and their neighbours, the edges of these,
-  // the vertices of the triangles around v, and the given further records (the curve a
-  // boundary vertex's removal retags, say).
-  Checkpoint checkpointStar(VertexId v, const std::vector<VertexId>& moreVertices = {},
-    const std::vector<EdgeId>& moreEdges = {});
-  void setEdgeControlPoint(EdgeId e, const Point2& p);
-  // Moves vertex v to p without any check (advection moves all nodes, then certifies).
-  void setVertexPosition(VertexId v, const Point2& p);
-  // Tags e as piece tag.piece of curve tag.curve of loop tag.loop, running from start (one
-  // of its vertices) to the other; makes it a constraint. Throws InputError if start is
-  // not a vertex of e or the tag has loop < 0 or non-finite parameters.
-  void setEdgeBoundary(EdgeId e, const EdgeBoundaryTag& tag, VertexId start);
-  // Removes the tag (the edge stays a constraint if it has one triangle or was marked).
-  void clearEdgeBoundary(EdgeId e);
-  void setConstraint(EdgeId e, bool constraint);
-  void setVertexBoundary(VertexId v, const VertexBoundaryTag& tag);
-  void setCorner(VertexId v, bool corner);
-  void setObjectId(TriangleId t, int objectId);
-  // Renumbers ids densely (alive records in ascending old-id order).
-  CompactionMaps compact();
-  // fromTriangles of this mesh's records taken in a given order, into `into` (its storage
-  // reused, so a mesh renumbered every step touches no fresh memory). The input is
-  // `triangles` (alive ids, each once) in that order, each with its vertices in its own
-  // order, its edges' control points and its object id, over `vertices` (every vertex of
-  // those triangles, each once, and no other) in that order, with their positions, corner
-  // flags and boundary tags (a tag with loop < 0 reset to the default). The records come
-  // out as fromTriangles builds them, without its edge lookups or checks of the input;
-  // the validity options are this mesh's. maps receives the old -> new ids (NoId for the
-  // records left out). Throws InputError for orders that are not such lists and for
-  // records that do not fit together (a triangle's edge dead or not joining its vertices,
-  // an edge used twice in one direction, two edges between the same vertices); `into` is
-  // then left empty. Throws std::logic_error when `into` is this mesh.
-  void renumberInto(const std::vector<VertexId>& vertices,
-    const std::vector<TriangleId>& triangles, CurvedMesh& into, CompactionMaps& maps) const;
 
   // Budget of certifyValidity for every certification the mesh makes.
   void setValidityOptions(const SubdivisionOptions& options);
@@ -513,6 +447,34 @@ public:
   MeshCheckReport check(const MeshCheckOptions& options = MeshCheckOptions()) const;
 
 private:
+  // The unchecked building blocks and the memory-reuse entry points, documented and used
+  // through CurvedMeshBuilder (Mesh/CurvedMeshBuilder.h).
+  friend class CurvedMeshBuilder;
+  static void sideBySide(const std::vector<const CurvedMesh*>& parts,
+    const std::vector<std::vector<int>>& loops, CurvedMesh& into,
+    const ParallelFor& parallelFor = ParallelFor());
+  void copyFrom(const CurvedMesh& other);
+  void renumberInto(const std::vector<VertexId>& vertices, const std::vector<TriangleId>& triangles,
+    CurvedMesh& into, CompactionMaps& maps) const;
+  VertexId addVertex(const Point2& p);
+  TriangleId addTriangle(VertexId a, VertexId b, VertexId c, int objectId = 0);
+  void removeTriangle(TriangleId t);
+  void removeTrianglesAround(VertexId v);
+  void removeIsolatedVertex(VertexId v);
+  Checkpoint checkpoint(const std::vector<VertexId>& vertices, const std::vector<EdgeId>& edges,
+    const std::vector<TriangleId>& triangles);
+  void rollBack(const Checkpoint& point);
+  Checkpoint checkpointStar(VertexId v, const std::vector<VertexId>& moreVertices = {},
+    const std::vector<EdgeId>& moreEdges = {});
+  void setEdgeControlPoint(EdgeId e, const Point2& p);
+  void setVertexPosition(VertexId v, const Point2& p);
+  void setEdgeBoundary(EdgeId e, const EdgeBoundaryTag& tag, VertexId start);
+  void clearEdgeBoundary(EdgeId e);
+  void setConstraint(EdgeId e, bool constraint);
+  void setVertexBoundary(VertexId v, const VertexBoundaryTag& tag);
+  void setCorner(VertexId v, bool corner);
+  void setObjectId(TriangleId t, int objectId);
+
   EdgeId newEdge(VertexId a, VertexId b, const Point2& controlPoint);
   void deleteEdge(EdgeId e);
   TriangleId newTriangle();

@@ -1,6 +1,7 @@
 #include "Operations/BoundaryDeletion.h"
 
 #include "Geometry/Constants.h"
+#include "Mesh/CurvedMeshBuilder.h"
 #include "Predicates/ExactPredicates.h"
 #include "Predicates/TriangleValidity.h"
 
@@ -138,33 +139,7 @@ Point2 fitFreePoint(const QuadraticBSpline& spline, int free, const PointList& s
   return numerator / denominator;
 }
 
-// An edge of the star's link, as it must be after the star is replaced.
-struct SavedEdge
-{
-  VertexId from = NoId;
-  VertexId to = NoId;
-  Point2 controlPoint = Point2::Zero();
-  EdgeBoundaryTag tag;
-  bool constraint = false;
-};
-
-SavedEdge saveEdge(const CurvedMesh& mesh, VertexId a, VertexId b)
-{
-  const MeshEdge& record = mesh.edge(mesh.edgeBetween(a, b));
-  return SavedEdge{ record.vertices[0], record.vertices[1], record.controlPoint,
-    record.boundary, record.constraint };
-}
-
-void restoreEdge(CurvedMesh& mesh, const SavedEdge& saved)
-{
-  const EdgeId e = mesh.edgeBetween(saved.from, saved.to);
-  mesh.setEdgeControlPoint(e, saved.controlPoint);
-  if (saved.tag.isTagged())
-  {
-    mesh.setEdgeBoundary(e, saved.tag, saved.from);
-  }
-  mesh.setConstraint(e, saved.constraint);
-}
+using SavedEdge = CurvedMeshBuilder::EdgeData;
 
 // Ear clipping of the polygon (counter-clockwise): an ear is a strictly convex tip whose
 // closed triangle holds no other polygon vertex; Delaunay ears first. False if none.
@@ -472,12 +447,13 @@ BoundaryDeletionResult removeBoundaryVertex(CurvedMesh& mesh, VertexId v,
     return refuse(result, BoundaryRefusal::Blocked, "the star of " + name +
       " could not be re-triangulated");
   }
+  CurvedMeshBuilder build(mesh);
   std::vector<SavedEdge> saved;
   for (std::size_t j = 0; j + 1 < link.size(); ++j)
   {
     if (!(link[j] == b && link[j + 1] == a))
     {
-      saved.push_back(saveEdge(mesh, link[j], link[j + 1]));
+      saved.push_back(build.saveEdge(link[j], link[j + 1]));
     }
   }
   double angleFloor = 0.0; // the smallest angle the changed triangles may have
@@ -493,23 +469,23 @@ BoundaryDeletionResult removeBoundaryVertex(CurvedMesh& mesh, VertexId v,
   }
   // From here the mesh changes; a refusal rolls it back (a copy of the whole mesh would
   // cost what the mesh costs, for every boundary vertex coarsening tries).
-  const CurvedMesh::Checkpoint before = mesh.checkpointStar(v, lists.vertices, edges);
+  const CurvedMesh::Checkpoint before = build.checkpointStar(v, lists.vertices, edges);
   auto refuseAndRollBack = [&](BoundaryRefusal refusal, const std::string& why)
   {
-    mesh.rollBack(before);
+    build.rollBack(before);
     return refuse(result, refusal, why);
   };
   const int objectId = mesh.triangle(star.front()).objectId;
-  mesh.removeTrianglesAround(v);
-  mesh.removeIsolatedVertex(v);
+  build.removeTrianglesAround(v);
+  build.removeIsolatedVertex(v);
   std::vector<TriangleId> created;
   for (const Triple& triple : triangles)
   {
-    created.push_back(mesh.addTriangle(triple[0], triple[1], triple[2], objectId));
+    created.push_back(build.addTriangle(triple[0], triple[1], triple[2], objectId));
   }
   for (const SavedEdge& edge : saved)
   {
-    restoreEdge(mesh, edge);
+    build.restoreEdge(edge);
   }
 
   // Retag the whole curve (pieces renumbered, the seam moved) and move a and b to their
@@ -524,8 +500,8 @@ BoundaryDeletionResult removeBoundaryVertex(CurvedMesh& mesh, VertexId v,
     tag.startParameter = merged.knots[k];
     tag.endParameter = merged.knots[k + 1];
     const EdgeId e = mesh.edgeBetween(merged.vertices[k], merged.vertices[k + 1]);
-    mesh.setEdgeBoundary(e, tag, merged.vertices[k]);
-    mesh.setEdgeControlPoint(e, fresh.deBoorPoint(fresh.middlePointIndex(k)));
+    build.setEdgeBoundary(e, tag, merged.vertices[k]);
+    build.setEdgeControlPoint(e, fresh.deBoorPoint(fresh.middlePointIndex(k)));
   }
   if (merged.closed)
   {
@@ -533,17 +509,17 @@ BoundaryDeletionResult removeBoundaryVertex(CurvedMesh& mesh, VertexId v,
     seam.parameter = merged.knots.front();
     seam.endingCurve = result.curve;
     seam.endingParameter = merged.knots.back();
-    mesh.setVertexBoundary(merged.vertices[0], seam);
+    build.setVertexBoundary(merged.vertices[0], seam);
   }
   const int indexA = i - 1;
   const int indexB = i;
   if (merged.closed || indexA > 0)
   {
-    mesh.setVertexPosition(a, fresh.knotPoint(indexA));
+    build.setVertexPosition(a, fresh.knotPoint(indexA));
   }
   if (merged.closed || indexB < pieces)
   {
-    mesh.setVertexPosition(b, fresh.knotPoint(indexB));
+    build.setVertexPosition(b, fresh.knotPoint(indexB));
   }
 
   std::set<TriangleId> changed(created.begin(), created.end());

@@ -3,6 +3,7 @@
 #include "Geometry/BezierTriangle.h"
 #include "Geometry/Constants.h"
 #include "Geometry/QuadraticBSpline.h"
+#include "Mesh/CurvedMeshBuilder.h"
 #include "Predicates/ExactPredicates.h"
 #include "Predicates/TriangleValidity.h"
 
@@ -175,7 +176,7 @@ void setEdgeKnots(CurvedMesh& mesh, EdgeId e, const double* start, const double*
   {
     tag.endParameter = *end;
   }
-  mesh.setEdgeBoundary(e, tag, record.vertices[0]);
+  CurvedMeshBuilder(mesh).setEdgeBoundary(e, tag, record.vertices[0]);
 }
 
 // The slide itself, the parameter already checked against knotRange.
@@ -227,7 +228,7 @@ KnotSlideResult slideLocatedKnot(CurvedMesh& mesh, VertexId v, const KnotOfVerte
 
   for (const auto& entry : moved)
   {
-    mesh.setVertexPosition(entry.first, entry.second);
+    CurvedMeshBuilder(mesh).setVertexPosition(entry.first, entry.second);
   }
   const double u = slid.knot(k);
   VertexBoundaryTag tag = mesh.vertex(v).boundary;
@@ -237,7 +238,7 @@ KnotSlideResult slideLocatedKnot(CurvedMesh& mesh, VertexId v, const KnotOfVerte
     // The seam also records the curve's last knot, one period on.
     tag.endingParameter = slid.knot(m);
   }
-  mesh.setVertexBoundary(v, tag);
+  CurvedMeshBuilder(mesh).setVertexBoundary(v, tag);
   setEdgeKnots(mesh, located.edges[k], &u, nullptr);
   if (k > 0)
   {

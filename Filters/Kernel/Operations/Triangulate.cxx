@@ -3,6 +3,7 @@
 #include "Geometry/Constants.h"
 #include "Geometry/MortonOrder.h"
 #include "Geometry/Shapes.h"
+#include "Mesh/CurvedMeshBuilder.h"
 #include "Operations/Smoothing.h"
 #include "Predicates/ExactPredicates.h"
 
@@ -424,7 +425,7 @@ CurvedMesh buildMesh(const LogicalTriangulation& lt, std::vector<int>& sourceTri
     tag.startParameter = seg.t0;
     tag.endParameter = seg.t1;
     const EdgeId e = mesh.edgeBetween(newId[seg.a], newId[seg.b]);
-    mesh.setEdgeBoundary(e, tag, newId[seg.a]);
+    CurvedMeshBuilder(mesh).setEdgeBoundary(e, tag, newId[seg.a]);
   }
   return mesh;
 }

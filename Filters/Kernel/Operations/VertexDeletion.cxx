@@ -2,6 +2,7 @@
 
 #include "Geometry/Constants.h"
 #include "Geometry/TriangleGeometry.h"
+#include "Mesh/CurvedMeshBuilder.h"
 #include "Predicates/ExactPredicates.h"
 #include "Predicates/TriangleValidity.h"
 
@@ -86,38 +87,7 @@ FlipPolicy otherPolicy(FlipPolicy policy)
   return policy == FlipPolicy::Straighten ? FlipPolicy::KeepControlPoint : FlipPolicy::Straighten;
 }
 
-// An outer edge of the last three triangles, as it must be after they are merged.
-struct SavedEdge
-{
-  VertexId from = NoId;
-  VertexId to = NoId;
-  Point2 controlPoint = Point2::Zero();
-  EdgeBoundaryTag tag;
-  bool constraint = false;
-};
-
-SavedEdge saveEdge(const CurvedMesh& mesh, VertexId a, VertexId b)
-{
-  const MeshEdge& record = mesh.edge(mesh.edgeBetween(a, b));
-  SavedEdge saved;
-  saved.from = record.vertices[0];
-  saved.to = record.vertices[1];
-  saved.controlPoint = record.controlPoint;
-  saved.tag = record.boundary;
-  saved.constraint = record.constraint;
-  return saved;
-}
-
-void restoreEdge(CurvedMesh& mesh, const SavedEdge& saved)
-{
-  const EdgeId e = mesh.edgeBetween(saved.from, saved.to);
-  mesh.setEdgeControlPoint(e, saved.controlPoint);
-  if (saved.tag.isTagged())
-  {
-    mesh.setEdgeBoundary(e, saved.tag, saved.from);
-  }
-  mesh.setConstraint(e, saved.constraint);
-}
+using SavedEdge = CurvedMeshBuilder::EdgeData;
 
 using Triple = std::array<VertexId, 3>;
 
@@ -298,7 +268,7 @@ VertexDeletionResult deleteVertex(CurvedMesh& mesh, VertexId v, const VertexDele
   VertexDeletionResult result;
   if (mesh.vertex(v).triangle == NoId)
   {
-    mesh.removeIsolatedVertex(v);
+    CurvedMeshBuilder(mesh).removeIsolatedVertex(v);
     return result;
   }
   if (isBoundaryVertex(mesh, v))
@@ -323,10 +293,11 @@ VertexDeletionResult deleteVertex(CurvedMesh& mesh, VertexId v, const VertexDele
 
   // Until the hole is filled only flips of v's spokes change the mesh: a refusal rolls
   // them back (a copy of the whole mesh would cost what the mesh costs).
-  const CurvedMesh::Checkpoint before = mesh.checkpointStar(v);
+  CurvedMeshBuilder build(mesh);
+  const CurvedMesh::Checkpoint before = build.checkpointStar(v);
   auto refuseAndRestore = [&](DeletionRefusal refusal, StatusCode code, const std::string& why)
   {
-    mesh.rollBack(before);
+    build.rollBack(before);
     return refuse(result, refusal, code, why);
   };
   std::vector<VertexId> link = mesh.verticesAround(v);
@@ -396,7 +367,7 @@ VertexDeletionResult deleteVertex(CurvedMesh& mesh, VertexId v, const VertexDele
   std::vector<SavedEdge> outer;
   for (std::size_t i = 0; i < link.size(); ++i)
   {
-    outer.push_back(saveEdge(mesh, link[i], link[(i + 1) % link.size()]));
+    outer.push_back(build.saveEdge(link[i], link[(i + 1) % link.size()]));
   }
   for (std::size_t i = 0; i < triangles.size(); ++i)
   {
@@ -408,15 +379,15 @@ VertexDeletionResult deleteVertex(CurvedMesh& mesh, VertexId v, const VertexDele
     }
   }
   const int objectId = mesh.triangle(mesh.trianglesAround(v).front()).objectId;
-  mesh.removeTrianglesAround(v);
-  mesh.removeIsolatedVertex(v);
+  build.removeTrianglesAround(v);
+  build.removeIsolatedVertex(v);
   for (const Triple& triple : triangles)
   {
-    result.triangle = mesh.addTriangle(triple[0], triple[1], triple[2], objectId);
+    result.triangle = build.addTriangle(triple[0], triple[1], triple[2], objectId);
   }
   for (const SavedEdge& saved : outer)
   {
-    restoreEdge(mesh, saved);
+    build.restoreEdge(saved);
   }
   if (!result.delaunay)
   {

@@ -1,6 +1,7 @@
 #include "Simulation/Advection.h"
 
 #include "Geometry/BoundaryMarkers.h"
+#include "Mesh/CurvedMeshBuilder.h"
 #include "Predicates/ExactPredicates.h"
 
 #include <algorithm>
@@ -198,10 +199,12 @@ MoveOutcome moveMesh(const CurvedMesh& from, const VelocityField& field, double 
     return outcome;
   }
 
-  to.copyFrom(from);
+  // The moved mesh is built from unchecked edits and certified below, triangle by triangle.
+  CurvedMeshBuilder build(to);
+  build.copyFrom(from);
   for (std::size_t k = 0; k < movedVertices.size(); ++k)
   {
-    to.setVertexPosition(movedVertices[k], moved.positions[k]);
+    build.setVertexPosition(movedVertices[k], moved.positions[k]);
   }
   for (std::size_t c = 0; c < plans.size(); ++c)
   {
@@ -229,10 +232,10 @@ MoveOutcome moveMesh(const CurvedMesh& from, const VelocityField& field, double 
     for (std::size_t k = 0; k < plan.edges.size(); ++k)
     {
       const int piece = static_cast<int>(k);
-      to.setEdgeControlPoint(plan.edges[k], spline.deBoorPoint(spline.middlePointIndex(piece)));
+      build.setEdgeControlPoint(plan.edges[k], spline.deBoorPoint(spline.middlePointIndex(piece)));
       if (spline.isClosed() || k > 0)
       {
-        to.setVertexPosition(from.edge(plan.edges[k]).vertices[0], spline.knotPoint(piece));
+        build.setVertexPosition(from.edge(plan.edges[k]).vertices[0], spline.knotPoint(piece));
       }
     }
   }
@@ -241,7 +244,7 @@ MoveOutcome moveMesh(const CurvedMesh& from, const VelocityField& field, double 
   {
     const MeshEdge& edge = to.edge(movedEdges[k]);
     const Point2 chordMid = 0.5 * (to.position(edge.vertices[0]) + to.position(edge.vertices[1]));
-    to.setEdgeControlPoint(movedEdges[k], 2.0 * moved.positions[edgeOffset + k] - chordMid);
+    build.setEdgeControlPoint(movedEdges[k], 2.0 * moved.positions[edgeOffset + k] - chordMid);
   }
 
   outcome.valid = true;

@@ -1,6 +1,7 @@
 #include "Simulation/SimulationInternal.h"
 
 #include "Mesh/CanonicalMesh.h"
+#include "Mesh/CurvedMeshBuilder.h"
 
 #include <algorithm>
 #include <array>
@@ -192,7 +193,7 @@ void joinParts(std::vector<ObjectPart>& parts, CurvedMesh& mesh, NodeFields& fie
     meshes.push_back(&part.mesh);
     loops.push_back(part.loops);
   }
-  CurvedMesh::sideBySide(meshes, loops, mesh, parallelFor);
+  CurvedMeshBuilder(mesh).sideBySideFrom(meshes, loops, parallelFor);
   fields = emptyFieldsLike(parts.empty() ? NodeFields() : parts.front().fields);
   if (fields.fieldCount() == 0)
   {

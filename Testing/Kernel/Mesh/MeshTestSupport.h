@@ -4,6 +4,7 @@
 
 #include "Geometry/QuadraticBSpline.h"
 #include "Mesh/CurvedMesh.h"
+#include "Mesh/CurvedMeshBuilder.h"
 #include "Predicates/ExactPredicates.h"
 
 #include <gtest/gtest.h>
@@ -48,10 +49,11 @@ inline Point2 mid(const Point2& a, const Point2& b)
 inline CurvedMesh bigTriangleMesh()
 {
   CurvedMesh mesh;
-  const VertexId a = mesh.addVertex(Point2(-100.0, -100.0));
-  const VertexId b = mesh.addVertex(Point2(100.0, -100.0));
-  const VertexId c = mesh.addVertex(Point2(0.0, 100.0));
-  mesh.addTriangle(a, b, c);
+  CurvedMeshBuilder build(mesh);
+  const VertexId a = build.addVertex(Point2(-100.0, -100.0));
+  const VertexId b = build.addVertex(Point2(100.0, -100.0));
+  const VertexId c = build.addVertex(Point2(0.0, 100.0));
+  build.addTriangle(a, b, c);
   return mesh;
 }
 

@@ -4,6 +4,7 @@
 
 #include "Geometry/MortonOrder.h"
 #include "Geometry/Shapes.h"
+#include "Mesh/CurvedMeshBuilder.h"
 #include "Operations/Maintenance.h"
 #include "Operations/Triangulate.h"
 #include "Simulation/Simulation.h"
@@ -136,7 +137,7 @@ CurvedMesh meshWithDeadRecords()
     const MeshTriangle& record = mesh.triangle(t);
     if (record.n[0] == NoId || record.n[1] == NoId || record.n[2] == NoId)
     {
-      mesh.removeTriangle(t);
+      CurvedMeshBuilder(mesh).removeTriangle(t);
       break;
     }
   }
@@ -222,15 +223,15 @@ TEST(CanonicalMesh, PartsSideBySideAreTheirJoinedInputRebuilt)
   }
   // Into a mesh with records of its own (and free lists): the same records.
   CurvedMesh into = meshWithDeadRecords();
-  CurvedMesh::sideBySide({ &disc, &objects }, loops, into);
+  CurvedMeshBuilder(into).sideBySideFrom({ &disc, &objects }, loops);
   EXPECT_TRUE(identicalRecords(into, joined, &why)) << why;
   EXPECT_TRUE(into.isValid(true));
-  EXPECT_THROW(CurvedMesh::sideBySide({ &disc, &into }, loops, into), std::logic_error);
+  EXPECT_THROW(CurvedMeshBuilder(into).sideBySideFrom({ &disc, &into }, loops), std::logic_error);
   EXPECT_EQ(CurvedMesh::sideBySide({}, {}).triangleCount(), 0);
   EXPECT_THROW(CurvedMesh::sideBySide({ &disc }, {}), InputError);
   EXPECT_THROW(CurvedMesh::sideBySide({ &disc, &objects }, { { 2 }, { 0 } }), InputError);
   CurvedMesh holed = objects;
-  holed.removeTrianglesAround(holed.triangle(0).v[0]);
+  CurvedMeshBuilder(holed).removeTrianglesAround(holed.triangle(0).v[0]);
   EXPECT_THROW(CurvedMesh::sideBySide({ &holed }, { { 0, 1 } }), InputError);
 }
 
@@ -256,7 +257,7 @@ TEST(CanonicalMesh, PartsSideBySideOnThreadsAreTheSame)
   const ParallelFor twoThreads = threadedFor(2);
   std::string why;
   CurvedMesh into;
-  CurvedMesh::sideBySide(parts, loops, into, twoThreads);
+  CurvedMeshBuilder(into).sideBySideFrom(parts, loops, twoThreads);
   EXPECT_TRUE(identicalRecords(into, serial, &why)) << why;
   for (const EdgeId e : into.edgeIds())
   {
@@ -265,13 +266,13 @@ TEST(CanonicalMesh, PartsSideBySideOnThreadsAreTheSame)
   EXPECT_TRUE(into.isValid(true));
   const std::vector<const CurvedMesh*> fewer(parts.begin(), parts.begin() + 7);
   const std::vector<std::vector<int>> fewerLoops(loops.begin(), loops.begin() + 7);
-  CurvedMesh::sideBySide(fewer, fewerLoops, into, twoThreads); // from a larger mesh
+  CurvedMeshBuilder(into).sideBySideFrom(fewer, fewerLoops, twoThreads); // from a larger mesh
   EXPECT_TRUE(identicalRecords(into, CurvedMesh::sideBySide(fewer, fewerLoops), &why)) << why;
-  CurvedMesh::sideBySide(parts, loops, into, twoThreads); // and back to a larger one
+  CurvedMeshBuilder(into).sideBySideFrom(parts, loops, twoThreads); // and back to a larger one
   EXPECT_TRUE(identicalRecords(into, serial, &why)) << why;
   std::vector<std::vector<int>> unmapped = loops;
   unmapped[19] = {}; // part 19 is a disc: its loop 0 is not mapped
-  EXPECT_THROW(CurvedMesh::sideBySide(parts, unmapped, into, twoThreads), InputError);
+  EXPECT_THROW(CurvedMeshBuilder(into).sideBySideFrom(parts, unmapped, twoThreads), InputError);
   EXPECT_EQ(into.triangleCount(), 0);
   EXPECT_EQ(into.triangleIdEnd(), 0);
 }
@@ -295,7 +296,7 @@ TEST(CanonicalMesh, CopyFromIsACopyInAnyStorage)
   for (const CurvedMesh* before : { static_cast<const CurvedMesh*>(nullptr), &larger, &smaller })
   {
     CurvedMesh copy = before ? *before : CurvedMesh();
-    copy.copyFrom(coarsened);
+    CurvedMeshBuilder(copy).copyFrom(coarsened);
     std::string why;
     EXPECT_TRUE(identicalRecords(copy, coarsened, &why)) << why;
     for (const EdgeId e : copy.edgeIds())
@@ -325,8 +326,8 @@ TEST(CanonicalMesh, DeadRecordsAndIsolatedVerticesAreDropped)
     }
   }
   ASSERT_NE(boundaryTriangle, NoId);
-  mesh.removeTriangle(boundaryTriangle);
-  const VertexId isolated = mesh.addVertex(Point2(10.0, 10.0));
+  CurvedMeshBuilder(mesh).removeTriangle(boundaryTriangle);
+  const VertexId isolated = CurvedMeshBuilder(mesh).addVertex(Point2(10.0, 10.0));
   CompactionMaps maps;
   const CurvedMesh canonical = canonicalMesh(mesh, &maps);
   EXPECT_EQ(canonical.triangleCount(), triangles - 1);
@@ -411,7 +412,7 @@ TEST(CanonicalMesh, RenumberIntoAnyOrderIsFromTrianglesOfThatOrder)
     const std::vector<VertexId> vertices = shuffledIds(mesh.vertexCount(), random);
     const std::vector<TriangleId> triangles = shuffledIds(mesh.triangleCount(), random);
     CompactionMaps maps;
-    mesh.renumberInto(vertices, triangles, into, maps);
+    CurvedMeshBuilder(into).renumberFrom(mesh, vertices, triangles, maps);
     const CurvedMesh slow =
       CurvedMesh::fromTriangles(permutedInput(canonicalMeshInput(mesh), vertices, triangles));
     std::string why;
@@ -429,7 +430,7 @@ TEST(CanonicalMesh, RenumberIntoAnyOrderIsFromTrianglesOfThatOrder)
         into.edgeBetween(maps.vertices[edge.vertices[0]], maps.vertices[edge.vertices[1]]));
     }
     // New records come from the end, as in a fresh mesh.
-    const VertexId added = into.addVertex(Point2(9.0, 9.0));
+    const VertexId added = CurvedMeshBuilder(into).addVertex(Point2(9.0, 9.0));
     EXPECT_EQ(added, into.vertexIdEnd() - 1);
   }
 }
@@ -443,7 +444,7 @@ TEST(CanonicalMesh, RenumberIntoRefusesListsThatAreNotTheMesh)
   CompactionMaps maps;
   auto refused = [&](std::vector<VertexId> v, std::vector<TriangleId> t)
   {
-    EXPECT_THROW(mesh.renumberInto(v, t, into, maps), InputError);
+    EXPECT_THROW(CurvedMeshBuilder(into).renumberFrom(mesh, v, t, maps), InputError);
     EXPECT_EQ(into.triangleIdEnd(), 0); // left empty
     EXPECT_EQ(into.vertexIdEnd(), 0);
   };
@@ -454,13 +455,16 @@ TEST(CanonicalMesh, RenumberIntoRefusesListsThatAreNotTheMesh)
   refused(std::vector<VertexId>(vertices.begin() + 1, vertices.end()), triangles);
   std::vector<VertexId> extra = vertices;
   CurvedMesh withIsolated = mesh;
-  extra.push_back(withIsolated.addVertex(Point2(9.0, 9.0)));
-  EXPECT_THROW(withIsolated.renumberInto(extra, triangles, into, maps), InputError); // unused
+  extra.push_back(CurvedMeshBuilder(withIsolated).addVertex(Point2(9.0, 9.0)));
+  EXPECT_THROW(CurvedMeshBuilder(into).renumberFrom(withIsolated, extra, triangles, maps),
+    InputError); // unused
   refused(vertices, { triangles[0], triangles[0] });
   refused(vertices, { mesh.triangleIdEnd() });
-  EXPECT_THROW(mesh.renumberInto(vertices, triangles, const_cast<CurvedMesh&>(mesh), maps),
+  EXPECT_THROW(
+    CurvedMeshBuilder(const_cast<CurvedMesh&>(mesh)).renumberFrom(mesh, vertices, triangles, maps),
     std::logic_error);
-  mesh.renumberInto(vertices, triangles, into, maps); // and the lists of the mesh are fine
+  // and the lists of the mesh are fine
+  CurvedMeshBuilder(into).renumberFrom(mesh, vertices, triangles, maps);
   EXPECT_TRUE(identicalRecords(into, mesh));
 }
 
@@ -558,7 +562,8 @@ TEST(CanonicalMesh, IdenticalRecordsNamesTheFirstDifference)
 {
   const CurvedMesh mesh = canonicalMesh(twoObjects());
   CurvedMesh moved = mesh;
-  moved.setVertexPosition(3, mesh.position(3) + Point2(0.0, std::ldexp(1.0, -40)));
+  CurvedMeshBuilder(moved).setVertexPosition(
+    3, mesh.position(3) + Point2(0.0, std::ldexp(1.0, -40)));
   std::string why;
   EXPECT_FALSE(identicalRecords(mesh, moved, &why));
   EXPECT_EQ(why, "vertex 3 differs");
@@ -569,7 +574,7 @@ TEST(CanonicalMesh, IdenticalRecordsNamesTheFirstDifference)
   if (p.x() == 0.0)
   {
     p.x() = std::signbit(p.x()) ? 0.0 : -0.0;
-    negativeZero.setVertexPosition(v, p);
+    CurvedMeshBuilder(negativeZero).setVertexPosition(v, p);
     EXPECT_FALSE(identicalRecords(mesh, negativeZero));
   }
   EXPECT_TRUE(identicalRecords(mesh, mesh));

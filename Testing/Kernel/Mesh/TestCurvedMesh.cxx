@@ -1,6 +1,7 @@
 #include "Mesh/CurvedMesh.h"
 
 #include "MeshTestSupport.h"
+#include "Mesh/CurvedMeshBuilder.h"
 #include "Predicates/ExactPredicates.h"
 
 #include <gtest/gtest.h>
@@ -230,9 +231,9 @@ TEST(CurvedMesh, FlipsRefused)
   EXPECT_FALSE(boundary.status.isOk());
   // A marked constraint inside is not flipped either.
   const EdgeId diagonal = mesh.edgeBetween(0, 2);
-  mesh.setConstraint(diagonal, true);
+  CurvedMeshBuilder(mesh).setConstraint(diagonal, true);
   EXPECT_EQ(mesh.flipEdge(diagonal).refusal, Refusal::Constraint);
-  mesh.setConstraint(diagonal, false);
+  CurvedMeshBuilder(mesh).setConstraint(diagonal, false);
   EXPECT_TRUE(mesh.canFlip(diagonal).done());
 
   // Non-convex: with vertex 1 at (2, 1.5) the quad (0, 1, 2, 3) is reflex at vertex 2, so
@@ -725,26 +726,26 @@ TEST(CurvedMesh, BuildingBlocksAndCompaction)
   {
     for (const TriangleId t : mesh.trianglesAround(corner))
     {
-      mesh.removeTriangle(t);
+      CurvedMeshBuilder(mesh).removeTriangle(t);
     }
     EXPECT_EQ(mesh.vertex(corner).triangle, NoId);
   }
   EXPECT_FALSE(mesh.isValid()); // isolated vertices
   for (const VertexId corner : { 0, 1, 2 })
   {
-    mesh.removeIsolatedVertex(corner);
+    CurvedMeshBuilder(mesh).removeIsolatedVertex(corner);
   }
   // (0, 0) lies inside the triangle of the other three.
   EXPECT_EQ(mesh.vertexCount(), 4);
   EXPECT_EQ(mesh.triangleCount(), 3);
   expectValid(mesh);
-  EXPECT_THROW(mesh.removeIsolatedVertex(3), InputError);
+  EXPECT_THROW(CurvedMeshBuilder(mesh).removeIsolatedVertex(3), InputError);
   EXPECT_THROW(mesh.vertex(0), InputError);
 
   // Ids are reused, then compacted away.
-  const VertexId reused = mesh.addVertex(Point2(40, 40));
+  const VertexId reused = CurvedMeshBuilder(mesh).addVertex(Point2(40, 40));
   EXPECT_LT(reused, 3);
-  mesh.removeIsolatedVertex(reused);
+  CurvedMeshBuilder(mesh).removeIsolatedVertex(reused);
   const CompactionMaps maps = mesh.compact();
   EXPECT_EQ(mesh.vertexIdEnd(), 4);
   EXPECT_EQ(mesh.triangleIdEnd(), 3);
@@ -754,16 +755,17 @@ TEST(CurvedMesh, BuildingBlocksAndCompaction)
 
   // addTriangle links to existing edges; a repeated side is refused.
   CurvedMesh built;
-  const VertexId a = built.addVertex(Point2(0, 0));
-  const VertexId b = built.addVertex(Point2(1, 0));
-  const VertexId c = built.addVertex(Point2(0, 1));
-  const VertexId d = built.addVertex(Point2(1, 1));
-  const TriangleId t0 = built.addTriangle(a, b, c);
-  const TriangleId t1 = built.addTriangle(b, d, c);
+  CurvedMeshBuilder build(built);
+  const VertexId a = build.addVertex(Point2(0, 0));
+  const VertexId b = build.addVertex(Point2(1, 0));
+  const VertexId c = build.addVertex(Point2(0, 1));
+  const VertexId d = build.addVertex(Point2(1, 1));
+  const TriangleId t0 = build.addTriangle(a, b, c);
+  const TriangleId t1 = build.addTriangle(b, d, c);
   EXPECT_EQ(built.triangle(t0).n[1], t1);
   EXPECT_EQ(built.triangle(t1).n[2], t0);
-  EXPECT_THROW(built.addTriangle(a, b, d), InputError);
-  EXPECT_THROW(built.addTriangle(a, a, d), InputError);
+  EXPECT_THROW(build.addTriangle(a, b, d), InputError);
+  EXPECT_THROW(build.addTriangle(a, a, d), InputError);
   expectValid(built);
   EXPECT_TRUE(built.flipEdge(built.edgeBetween(b, c)).done());
   expectValid(built);
@@ -782,15 +784,15 @@ TEST(CurvedMesh, TagsAndMovesRefuseInvalid)
   EXPECT_TRUE(mesh.moveVertex(1, Point2(1.1, -0.1)).done());
   EXPECT_THROW(mesh.moveVertex(1, Point2(std::nan(""), 0)), InputError);
   expectValid(mesh);
-  EXPECT_THROW(mesh.setEdgeBoundary(diagonal, EdgeBoundaryTag(), 0), InputError);
+  EXPECT_THROW(CurvedMeshBuilder(mesh).setEdgeBoundary(diagonal, EdgeBoundaryTag(), 0), InputError);
   EdgeBoundaryTag tag;
   tag.loop = 0;
   tag.curve = 0;
   tag.piece = 0;
   tag.startParameter = 0;
   tag.endParameter = 1;
-  EXPECT_THROW(mesh.setEdgeBoundary(diagonal, tag, 1), InputError);
-  mesh.setEdgeBoundary(diagonal, tag, 2);
+  EXPECT_THROW(CurvedMeshBuilder(mesh).setEdgeBoundary(diagonal, tag, 1), InputError);
+  CurvedMeshBuilder(mesh).setEdgeBoundary(diagonal, tag, 2);
   EXPECT_EQ(mesh.edge(diagonal).vertices[0], 2);
   EXPECT_EQ(mesh.flipEdge(diagonal).refusal, Refusal::Constraint);
   // Left/right sides follow the new direction.
@@ -799,7 +801,7 @@ TEST(CurvedMesh, TagsAndMovesRefuseInvalid)
   EXPECT_EQ(mesh.triangle(e.triangles[0]).v[mesh.edgeSlot(e.triangles[0], diagonal)], 2);
   // One tagged piece alone is not a spline: the check reports it.
   EXPECT_FALSE(mesh.check().valid);
-  mesh.clearEdgeBoundary(diagonal);
+  CurvedMeshBuilder(mesh).clearEdgeBoundary(diagonal);
   expectValid(mesh);
 }
 

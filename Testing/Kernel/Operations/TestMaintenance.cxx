@@ -2,6 +2,7 @@
 
 #include "OperationsTestSupport.h"
 #include "Geometry/TriangleGeometry.h"
+#include "Mesh/CurvedMeshBuilder.h"
 #include "Operations/FieldTransfer.h"
 #include "Operations/VertexDeletion.h"
 
@@ -24,11 +25,11 @@ void applyLinearMap(CurvedMesh& mesh, const Eigen::Matrix2d& A)
 {
   for (const VertexId v : mesh.vertexIds())
   {
-    mesh.setVertexPosition(v, A * mesh.position(v));
+    CurvedMeshBuilder(mesh).setVertexPosition(v, A * mesh.position(v));
   }
   for (const EdgeId e : mesh.edgeIds())
   {
-    mesh.setEdgeControlPoint(e, A * mesh.controlPoint(e));
+    CurvedMeshBuilder(mesh).setEdgeControlPoint(e, A * mesh.controlPoint(e));
   }
 }
 
@@ -490,14 +491,14 @@ TEST(Maintenance, SmoothingAfterRefinementIsTheWholePass)
     {
       if (!isBoundaryVertex(mesh, v))
       {
-        mesh.setVertexPosition(v, swirled(mesh.position(v)));
+        CurvedMeshBuilder(mesh).setVertexPosition(v, swirled(mesh.position(v)));
       }
     }
     for (const EdgeId e : mesh.edgeIds())
     {
       if (!mesh.isBoundaryEdge(e))
       {
-        mesh.setEdgeControlPoint(e, swirled(mesh.controlPoint(e)));
+        CurvedMeshBuilder(mesh).setEdgeControlPoint(e, swirled(mesh.controlPoint(e)));
       }
     }
     MaintenanceSettings settings;

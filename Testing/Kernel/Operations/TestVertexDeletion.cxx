@@ -6,6 +6,7 @@
 #include "Geometry/Shapes.h"
 #include "Mesh/CanonicalMesh.h"
 #include "Mesh/CurvedMesh.h"
+#include "Mesh/CurvedMeshBuilder.h"
 #include "Operations/Triangulate.h"
 #include "Predicates/ExactPredicates.h"
 
@@ -398,10 +399,10 @@ TEST(VertexDeletion, BadInput)
   EXPECT_EQ(boundary.status.code(), StatusCode::InvalidInput);
   expectSameRecords(before, mesh);
   // A constraint spoke cannot be flipped.
-  mesh.setConstraint(mesh.edgeBetween(0, 1), true);
+  CurvedMeshBuilder(mesh).setConstraint(mesh.edgeBetween(0, 1), true);
   const VertexDeletionResult constrained = deleteVertex(mesh, 0);
   EXPECT_EQ(constrained.refusal, DeletionRefusal::ConstraintEdge);
-  mesh.setConstraint(mesh.edgeBetween(0, 1), false);
+  CurvedMeshBuilder(mesh).setConstraint(mesh.edgeBetween(0, 1), false);
   ASSERT_TRUE(deleteVertex(mesh, 0).done());
   EXPECT_THROW(deleteVertex(mesh, 0), InputError); // now dead
   // Tagged boundary vertices of a triangulated circle are refused.
@@ -439,12 +440,12 @@ TEST(VertexDeletion, StarCheckpointUndoesSpokeFlips)
     {
       continue;
     }
-    const CurvedMesh::Checkpoint saved = mesh.checkpointStar(v);
+    const CurvedMesh::Checkpoint saved = CurvedMeshBuilder(mesh).checkpointStar(v);
     for (const EdgeId spoke : mesh.edgesAround(v))
     {
       flipped += mesh.flipEdge(spoke, FlipPolicy::Straighten).done() ? 1 : 0;
     }
-    mesh.rollBack(saved);
+    CurvedMeshBuilder(mesh).rollBack(saved);
     std::string why;
     ASSERT_TRUE(identicalRecords(before, mesh, &why)) << "vertex " << v << ": " << why;
   }

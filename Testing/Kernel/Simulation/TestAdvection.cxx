@@ -4,6 +4,7 @@
 
 #include "Geometry/BoundaryMarkers.h"
 #include "Geometry/Shapes.h"
+#include "Mesh/CurvedMeshBuilder.h"
 #include "Operations/Maintenance.h"
 #include "Operations/Triangulate.h"
 #include "Simulation/Integrators.h"
@@ -493,7 +494,7 @@ TEST(Advection, FromIntoIsTheInPlaceAdvect)
     CurvedMesh inPlace = start;
     const AdvectionResult expected = advect(inPlace, field, 0.0, c.dt, c.options);
     CurvedMesh to = circleMesh(); // holding records of its own
-    to.setVertexPosition(0, to.position(0) * 0.5);
+    CurvedMeshBuilder(to).setVertexPosition(0, to.position(0) * 0.5);
     const AdvectionResult got = advect(start, to, field, 0.0, c.dt, c.options);
     EXPECT_EQ(got.status.code(), expected.status.code()) << c.name;
     EXPECT_EQ(got.subSteps, expected.subSteps) << c.name;
@@ -609,10 +610,11 @@ TEST(Advection, RawVertexSetterChecksItsInput)
 {
   CurvedMesh mesh = circleMesh();
   const VertexId v = mesh.vertexIds().front();
-  mesh.setVertexPosition(v, Point2(0.125, -0.25));
+  CurvedMeshBuilder(mesh).setVertexPosition(v, Point2(0.125, -0.25));
   EXPECT_EQ(mesh.position(v), Point2(0.125, -0.25));
-  EXPECT_THROW(mesh.setVertexPosition(v, Point2(std::nan(""), 0.0)), InputError);
-  EXPECT_THROW(mesh.setVertexPosition(mesh.vertexIdEnd(), Point2::Zero()), InputError);
+  EXPECT_THROW(CurvedMeshBuilder(mesh).setVertexPosition(v, Point2(std::nan(""), 0.0)), InputError);
+  EXPECT_THROW(
+    CurvedMeshBuilder(mesh).setVertexPosition(mesh.vertexIdEnd(), Point2::Zero()), InputError);
 }
 
 } // namespace

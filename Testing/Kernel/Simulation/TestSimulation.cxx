@@ -4,6 +4,7 @@
 #include "Geometry/OutlineFit.h"
 #include "Geometry/Shapes.h"
 #include "Mesh/CanonicalMesh.h"
+#include "Mesh/CurvedMeshBuilder.h"
 #include "Simulation/Integrators.h"
 #include "SimulationTestSupport.h"
 
@@ -288,14 +289,14 @@ TEST(Simulation, PinchIsDetected)
     const MeshEdge& edge = mesh.edge(e);
     if (inUpperArm(mesh.position(edge.vertices[0])) && inUpperArm(mesh.position(edge.vertices[1])))
     {
-      mesh.setEdgeControlPoint(e, edge.controlPoint + down);
+      CurvedMeshBuilder(mesh).setEdgeControlPoint(e, edge.controlPoint + down);
     }
   }
   for (const VertexId v : mesh.vertexIds())
   {
     if (inUpperArm(mesh.position(v)))
     {
-      mesh.setVertexPosition(v, mesh.position(v) + down);
+      CurvedMeshBuilder(mesh).setVertexPosition(v, mesh.position(v) + down);
     }
   }
   const Status pinch = detectCollisions(mesh);
