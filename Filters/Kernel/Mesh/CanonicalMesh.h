@@ -34,9 +34,10 @@
 namespace bezmesh
 {
 
-// See the file comment. The records are renumbered directly (CurvedMesh::renumberInto),
-// not looked up again as fromTriangles does. Throws InputError for a mesh whose records do
-// not fit together; never for a mesh for which isValid() holds.
+// See the file comment. The records are renumbered directly
+// (CurvedMeshBuilder::renumberFrom), not looked up again as fromTriangles does. Throws
+// InputError for a mesh whose records do not fit together; never for a mesh for which
+// isValid() holds.
 CurvedMesh canonicalMesh(const CurvedMesh& mesh, CompactionMaps* maps = nullptr);
 // canonicalMesh into `into`, whose storage is reused (`into` must not be `mesh`).
 void canonicalMeshInto(const CurvedMesh& mesh, CurvedMesh& into, CompactionMaps* maps = nullptr);

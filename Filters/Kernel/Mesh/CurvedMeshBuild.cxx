@@ -209,13 +209,13 @@ void CurvedMesh::renumberInto(const std::vector<VertexId>& vertices,
 {
   if (&into == this)
   {
-    throw std::logic_error("CurvedMesh::renumberInto: `into` is the mesh itself");
+    throw std::logic_error("CurvedMeshBuilder::renumberFrom: the source is the mesh itself");
   }
   into.clearKeepingStorage();
   try
   {
     this->renumberRecords(vertices, triangles, into, maps);
-    into.tagEdgesFromVertexTags("CurvedMesh::renumberInto");
+    into.tagEdgesFromVertexTags("CurvedMeshBuilder::renumberFrom");
   }
   catch (...)
   {
@@ -231,7 +231,7 @@ void CurvedMesh::renumberInto(const std::vector<VertexId>& vertices,
 void CurvedMesh::renumberRecords(const std::vector<VertexId>& vertices,
   const std::vector<TriangleId>& triangles, CurvedMesh& into, CompactionMaps& maps) const
 {
-  const std::string where = "CurvedMesh::renumberInto: ";
+  const std::string where = "CurvedMeshBuilder::renumberFrom: ";
   maps.vertices.assign(this->Vertices.size(), NoId);
   maps.edges.assign(this->Edges.size(), NoId);
   maps.triangles.assign(this->Triangles.size(), NoId);
@@ -358,7 +358,7 @@ void CurvedMesh::sideBySide(const std::vector<const CurvedMesh*>& parts,
 {
   if (std::find(parts.begin(), parts.end(), &into) != parts.end())
   {
-    throw std::logic_error("CurvedMesh::sideBySide: `into` is one of the parts");
+    throw std::logic_error("CurvedMeshBuilder::sideBySideFrom: the mesh is one of the parts");
   }
   try
   {

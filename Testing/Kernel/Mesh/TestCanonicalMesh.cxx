@@ -362,7 +362,7 @@ TEST(CanonicalMesh, IsFromTrianglesOfItsInput)
   }
 }
 
-// The input renumberInto stands for, built the slow way: the canonical input with its
+// The input renumberFrom stands for, built the slow way: the canonical input with its
 // vertices and triangles permuted (vertex k of the result is vertex vertexOrder[k] of the
 // canonical input, triangle k its triangle triangleOrder[k]).
 MeshInput permutedInput(const MeshInput& input, const std::vector<VertexId>& vertexOrder,
@@ -399,7 +399,7 @@ std::vector<std::int32_t> shuffledIds(std::int32_t count, std::mt19937& random)
   return ids;
 }
 
-// Any order: renumberInto is fromTriangles of the records in that order; the target's
+// Any order: renumberFrom is fromTriangles of the records in that order; the target's
 // old contents (a bigger mesh, another run's free lists) leave no trace.
 TEST(CanonicalMesh, RenumberIntoAnyOrderIsFromTrianglesOfThatOrder)
 {
