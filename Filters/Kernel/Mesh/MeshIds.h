@@ -3,7 +3,10 @@
 #ifndef bezmesh_MeshIds_h
 #define bezmesh_MeshIds_h
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
+#include <vector>
 
 namespace bezmesh
 {
@@ -14,6 +17,22 @@ using TriangleId = std::int32_t;
 // A boundary segment of a triangulation under construction (Mesh/LogicalTriangulation.h).
 using SegmentId = std::int32_t;
 constexpr std::int32_t NoId = -1;
+
+// The ids of `ids` that are not NoId, in order: the triangles an edge has, or those an
+// operation's result names.
+template <std::size_t N>
+std::vector<TriangleId> aliveOnly(const std::array<TriangleId, N>& ids)
+{
+  std::vector<TriangleId> alive;
+  for (const TriangleId t : ids)
+  {
+    if (t != NoId)
+    {
+      alive.push_back(t);
+    }
+  }
+  return alive;
+}
 
 } // namespace bezmesh
 

@@ -48,33 +48,6 @@ double* grownValues(std::vector<double>& data, int components, std::int32_t id)
   return data.data() + static_cast<std::size_t>(id) * components;
 }
 
-std::vector<TriangleId> edgeTriangles(const CurvedMesh& mesh, EdgeId e)
-{
-  std::vector<TriangleId> triangles;
-  for (const TriangleId t : mesh.edge(e).triangles)
-  {
-    if (t != NoId)
-    {
-      triangles.push_back(t);
-    }
-  }
-  return triangles;
-}
-
-template <std::size_t N>
-std::vector<TriangleId> aliveOf(const std::array<TriangleId, N>& ids)
-{
-  std::vector<TriangleId> triangles;
-  for (const TriangleId t : ids)
-  {
-    if (t != NoId)
-    {
-      triangles.push_back(t);
-    }
-  }
-  return triangles;
-}
-
 void addTo(FieldTransferReport* report, const FieldTransferReport& transfer)
 {
   if (report)
@@ -699,11 +672,11 @@ FieldTransferReport transferMeshChange(
 FlipResult flipEdgeWithFields(CurvedMesh& mesh, NodeFields& fields, EdgeId e, FlipPolicy policy,
   FieldTransferReport* report)
 {
-  const FieldPatch patch = captureFieldPatch(mesh, fields, edgeTriangles(mesh, e));
+  const FieldPatch patch = captureFieldPatch(mesh, fields, aliveOnly(mesh.edge(e).triangles));
   const FlipResult result = mesh.flipEdge(e, policy);
   if (result.done())
   {
-    addTo(report, transferFieldPatch(mesh, fields, patch, aliveOf(result.triangles)));
+    addTo(report, transferFieldPatch(mesh, fields, patch, aliveOnly(result.triangles)));
   }
   return result;
 }
@@ -715,7 +688,7 @@ InsertResult insertInTriangleWithFields(CurvedMesh& mesh, NodeFields& fields, Tr
   const InsertResult result = mesh.insertInTriangle(t, p);
   if (result.done())
   {
-    addTo(report, transferFieldPatch(mesh, fields, patch, aliveOf(result.triangles)));
+    addTo(report, transferFieldPatch(mesh, fields, patch, aliveOnly(result.triangles)));
   }
   return result;
 }
@@ -727,7 +700,7 @@ InsertResult insertAtCoordinatesWithFields(CurvedMesh& mesh, NodeFields& fields,
   const InsertResult result = mesh.insertAtCoordinates(t, coords);
   if (result.done())
   {
-    addTo(report, transferFieldPatch(mesh, fields, patch, aliveOf(result.triangles)));
+    addTo(report, transferFieldPatch(mesh, fields, patch, aliveOnly(result.triangles)));
   }
   return result;
 }
@@ -735,11 +708,11 @@ InsertResult insertAtCoordinatesWithFields(CurvedMesh& mesh, NodeFields& fields,
 SplitEdgeResult splitEdgeWithFields(
   CurvedMesh& mesh, NodeFields& fields, EdgeId e, double s, FieldTransferReport* report)
 {
-  const FieldPatch patch = captureFieldPatch(mesh, fields, edgeTriangles(mesh, e));
+  const FieldPatch patch = captureFieldPatch(mesh, fields, aliveOnly(mesh.edge(e).triangles));
   const SplitEdgeResult result = mesh.splitEdge(e, s);
   if (result.done())
   {
-    addTo(report, transferFieldPatch(mesh, fields, patch, aliveOf(result.triangles)));
+    addTo(report, transferFieldPatch(mesh, fields, patch, aliveOnly(result.triangles)));
   }
   return result;
 }
@@ -747,11 +720,11 @@ SplitEdgeResult splitEdgeWithFields(
 SplitEdgeResult splitEdgeAtPointWithFields(CurvedMesh& mesh, NodeFields& fields, EdgeId e,
   const Point2& p, FieldTransferReport* report)
 {
-  const FieldPatch patch = captureFieldPatch(mesh, fields, edgeTriangles(mesh, e));
+  const FieldPatch patch = captureFieldPatch(mesh, fields, aliveOnly(mesh.edge(e).triangles));
   const SplitEdgeResult result = mesh.splitEdgeAtPoint(e, p);
   if (result.done())
   {
-    addTo(report, transferFieldPatch(mesh, fields, patch, aliveOf(result.triangles)));
+    addTo(report, transferFieldPatch(mesh, fields, patch, aliveOnly(result.triangles)));
   }
   return result;
 }
@@ -759,7 +732,7 @@ SplitEdgeResult splitEdgeAtPointWithFields(CurvedMesh& mesh, NodeFields& fields,
 SmoothingResult smoothEdgeWithFields(CurvedMesh& mesh, NodeFields& fields, EdgeId e,
   const SmoothingOptions& options, FieldTransferReport* report)
 {
-  const std::vector<TriangleId> star = edgeTriangles(mesh, e);
+  const std::vector<TriangleId> star = aliveOnly(mesh.edge(e).triangles);
   const FieldPatch patch = captureFieldPatch(mesh, fields, star);
   const SmoothingResult result = smoothEdge(mesh, e, options);
   if (result.moved)
@@ -785,7 +758,7 @@ MoveResult moveVertexWithFields(CurvedMesh& mesh, NodeFields& fields, VertexId v
 MoveResult moveEdgeControlPointWithFields(CurvedMesh& mesh, NodeFields& fields, EdgeId e,
   const Point2& p, FieldTransferReport* report)
 {
-  const std::vector<TriangleId> star = edgeTriangles(mesh, e);
+  const std::vector<TriangleId> star = aliveOnly(mesh.edge(e).triangles);
   const FieldPatch patch = captureFieldPatch(mesh, fields, star);
   const MoveResult result = mesh.moveEdgeControlPoint(e, p);
   if (result.done())
@@ -818,7 +791,7 @@ VertexDeletionResult deleteVertexWithFields(CurvedMesh& mesh, NodeFields& fields
     {
       if (!sameEdgeState(mesh, e, edges))
       {
-        const std::vector<TriangleId> sides = edgeTriangles(mesh, e);
+        const std::vector<TriangleId> sides = aliveOnly(mesh.edge(e).triangles);
         region.insert(region.end(), sides.begin(), sides.end());
       }
     }

@@ -24,21 +24,6 @@ namespace bezmesh
 namespace maintenance
 {
 
-// The ids that are not NoId, in order.
-template <std::size_t N>
-std::vector<TriangleId> aliveOnly(const std::array<TriangleId, N>& ids)
-{
-  std::vector<TriangleId> alive;
-  for (const TriangleId t : ids)
-  {
-    if (t != NoId)
-    {
-      alive.push_back(t);
-    }
-  }
-  return alive;
-}
-
 // Carries point fields through one local operation: the triangles it replaces are captured
 // before, the nodes it creates or moves are interpolated in them after. Every operation
 // that changes the mesh hands it the triangles it changed, so it also records them for
