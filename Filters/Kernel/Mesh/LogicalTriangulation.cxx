@@ -321,29 +321,11 @@ std::vector<TriangleId> LogicalTriangulation::trianglesNearSegment(SegmentId s) 
 
 void LogicalTriangulation::markSegment(SegmentId s)
 {
-  const Segment& seg = this->Segments[s];
-  const Side e = this->findEdge(seg.a, seg.b);
-  if (e[0] == NoId)
-  {
-    return;
-  }
-  Triangle& t = this->Triangles[e[0]];
-  t.segment[e[1]] = s;
-  const TriangleId u = t.n[e[1]];
-  if (u != NoId)
-  {
-    Triangle& other = this->Triangles[u];
-    for (int j = 0; j < 3; ++j)
-    {
-      if (other.n[j] == e[0])
-      {
-        other.segment[j] = s;
-      }
-    }
-  }
+  this->setSegmentMark(s, s);
 }
 
-void LogicalTriangulation::unmarkSegment(SegmentId s)
+// Sets both sides of the segment's edge (when it exists) to `mark`: the segment, or NoId.
+void LogicalTriangulation::setSegmentMark(SegmentId s, SegmentId mark)
 {
   const Segment& seg = this->Segments[s];
   const Side e = this->findEdge(seg.a, seg.b);
@@ -352,7 +334,7 @@ void LogicalTriangulation::unmarkSegment(SegmentId s)
     return;
   }
   Triangle& t = this->Triangles[e[0]];
-  t.segment[e[1]] = NoId;
+  t.segment[e[1]] = mark;
   const TriangleId u = t.n[e[1]];
   if (u != NoId)
   {
@@ -361,7 +343,7 @@ void LogicalTriangulation::unmarkSegment(SegmentId s)
     {
       if (other.n[j] == e[0])
       {
-        other.segment[j] = NoId;
+        other.segment[j] = mark;
       }
     }
   }
@@ -773,7 +755,7 @@ VertexId LogicalTriangulation::splitSegment(SegmentId s)
   const int knot = spline.insertKnot(t);
   const Point2 m = spline.knotPoint(knot);
   const Side edge = this->findEdge(seg.a, seg.b);
-  this->unmarkSegment(s);
+  this->setSegmentMark(s, NoId);
   // Inside the mesh: plain Delaunay insertion (the chord is no constraint any more). Beyond
   // the domain's outer edge (a piece bulging outwards, nothing meshed there): split the
   // chord's edge, m as the apex of the triangles on either side of it, if they stay

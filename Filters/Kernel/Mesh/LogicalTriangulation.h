@@ -154,7 +154,7 @@ private:
   VertexId insertIntoEdge(TriangleId t, int side, const Point2& p, Touched* touched);
   void legalise(TriangleId t, int side, Touched* touched);
   void flip(TriangleId t, int side);
-  void unmarkSegment(SegmentId s);
+  void setSegmentMark(SegmentId s, SegmentId mark);
   void removeSliverOutsideCurve(VertexId a, VertexId b, VertexId v);
   double splitParameter(const Segment& seg) const;
 
