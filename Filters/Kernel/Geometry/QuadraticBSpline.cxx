@@ -670,7 +670,8 @@ ControlPointFitter::ControlPointFitter(
 
   // Normal equations: the B-spline design matrix is banded (cyclically for a closed loop)
   // and well conditioned for samples spread over every knot interval, so a sparse
-  // Cholesky factorisation is accurate and an order of magnitude faster than sparse QR.
+  // Cholesky factorisation of the small banded product is accurate, and much cheaper than
+  // a sparse QR of the tall design matrix.
   // A knot interval without enough samples shows as a (near) zero pivot.
   const Eigen::SparseMatrix<double> product = normal->design.transpose() * normal->design;
   normal->ldlt.compute(product);

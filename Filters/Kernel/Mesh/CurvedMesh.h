@@ -341,8 +341,10 @@ public:
   // The edge as a quadratic Bezier curve from vertices[0] to vertices[1].
   BezierCurve edgeCurve(EdgeId e) const;
   ValidityCertificate certify(TriangleId t) const;
-  bool isCertifiedValid(TriangleId t) const; // certify(t).validity == Valid, decided faster
-  // certify(t)'s validity and lowerBound, decided as fast (certifiedLowerBound).
+  // certify(t).validity == Valid, without building the certificate (isCertifiedValid of
+  // Predicates/TriangleValidity.h).
+  bool isCertifiedValid(TriangleId t) const;
+  // certify(t)'s validity and lowerBound, decided the same way (certifiedLowerBound).
   ValidityBound certifiedLowerBound(TriangleId t) const;
   double area(TriangleId t) const; // of the curved triangle (signedArea)
   double totalArea() const;

@@ -11,8 +11,9 @@
 //    after it leaves a smaller logical angle than the mesh had before and below the bound;
 // 4. checks: collisions and pinches (detectCollisions: the boundary loops of different
 //    objects meet, or a loop meets itself: tearing and merging are out of scope, so the
-//    step fails), and, when checkEveryStep, mesh.check() (every invariant of DESIGN.md
-//    section 4 but the Delaunay one, which refused flips may leave).
+//    step fails), and, when checkEveryStep, mesh.check() (every invariant of
+//    Documentation/Design.md, "Invariants", but the Delaunay one, which refused flips may
+//    leave).
 // A step that fails anywhere leaves the mesh, the fields, the time and the step count
 // exactly as they were before it, and its report says why.
 //
@@ -186,13 +187,13 @@ private:
   Objects objectsForStep();
 
   // The state's mesh: a join of several objects writes into it once the step has
-  // succeeded (reusing its memory: at 1e6 triangles fresh pages were half the join's time).
+  // succeeded, reusing its memory, so that a join faults in no fresh pages.
   CurvedMesh Mesh;
   std::unique_ptr<Objects> Kept; // the objects of the last step's join, or none
   AdvectionCache Cache;          // of the mesh's advection, for a mesh of one object
   // For a mesh of one object: the memory of the last step's meshes (stale records), which
   // the next step overwrites (the moved mesh, and its canonical renumbering) instead of
-  // faulting in fresh pages (at 1e6 triangles, 8% of a step).
+  // faulting in fresh pages.
   CurvedMesh Moved;
   CurvedMesh Renumbered;
   NodeFields Fields;

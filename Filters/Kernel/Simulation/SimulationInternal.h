@@ -50,10 +50,10 @@ struct JoinedIds
 };
 
 // The mesh renumbered as a written frame gives it back, its fields following. After a
-// coarsening, which scatters the numbering over the whole mesh (at 1e5 triangles, 95% of
-// neighbouring triangles were within 256 ids of each other before the first coarsening,
-// 27% after it and 5% after the second), the triangles are renumbered along a Morton
-// curve: the canonical form of the spatially ordered mesh, so a frame still gives it back.
+// coarsening, whose refilled holes take ids freed anywhere in the mesh and so scatter the
+// numbering, the triangles are renumbered along a Morton curve, so that neighbours stay
+// near in memory: the canonical form of the spatially ordered mesh, so a frame still gives
+// it back.
 // With `storage`, the canonical mesh is built in its memory, and the mesh's own is left in
 // it (its records stale).
 void canonicalize(
