@@ -33,6 +33,7 @@ set(bezmesh_kernel_sources
   Simulation/VelocityField.cxx
   Simulation/Integrators.cxx
   Simulation/Advection.cxx
+  Operations/EarClipping.cxx
   Operations/VertexDeletion.cxx
   Operations/Coarsening.cxx
   Operations/Maintenance.cxx

@@ -2,6 +2,7 @@
 
 #include "Geometry/Constants.h"
 #include "Mesh/CurvedMeshBuilder.h"
+#include "Operations/EarClipping.h"
 #include "Predicates/ExactPredicates.h"
 #include "Predicates/TriangleValidity.h"
 
@@ -140,54 +141,6 @@ Point2 fitFreePoint(const QuadraticBSpline& spline, int free, const PointList& s
 }
 
 using SavedEdge = CurvedMeshBuilder::EdgeData;
-
-// Ear clipping of the polygon (counter-clockwise): an ear is a strictly convex tip whose
-// closed triangle holds no other polygon vertex; Delaunay ears first. False if none.
-bool clipEars(const CurvedMesh& mesh, std::vector<VertexId> polygon, std::vector<Triple>& out)
-{
-  while (polygon.size() > 3)
-  {
-    const int k = static_cast<int>(polygon.size());
-    int chosen = -1;
-    bool chosenDelaunay = false;
-    for (int i = 0; i < k && !chosenDelaunay; ++i)
-    {
-      const Point2& pa = mesh.position(polygon[(i + k - 1) % k]);
-      const Point2& pb = mesh.position(polygon[i]);
-      const Point2& pc = mesh.position(polygon[(i + 1) % k]);
-      if (orient2d(pa, pb, pc) != Sign::Positive)
-      {
-        continue;
-      }
-      bool empty = true;
-      bool delaunay = true;
-      for (int j = 0; j < k && empty; ++j)
-      {
-        if (j == i || j == (i + k - 1) % k || j == (i + 1) % k)
-        {
-          continue;
-        }
-        const Point2& p = mesh.position(polygon[j]);
-        empty = orient2d(pa, pb, p) == Sign::Negative || orient2d(pb, pc, p) == Sign::Negative ||
-          orient2d(pc, pa, p) == Sign::Negative;
-        delaunay = delaunay && incircle(pa, pb, pc, p) != Sign::Positive;
-      }
-      if (empty && (chosen < 0 || delaunay))
-      {
-        chosen = i;
-        chosenDelaunay = delaunay;
-      }
-    }
-    if (chosen < 0)
-    {
-      return false;
-    }
-    out.push_back({ { polygon[(chosen + k - 1) % k], polygon[chosen], polygon[(chosen + 1) % k] } });
-    polygon.erase(polygon.begin() + chosen);
-  }
-  out.push_back({ { polygon[0], polygon[1], polygon[2] } });
-  return true;
-}
 
 bool certified(const CurvedMesh& mesh, TriangleId t)
 {

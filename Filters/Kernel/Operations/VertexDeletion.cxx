@@ -3,6 +3,7 @@
 #include "Geometry/Constants.h"
 #include "Geometry/TriangleGeometry.h"
 #include "Mesh/CurvedMeshBuilder.h"
+#include "Operations/EarClipping.h"
 #include "Predicates/ExactPredicates.h"
 #include "Predicates/TriangleValidity.h"
 
@@ -30,12 +31,7 @@ struct Ear
 // Used only to order the candidate ears as Devillers does; the decisions are exact.
 double powerOfPoint(const Point2& a, const Point2& b, const Point2& c, const Point2& p)
 {
-  const Point2 ab = b - a;
-  const Point2 ac = c - a;
-  const double d = 2.0 * cross(ab, ac);
-  const double ab2 = ab.squaredNorm();
-  const double ac2 = ac.squaredNorm();
-  const Point2 centre = a + Point2(ac.y() * ab2 - ab.y() * ac2, ab.x() * ac2 - ac.x() * ab2) / d;
+  const Point2 centre = circumcentre(a, b, c);
   const double power = (p - centre).squaredNorm() - (a - centre).squaredNorm();
   return std::isfinite(power) ? power : std::numeric_limits<double>::infinity();
 }
@@ -113,58 +109,6 @@ bool certifiedFill(const CurvedMesh& mesh, const Triple& t, const std::vector<Sa
     holeControlPoint(mesh, t[2], t[0], outer) };
   return orient2d(q[0], q[1], q[2]) == Sign::Positive &&
     isCertifiedValid(q, mesh.validityOptions());
-}
-
-// Ear clipping of the simple polygon `polygon` (counter-clockwise): an ear is a strictly
-// convex tip whose closed triangle holds no other polygon vertex; Delaunay ears (no
-// polygon vertex strictly inside the circumcircle) first. False if no ear is found.
-bool clipEars(const CurvedMesh& mesh, std::vector<VertexId> polygon, std::vector<Triple>& out,
-  bool& allDelaunay)
-{
-  allDelaunay = true;
-  while (polygon.size() > 3)
-  {
-    const int k = static_cast<int>(polygon.size());
-    int chosen = -1;
-    bool chosenDelaunay = false;
-    for (int i = 0; i < k && !chosenDelaunay; ++i)
-    {
-      const Point2& pa = mesh.position(polygon[(i + k - 1) % k]);
-      const Point2& pb = mesh.position(polygon[i]);
-      const Point2& pc = mesh.position(polygon[(i + 1) % k]);
-      if (orient2d(pa, pb, pc) != Sign::Positive)
-      {
-        continue;
-      }
-      bool empty = true;
-      bool delaunay = true;
-      for (int j = 0; j < k && empty; ++j)
-      {
-        if (j == i || j == (i + k - 1) % k || j == (i + 1) % k)
-        {
-          continue;
-        }
-        const Point2& p = mesh.position(polygon[j]);
-        empty = orient2d(pa, pb, p) == Sign::Negative || orient2d(pb, pc, p) == Sign::Negative ||
-          orient2d(pc, pa, p) == Sign::Negative;
-        delaunay = delaunay && incircle(pa, pb, pc, p) != Sign::Positive;
-      }
-      if (empty && (chosen < 0 || delaunay))
-      {
-        chosen = i;
-        chosenDelaunay = delaunay;
-      }
-    }
-    if (chosen < 0)
-    {
-      return false;
-    }
-    allDelaunay = allDelaunay && chosenDelaunay;
-    out.push_back({ { polygon[(chosen + k - 1) % k], polygon[chosen], polygon[(chosen + 1) % k] } });
-    polygon.erase(polygon.begin() + chosen);
-  }
-  out.push_back({ { polygon[0], polygon[1], polygon[2] } });
-  return true;
 }
 
 // Lawson flips seeded by the edges among the old link's vertices (the hole's
@@ -346,7 +290,7 @@ VertexDeletionResult deleteVertex(CurvedMesh& mesh, VertexId v, const VertexDele
   {
     result.clipped = true;
     bool allDelaunay = true;
-    if (!clipEars(mesh, link, triangles, allDelaunay))
+    if (!clipEars(mesh, link, triangles, &allDelaunay))
     {
       return refuseAndRestore(DeletionRefusal::Blocked, StatusCode::Degenerate,
         "the link of vertex " + std::to_string(v) + " (degree " + std::to_string(link.size()) +
