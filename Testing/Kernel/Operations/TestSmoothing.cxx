@@ -551,7 +551,7 @@ TEST(Smoothing, MeshEdgeNotMovableIsRejected)
   tag.piece = 0;
   tag.startParameter = 0.0;
   tag.endParameter = 1.0;
-  CurvedMeshBuilder(mesh).setEdgeBoundary(shared, tag, 0);
+  bezmesh::CurvedMeshBuilder(mesh).setEdgeBoundary(shared, tag, 0);
   EXPECT_THROW(bezmesh::smoothEdge(mesh, shared), InputError);
   EXPECT_EQ(mesh.controlPoint(shared), Point2(0.5, 0.2));
   EXPECT_THROW(bezmesh::smoothEdge(mesh, -5), InputError);
@@ -564,7 +564,7 @@ TEST(Smoothing, MeshEdgeThatCannotBeUntangledIsLeftAlone)
   // makes it clockwise, and no position of the shared control point helps.
   bezmesh::CurvedMesh mesh = rhombusMesh(Point2(0.5, 0.1));
   const bezmesh::EdgeId shared = mesh.edgeBetween(0, 1);
-  CurvedMeshBuilder(mesh).setEdgeControlPoint(mesh.edgeBetween(3, 1), Point2(-0.5, -0.5));
+  bezmesh::CurvedMeshBuilder(mesh).setEdgeControlPoint(mesh.edgeBetween(3, 1), Point2(-0.5, -0.5));
   ASSERT_FALSE(bezmesh::starCertifiedValid(bezmesh::edgeStar(mesh, shared)));
   const SmoothingResult result = bezmesh::smoothEdge(mesh, shared);
   EXPECT_EQ(result.status.code(), StatusCode::NotConverged);
