@@ -98,6 +98,7 @@ mkdir -p "$root_dir$source_in_root"
   tar --null -T - -cf -) | tar -C "$root_dir$source_in_root" -xf -
 
 prepared=$(date +%s)
+mkdir -p "$root_dir$build_in_root"
 in_root cmake -S "$source_in_root" -B "$build_in_root" -DCMAKE_BUILD_TYPE=Release \
   -DBUILD_TESTING=ON -DBEZMESH_WITH_PLUGIN=OFF -DBEZMESH_WITH_PYTHON=OFF |
   tee "$root_dir$build_in_root.configure.log"
