@@ -307,10 +307,9 @@ vtkIdType vtkBezmeshCellLocation::Search(const double x[3], Scratch& scratch) co
   {
     double position[3] = { x[0], x[1], x[2] };
     double pcoords[3] = { 0.0, 0.0, 0.0 };
-    int subId = 0;
     scratch.LoadedCell = -1; // the locator loads cells without their nodes
-    return this->Locator->FindCell(
-      position, 0.0, scratch.Cell, subId, pcoords, scratch.Weights.data());
+    // The form without a sub-cell id: VTK 9.1's vtkStaticCellLocator has no other.
+    return this->Locator->FindCell(position, 0.0, scratch.Cell, pcoords, scratch.Weights.data());
   }
   if (!(x[0] >= this->Bounds[0] && x[0] <= this->Bounds[1] && x[1] >= this->Bounds[2] &&
         x[1] <= this->Bounds[3]))
