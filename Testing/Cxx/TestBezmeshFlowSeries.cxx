@@ -192,8 +192,7 @@ void linearLocationError(vtkUnstructuredGrid* grid, const std::vector<Point2>& p
   for (const Point2& x : points)
   {
     double position[3] = { x.x(), x.y(), 0.0 }, pcoords[3];
-    int subId = 0;
-    if (locator->FindCell(position, 0.0, cell, subId, pcoords, weights.data()) < 0)
+    if (locator->FindCell(position, 0.0, cell, pcoords, weights.data()) < 0)
     {
       ++lost;
       continue;
