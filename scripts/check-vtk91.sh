@@ -8,9 +8,10 @@
 #   bash scripts/check-vtk91.sh                 root in /srv/bookworm-vtk91
 #   BEZMESH_VTK91_ROOT=DIR bash scripts/check-vtk91.sh
 #
-# Builds the VTK module, the bezmesh command, the examples and the tests; the ParaView plugin
-# and the Python package are off (no ParaView, and VTK's Python modules are not installed).
-# Runs every test the build defines under Xvfb and prints a summary.
+# Builds the VTK module, the bezmesh command, the examples and the tests, and runs every test
+# the build defines under Xvfb (image tests included), then prints a summary. Not built: the
+# ParaView plugin and its tests (no ParaView in the root), the Python package and its tests
+# (-DBEZMESH_WITH_PYTHON=OFF: this is the C++ check) and the fuzz target (no clang++).
 set -euo pipefail
 
 root_dir=${BEZMESH_VTK91_ROOT:-/srv/bookworm-vtk91}
@@ -21,7 +22,7 @@ build_in_root=/build/bezmesh-vtk91
 jobs=$(nproc)
 
 case "${1:-}" in
-  -h|--help) sed -n '2,13p' "${BASH_SOURCE[0]}"; exit 0 ;;
+  -h|--help) sed -n '2,14p' "${BASH_SOURCE[0]}"; exit 0 ;;
   "") ;;
   *) echo "check-vtk91: unknown option '$1' (try --help)" >&2; exit 2 ;;
 esac
