@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 cmake_minimum_required(VERSION 3.16)
 
 # The repository is the VTK module Bezmesh::Filters (vtk.module beside this file).

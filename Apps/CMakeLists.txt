@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Programs for users (not examples): the bezmesh command line, and the outputs of a run
 # folder that it shares with the examples.
 add_subdirectory(Outputs)

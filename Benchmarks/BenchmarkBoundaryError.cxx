@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // BenchmarkBoundaryError: triangles needed for equal boundary error, our curved
 // mesh against a linear Delaunay-refined mesh of the same outline, at eps / size = 1e-3 and
 // 1e-4 (size: the object's diameter).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Micro-benchmarks of the geometry kernel: the exact predicates, validity
 // certification, point location and curved flips. They show where the time of a step can
 // go, call by call; the per-step figures are BenchmarkStep's.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // BenchmarkRemesh: one Bezmesh simulation step against what a user would do without
 // Bezmesh, remeshing every time step from scratch with a high-order mesher (Gmsh at element
 // order 2), for the same shapes at the same number of triangles, side by side.

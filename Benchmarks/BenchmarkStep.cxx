@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // BenchmarkStep: the cost of one simulation step (MeshSimulation::advance: advect, maintain,
 // coarsen every 10 steps, check) per 1000 curved triangles, from 1e3 to 1e6 triangles, in
 // two shapes of problem:

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Google Benchmark programs: speed and memory, measured and printed, never asserted
 # (their figures go to Benchmarks/RESULTS.md). scripts/run-benchmarks.sh builds them in
 # build-bench/ and prints the table.

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Prints the Google Benchmark JSON results of a folder as readable tables.
 
 Usage: print_table.py RESULTS_DIR

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Writes and installs the package configuration that find_package(Bezmesh) reads:
 # BezmeshConfig.cmake (from BezmeshConfig.cmake.in) and BezmeshConfigVersion.cmake, in
 # BEZMESH_INSTALL_CMAKEDIR beside the exports of the kernel, the module and the plugin.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The Python package bezmesh: the module's public classes wrapped by VTK's own wrapping
 # (vtk_module_wrap_python against the VTK the module is built with), so that any Python
 # that imports that VTK (on Debian, python3 and pvpython import ParaView's vtkmodules)

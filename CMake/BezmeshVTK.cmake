@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Finds VTK (ParaView 5.11's VTK 9.2 on Debian by default, or any VTK >= 9.1 given by
 # VTK_DIR) and builds the module Bezmesh::Filters declared in vtk.module.
 if(NOT VTK_DIR AND EXISTS "/usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk/vtk-config.cmake")

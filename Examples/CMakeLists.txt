@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Small programs: the main job and the benchmark cases.
 add_library(bezmesh_example_render STATIC Common/RenderCurvedMesh.cxx)
 target_include_directories(bezmesh_example_render PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Common")

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Declares the module Bezmesh::Filters; included by the root CMakeLists during
 # vtk_module_build's pass over the repository root.
 set(classes

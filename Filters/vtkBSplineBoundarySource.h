@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkBSplineBoundarySource
  * @brief   Boundary loops of quadratic B-splines, the input of the curved triangulator.

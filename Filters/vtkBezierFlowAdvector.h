@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkBezierFlowAdvector
  * @brief   Carries a Bezmesh mesh by a flow for one time step (paper section 8).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkBezierMeshMaintenance
  * @brief   Repairs a Bezmesh mesh that a flow has spoiled: flips, smoothing, refinement,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkBezierMeshQuality
  * @brief   Certified validity and curvature quality of quadratic triangles.

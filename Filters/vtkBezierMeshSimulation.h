@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkBezierMeshSimulation
  * @brief   A Bezmesh mesh carried by a flow over time, for ParaView's Play (paper section

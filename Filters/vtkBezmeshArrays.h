@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   vtkBezmeshArrays.h
  * @brief  Names of the arrays a Bezmesh grid carries; every filter uses these.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkBezmeshCellLocation.h"
 
 #include "vtkCellType.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkBezmeshCellLocation
  * @brief   The cell of a dataset that contains a point, and the weights of that cell's own

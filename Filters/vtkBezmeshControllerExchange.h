@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkBezmeshControllerExchange
  * @brief   The communication of a set of simulations (bezmesh::ObjectExchange) over the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkBezmeshConversion
  * @brief   The one place that converts between the Bezmesh kernel and vtkUnstructuredGrid.

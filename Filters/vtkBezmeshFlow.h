@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkBezmeshFlow
  * @brief   The flow selection shared by vtkBezierFlowAdvector and vtkBezierMeshSimulation.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkBezmeshFlowSeries
  * @brief   A flow given as a time series of datasets (a solver's output), linear in time

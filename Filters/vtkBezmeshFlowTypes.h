@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   vtkBezmeshFlowTypes.h
  * @brief  The flows and integrators a Bezmesh flow filter offers (vtkBezierFlowAdvector,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkBezmeshGridTime
  * @brief   The simulation time and step a grid carries in its field data.

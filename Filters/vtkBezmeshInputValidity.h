@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkBezmeshInputValidity
  * @brief   The certified validity of a mesh a filter is given, checked before it works on it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkBezmeshMaintenanceSettings
  * @brief   The maintenance settings shared by vtkBezierMeshMaintenance and

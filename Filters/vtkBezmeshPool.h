@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file    vtkBezmeshPool.h
  * @brief   Objects lent to one thread at a time: how a velocity field that needs scratch

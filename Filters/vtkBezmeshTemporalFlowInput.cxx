@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkBezmeshTemporalFlowInput.h"
 
 #include "vtkAlgorithm.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkBezmeshTemporalFlowInput
  * @brief   The time steps of a filter's flow input (port 1) gathered from the pipeline for a

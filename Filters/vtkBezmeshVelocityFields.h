@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file    vtkBezmeshVelocityFields.h
  * @brief   The kernel's bezmesh::VelocityField implemented with VTK.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkQuadraticBezierTriangulator
  * @brief   Meshes the inside of quadratic B-spline loops with curved quadratic triangles.

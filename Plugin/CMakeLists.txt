@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The ParaView plugin: Bezmesh/ holds paraview.plugin, the plugin's CMakeLists and the
 # server-manager XML; Testing/ the pvbatch tests.
 find_package(ParaView REQUIRED COMPONENTS RemotingCore RemotingServerManager RemotingClientServerStream)

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Builds and tests Bezmesh against VTK 9.1 (Debian bookworm's libvtk9-dev) in a separate
 # Debian bookworm root, since libvtk9-dev conflicts with the ParaView packages the normal
 # build uses. As root; safe to rerun: the root is made once (debootstrap) and reused, apt
@@ -22,7 +23,7 @@ build_in_root=/build/bezmesh-vtk91
 jobs=$(nproc)
 
 case "${1:-}" in
-  -h|--help) sed -n '2,14p' "${BASH_SOURCE[0]}"; exit 0 ;;
+  -h|--help) sed -n '3,15p' "${BASH_SOURCE[0]}"; exit 0 ;;
   "") ;;
   *) echo "check-vtk91: unknown option '$1' (try --help)" >&2; exit 2 ;;
 esac

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs every package Bezmesh needs on Debian bookworm. Idempotent: packages already
 # present are skipped, and apt-get update runs only when something is missing.
 set -euo pipefail

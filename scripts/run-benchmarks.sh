@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Sets up everything, builds the Google Benchmark programs of Benchmarks/ and runs them,
 # then prints one table: times, counters and the targets met or missed. Safe to
 # rerun: installs only what is missing, rebuilds incrementally, and overwrites the results.
@@ -22,7 +23,7 @@ results="$build/results"
 programs=(BenchmarkKernel BenchmarkStep BenchmarkRemesh BenchmarkBoundaryError)
 
 usage() {
-  sed -n '2,16p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+  sed -n '3,17p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
 }
 
 quick=0

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Sets up everything and runs Bezmesh's main job, the paper's experiment: eight Evans-Fung
 # red blood cells, meshed with certified curved quadratic triangles, carried past a
 # cylindrical obstacle by the potential flow around it, with the mesh maintained at every

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Sets up everything and runs every Bezmesh test (kernel unit tests, VTK filter tests,
 # image-baseline tests under Xvfb). Safe to rerun: installs only what is missing and
 # rebuilds incrementally.
@@ -14,7 +15,7 @@ build_type=Release
 for arg in "$@"; do
   case "$arg" in
     --sanitize) sanitize=ON; build="$root/build-asan"; build_type=RelWithDebInfo ;;
-    -h|--help) sed -n '2,8p' "${BASH_SOURCE[0]}"; exit 0 ;;
+    -h|--help) sed -n '3,8p' "${BASH_SOURCE[0]}"; exit 0 ;;
     *) echo "run-tests: unknown option '$arg' (try --help)" >&2; exit 2 ;;
   esac
 done

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Sets up everything and runs LeVeque's reversed single vortex (a disc of radius 0.15 at
 # (0.5, 0.75), T = 8) over the grid N = 16, 24, 48 de Boor points, size bound H = 0, 0.05,
 # 0.02, 0.01 and time step DT = 0.02, 0.01, 0.005 (36 runs, Examples/ReversedVortex),
@@ -17,7 +18,7 @@ dts="0.02 0.01 0.005"
 for arg in "$@"; do
   case "$arg" in
     --quick) dts="0.02 0.01" ;;
-    -h|--help) sed -n '2,11p' "${BASH_SOURCE[0]}"; exit 0 ;;
+    -h|--help) sed -n '3,12p' "${BASH_SOURCE[0]}"; exit 0 ;;
     *) echo "run-vortex-grid: unknown option '$arg' (try --help)" >&2; exit 2 ;;
   esac
 done

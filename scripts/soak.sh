@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Soak test: 64 Evans-Fung red blood cells stepped 5000 times by bezmesh built with
 # AddressSanitizer and UndefinedBehaviorSanitizer (build-asan/), resident memory sampled
 # every 500 steps. Each cell sits at the centre of its own square of a cellular
@@ -48,7 +49,7 @@ usage_error() {
 }
 while [ $# -gt 0 ]; do
   case "$1" in
-    -h | --help) sed -n '2,33p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h | --help) sed -n '3,34p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     --copies | --rows | --steps | --sample-every | --max-ratio | --output | --program)
       [ $# -ge 2 ] || usage_error "$1 needs a value"
       case "$1" in

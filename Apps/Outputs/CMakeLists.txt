@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The outputs of a run folder (frames, the .pvd series, stats.csv), shared by bezmesh and
 # the examples: see RunOutputs.h.
 add_library(bezmesh_outputs STATIC Files.cxx FrameSeries.cxx RunOutputs.cxx StatisticsTable.cxx)

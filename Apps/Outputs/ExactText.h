@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Numbers in the outputs' text files.
 #ifndef bezmesh_outputs_ExactText_h
 #define bezmesh_outputs_ExactText_h

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Files and folders of a run's outputs, and the error their writers throw.
 //
 // Every output file is written aside and renamed (writeFileAtomically): a process killed

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The series file of a run (a ParaView data collection, .pvd): one DataSet entry per
 // frame, with its time, its file (relative to the series file's folder), and the size and
 // checksum of the file as it was written:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The outputs of a run in its folder, shared by bezmesh and the examples: frames (one
 // .vtu each), the series file listing them (FrameSeries.h) and the statistics table
 // (StatisticsTable.h).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The statistics table of a run (stats.csv): a header, then one row per step,
 //
 //   step,time,triangles,vertices,min_angle_deg,min_jacobian,area_<k>...,flips,insertions,

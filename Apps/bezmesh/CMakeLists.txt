@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # bezmesh: a simulation from the shell (see bezmesh.cxx and --help).
 find_package(VTK REQUIRED COMPONENTS IOXML IOLegacy)
 add_executable(bezmesh bezmesh.cxx Options.cxx Progress.cxx Restart.cxx SavedState.cxx Setup.cxx)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The failures of bezmesh that the user can fix: each is printed as one line on stderr,
 // and its code is the exit status (see --help).
 #ifndef bezmesh_cli_Failure_h

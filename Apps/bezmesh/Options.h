@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The command line of bezmesh: the table of options (every one takes a value and has a
 // default), --help, the parsing of argv, the conversion of values, and the settings file
 // (settings.txt) of a run folder, which --restart reads back. Bad values throw Failure.

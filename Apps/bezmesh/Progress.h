@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Progress of a bezmesh run on stderr: a bar redrawn at every step on a terminal, else a
 // line every 5 seconds and at the end.
 #ifndef bezmesh_cli_Progress_h

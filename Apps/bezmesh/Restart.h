@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Where a bezmesh restart begins (--restart FRAME or --restart DIR): a frame of a run
 // folder that its series lists, checked against the size and checksum recorded there
 // (bezmesh_outputs::checkFrame) and read back as the simulation's state (SavedState.h).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The simulation state a bezmesh frame holds, read from the frame's bytes: what --restart
 // continues from once Restart.h has chosen and checked the frame.
 #ifndef bezmesh_cli_SavedState_h

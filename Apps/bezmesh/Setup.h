@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The setup of a bezmesh run from its settings: the boundary (a built-in shape or a file,
 // placed and copied on a grid) and its first triangulation, the flow, and the simulation's
 // settings. Everything that can be checked before meshing is; bad values throw Failure.

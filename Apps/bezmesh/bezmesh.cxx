@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // bezmesh: a Bezmesh simulation from the shell, without ParaView.
 //
 //   bezmesh --shape cell --copies 6 --rows 2 --flow cylinder --radius 6 --end-time 2 --output run

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Pictures of curved meshes for the examples: cells filled (optionally coloured by a
 // cell array), every curved edge drawn as the quadratic curve it is, optional overlays.
 #ifndef RenderCurvedMesh_h

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # A project of its own that uses an installed Bezmesh: the README's C++ pipeline. Not part
 # of the Bezmesh build; configure it against an install prefix P:
 #   cmake -S Examples/Installed -B build-example -DCMAKE_PREFIX_PATH=P

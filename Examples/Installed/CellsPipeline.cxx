@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The README's C++ pipeline, built against an installed Bezmesh (CMakeLists.txt beside
 // this file): six red blood cells in a 3 x 2 grid, meshed with certified curved quadratic
 // triangles and written to a .vtu file.

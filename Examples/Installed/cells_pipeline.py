@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The README's Python pipeline, CellsPipeline.cxx's in Python: six red blood cells in a
 3 x 2 grid, meshed with certified curved quadratic triangles and written to a .vtu file.
 Runs in any Python that imports the VTK Bezmesh was built against (on Debian, python3 or

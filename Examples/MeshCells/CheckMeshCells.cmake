@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Runs MeshCells and checks that it succeeded and wrote its mesh, boundary and picture.
 file(REMOVE_RECURSE "${OUTPUT}")
 execute_process(COMMAND "${PROGRAM}" "${OUTPUT}" RESULT_VARIABLE rc OUTPUT_VARIABLE log ERROR_VARIABLE err)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // MeshCells: red blood cells meshed with curved quadratic triangles through the VTK
 // pipeline a C++ user would write, and the main job until the moving-cells experiment:
 //

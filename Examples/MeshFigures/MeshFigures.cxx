@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // MeshFigures: the triangulator's figures for the record. For one Evans-Fung cell at three
 // sizes, 100 cells and an annulus it prints triangles, vertices, the smallest logical
 // angle, the certified smallest det J, the boundary error against the true outline and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // MovingMeshFigures: the moving mesh's figures for the record. Each case carries a
 // curved mesh through a flow with the default maintenance (min angle 0.45 rad, coarsening
 // every 10 steps) and prints what a reader compares: triangles at the start, the middle

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Runs a short RedBloodCells experiment (t = 3, a frame every 10 steps) and checks what it
 # wrote: the series, its frames, the four snapshots and one statistics row per step; and
 # what it reports: every cell's area within 1e-6 (relative) of its area at t = 0 (the flow

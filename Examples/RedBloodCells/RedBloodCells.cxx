@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // RedBloodCells: the paper's experiment (section 10, Figures 17-20), as a VTK pipeline.
 //
 // Evans-Fung red-blood-cell cross-sections upstream of a cylindrical obstacle are meshed

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The paper's experiment as a pipeline, shared by Examples/RedBloodCells and its image
 // tests: Evans-Fung cells upstream of a cylinder, meshed and carried by the potential flow
 // around it.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Runs ReversedVortex with ARGS (its arguments, separated by spaces) and checks its
 # figures: the run completes, at most MAX_BELOW steps end below the angle bound, the
 # radial error at T is at most MAX_RADIAL, the area change at most MAX_AREA, and the peak

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // ReversedVortex: LeVeque's reversed single vortex (period T = 8), the standard test of an
 // interface-tracking method. A disc of radius 0.15 at (0.5, 0.75), a closed quadratic
 // B-spline of N de Boor points (circleSpline), is meshed, wound into a spiral until T/2 and

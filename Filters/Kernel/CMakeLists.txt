@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The geometry kernel: plain C++17 over Eigen and NLopt. No VTK header may appear here
 # (the test KernelHasNoVTKHeader checks it).
 set(bezmesh_kernel_sources

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // ParallelFor: how the kernel runs independent pieces of work at once, given by its caller
 // (the VTK filters pass vtkSMPTools::For, the kernel's own callers threadedFor).
 #ifndef bezmesh_Parallel_h

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Error policy of the kernel.
 //
 // Malformed input (NaN or infinite coordinates, too few points, a degree that does not

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The plugin wraps the module Bezmesh::Filters (built by CMake/BezmeshVTK.cmake) for the
 # server manager; Bezmesh.xml declares its proxies. No Qt here: no XML documentation.
 paraview_add_plugin(Bezmesh

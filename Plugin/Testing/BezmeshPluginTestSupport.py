@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Shared by the plugin's pvbatch tests: the pipeline Source -> Triangulator -> Simulation
 with the plugin's defaults, and checks that raise (pvbatch 5.11 crashes on sys.exit)."""
 import json

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # pvbatch tests of the plugin, under Xvfb (pvbatch renders through X here; -noreset keeps
 # the server up between clients). A failing check raises: pvbatch 5.11 crashes on sys.exit.
 find_program(BEZMESH_PVBATCH pvbatch REQUIRED)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """pvbatch test of the Bezmesh plugin: loads it, builds Source -> Triangulator -> Simulation
 with the plugin's defaults, plays a few time steps, checks every cell valid and the time
 honored, and compares a screenshot with the baseline.

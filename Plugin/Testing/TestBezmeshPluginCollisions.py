@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """pvbatch test of collisions across processes: two objects split over the processes by the
 source's pieces (one each), Source -> Triangulator -> Simulation.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """pvbatch test of the Bezmesh plugin split across ranks by pieces: four circles (the
 source's 2 x 2 copies) through Source -> Triangulator -> Simulation, played to a few times.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Bezmesh's VTK filters in Python: curved (quadratic Bezier) moving meshes bounded by
 quadratic B-splines.
 

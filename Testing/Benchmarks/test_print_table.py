@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Benchmarks/print_table.py on hand-made results: the targets it prints are computed from
 the counters as documented (the thread target from BM_ThreadSpeedup, medians of the
 repetitions, flatness from the largest size over the smallest, the formula flow over the

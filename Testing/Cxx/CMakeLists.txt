@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # VTK tests of the module's filters. Baselines live in Testing/Data/Baseline.
 vtk_add_test_cxx(BezmeshFiltersCxxTests tests
   NO_VALID NO_OUTPUT

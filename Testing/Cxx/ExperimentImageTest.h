@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Shared by the image-baseline tests of moving meshes: a simulation's output at one time,
 // drawn as the examples draw it, compared with the test's baseline.
 #ifndef ExperimentImageTest_h

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Shared by the tests of the filters that refuse an input with a cell that is not
 // certified valid: a valid mesh spoiled in one of two ways, and the check that a filter
 // refuses it, naming the first bad cell, with an empty output.

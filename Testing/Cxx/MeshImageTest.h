@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Shared by the image-baseline tests: mesh a boundary source's loops and compare the
 // curved picture (cells filled, every curved edge drawn) with the test's baseline.
 #ifndef MeshImageTest_h

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Shared by the tests of the filters' time-dependent flow input: a source that advertises
 // time steps and records the times it is asked for.
 #ifndef TemporalFlowSource_h

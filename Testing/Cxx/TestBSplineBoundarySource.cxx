@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkBSplineBoundarySource: each shape's loops and points, the knot encoding, exact
 // polydata -> Boundary -> polydata, pieces of a grid of cells, and bad settings.
 #include "vtkBSplineBoundarySource.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkBezierFlowAdvector: a meshed circle carried by a rigid rotation (a quarter turn, RK4
 // against its exact linear map, adaptive against the exact rotation), a translation, a
 // linear field sampled from a dataset, chained steps with their time, and bad input (dt <= 0,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkBezierMeshMaintenance: a meshed circle sheared by an affine flow (valid, but with thin
 // triangles) is maintained back to the angle bound with every cell certified valid, a
 // linear point field carried exactly, coarsening keeps validity, bad settings give an error,

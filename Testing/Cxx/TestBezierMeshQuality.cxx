@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkBezierMeshQuality on cells with known answers: a straight cell, a mildly curved
 // valid cell, a folded cell and a linear cell that is not a Bezmesh cell.
 #include "vtkBezierMeshQuality.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkBezierMeshSimulation: advertised time steps; requests at increasing times step on from
 // the cache, a request back in time or a changed property restarts, and every result equals
 // a fresh run bit for bit (also at times between grid steps); progress events, abort, a

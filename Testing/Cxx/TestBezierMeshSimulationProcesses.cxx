@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkBezierMeshSimulation on the processes of a vtkMPIController, without ParaView:
 //   mpirun -np 2 TestBezierMeshSimulationProcesses
 // Each process steps the objects of its piece (vtkBSplineBoundarySource's split of two

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Kernel triangles -> vtkUnstructuredGrid -> kernel triangles is exact, and neighbours
 // share their edge's corners and mid-edge node.
 #include "vtkBezmeshConversion.h"

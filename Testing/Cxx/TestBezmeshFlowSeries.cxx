@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Flows from solvers: a dataset's quadratic cells interpolated with their own shape
 // functions (exact on fields the cells reproduce, where VTK's linear location is not), and
 // time series of datasets (.pvd, file patterns) followed within the bound of their space and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The VTK velocity fields: formulas parsed like ParaView's Calculator, and a field sampled
 // from a dataset (exact on a linear field). Quadratic cells and time series:
 // TestBezmeshFlowSeries.

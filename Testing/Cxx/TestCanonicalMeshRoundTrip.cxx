@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // canonicalMesh(m) is what a frame gives back: MeshFromGrid(GridFromMesh(m)), in memory and
 // through a .vtu file, has the same records bit for bit, for a triangulated mesh and for
 // the compacted mesh after a simulation step (whose numbering differs from fromTriangles').

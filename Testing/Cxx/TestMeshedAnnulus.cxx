@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Image baseline: an annulus (Data/Boundaries/annulus.bnd) meshed with curved triangles;
 // nothing may be drawn inside the hole.
 #include "MeshImageTest.h"

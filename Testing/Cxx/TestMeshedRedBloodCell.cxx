@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Image baseline: an Evans-Fung red blood cell meshed with curved quadratic triangles.
 #include "MeshImageTest.h"
 

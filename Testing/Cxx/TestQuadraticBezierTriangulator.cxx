@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkQuadraticBezierTriangulator: a red blood cell, an annulus from a boundary file and a
 // grid of cells are meshed with certified-valid curved triangles whose boundary is exactly
 // the input B-splines; bad input gives an error and an empty output.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Image baseline of the paper's experiment (Examples/RedBloodCells): the cells wrapped around the obstacle (t = 24).
 #include "ExperimentImageTest.h"
 

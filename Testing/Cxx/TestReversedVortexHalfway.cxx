@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Image baseline of the reversed single vortex (T = 8) at T/2: the disc of radius 0.15 at
 // (0.5, 0.75) wound into its spiral, meshed and maintained all the way.
 #include "ExperimentImageTest.h"

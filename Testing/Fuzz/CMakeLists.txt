@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # libFuzzer targets. The main build may use g++, and libFuzzer needs clang, so a target is
 # compiled by custom commands that invoke clang++ directly on the fuzz driver and the
 # sources it exercises (bezmesh_add_fuzz_target below); libraries it only calls (VTK's,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target for the boundary file reader (Geometry/BoundaryFile.h).
 //
 // For any input the reader must return without crashing, leaking or undefined behaviour

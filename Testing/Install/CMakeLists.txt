@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The installed Bezmesh as a project outside this build sees it, in a prefix under this
 # folder that Install.Prefix makes afresh (the tests that use it require it: fixture
 # BezmeshInstalled):

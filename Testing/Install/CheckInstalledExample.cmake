@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Install.Example: configures the project SOURCE (Examples/Installed) in BINARY against the
 # install PREFIX, with CMAKE_PREFIX_PATH alone (GENERATOR, CXX_COMPILER, BUILD_TYPE,
 # CXX_FLAGS, LINK_FLAGS as the Bezmesh build), checks that find_package(Bezmesh) took

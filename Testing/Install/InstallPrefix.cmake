@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Install.Prefix: installs the build BUILD into a fresh PREFIX and checks what a user of the
 # install needs is there (BINDIR, LIBDIR, INCLUDEDIR, CMAKEDIR: the install folders;
 # MODULE_LIBRARY, KERNEL_LIBRARY: library file names; PLUGIN: the plugin under the prefix,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """pvbatch test of the installed plugin: loads it from the install prefix, meshes one cell
 (Source -> Triangulator with the plugin's defaults), and checks that the module's library
 this process loaded is the one in the prefix (the plugin's RPATH), not the build's.

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
 """The README's C++ and Python pipelines are the installed example's code: every fenced
 block of the README from the line that starts with "A C++ pipeline" to the next heading
 appears, line by line (leading and trailing blanks aside, empty lines included), in the

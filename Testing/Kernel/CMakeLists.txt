@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Kernel unit tests: GoogleTest, no VTK. Test files mirror the kernel's header paths.
 include(GoogleTest)
 

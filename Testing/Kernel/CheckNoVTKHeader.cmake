@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 file(GLOB_RECURSE kernel_files "${KERNEL_DIR}/*.h" "${KERNEL_DIR}/*.cxx" "${KERNEL_DIR}/*.txx")
 set(offenders "")
 foreach(f IN LISTS kernel_files)

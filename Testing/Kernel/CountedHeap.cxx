@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "CountedHeap.h"
 
 #include <malloc.h>

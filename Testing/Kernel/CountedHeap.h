@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // CountedHeap: a program's global operator new and delete, counting the heap bytes live
 // and their peak (malloc_usable_size: what the allocator really holds for each block).
 // Linking CountedHeap.cxx into a program counts its allocations: BenchmarkStep's figures

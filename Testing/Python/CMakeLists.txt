@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The Python package bezmesh from the build tree (PYTHONPATH: its folder), in the python3
 # that VTK's wrapping was built for and, when the module is built for ParaView (ParaView
 # found: its VTK is the default one), in ParaView's pvpython: the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Runs the README's Python pipeline (Examples/Installed/cells_pipeline.py) in this Python
 and checks the mesh file it writes against what holds for six Evans-Fung red blood cells
 in a 3 x 2 grid, whatever the triangulation's counts:

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # scripts/soak.sh on short runs of PROGRAM (a bezmesh): a memory sample at each sampled
 # step's frame (the table's triangles are that step's row of stats.csv), bezmesh's outputs
 # as it writes them (stats.csv of every step's row), and a memory limit exceeded, a

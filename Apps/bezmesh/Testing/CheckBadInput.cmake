@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Bad input: a clear one-line message on stderr and a non-zero exit.
 file(REMOVE_RECURSE "${OUTPUT}")
 function(expect_failure name message)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # --dataset with a time series (the reversed vortex of period 1 in 17 steps over [0, 1], as
 # quadratic triangles, which TestBezmeshFlowSeries writes into SERIES): the same run from
 # the .pvd, from the file pattern with each file's TimeValue, and from the pattern with

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # --help exits 0 and documents every option of the table in Options.cxx with its default.
 execute_process(COMMAND "${PROGRAM}" --help RESULT_VARIABLE rc OUTPUT_VARIABLE help ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Input bezmesh refuses at once (CASE): one line on stderr that says what and why, the
 # documented exit status, and nothing written.
 #   EndBeforeStart   --end-time before 0, and before a restart frame's time: status 2

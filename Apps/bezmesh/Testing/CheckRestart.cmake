@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # A run restarted from a middle frame ends with the same last frame, CSV and .pvd as the
 # uninterrupted run, byte for byte (the .vtu is binary: points, connectivity and every
 # array bit for bit). Twice: from the settings file, and from an earlier frame with

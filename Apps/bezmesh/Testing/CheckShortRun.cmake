@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # A short run writes its frames, a .pvd listing them and a CSV of one row per step.
 file(REMOVE_RECURSE "${OUTPUT}")
 execute_process(COMMAND "${PROGRAM}" --shape circle --control-points 12 --max-size 0.3

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // readSavedState (SavedState.h), the restart's reading of a frame: a frame bezmesh wrote
 // is read with its time and step; frames with a fault (that the checksum of the series
 // would not catch, had the frame been written so) are refused with one line naming the

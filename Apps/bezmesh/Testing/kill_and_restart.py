@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
 """bezmesh killed (SIGKILL) at random instants of a run with a frame every step, then
 continued with --restart DIR, until the run is done; after every kill the folder must
 hold only whole files that agree, and the finished folder must be the uninterrupted run's,

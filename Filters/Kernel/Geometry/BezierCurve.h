@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A plane Bezier curve of any degree n >= 1, parametrised on t in [0, 1].
 #ifndef bezmesh_BezierCurve_h
 #define bezmesh_BezierCurve_h

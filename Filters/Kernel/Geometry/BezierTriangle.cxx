@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "Geometry/BezierTriangle.h"
 
 #include "Predicates/ExactPredicates.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Bezier triangles of any degree n >= 1 over barycentric coordinates (u, v, w),
 // u + v + w = 1, with values of type T: double (a scalar polynomial, such as a
 // Jacobian determinant) or Point2 (a curved triangle in the plane).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Template definitions of BezierTriangle.h (included at its bottom).
 #ifndef bezmesh_BezierTriangle_txx
 #define bezmesh_BezierTriangle_txx

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Plain-text boundary files: reading and writing loops of quadratic B-splines.
 //
 // Format, version 1 (also in Data/Boundaries/README.md):

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The boundary description shared by the boundary source, the triangulator and the mesh
 // (paper section 8: "a topological cell complex representing the boundary, whose edges
 // are B-splines, which may be closed loops").

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Boundary tracking by markers: the points of a boundary B-spline that the flow carries
 // exactly, and the check points of a refit.
 //

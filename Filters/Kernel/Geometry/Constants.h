@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Constants and index helpers shared by the whole kernel.
 #ifndef bezmesh_Constants_h
 #define bezmesh_Constants_h

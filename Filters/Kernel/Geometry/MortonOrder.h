@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Points in the order of a Z (Morton) curve over their bounding box.
 //
 // Mesh records stored in creation order scatter neighbours over the whole arrays: at 1e6

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Fitting a sampled closed outline with a closed quadratic B-spline of N de Boor points,
 // and nearest-point projection onto a quadratic B-spline.
 //

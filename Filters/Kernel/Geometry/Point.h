@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Points and small vector helpers shared by the whole kernel.
 #ifndef bezmesh_Point_h
 #define bezmesh_Point_h

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Plane quadratic B-splines, closed (periodic) or open (clamped), with non-uniform knots
 // (paper sections 4.2 and 7).
 //

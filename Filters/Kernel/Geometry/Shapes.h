@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Built-in boundary shapes as quadratic B-spline loops (circle, ellipse, the Evans-Fung
 // red-blood-cell cross-section, rectangle), copies of a loop in a row or grid, and the
 // validation of a whole boundary (checkBoundary) that every consumer runs before meshing.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Floating-point geometry of straight (logical) triangles and of the chord of a quadratic
 // Bezier piece, shared by the triangulator's refinement and the maintenance of a moving
 // mesh. The exact tests these decisions meet live in Predicates/.

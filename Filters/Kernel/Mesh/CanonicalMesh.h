@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The canonical form of a CurvedMesh: the mesh as a written frame gives it back.
 //
 // Maintenance iterates over ids, so two meshes with the same triangles but different ids,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // CurvedMesh (Mesh/CurvedMesh.h): records and ids, adjacency, the three views, accessors.
 #include "Mesh/CurvedMesh.h"
 

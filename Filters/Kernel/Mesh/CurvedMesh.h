@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A mesh of quadratic Bezier triangles in the plane (paper sections 4.3, 5.1 and 5.2).
 //
 // Topology: triangle adjacency with separate edge records, as in Shewchuk's Triangle and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // CurvedMesh (Mesh/CurvedMesh.h): boundary tags of edges and vertices, and the boundary curves
 // rebuilt from them.
 #include "Mesh/CurvedMesh.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // CurvedMesh (Mesh/CurvedMesh.h): construction, copies, renumbering and compaction, joining
 // meshes side by side, and the unchecked building blocks.
 #include "Mesh/CurvedMesh.h"

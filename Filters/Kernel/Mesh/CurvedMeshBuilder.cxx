@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // CurvedMeshBuilder (Mesh/CurvedMeshBuilder.h): the building blocks made of other
 // building blocks.
 #include "Mesh/CurvedMeshBuilder.h"

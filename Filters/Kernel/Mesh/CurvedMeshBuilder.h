@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The unchecked building blocks of a CurvedMesh (Mesh/CurvedMesh.h): adding and removing
 // vertices and triangles, raw setters of positions, control points, tags and constraints,
 // checkpoints to roll such edits back, and the entry points that refill a mesh in its own

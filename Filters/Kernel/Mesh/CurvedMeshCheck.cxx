@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // CurvedMesh (Mesh/CurvedMesh.h): the checks of topology, validity, boundary and Delaunay.
 #include "Mesh/CurvedMesh.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Helpers shared by the CurvedMesh sources (Mesh/CurvedMesh*.cxx), which implement the one
 // class of Mesh/CurvedMesh.h by job. Private to them: no other file includes this header.
 #ifndef bezmesh_CurvedMeshInternal_h

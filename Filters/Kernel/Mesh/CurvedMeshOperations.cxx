@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // CurvedMesh (Mesh/CurvedMesh.h): the certified operations (flips, insertions, edge splits,
 // moves, Delaunay restoration) and the checkpoints that roll an operation back.
 #include "Mesh/CurvedMesh.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "Mesh/EdgeTable.h"
 
 #include <algorithm>

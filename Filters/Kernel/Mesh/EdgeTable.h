@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // EdgeTable: the map from an edge's two vertices to its id that CurvedMesh::edgeBetween
 // answers from.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // IdMarks: a set of record ids (edges queued for a flip test, triangles seen by a search)
 // that costs what it holds, not what the mesh holds.
 //

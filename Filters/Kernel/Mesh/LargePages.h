@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Storage for the mesh's record arrays that asks Linux for transparent huge pages.
 //
 // At 1e6 triangles each record array of a mesh is tens of MB, and a step copies the mesh

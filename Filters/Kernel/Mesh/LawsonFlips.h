@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Lawson's flip loop, the one every triangulation of the kernel runs (the triangulator's
 // working triangulation, CurvedMesh::restoreDelaunay and the maintenance).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The straight (logical) triangulation of a mesh under construction, with the boundary's
 // Bezier pieces as constrained segments (paper sections 5.2.1 and 7).
 //

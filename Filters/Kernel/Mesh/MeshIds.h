@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Record ids shared by the kernel's triangulations: dense indices into their record
 // arrays, NoId for none.
 #ifndef bezmesh_MeshIds_h

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "Mesh/PointLocation.h"
 
 #include "Geometry/BezierCurve.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Point location in a CurvedMesh (paper section 5.1.1).
 //
 // A remembering stochastic walk (Devillers, Pion, Teillaud, "Walking in a triangulation",

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Deletion of a boundary vertex by knot removal (paper 5.2.5: coarsening removes boundary
 // vertices that Douglas-Peucker does not keep).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Mesh coarsening (paper 5.2.5): function-based coarsening after Miller, Talmor and Teng
 // ("Optimal coarsening of unstructured meshes", J. Algorithms 31, 1999).
 //

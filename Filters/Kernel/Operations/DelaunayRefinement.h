@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The Delaunay refinement loop (Ruppert, with curved boundary pieces: paper sections 5.2.1
 // and 7), the one both refinements run: the triangulator's, on its straight working
 // triangulation (Operations/Refinement.h), and the maintenance's, on the curved mesh of a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Ear clipping of a simple polygon of mesh vertices: the triangulation vertex deletion and
 // boundary-vertex deletion fill a removed star with.
 #ifndef bezmesh_EarClipping_h

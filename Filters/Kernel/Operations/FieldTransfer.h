@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Point fields on a curved mesh that survive local operations (the paper's future work,
 // section 11): values live at the nodes of the quadratic mesh, interpolated in the curved
 // elements when the mesh changes.

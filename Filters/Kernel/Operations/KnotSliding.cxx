@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "Operations/KnotSliding.h"
 
 #include "Geometry/BezierTriangle.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Knot sliding on the mesh's boundary curves and secant-length snapping at corners (paper
 // section 7, Figure 14).
 //

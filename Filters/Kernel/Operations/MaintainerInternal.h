@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The maintenance pass of Operations/Maintenance.h, one class whose methods live in two
 // sources by job: Operations/Maintenance.cxx (flips, smoothing and the entry points) and
 // Operations/MaintenanceRefinement.cxx (refinement: boundary pieces, circumcentres,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Mesh maintenance between the steps of a simulation (paper sections 5.2, 6, 7 and 8), on
 // the CurvedMesh itself: the mesh is repaired where the flow spoiled it, never rebuilt.
 //

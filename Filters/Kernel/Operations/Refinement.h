@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Delaunay refinement with curved boundaries (paper sections 5.2.1 and 7) of the logical
 // triangulation of a mesh under construction (Mesh/LogicalTriangulation.h).
 //

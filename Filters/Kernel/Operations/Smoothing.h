@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Control-point smoothing (paper sections 5.2.4 and 6): one interior edge's Bezier control
 // point moves at a time, all other points stay fixed.
 //

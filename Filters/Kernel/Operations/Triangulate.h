@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The curved triangulator (paper sections 5.2.1 and 7): from boundary loops of
 // quadratic B-splines to a quality mesh of quadratic Bezier triangles.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // What a size bound asks of the first triangulation, known before any refinement: the
 // fewest triangles and vertex insertions that any mesh of the boundary's meshed regions
 // meeting the bound has, so that a bound the insertion budget cannot meet is refused at

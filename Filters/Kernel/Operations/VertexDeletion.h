@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Vertex deletion in the curved mesh (paper 5.2.3, after Devillers, "On deletion in
 // Delaunay triangulation", IJCGA 12, 2002).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The paper's approximate curve-side test (section 5): decided answers are always
 // right, and "on" comes with a witness parameter t0 with |p - C(t0)| < eps.
 //

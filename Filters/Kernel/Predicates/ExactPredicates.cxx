@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Shewchuk's adaptive-precision orient2d and incircle ("Adaptive Precision Floating-Point
 // Arithmetic and Fast Robust Geometric Predicates", Discrete Comput. Geom. 18, 1997),
 // rewritten in C++17. The stages (A: floating-point filter, B: exact determinant of the

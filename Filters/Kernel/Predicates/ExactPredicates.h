@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Exact orientation and in-circle predicates on double coordinates.
 //
 // Shewchuk's adaptive-precision method ("Adaptive Precision Floating-Point Arithmetic

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Point in a curved (quadratic Bezier) triangle, after the paper's section 5.1.1.
 //
 // p is inside iff the parity of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "Predicates/ProtectiveLens.h"
 
 #include "Predicates/ExactPredicates.h"

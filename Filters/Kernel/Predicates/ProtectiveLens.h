@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The protective lens of a quadratic Bezier boundary piece (a, d, b) with chord ab: the
 // open diametral disk of the chord united with the open control triangle (a, d, b). The
 // piece lies in its control triangle, so a point outside every lens and inside the logical

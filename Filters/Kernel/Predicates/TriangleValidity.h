@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Validity and curvature quality of quadratic Bezier triangles (paper sections 5.1.2,
 // 5.2.4 and 6).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // One advection step of a CurvedMesh in a VelocityField (paper section 8), never inverting
 // an element.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The collision and pinch check of a simulation: tearing and merging are out of scope, so
 // boundary loops that meet fail the step.
 #ifndef bezmesh_Collisions_h

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Time integrators that advance points in a VelocityField from t to t + dt.
 //
 // - rk4Step: one step of the classical fourth-order Runge-Kutta method (the paper's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The figures of a mesh that a simulation reports after every step (the columns of the
 // experiment's statistics).
 #ifndef bezmesh_MeshStatistics_h

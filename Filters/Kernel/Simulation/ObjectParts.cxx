@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "Simulation/SimulationInternal.h"
 
 #include "Mesh/CanonicalMesh.h"

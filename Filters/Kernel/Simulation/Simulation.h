@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The simulation loop (paper section 8): a CurvedMesh carried by a flow, step by step,
 // maintained so that every element stays certified valid and well shaped.
 //

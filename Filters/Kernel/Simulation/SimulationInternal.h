@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // What the MeshSimulation sources (Simulation/Simulation.cxx, the step loop, and
 // Simulation/ObjectParts.cxx, Simulation/Collisions.cxx, Simulation/MeshStatistics.cxx)
 // share: the objects of a mesh of several parts, stepped apart and joined again. Private to

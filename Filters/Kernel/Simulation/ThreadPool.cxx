@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "Simulation/ThreadPool.h"
 
 #include "Status.h"

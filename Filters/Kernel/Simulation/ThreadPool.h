@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // ThreadPool: worker threads started once and reused by every run, for threadedFor.
 //
 // A simulation calls its ParallelFor once a step. Threads started and joined every step

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "Simulation/VelocityField.h"
 
 #include "Geometry/Constants.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Velocity fields u(x, t) in the plane, the flows that move a mesh (paper section 8).
 //
 // Interface. A field implements velocity(x, t). Sampling for a simulation goes through

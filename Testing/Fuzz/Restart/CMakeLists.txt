@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # FuzzRestart: bezmesh's restart path (Apps/bezmesh/SavedState.h) on valid frames with
 # edits (see FuzzRestart.cxx). The path's sources and the whole kernel are compiled by
 # clang++ with the sanitizers; VTK's libraries (its XML reader and writer) and NLopt are

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target for bezmesh's restart path: the reading and checking of a frame
 // (Apps/bezmesh/SavedState.h), given frames that are valid ones with edits.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Boundary files: exact round trip, the accepted syntax, every malformed case with its
 // line, the files under Data/Boundaries.
 #include "Geometry/BoundaryFile.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "Geometry/BoundaryMarkers.h"
 
 #include "Geometry/Shapes.h"

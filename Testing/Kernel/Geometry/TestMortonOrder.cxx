@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // mortonOrder: points along the Z curve over their bounding box, ties in input order.
 #include "Geometry/MortonOrder.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Built-in shapes against their analytic forms, copies, the two-curve intersection search,
 // and checkBoundary on valid and invalid boundaries.
 #include "Geometry/Shapes.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Small meshes and checks shared by the mesh and operations tests.
 #ifndef bezmesh_MeshTestSupport_h
 #define bezmesh_MeshTestSupport_h

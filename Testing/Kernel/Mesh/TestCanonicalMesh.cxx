@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // canonicalMesh: the mesh rebuilt by fromTriangles from its own records, as a frame gives
 // it back; idempotent, geometry unchanged, maps right.
 #include "Mesh/CanonicalMesh.h"

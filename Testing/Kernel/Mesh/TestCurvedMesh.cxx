@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "Mesh/CurvedMesh.h"
 
 #include "MeshTestSupport.h"

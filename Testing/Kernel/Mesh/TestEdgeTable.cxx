@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // EdgeTable: every answer equals std::unordered_map's over long random runs of inserts,
 // reassignments and erases (the backward shift of erase, across the wrap of the array,
 // is where an open-addressing table goes wrong), and the table stays at most half full.

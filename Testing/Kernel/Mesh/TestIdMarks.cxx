@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // IdMarks: the dense and the hashed forms hold the same set through marks and unmarks,
 // ids past the dense range included.
 #include "Mesh/IdMarks.h"

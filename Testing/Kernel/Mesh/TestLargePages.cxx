@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // LargePageAllocator: a record array of a few MB is advised huge pages (the kernel marks
 // its memory "hg" in /proc/self/smaps), and behaves as an std::vector otherwise.
 #include "Mesh/LargePages.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Meshes shared by the operations tests.
 #ifndef bezmesh_OperationsTestSupport_h
 #define bezmesh_OperationsTestSupport_h

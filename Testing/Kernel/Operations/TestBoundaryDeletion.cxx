@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "Operations/BoundaryDeletion.h"
 
 #include "../Mesh/MeshTestSupport.h"

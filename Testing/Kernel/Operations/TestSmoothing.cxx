@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Tests of Operations/Smoothing.h: untangling from many starts, optimality on symmetric
 // pairs (the unique optimum lies on the symmetry lines), improvement of badly curved edges,
 // the kernel constraint, stars that cannot be untangled, the quality trigger, scale

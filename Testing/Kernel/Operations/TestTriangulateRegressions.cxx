@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Regression tests of the triangulator, one per fixed bug.
 #include "Geometry/Shapes.h"
 #include "Operations/Triangulate.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Exact references for curve-side tests (GMP): every double converts exactly to an
 // mpq_class, so orientations, a quadratic's side and carrier region, and distances to a
 // curve point are decided without rounding. Also the near-limit inputs those tests share.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Tests of the adaptive exact predicates against exact rational arithmetic (GMP).
 //
 // Every double converts exactly to an mpq_class, so the reference determinant and its sign

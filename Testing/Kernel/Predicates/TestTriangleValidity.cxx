@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Tests of Predicates/TriangleValidity.h: det J coefficients against dense sampling,
 // certified validity (valid, invalid, decided only by subdivision, undecided), the
 // location of the minimum, curvature ratio bounds, tau and the logical min angle.

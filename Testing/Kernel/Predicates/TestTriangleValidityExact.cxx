@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Certified validity against exact rational arithmetic (GMP), on elements whose det J
 // minimum lies within a few ulps of zero.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Shared by the simulation's tests: meshes of several objects and a flow that drives objects
 // into each other.
 #ifndef bezmesh_SimulationTestSupport_h

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "Simulation/Simulation.h"
 
 #include "../Operations/OperationsTestSupport.h"

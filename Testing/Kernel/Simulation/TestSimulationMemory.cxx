@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // What MeshSimulation holds between steps, counted by CountedHeap's operator new (live
 // heap bytes, as the allocator holds them): a binary of its own, so that the other tests
 // allocate as usual.

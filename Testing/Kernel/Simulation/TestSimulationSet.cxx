@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Objects stepped by a set of simulations (Simulation/Collisions.h, SimulationSettings::
 // exchange), the members being threads of this process: every member agrees on each step,
 // and the outcome is that of one simulation holding every member's objects.

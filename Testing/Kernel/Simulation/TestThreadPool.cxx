@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // ThreadPool: every item runs exactly once, on the caller and the workers, run after run;
 // each thread starts with its own block of the items; a call made during another (nested, or from a second thread) runs in its caller; a
 // body's exception reaches the caller and leaves the pool usable; threads asleep between
