@@ -300,6 +300,28 @@ bool vtkBezmeshConversion::MeshFromGrid(
       error = message.str();
       return false;
     }
+    // Every later read of a cell's points trusts its six ids.
+    vtkIdType count = 0;
+    const vtkIdType* ids = nullptr;
+    grid->GetCellPoints(c, count, ids);
+    for (vtkIdType i = 0; i < count && count == 6; ++i)
+    {
+      if (ids[i] < 0 || ids[i] >= grid->GetNumberOfPoints())
+      {
+        std::ostringstream message;
+        message << "cell " << c << " refers to point " << ids[i] << ", not one of the grid's "
+                << grid->GetNumberOfPoints() << " points";
+        error = message.str();
+        return false;
+      }
+    }
+    if (count != 6)
+    {
+      std::ostringstream message;
+      message << "cell " << c << " has " << count << " points, not the 6 of a quadratic triangle";
+      error = message.str();
+      return false;
+    }
   }
 
   vtkPointData* pd = grid->GetPointData();

@@ -125,9 +125,11 @@ int main(int argc, char* argv[])
     "step 2^31 - 1 is read");
 
   const std::string folder = argv[2];
+  // The fuzzer's frame for two fans at a vertex: its cell 8 names point -1, which the
+  // conversion read out of range before it checked point ids.
   ok &= refuses(gridOf(bytesOfFile(folder + "/star_not_one_fan.vtu")),
-    "is not a Bezmesh mesh: topology: vertex 10 has a star that is not one fan",
-    "two fans at a vertex");
+    "cell 8 refers to point -1, not one of the grid's 65 points",
+    "a point id out of range");
   ok &= refuses(gridOf(bytesOfFile(folder + "/overflowing_jacobian.vtu")),
     " cannot be certified: jacobianDeterminant: det J overflows", "det J overflowing");
   ok &= refuses(gridOf(bytesOfFile(folder + "/negative_step.vtu")), steps, "a negative step");
