@@ -851,3 +851,35 @@ TEST(CurvedMesh, BadInput)
   CurvedMesh mesh;
   EXPECT_THROW(mesh.setValidityOptions(options), InputError);
 }
+
+// Two triangles that share only vertex 0 (a bowtie) are never a mesh: the star of vertex 0
+// is two fans, which the check names (a frame read back from a file can hold one).
+TEST(CurvedMesh, BowtieIsRefused)
+{
+  MeshInput bowtie;
+  bowtie.vertices = { Point2(0, 0), Point2(1, 0), Point2(1, 1), Point2(-1, 0), Point2(-1, -1) };
+  bowtie.triangles = { { { 0, 1, 2 } }, { { 0, 3, 4 } } };
+  for (const auto& t : bowtie.triangles)
+  {
+    const Point2& a = bowtie.vertices[t[0]];
+    const Point2& b = bowtie.vertices[t[1]];
+    const Point2& c = bowtie.vertices[t[2]];
+    bowtie.edgeControlPoints.push_back({ { mid(a, b), mid(b, c), mid(c, a) } });
+  }
+  CurvedMesh mesh;
+  try
+  {
+    mesh = CurvedMesh::fromTriangles(bowtie);
+  }
+  catch (const InputError&)
+  {
+    SUCCEED() << "refused when built";
+    return;
+  }
+  const MeshCheckReport report = mesh.check(MeshCheckOptions());
+  EXPECT_FALSE(report.valid);
+  const bool named = std::any_of(report.messages.begin(), report.messages.end(),
+    [](const std::string& m)
+    { return m.find("vertex 0 has a star that is not one fan") != std::string::npos; });
+  EXPECT_TRUE(named) << (report.messages.empty() ? "no message" : report.messages.front());
+}
