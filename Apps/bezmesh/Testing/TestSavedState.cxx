@@ -63,13 +63,13 @@ vtkSmartPointer<vtkUnstructuredGrid> gridOf(const std::string& bytes)
   return grid;
 }
 
-// readSavedState refuses `grid`'s frame with a message that starts with the frame's name
-// and holds `expected`, on one line.
-bool refuses(vtkUnstructuredGrid* grid, const std::string& expected, const std::string& what)
+// readSavedState refuses the frame `bytes` with a message that starts with the frame's
+// name and holds `expected`, on one line.
+bool refuses(const std::string& bytes, const std::string& expected, const std::string& what)
 {
   try
   {
-    bezmesh_cli::readSavedState(bytesOf(grid), "edited.vtu");
+    bezmesh_cli::readSavedState(bytes, "edited.vtu");
   }
   catch (const bezmesh_cli::Failure& failure)
   {
@@ -80,6 +80,11 @@ bool refuses(vtkUnstructuredGrid* grid, const std::string& expected, const std::
       what + ": the message names the frame and holds '" + expected + "': " + message);
   }
   return check(false, what + ": accepted");
+}
+
+bool refuses(vtkUnstructuredGrid* grid, const std::string& expected, const std::string& what)
+{
+  return refuses(bytesOf(grid), expected, what);
 }
 
 vtkSmartPointer<vtkUnstructuredGrid> withStep(vtkUnstructuredGrid* frame, double step)
@@ -130,6 +135,11 @@ int main(int argc, char* argv[])
   ok &= refuses(gridOf(bytesOfFile(folder + "/star_not_one_fan.vtu")),
     "cell 8 refers to point -1, not one of the grid's 65 points",
     "a point id out of range");
+  // The fuzzer's frame whose Time array has the type "2loat64": VTK's reader dereferences
+  // a null array for it, so the frame must be refused before the reader sees it.
+  ok &= refuses(bytesOfFile(folder + "/untyped_array.vtu"),
+    "is not a Bezmesh mesh: an array has no VTK data type: <DataArray type=\"2loat64\"",
+    "an array of an unknown type");
   ok &= refuses(gridOf(bytesOfFile(folder + "/overflowing_jacobian.vtu")),
     " cannot be certified: jacobianDeterminant: det J overflows", "det J overflowing");
   ok &= refuses(gridOf(bytesOfFile(folder + "/negative_step.vtu")), steps, "a negative step");
