@@ -232,8 +232,9 @@ VertexDeletionResult deleteVertex(CurvedMesh& mesh, VertexId v, const VertexDele
   }
   result.degree = static_cast<int>(mesh.verticesAround(v).size());
   // The smallest angle the hole's triangles may have; holeAngle is theirs so far.
-  const double angleFloor =
-    options.minAngle > 0.0 ? std::min(options.minAngle, smallestLogicalAngle(mesh, mesh.trianglesAround(v))) : 0.0;
+  const double angleFloor = options.minAngle > 0.0
+    ? std::min(options.minAngle, smallestLogicalAngle(mesh, mesh.trianglesAround(v)))
+    : 0.0;
   double holeAngle = Pi;
 
   // Until the hole is filled only flips of v's spokes change the mesh: a refusal rolls
@@ -301,7 +302,10 @@ VertexDeletionResult deleteVertex(CurvedMesh& mesh, VertexId v, const VertexDele
   }
   for (const Triple& triple : triangles)
   {
-    holeAngle = angleFloor > 0.0 ? std::min(holeAngle, smallestAngleOf(mesh, triple)) : holeAngle;
+    if (angleFloor > 0.0)
+    {
+      holeAngle = std::min(holeAngle, smallestAngleOf(mesh, triple));
+    }
   }
   if (holeAngle < angleFloor)
   {
