@@ -304,7 +304,14 @@ bool vtkBezmeshConversion::MeshFromGrid(
     vtkIdType count = 0;
     const vtkIdType* ids = nullptr;
     grid->GetCellPoints(c, count, ids);
-    for (vtkIdType i = 0; i < count && count == 6; ++i)
+    if (count != 6)
+    {
+      std::ostringstream message;
+      message << "cell " << c << " has " << count << " points, not the 6 of a quadratic triangle";
+      error = message.str();
+      return false;
+    }
+    for (vtkIdType i = 0; i < count; ++i)
     {
       if (ids[i] < 0 || ids[i] >= grid->GetNumberOfPoints())
       {
@@ -314,13 +321,6 @@ bool vtkBezmeshConversion::MeshFromGrid(
         error = message.str();
         return false;
       }
-    }
-    if (count != 6)
-    {
-      std::ostringstream message;
-      message << "cell " << c << " has " << count << " points, not the 6 of a quadratic triangle";
-      error = message.str();
-      return false;
     }
   }
 
