@@ -143,5 +143,9 @@ int main(int argc, char* argv[])
   ok &= refuses(gridOf(bytesOfFile(folder + "/overflowing_jacobian.vtu")),
     " cannot be certified: jacobianDeterminant: det J overflows", "det J overflowing");
   ok &= refuses(gridOf(bytesOfFile(folder + "/negative_step.vtu")), steps, "a negative step");
+  // The fuzzer's frame with a boundary loop id of 648768327: the mesh check's tables per
+  // loop took 15.5 GB before such an id was refused.
+  ok &= refuses(gridOf(bytesOfFile(folder + "/loop_id_too_large.vtu")),
+    "has loop id 648768327 (at most 1048575)", "a loop id past MaxLoopId");
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -21,12 +21,19 @@ inline Point2 midpoint(const Point2& a, const Point2& b)
   return 0.5 * (a + b);
 }
 
-// A vertex's boundary tag is usable: a negative curve or a non-finite knot throws InputError.
+// A vertex's boundary tag is usable: a loop id past MaxLoopId, a negative curve or a
+// non-finite knot throws InputError.
 inline void requireTag(const VertexBoundaryTag& tag, std::size_t v)
 {
   if (!tag.isBoundary())
   {
     return;
+  }
+  if (tag.loop > MaxLoopId)
+  {
+    throw InputError("CurvedMesh::fromTriangles: vertex " + std::to_string(v) +
+      " has loop id " + std::to_string(tag.loop) + " (at most " + std::to_string(MaxLoopId) +
+      ")");
   }
   if (tag.curve < 0 || !std::isfinite(tag.parameter) ||
     (tag.endingCurve >= 0 && !std::isfinite(tag.endingParameter)))

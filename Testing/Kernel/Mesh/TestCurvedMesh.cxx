@@ -518,10 +518,13 @@ TEST(CurvedMesh, BoundarySplitIsKnotInsertion)
   expectWalksFindEveryCurve(mesh);
 }
 
-TEST(CurvedMesh, OpenCurvesWithCorners)
+namespace
 {
-  // The square [0, 3]^2 on a 4 x 4 grid; each side is an open straight spline of 3 pieces,
-  // knots 0, 1, 2, 3, between corners.
+// The square [0, 3]^2 on a 4 x 4 grid; each side is an open straight spline of 3 pieces,
+// knots 0, 1, 2, 3, between corners; side c (curve c) runs from corner c, counter-clockwise,
+// along ring[3 c] ... ring[3 c + 3].
+MeshInput squareWithFourSides(std::vector<VertexId>& ring)
+{
   MeshInput input;
   const int n = 4;
   auto id = [](int i, int j) { return j * 4 + i; };
@@ -535,7 +538,7 @@ TEST(CurvedMesh, OpenCurvesWithCorners)
   input.vertexBoundary.resize(input.vertices.size());
   input.corners.assign(input.vertices.size(), 0);
   // Walk the boundary counter-clockwise: side c runs from corner c.
-  std::vector<VertexId> ring;
+  ring.clear();
   for (int i = 0; i < 3; ++i) ring.push_back(id(i, 0));
   for (int j = 0; j < 3; ++j) ring.push_back(id(3, j));
   for (int i = 3; i > 0; --i) ring.push_back(id(i, 3));
@@ -571,6 +574,14 @@ TEST(CurvedMesh, OpenCurvesWithCorners)
       }
     }
   }
+  return input;
+}
+} // namespace
+
+TEST(CurvedMesh, OpenCurvesWithCorners)
+{
+  std::vector<VertexId> ring;
+  const MeshInput input = squareWithFourSides(ring);
   CurvedMesh mesh = CurvedMesh::fromTriangles(input);
   expectValid(mesh);
   EXPECT_EQ(mesh.curveCount(0), 4);
@@ -595,6 +606,53 @@ TEST(CurvedMesh, OpenCurvesWithCorners)
   mesh.restoreDelaunay();
   expectValid(mesh);
   expectWalksFindEveryCurve(mesh);
+}
+
+// Loop and curve ids size the tables per loop and per curve, so they are bounded: a loop id
+// up to MaxLoopId, a curve id below its loop's piece count (curves from 0, a piece each).
+TEST(CurvedMesh, BoundaryIdsAreBounded)
+{
+  std::vector<VertexId> ring;
+  const MeshInput square = squareWithFourSides(ring);
+  auto withLoop = [&](int loop)
+  {
+    MeshInput input = square;
+    for (const VertexId v : ring)
+    {
+      input.vertexBoundary[v].loop = loop;
+    }
+    return input;
+  };
+  const CurvedMesh last = CurvedMesh::fromTriangles(withLoop(MaxLoopId));
+  EXPECT_EQ(last.loopCount(), MaxLoopId + 1);
+  EXPECT_EQ(last.curveCount(MaxLoopId), 4);
+  EXPECT_TRUE(last.check(MeshCheckOptions()).valid);
+  EXPECT_THROW(CurvedMesh::fromTriangles(withLoop(MaxLoopId + 1)), InputError);
+
+  // The last side renumbered 11 (12 pieces in the loop) is accepted, 12 is refused.
+  auto withLastSide = [&](int curve)
+  {
+    MeshInput input = square;
+    for (const VertexId v : ring)
+    {
+      VertexBoundaryTag& tag = input.vertexBoundary[v];
+      tag.curve = tag.curve == 3 ? curve : tag.curve;
+      tag.endingCurve = tag.endingCurve == 3 ? curve : tag.endingCurve;
+    }
+    return input;
+  };
+  const CurvedMesh eleven = CurvedMesh::fromTriangles(withLastSide(11));
+  EXPECT_EQ(eleven.boundaryEdges(0, 11).size(), 3u);
+  try
+  {
+    CurvedMesh::fromTriangles(withLastSide(12));
+    ADD_FAILURE() << "curve 12 of a loop of 12 pieces was accepted";
+  }
+  catch (const InputError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("loop 0 has curve 12 but 12 pieces"), std::string::npos)
+      << e.what();
+  }
 }
 
 TEST(CurvedMesh, RandomDelaunayMatchesBruteForce)
