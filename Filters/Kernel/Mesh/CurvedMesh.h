@@ -75,16 +75,16 @@
 namespace bezmesh
 {
 
-// Where a vertex sits on the boundary. Interior vertices have loop == -1.
-// curve/parameter: the curve of `loop` that contains the vertex, or starts at it, and the
-// vertex's knot there. At the end of a curve (a corner, or the seam of a closed curve,
-// where u_n = u_0 + period), endingCurve/endingParameter name the curve that ends here and
-// its last knot; elsewhere endingCurve == -1.
 // The largest loop id a mesh accepts. Tables per loop (a mesh's curves, the statistics of
 // its objects) are indexed by loop id, so an id sizes them; loops are numbered from 0 (a
 // process of a parallel run holds some of them), and an id past this is refused as input.
 constexpr int MaxLoopId = (1 << 20) - 1;
 
+// Where a vertex sits on the boundary. Interior vertices have loop == -1.
+// curve/parameter: the curve of `loop` that contains the vertex, or starts at it, and the
+// vertex's knot there. At the end of a curve (a corner, or the seam of a closed curve,
+// where u_n = u_0 + period), endingCurve/endingParameter name the curve that ends here and
+// its last knot; elsewhere endingCurve == -1.
 struct VertexBoundaryTag
 {
   int loop = -1;
