@@ -139,27 +139,6 @@ void CurvedMesh::tagEdgesFromVertexTags(const char* where)
         std::to_string(tb.curve) + " knot " + std::to_string(tb.parameter) + ")");
     }
   }
-  // A loop's curves are numbered from 0 and each has a piece at least, so a curve id is
-  // below the loop's piece count (the tables of a loop's curves are indexed by curve id).
-  std::map<int, std::pair<int, int>> piecesAndLastCurve;
-  for (const MeshEdge& record : this->Edges)
-  {
-    if (record.alive && record.boundary.isTagged())
-    {
-      std::pair<int, int>& loop = piecesAndLastCurve[record.boundary.loop];
-      ++loop.first;
-      loop.second = std::max(loop.second, record.boundary.curve);
-    }
-  }
-  for (const auto& [loop, counts] : piecesAndLastCurve)
-  {
-    if (counts.second >= counts.first)
-    {
-      throw InputError(std::string(where) + ": loop " + std::to_string(loop) + " has curve " +
-        std::to_string(counts.second) + " but " + std::to_string(counts.first) +
-        " pieces (its curves are numbered from 0 and each has a piece)");
-    }
-  }
 }
 
 void CurvedMesh::setEdgeBoundary(EdgeId e, const EdgeBoundaryTag& tag, VertexId start)

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -20,6 +21,33 @@ using detail::requireTag;
 
 namespace
 {
+
+// A loop's curves are numbered from 0 and each has a piece at least, so a curve id is
+// below the loop's piece count (the tables of a loop's curves are indexed by curve id); an
+// input that breaks this throws InputError. Meshes built from a checked one keep it.
+void requireCurvesBelowPieceCount(const CurvedMesh& mesh, const char* where)
+{
+  std::map<int, std::pair<int, int>> piecesAndLastCurve;
+  for (const EdgeId e : mesh.edgeIds())
+  {
+    const EdgeBoundaryTag& tag = mesh.edge(e).boundary;
+    if (tag.isTagged())
+    {
+      std::pair<int, int>& loop = piecesAndLastCurve[tag.loop];
+      ++loop.first;
+      loop.second = std::max(loop.second, tag.curve);
+    }
+  }
+  for (const auto& [loop, counts] : piecesAndLastCurve)
+  {
+    if (counts.second >= counts.first)
+    {
+      throw InputError(std::string(where) + ": loop " + std::to_string(loop) + " has curve " +
+        std::to_string(counts.second) + " but " + std::to_string(counts.first) +
+        " pieces (its curves are numbered from 0 and each has a piece)");
+    }
+  }
+}
 
 // `records` with `count` elements, all about to be overwritten: in its own storage when
 // that is large enough (constructing only those past its old size), else in a new block
@@ -160,6 +188,7 @@ CurvedMesh CurvedMesh::fromTriangles(const MeshInput& input)
   }
 
   mesh.tagEdgesFromVertexTags(where);
+  requireCurvesBelowPieceCount(mesh, where);
   return mesh;
 }
 
