@@ -63,8 +63,8 @@ std::optional<std::string> attributeOf(const std::string& tag, const std::string
 // What VTK's XML reader cannot be given, found in the XML before any appended data, for
 // every DataArray and Array element: a type missing or not one of its word types (9.1 and
 // 9.2 dereference a null array), and a NumberOfComponents that is not a whole number from 1
-// to MaxComponents (9.2 loops over a count it has not read). Returns what is wrong and the
-// element's start, or an empty string.
+// to MaxComponents (9.2 can loop for seconds over a count it could not parse). Returns what
+// is wrong and the element's start, or an empty string.
 std::string arrayVtkCannotRead(const std::string& bytes)
 {
   static const std::set<std::string> types = { "Int8", "UInt8", "Int16", "UInt16", "Int32",

@@ -140,9 +140,9 @@ int main(int argc, char* argv[])
   ok &= refuses(bytesOfFile(folder + "/untyped_array.vtu"),
     "is not a Bezmesh mesh: an array has no VTK data type: <DataArray type=\"2loat64\"",
     "an array of an unknown type");
-  // The fuzzer's frame whose Points array has NumberOfComponents="\n": VTK's reader loops
-  // over a component count it has not read (26.8 s in one run of three), so the frame must
-  // be refused before the reader sees it.
+  // The fuzzer's frame whose Points array has NumberOfComponents="\n": VTK's reader can loop
+  // for seconds over a component count it could not parse, so the frame must be refused
+  // before the reader sees it.
   ok &= refuses(bytesOfFile(folder + "/unread_component_count.vtu"),
     "is not a Bezmesh mesh: an array's NumberOfComponents is not a whole number from 1 to "
     "65535: <DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\" \"",
@@ -154,7 +154,7 @@ int main(int argc, char* argv[])
     std::string edited = bytes;
     edited.replace(edited.find(countOf3), countOf3.size(), count);
     ok &= refuses(edited, "an array's NumberOfComponents is not a whole number from 1 to 65535",
-      std::string("the component count '") + (count + 20) + "'");
+      "the component count in " + std::string(count).substr(1));
   }
   ok &= refuses(gridOf(bytesOfFile(folder + "/overflowing_jacobian.vtu")),
     " cannot be certified: jacobianDeterminant: det J overflows", "det J overflowing");
